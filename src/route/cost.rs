@@ -1,0 +1,375 @@
+//! The guidance cost W(π) of section 3.1 and the O(1) change in W of each RLS mutation.
+//!
+//! A [`RouteProblem`] numbers its points as *nodes*: node 0 is the dog's start x_d[0], nodes 1..=N are the sheep
+//! (sheep `s`, 0-based, is node `s + 1`) and node N + 1 is the goal x_g. It stores the (N + 2)² Euclidean
+//! distances once, in one flat row-major matrix, so that every cost evaluation afterwards is table look-ups and
+//! additions.
+//!
+//! An *order* π is a permutation of the 0-based sheep indices `0..N`. Its *tour* is the node sequence
+//! `[0, π₁ + 1, …, π_N + 1, N + 1]`: the order with the two fixed endpoints as sentinels, which lets every
+//! [`Move`] be scored from the few edges it touches without special cases at the ends.
+
+use glam::DVec2;
+
+use crate::error::{Error, Result};
+use crate::params::COORDINATE_BOUND;
+
+/// The largest number of sheep a [`RouteProblem`] accepts (its distance matrix then takes about 128 MB).
+pub const MAX_SHEEP: usize = 4000;
+
+/// One instance of the path TSP of section 3.1: start, sheep and goal, with all pairwise distances.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RouteProblem {
+    /// N, the number of sheep.
+    n: usize,
+    /// The node positions: start, the sheep in input order, goal.
+    points: Vec<DVec2>,
+    /// The (N + 2)² distances, row-major: `dist[a * (N + 2) + b]`.
+    dist: Vec<f64>,
+}
+
+fn check_point(what: &str, p: DVec2) -> Result<()> {
+    if p.is_finite() && p.abs().max_element() <= COORDINATE_BOUND {
+        Ok(())
+    } else {
+        Err(Error::Input(format!(
+            "{what} = [{}, {}]: coordinates must be finite numbers within ±{COORDINATE_BOUND:e}",
+            p.x, p.y
+        )))
+    }
+}
+
+impl RouteProblem {
+    /// The instance with the dog at `start`, the given `sheep` and the `goal`, distances precomputed.
+    ///
+    /// # Errors
+    /// [`Error::Input`] if there are no sheep, more than [`MAX_SHEEP`], or a coordinate that is not finite or
+    /// lies outside ±[`COORDINATE_BOUND`].
+    pub fn new(start: DVec2, sheep: &[DVec2], goal: DVec2) -> Result<Self> {
+        if sheep.is_empty() {
+            return Err(Error::Input("the route needs at least one sheep".into()));
+        }
+        if sheep.len() > MAX_SHEEP {
+            return Err(Error::Input(format!(
+                "{} sheep: the route planner accepts at most {MAX_SHEEP}",
+                sheep.len()
+            )));
+        }
+        check_point("start", start)?;
+        check_point("goal", goal)?;
+        for (i, &p) in sheep.iter().enumerate() {
+            check_point(&format!("sheep[{i}]"), p)?;
+        }
+        let n = sheep.len();
+        let m = n + 2;
+        let mut points = Vec::with_capacity(m);
+        points.push(start);
+        points.extend_from_slice(sheep);
+        points.push(goal);
+        let mut dist = vec![0.0; m * m];
+        for a in 0..m {
+            for b in a + 1..m {
+                let d = points[a].distance(points[b]);
+                dist[a * m + b] = d;
+                dist[b * m + a] = d;
+            }
+        }
+        Ok(Self { n, points, dist })
+    }
+
+    /// N, the number of sheep.
+    #[inline]
+    pub fn n_sheep(&self) -> usize {
+        self.n
+    }
+
+    /// N + 2, the number of nodes (start, sheep, goal).
+    #[inline]
+    pub fn n_nodes(&self) -> usize {
+        self.n + 2
+    }
+
+    /// The goal's node number, N + 1 (the start is node 0).
+    #[inline]
+    pub fn goal_node(&self) -> usize {
+        self.n + 1
+    }
+
+    /// The position of node `node` (0 = start, 1..=N sheep, N + 1 = goal).
+    ///
+    /// # Panics
+    /// If `node > N + 1`.
+    pub fn point(&self, node: usize) -> DVec2 {
+        self.points[node]
+    }
+
+    /// The distance between nodes `a` and `b`.
+    ///
+    /// # Panics
+    /// If either node is greater than N + 1.
+    #[inline]
+    pub fn dist(&self, a: usize, b: usize) -> f64 {
+        self.dist[a * (self.n + 2) + b]
+    }
+
+    /// The flat row-major (N + 2)² distance matrix.
+    pub fn distances(&self) -> &[f64] {
+        &self.dist
+    }
+
+    /// W(π) for the order `order` (0-based sheep indices):
+    /// ‖x_d[0] − x_π₁‖ + Σ ‖x_πᵢ − x_πᵢ₊₁‖ + ‖x_π_N − x_g‖.
+    ///
+    /// `order` is not checked to be a permutation (see [`RouteProblem::check_order`]); any sequence of sheep
+    /// indices is costed as the path start → those sheep → goal.
+    ///
+    /// # Panics
+    /// If an index is N or more.
+    pub fn cost(&self, order: &[usize]) -> f64 {
+        let mut prev = 0;
+        let mut w = 0.0;
+        for &s in order {
+            w += self.dist(prev, s + 1);
+            prev = s + 1;
+        }
+        w + self.dist(prev, self.n + 1)
+    }
+
+    /// Checks that `order` is a permutation of `0..N`.
+    ///
+    /// # Errors
+    /// [`Error::Input`] naming the wrong length, the out-of-range index or the repeated index.
+    pub fn check_order(&self, order: &[usize]) -> Result<()> {
+        if order.len() != self.n {
+            return Err(Error::Input(format!("the order has {} entries but there are {} sheep", order.len(), self.n)));
+        }
+        let mut seen = vec![false; self.n];
+        for &s in order {
+            if s >= self.n {
+                return Err(Error::Input(format!("sheep index {s} in the order is not below {}", self.n)));
+            }
+            if std::mem::replace(&mut seen[s], true) {
+                return Err(Error::Input(format!("sheep index {s} appears twice in the order")));
+            }
+        }
+        Ok(())
+    }
+
+    /// The tour `[0, π₁ + 1, …, π_N + 1, N + 1]` of `order`: the node sequence that [`RouteProblem::delta`]
+    /// and [`RouteProblem::tour_cost`] work on.
+    ///
+    /// # Panics
+    /// In debug builds, if `order` has the wrong length.
+    pub fn tour(&self, order: &[usize]) -> Vec<u32> {
+        debug_assert_eq!(order.len(), self.n);
+        let mut t = Vec::with_capacity(self.n + 2);
+        t.push(0);
+        t.extend(order.iter().map(|&s| (s + 1) as u32));
+        t.push((self.n + 1) as u32);
+        t
+    }
+
+    /// The length of the node path `tour` (the sum of its consecutive distances).
+    ///
+    /// # Panics
+    /// If a node is greater than N + 1.
+    pub fn tour_cost(&self, tour: &[u32]) -> f64 {
+        tour.windows(2).map(|e| self.d(e[0], e[1])).sum()
+    }
+
+    #[inline(always)]
+    pub(crate) fn d(&self, a: u32, b: u32) -> f64 {
+        self.dist[a as usize * (self.n + 2) + b as usize]
+    }
+
+    /// W(π′) − W(π), where π′ is `mv` applied to the order whose tour is `tour`, from the touched edges only.
+    ///
+    /// The value is `new − old` with `new` and `old` the sums of the (at most three) added and removed edges, so
+    /// it is exactly zero when the two sums are equal: a tie in exact arithmetic on the touched edges is a tie.
+    ///
+    /// # Panics
+    /// If a position of `mv` is N or more or `tour` is shorter than N + 2.
+    #[inline]
+    pub fn delta(&self, tour: &[u32], mv: Move) -> f64 {
+        match mv {
+            Move::Exchange(i, j) => self.exchange_delta(tour, i, j),
+            Move::Jump(i, j) => self.jump_delta(tour, i, j),
+            Move::Reverse(i, j) => self.reverse_delta(tour, i, j),
+        }
+    }
+
+    /// The change in W of [`Move::Exchange`]`(i, j)` on `tour` (positions in the order, 0-based).
+    #[inline(always)]
+    pub(crate) fn exchange_delta(&self, t: &[u32], i: usize, j: usize) -> f64 {
+        let (i, j) = if i < j { (i + 1, j + 1) } else { (j + 1, i + 1) };
+        let (a, b, c, d) = (t[i - 1], t[i], t[j], t[j + 1]);
+        if j == i + 1 {
+            // … a b c d … → … a c b d …; the edge b–c stays.
+            (self.d(a, c) + self.d(b, d)) - (self.d(a, b) + self.d(c, d))
+        } else {
+            let (b1, c0) = (t[i + 1], t[j - 1]);
+            (self.d(a, c) + self.d(c, b1) + self.d(c0, b) + self.d(b, d))
+                - (self.d(a, b) + self.d(b, b1) + self.d(c0, c) + self.d(c, d))
+        }
+    }
+
+    /// The change in W of [`Move::Jump`]`(i, j)` on `tour`.
+    #[inline(always)]
+    pub(crate) fn jump_delta(&self, t: &[u32], i: usize, j: usize) -> f64 {
+        let (i, j) = (i + 1, j + 1);
+        let (p, x, q) = (t[i - 1], t[i], t[i + 1]);
+        if i < j {
+            // … p x q … t[j] r … → … p q … t[j] x r …
+            let (y, r) = (t[j], t[j + 1]);
+            (self.d(p, q) + self.d(y, x) + self.d(x, r)) - (self.d(p, x) + self.d(x, q) + self.d(y, r))
+        } else {
+            // … l t[j] … p x q … → … l x t[j] … p q …
+            let (l, y) = (t[j - 1], t[j]);
+            (self.d(l, x) + self.d(x, y) + self.d(p, q)) - (self.d(l, y) + self.d(p, x) + self.d(x, q))
+        }
+    }
+
+    /// The change in W of [`Move::Reverse`]`(i, j)` on `tour`.
+    #[inline(always)]
+    pub(crate) fn reverse_delta(&self, t: &[u32], i: usize, j: usize) -> f64 {
+        let (i, j) = if i < j { (i + 1, j + 1) } else { (j + 1, i + 1) };
+        let (a, b, c, d) = (t[i - 1], t[i], t[j], t[j + 1]);
+        (self.d(a, c) + self.d(b, d)) - (self.d(a, b) + self.d(c, d))
+    }
+}
+
+/// One RLS mutation of an order, by 0-based positions `i ≠ j` in the order.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Move {
+    /// Swap the elements at positions `i` and `j`.
+    Exchange(usize, usize),
+    /// Remove the element at position `i` and reinsert it so that it ends at position `j` (the elements in
+    /// between shift by one towards `i`).
+    Jump(usize, usize),
+    /// Reverse the segment of positions `min(i, j)..=max(i, j)`.
+    Reverse(usize, usize),
+}
+
+impl Move {
+    /// Applies the move to `order` in place (`order` may be an order or any slice of the same length).
+    ///
+    /// # Panics
+    /// If a position is out of bounds.
+    #[inline]
+    pub fn apply<T>(self, order: &mut [T]) {
+        match self {
+            Move::Exchange(i, j) => order.swap(i, j),
+            Move::Jump(i, j) if i < j => order[i..=j].rotate_left(1),
+            Move::Jump(i, j) => order[j..=i].rotate_right(1),
+            Move::Reverse(i, j) => order[i.min(j)..=i.max(j)].reverse(),
+        }
+    }
+
+    /// Applies the move to a tour (the order with its two sentinel endpoints).
+    ///
+    /// # Panics
+    /// If a position is out of bounds.
+    #[inline]
+    pub fn apply_to_tour(self, tour: &mut [u32]) {
+        let end = tour.len() - 1;
+        self.apply(&mut tour[1..end]);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn square() -> RouteProblem {
+        // Start (0,0), sheep at (0,1) (1,1) (1,0), goal (2,0).
+        RouteProblem::new(
+            DVec2::ZERO,
+            &[DVec2::new(0.0, 1.0), DVec2::new(1.0, 1.0), DVec2::new(1.0, 0.0)],
+            DVec2::new(2.0, 0.0),
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn hand_made_costs() {
+        let p = square();
+        assert_eq!(p.cost(&[0, 1, 2]), 4.0);
+        let diag = 2f64.sqrt();
+        assert!((p.cost(&[2, 1, 0]) - (1.0 + 1.0 + 1.0 + 5f64.sqrt())).abs() < 1e-12);
+        assert!((p.cost(&[1, 0, 2]) - (diag + 1.0 + diag + 1.0)).abs() < 1e-12);
+        assert_eq!(p.tour_cost(&p.tour(&[0, 1, 2])), 4.0);
+        // One sheep: start → sheep → goal.
+        let one = RouteProblem::new(DVec2::ZERO, &[DVec2::new(3.0, 4.0)], DVec2::new(3.0, 0.0)).unwrap();
+        assert_eq!(one.cost(&[0]), 9.0);
+    }
+
+    #[test]
+    fn matrix_is_symmetric_with_zero_diagonal() {
+        let p = square();
+        for a in 0..p.n_nodes() {
+            assert_eq!(p.dist(a, a), 0.0);
+            for b in 0..p.n_nodes() {
+                assert_eq!(p.dist(a, b).to_bits(), p.dist(b, a).to_bits());
+            }
+        }
+    }
+
+    #[test]
+    fn every_move_delta_matches_recomputation() {
+        let p = RouteProblem::new(
+            DVec2::new(-30.0, 50.0),
+            &(0..7).map(|k| DVec2::new((k * 37 % 11) as f64, (k * 53 % 13) as f64 * 1.5)).collect::<Vec<_>>(),
+            DVec2::ZERO,
+        )
+        .unwrap();
+        let order = [3, 0, 6, 2, 5, 1, 4];
+        let tour = p.tour(&order);
+        let w = p.cost(&order);
+        for i in 0..7 {
+            for j in 0..7 {
+                if i == j {
+                    continue;
+                }
+                for mv in [Move::Exchange(i, j), Move::Jump(i, j), Move::Reverse(i, j)] {
+                    let mut o = order;
+                    mv.apply(&mut o);
+                    let mut t = tour.clone();
+                    mv.apply_to_tour(&mut t);
+                    assert_eq!(t, p.tour(&o));
+                    let d = p.delta(&tour, mv);
+                    assert!((w + d - p.cost(&o)).abs() < 1e-9, "{mv:?}: {} vs {}", w + d, p.cost(&o));
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn move_semantics() {
+        let mut o = [0, 1, 2, 3, 4];
+        Move::Jump(1, 3).apply(&mut o);
+        assert_eq!(o, [0, 2, 3, 1, 4]);
+        let mut o = [0, 1, 2, 3, 4];
+        Move::Jump(3, 0).apply(&mut o);
+        assert_eq!(o, [3, 0, 1, 2, 4]);
+        let mut o = [0, 1, 2, 3, 4];
+        Move::Reverse(4, 1).apply(&mut o);
+        assert_eq!(o, [0, 4, 3, 2, 1]);
+        let mut o = [0, 1, 2, 3, 4];
+        Move::Exchange(4, 1).apply(&mut o);
+        assert_eq!(o, [0, 4, 2, 3, 1]);
+    }
+
+    #[test]
+    fn bad_input_is_an_error() {
+        assert!(RouteProblem::new(DVec2::ZERO, &[], DVec2::ZERO).is_err());
+        assert!(RouteProblem::new(DVec2::new(f64::NAN, 0.0), &[DVec2::ZERO], DVec2::ZERO).is_err());
+        assert!(RouteProblem::new(DVec2::ZERO, &[DVec2::ZERO], DVec2::new(0.0, f64::INFINITY)).is_err());
+        let e = RouteProblem::new(DVec2::ZERO, &[DVec2::ZERO, DVec2::new(2e9, 0.0)], DVec2::ZERO).unwrap_err();
+        assert!(e.to_string().contains("sheep[1]"), "{e}");
+        let p = square();
+        assert!(p.check_order(&[0, 1, 2]).is_ok());
+        assert!(p.check_order(&[0, 1]).is_err());
+        assert!(p.check_order(&[0, 1, 1]).is_err());
+        assert!(p.check_order(&[0, 1, 3]).is_err());
+    }
+}

@@ -1,0 +1,511 @@
+//! A strong heuristic: 2-opt plus Or-opt to a local optimum, then iterated local search.
+//!
+//! [`improve`] runs first-improvement 2-opt and Or-opt (segments of 1–3 sheep, moved in either orientation)
+//! on the path with fixed endpoints until neither finds an improving move. Candidate moves come from each
+//! node's nearest neighbours (the 10 nearest, or all nodes when there are fewer) and a queue of "dirty" nodes
+//! (don't-look bits), so a local optimum after a small change costs only a few microseconds.
+//!
+//! [`LocalSearch`] is the steppable solver behind [`Solver::TwoOpt`](super::Solver::TwoOpt): round 0 is
+//! [`improve`] from the initial order; each further round ("restart") perturbs the current order with a random
+//! double-bridge kick (the segments B and C of A B C D are swapped: A C B D, start and goal staying in A and D),
+//! runs [`improve`] from the four new junctions, and keeps the result when it is no longer than the current
+//! one (iterated local search). Kicks draw from `rng::stream(seed, Stream::Restarts)`.
+
+use std::collections::VecDeque;
+
+use rand::Rng as _;
+
+use super::cost::RouteProblem;
+use super::Progress;
+use crate::error::Result;
+use crate::rng::Rng;
+
+/// How many nearest neighbours each node considers.
+const NEIGHBOURS: usize = 10;
+
+/// The 2-opt + Or-opt engine: neighbour lists, node positions and the queue of nodes to examine.
+#[derive(Debug, Clone)]
+struct Opt {
+    m: usize,
+    k: usize,
+    neigh: Vec<u32>,
+    pos: Vec<u32>,
+    queue: VecDeque<u32>,
+    queued: Vec<bool>,
+    eps: f64,
+}
+
+impl Opt {
+    fn new(p: &RouteProblem) -> Self {
+        let m = p.n_nodes();
+        let k = NEIGHBOURS.min(m - 1);
+        let mut neigh = Vec::with_capacity(m * k);
+        let mut others: Vec<u32> = Vec::with_capacity(m - 1);
+        let mut max_d = 0.0f64;
+        for a in 0..m as u32 {
+            others.clear();
+            others.extend((0..m as u32).filter(|&b| b != a));
+            let key = |&b: &u32| (p.d(a, b), b);
+            let cmp = |x: &u32, y: &u32| key(x).partial_cmp(&key(y)).expect("finite distances");
+            if others.len() > k {
+                others.select_nth_unstable_by(k, cmp);
+                others.truncate(k);
+            }
+            others.sort_unstable_by(cmp);
+            neigh.extend_from_slice(&others);
+            max_d = others.iter().fold(max_d, |acc, &b| acc.max(p.d(a, b)));
+        }
+        // The largest nearest-neighbour distance sets the scale; improvements below 1e-12 of it are noise.
+        let eps = max_d * 1e-12;
+        Self { m, k, neigh, pos: vec![0; m], queue: VecDeque::with_capacity(m), queued: vec![false; m], eps }
+    }
+
+    fn load(&mut self, t: &[u32]) {
+        for (i, &node) in t.iter().enumerate() {
+            self.pos[node as usize] = i as u32;
+        }
+    }
+
+    fn push(&mut self, node: u32) {
+        if !std::mem::replace(&mut self.queued[node as usize], true) {
+            self.queue.push_back(node);
+        }
+    }
+
+    /// Runs to a local optimum from the nodes already queued; returns the total change in W.
+    fn run(&mut self, p: &RouteProblem, t: &mut [u32]) -> f64 {
+        let mut gain = 0.0;
+        while let Some(a) = self.queue.pop_front() {
+            self.queued[a as usize] = false;
+            if let Some(d) = self.two_opt(p, t, a).or_else(|| self.or_opt(p, t, a)) {
+                gain += d;
+            }
+        }
+        gain
+    }
+
+    fn reverse(&mut self, t: &mut [u32], i: usize, j: usize) {
+        t[i..=j].reverse();
+        for (q, &node) in t.iter().enumerate().take(j + 1).skip(i) {
+            self.pos[node as usize] = q as u32;
+        }
+    }
+
+    fn neighbours(&self, a: u32) -> std::ops::Range<usize> {
+        let s = a as usize * self.k;
+        s..s + self.k
+    }
+
+    /// The first improving 2-opt move with a new edge from `a` to a near neighbour, applied.
+    fn two_opt(&mut self, p: &RouteProblem, t: &mut [u32], a: u32) -> Option<f64> {
+        let last = self.m - 1;
+        let pa = self.pos[a as usize] as usize;
+        // Successor side: edges (a, b = succ a) and (c, succ c) become (a, c) and (b, succ c).
+        if pa < last {
+            let b = t[pa + 1];
+            let dab = p.d(a, b);
+            for x in self.neighbours(a) {
+                let c = self.neigh[x];
+                let dac = p.d(a, c);
+                if dac >= dab - self.eps {
+                    break;
+                }
+                let pc = self.pos[c as usize] as usize;
+                if pc == last || c == b {
+                    continue;
+                }
+                let e = t[pc + 1];
+                if e == a {
+                    continue;
+                }
+                let delta = (dac + p.d(b, e)) - (dab + p.d(c, e));
+                if delta < -self.eps {
+                    if pa < pc {
+                        self.reverse(t, pa + 1, pc);
+                    } else {
+                        self.reverse(t, pc + 1, pa);
+                    }
+                    for node in [a, b, c, e] {
+                        self.push(node);
+                    }
+                    return Some(delta);
+                }
+            }
+        }
+        // Predecessor side: edges (b = pred a, a) and (pred c, c) become (c, a) and (pred c, b).
+        if pa > 0 {
+            let b = t[pa - 1];
+            let dab = p.d(a, b);
+            for x in self.neighbours(a) {
+                let c = self.neigh[x];
+                let dac = p.d(a, c);
+                if dac >= dab - self.eps {
+                    break;
+                }
+                let pc = self.pos[c as usize] as usize;
+                if pc == 0 || c == b {
+                    continue;
+                }
+                let e = t[pc - 1];
+                if e == a {
+                    continue;
+                }
+                let delta = (dac + p.d(b, e)) - (dab + p.d(c, e));
+                if delta < -self.eps {
+                    if pa < pc {
+                        self.reverse(t, pa, pc - 1);
+                    } else {
+                        self.reverse(t, pc, pa - 1);
+                    }
+                    for node in [a, b, c, e] {
+                        self.push(node);
+                    }
+                    return Some(delta);
+                }
+            }
+        }
+        None
+    }
+
+    /// The first improving Or-opt move of a segment of 1–3 sheep with `a` at one end, applied.
+    fn or_opt(&mut self, p: &RouteProblem, t: &mut [u32], a: u32) -> Option<f64> {
+        let last = self.m - 1;
+        let pa = self.pos[a as usize] as usize;
+        if pa == 0 || pa == last {
+            return None;
+        }
+        for len in 1..=3usize {
+            for side in 0..if len == 1 { 1 } else { 2 } {
+                let (i, j) = if side == 0 {
+                    (pa, pa + len - 1)
+                } else {
+                    if pa < len {
+                        continue;
+                    }
+                    (pa + 1 - len, pa)
+                };
+                if i < 1 || j > last - 1 {
+                    continue;
+                }
+                let (s1, s2, prev, next) = (t[i], t[j], t[i - 1], t[j + 1]);
+                let removal = (p.d(prev, s1) + p.d(s2, next)) - p.d(prev, next);
+                if removal <= self.eps {
+                    continue;
+                }
+                let ends = [s1, s2];
+                for &end in &ends[..if len == 1 { 1 } else { 2 }] {
+                    let other = if end == s1 { s2 } else { s1 };
+                    for x in self.neighbours(end) {
+                        let c = self.neigh[x];
+                        let dec = p.d(end, c);
+                        if dec >= removal - self.eps {
+                            break;
+                        }
+                        let pc = self.pos[c as usize] as usize;
+                        if (i..=j).contains(&pc) {
+                            continue;
+                        }
+                        // Between c and its successor, `end` next to c.
+                        if pc < last && c != prev {
+                            let c2 = t[pc + 1];
+                            let delta = (dec + p.d(other, c2) - p.d(c, c2)) - removal;
+                            if delta < -self.eps {
+                                self.move_segment(t, i, j, pc, end != s1);
+                                for node in [prev, next, s1, s2, c, c2] {
+                                    self.push(node);
+                                }
+                                return Some(delta);
+                            }
+                        }
+                        // Between c's predecessor and c, `end` next to c.
+                        if pc > 0 && c != next {
+                            let c0 = t[pc - 1];
+                            let delta = (dec + p.d(other, c0) - p.d(c0, c)) - removal;
+                            if delta < -self.eps {
+                                self.move_segment(t, i, j, pc - 1, end == s1);
+                                for node in [prev, next, s1, s2, c0, c] {
+                                    self.push(node);
+                                }
+                                return Some(delta);
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        None
+    }
+
+    /// Moves t[i..=j] to just after the node now at position `q` (q ∉ i−1..=j), reversed if asked.
+    fn move_segment(&mut self, t: &mut [u32], i: usize, j: usize, q: usize, reversed: bool) {
+        let len = j - i + 1;
+        let (lo, hi, seg) = if q > j {
+            t[i..=q].rotate_left(len);
+            (i, q, q + 1 - len)
+        } else {
+            t[q + 1..=j].rotate_right(len);
+            (q + 1, j, q + 1)
+        };
+        if reversed {
+            t[seg..seg + len].reverse();
+        }
+        for (r, &node) in t.iter().enumerate().take(hi + 1).skip(lo) {
+            self.pos[node as usize] = r as u32;
+        }
+    }
+
+    /// A local optimum from the tour `t` with every node queued (in tour order); returns the change in W.
+    fn optimise(&mut self, p: &RouteProblem, t: &mut [u32]) -> f64 {
+        self.load(t);
+        for &node in t.iter() {
+            self.push(node);
+        }
+        self.run(p, t)
+    }
+}
+
+/// Runs 2-opt + Or-opt from `order` (0-based sheep indices) to a local optimum, in place; returns its W.
+///
+/// # Errors
+/// [`crate::Error::Input`] if `order` is not a permutation of the sheep.
+pub fn improve(problem: &RouteProblem, order: &mut [usize]) -> Result<f64> {
+    problem.check_order(order)?;
+    let mut t = problem.tour(order);
+    Opt::new(problem).optimise(problem, &mut t);
+    for (o, &node) in order.iter_mut().zip(&t[1..]) {
+        *o = node as usize - 1;
+    }
+    Ok(problem.cost(order))
+}
+
+/// The double-bridge kick on a path: three distinct cuts 1 ≤ p₁ < p₂ < p₃ ≤ N + 1 turn A B C D into A C B D.
+/// Returns the positions of the first node of C, B and D in the new tour (the junctions to re-examine).
+fn double_bridge(t: &mut [u32], rng: &mut Rng) -> [usize; 3] {
+    let top = (t.len() - 1) as u32; // cuts in 1..=N+1
+    let mut c = [0u32; 3];
+    loop {
+        for x in &mut c {
+            *x = rng.random_range(1..=top);
+        }
+        c.sort_unstable();
+        if c[0] < c[1] && c[1] < c[2] {
+            break;
+        }
+    }
+    let [p1, p2, p3] = c.map(|x| x as usize);
+    t[p1..p3].rotate_left(p2 - p1);
+    [p1, p1 + (p3 - p2), p3]
+}
+
+/// Iterated 2-opt + Or-opt, steppable: one round per iteration (see the module docs).
+#[derive(Debug, Clone)]
+pub struct LocalSearch {
+    problem: RouteProblem,
+    opt: Opt,
+    rng: Rng,
+    tour: Vec<u32>,
+    candidate: Vec<u32>,
+    order: Vec<usize>,
+    initial_order: Vec<usize>,
+    cost: f64,
+    initial_cost: f64,
+    rounds: u64,
+    restarts: u32,
+    accepted: u64,
+    recording: bool,
+    trace: Vec<f64>,
+}
+
+impl LocalSearch {
+    /// The search from `order`, with `restarts` kicked rounds after the first descent, kicks drawn from `rng`.
+    ///
+    /// # Errors
+    /// [`crate::Error::Input`] if `order` is not a permutation of the sheep.
+    pub fn new(problem: RouteProblem, order: &[usize], restarts: u32, rng: Rng) -> Result<Self> {
+        problem.check_order(order)?;
+        let tour = problem.tour(order);
+        let cost = problem.cost(order);
+        Ok(Self {
+            opt: Opt::new(&problem),
+            rng,
+            candidate: tour.clone(),
+            tour,
+            order: order.to_vec(),
+            initial_order: order.to_vec(),
+            cost,
+            initial_cost: cost,
+            rounds: 0,
+            restarts,
+            accepted: 0,
+            recording: false,
+            trace: Vec::new(),
+            problem,
+        })
+    }
+
+    /// The number of rounds in all: the first descent plus the restarts.
+    pub fn total_rounds(&self) -> u64 {
+        u64::from(self.restarts) + 1
+    }
+
+    /// Runs up to `k` more rounds (stopping at [`LocalSearch::total_rounds`]) and reports where it stands.
+    pub fn step(&mut self, k: u64) -> Progress {
+        let todo = k.min(self.total_rounds() - self.rounds);
+        for _ in 0..todo {
+            self.round();
+            if self.recording {
+                self.trace.push(self.cost);
+            }
+        }
+        if todo > 0 {
+            for (o, &node) in self.order.iter_mut().zip(&self.tour[1..]) {
+                *o = node as usize - 1;
+            }
+        }
+        self.progress()
+    }
+
+    fn round(&mut self) {
+        let p = &self.problem;
+        if self.rounds == 0 {
+            self.opt.optimise(p, &mut self.tour);
+            self.cost = p.tour_cost(&self.tour);
+            self.accepted += 1;
+        } else if p.n_sheep() >= 2 {
+            self.candidate.copy_from_slice(&self.tour);
+            let cuts = double_bridge(&mut self.candidate, &mut self.rng);
+            self.opt.load(&self.candidate);
+            for c in cuts {
+                self.opt.push(self.candidate[c - 1]);
+                self.opt.push(self.candidate[c]);
+            }
+            self.opt.run(p, &mut self.candidate);
+            let w = p.tour_cost(&self.candidate);
+            if w <= self.cost {
+                std::mem::swap(&mut self.tour, &mut self.candidate);
+                self.cost = w;
+                self.accepted += 1;
+            }
+        }
+        self.rounds += 1;
+    }
+
+    /// Where the search stands (the current order is always the best found).
+    pub fn progress(&self) -> Progress {
+        Progress {
+            iteration: self.rounds,
+            current_cost: self.cost,
+            best_cost: self.cost,
+            accepted: self.accepted,
+            done: self.rounds >= self.total_rounds(),
+        }
+    }
+
+    /// Starts (clearing any previous trace) or stops recording W after every round; when switched on, the
+    /// trace starts with the current W.
+    pub fn record_trace(&mut self, on: bool) {
+        self.recording = on;
+        self.trace.clear();
+        if on {
+            self.trace.reserve(usize::try_from(self.total_rounds() - self.rounds + 1).unwrap_or(0));
+            self.trace.push(self.cost);
+        }
+    }
+
+    /// The recorded W per round.
+    pub fn trace(&self) -> &[f64] {
+        &self.trace
+    }
+
+    /// The current (best) order.
+    pub fn order(&self) -> &[usize] {
+        &self.order
+    }
+
+    /// W of the current order.
+    pub fn cost(&self) -> f64 {
+        self.cost
+    }
+
+    /// The initial order.
+    pub fn initial_order(&self) -> &[usize] {
+        &self.initial_order
+    }
+
+    /// W of the initial order.
+    pub fn initial_cost(&self) -> f64 {
+        self.initial_cost
+    }
+
+    /// The instance.
+    pub fn problem(&self) -> &RouteProblem {
+        &self.problem
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::route::cost::Move;
+    use crate::rng::{stream, Stream};
+    use glam::DVec2;
+
+    fn instance(n: usize, seed: u64) -> RouteProblem {
+        let mut rng = stream(seed, Stream::Placement);
+        let sheep: Vec<DVec2> =
+            (0..n).map(|_| DVec2::new(rng.random_range(-80.0..80.0), rng.random_range(-80.0..80.0))).collect();
+        RouteProblem::new(DVec2::new(-30.0, 50.0), &sheep, DVec2::ZERO).unwrap()
+    }
+
+    #[test]
+    fn improve_reaches_a_two_opt_and_or_opt_local_optimum_on_small_instances() {
+        // With N + 2 ≤ 11 nodes the neighbour lists are complete, and the gain criterion is exact for 2-opt,
+        // so no 2-opt move (= Reverse) may improve. (Or-opt's neighbour pruning is a heuristic.)
+        for seed in 0..20 {
+            let p = instance(9, seed);
+            let mut order: Vec<usize> = (0..9).collect();
+            let w = improve(&p, &mut order).unwrap();
+            assert!((w - p.cost(&order)).abs() < 1e-9);
+            let t = p.tour(&order);
+            for i in 0..9 {
+                for j in 0..9 {
+                    if i != j {
+                        let mv = Move::Reverse(i, j);
+                        assert!(p.delta(&t, mv) > -1e-9, "seed {seed}: {mv:?} improves by {}", p.delta(&t, mv));
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn double_bridge_is_a_permutation_keeping_the_ends() {
+        let mut rng = stream(1, Stream::Restarts);
+        for n in 2..8 {
+            for _ in 0..50 {
+                let mut t: Vec<u32> = (0..n + 2).collect();
+                double_bridge(&mut t, &mut rng);
+                assert_eq!(t[0], 0);
+                assert_eq!(t[n as usize + 1], n + 1);
+                let mut s = t.clone();
+                s.sort_unstable();
+                assert_eq!(s, (0..n + 2).collect::<Vec<_>>());
+            }
+        }
+    }
+
+    #[test]
+    fn rounds_never_increase_the_cost() {
+        let p = instance(40, 4);
+        let order: Vec<usize> = (0..40).collect();
+        let mut ls = LocalSearch::new(p, &order, 100, stream(4, Stream::Restarts)).unwrap();
+        ls.record_trace(true);
+        let pr = ls.step(1000);
+        assert!(pr.done);
+        assert_eq!(pr.iteration, 101);
+        assert_eq!(ls.trace().len(), 102);
+        assert!(ls.trace().windows(2).all(|w| w[1] <= w[0]));
+        assert!((ls.problem().cost(ls.order()) - ls.cost()).abs() < 1e-9);
+        ls.problem().check_order(ls.order()).unwrap();
+    }
+}

@@ -1,0 +1,323 @@
+//! Randomized Local Search (section 3.1, Algorithm 1's `RLS` procedure), steppable.
+//!
+//! Each iteration draws two distinct positions `i ≠ j` of the order uniformly, scores the operator's [`Move`]
+//! by [`RouteProblem::delta`] from the edges it touches, and applies it only when it does not increase W
+//! (ties accepted). The running W is updated by the same delta; in debug builds every accepted move is checked
+//! against a full recomputation of W (relative tolerance 1e-9). Accept/reject decisions never read the
+//! running W, so the tiny drift of the running sum cannot change the search.
+
+use rand::RngCore;
+
+use super::cost::{Move, RouteProblem};
+use super::{random_order, Operator, Progress};
+use crate::error::Result;
+use crate::rng::{stream, Rng, Stream};
+
+/// A steppable RLS run on one instance.
+#[derive(Debug, Clone)]
+pub struct Rls {
+    problem: RouteProblem,
+    operator: Operator,
+    rng: Rng,
+    /// The current order as a tour (with the start and goal sentinels).
+    tour: Vec<u32>,
+    /// The current order (0-based sheep indices), kept in sync with `tour` at the end of every step.
+    order: Vec<usize>,
+    initial_order: Vec<usize>,
+    cost: f64,
+    initial_cost: f64,
+    iteration: u64,
+    accepted: u64,
+    recording: bool,
+    trace: Vec<f64>,
+}
+
+/// Two distinct positions in `0..n` (`n ≥ 2`), uniform over the n (n − 1) ordered pairs, from one 64-bit draw
+/// (Lemire's multiply-and-reject on each 32-bit half; a rejection, probability below n / 2³², draws again).
+#[inline(always)]
+fn distinct_pair(rng: &mut Rng, n: u32) -> (usize, usize) {
+    let n1 = n - 1;
+    loop {
+        let r = rng.next_u64();
+        let a = (r & 0xFFFF_FFFF) * u64::from(n);
+        let b = (r >> 32) * u64::from(n1);
+        if ((a as u32) < n && (a as u32) < n.wrapping_neg() % n) || ((b as u32) < n1 && (b as u32) < n1.wrapping_neg() % n1)
+        {
+            continue;
+        }
+        let i = (a >> 32) as usize;
+        let j = (b >> 32) as usize;
+        return (i, if j >= i { j + 1 } else { j });
+    }
+}
+
+const EXCHANGE: u8 = 0;
+const JUMP: u8 = 1;
+const REVERSE: u8 = 2;
+
+impl Rls {
+    /// RLS with `operator` from a uniformly random initial order drawn from `rng::stream(seed, Stream::Route)`;
+    /// the moves continue on the same stream.
+    pub fn new(problem: RouteProblem, operator: Operator, seed: u64) -> Self {
+        let mut rng = stream(seed, Stream::Route);
+        let order = random_order(problem.n_sheep(), &mut rng);
+        Self::build(problem, operator, order, rng)
+    }
+
+    /// RLS with `operator` from the given initial `order`, drawing its moves from `rng`.
+    ///
+    /// # Errors
+    /// [`crate::Error::Input`] if `order` is not a permutation of the sheep.
+    pub fn from_order(problem: RouteProblem, operator: Operator, order: &[usize], rng: Rng) -> Result<Self> {
+        problem.check_order(order)?;
+        Ok(Self::build(problem, operator, order.to_vec(), rng))
+    }
+
+    fn build(problem: RouteProblem, operator: Operator, order: Vec<usize>, rng: Rng) -> Self {
+        let tour = problem.tour(&order);
+        let cost = problem.cost(&order);
+        Self {
+            problem,
+            operator,
+            rng,
+            tour,
+            initial_order: order.clone(),
+            order,
+            cost,
+            initial_cost: cost,
+            iteration: 0,
+            accepted: 0,
+            recording: false,
+            trace: Vec::new(),
+        }
+    }
+
+    /// Runs `k` more iterations and reports where the search stands.
+    pub fn step(&mut self, k: u64) -> Progress {
+        let accepted_before = self.accepted;
+        if self.recording {
+            self.trace.reserve(usize::try_from(k).unwrap_or(usize::MAX));
+        }
+        match (self.operator, self.recording) {
+            (Operator::Exchange, false) => self.run::<EXCHANGE, false>(k),
+            (Operator::Exchange, true) => self.run::<EXCHANGE, true>(k),
+            (Operator::Jump, false) => self.run::<JUMP, false>(k),
+            (Operator::Jump, true) => self.run::<JUMP, true>(k),
+            (Operator::Reverse, false) => self.run::<REVERSE, false>(k),
+            (Operator::Reverse, true) => self.run::<REVERSE, true>(k),
+        }
+        if self.accepted != accepted_before {
+            for (o, &node) in self.order.iter_mut().zip(&self.tour[1..]) {
+                *o = node as usize - 1;
+            }
+        }
+        self.progress()
+    }
+
+    #[inline(never)]
+    fn run<const OP: u8, const TRACE: bool>(&mut self, k: u64) {
+        let Self { problem, rng, tour, cost, iteration, accepted, trace, .. } = self;
+        let n = problem.n_sheep();
+        *iteration += k;
+        if n < 2 {
+            // No two distinct positions: every iteration is a no-op.
+            if TRACE {
+                trace.resize(trace.len() + usize::try_from(k).unwrap_or(usize::MAX), *cost);
+            }
+            return;
+        }
+        let n32 = n as u32;
+        let mut w = *cost;
+        let mut acc = 0u64;
+        for _ in 0..k {
+            let (i, j) = distinct_pair(rng, n32);
+            let d = match OP {
+                EXCHANGE => problem.exchange_delta(tour, i, j),
+                JUMP => problem.jump_delta(tour, i, j),
+                _ => problem.reverse_delta(tour, i, j),
+            };
+            if d <= 0.0 {
+                let mv = match OP {
+                    EXCHANGE => Move::Exchange(i, j),
+                    JUMP => Move::Jump(i, j),
+                    _ => Move::Reverse(i, j),
+                };
+                mv.apply_to_tour(tour);
+                w += d;
+                acc += 1;
+                debug_assert!(
+                    (w - problem.tour_cost(tour)).abs() <= 1e-9 * problem.tour_cost(tour).max(f64::MIN_POSITIVE),
+                    "running W {w} drifted from {}",
+                    problem.tour_cost(tour)
+                );
+            }
+            if TRACE {
+                trace.push(w);
+            }
+        }
+        *cost = w;
+        *accepted += acc;
+    }
+
+    /// Where the search stands (`done` is always `false`: a bare RLS has no budget).
+    pub fn progress(&self) -> Progress {
+        Progress {
+            iteration: self.iteration,
+            current_cost: self.cost,
+            best_cost: self.cost,
+            accepted: self.accepted,
+            done: false,
+        }
+    }
+
+    /// Starts (clearing any previous trace) or stops recording W after every iteration.
+    ///
+    /// When switched on, the trace starts with the current W, so after `k` further iterations it holds k + 1
+    /// values: `trace()[t]` is W after `t` of them.
+    pub fn record_trace(&mut self, on: bool) {
+        self.recording = on;
+        self.trace.clear();
+        if on {
+            self.trace.push(self.cost);
+        }
+    }
+
+    /// Reserves room for `additional` more trace entries, so that recording never allocates inside `step`.
+    pub fn reserve_trace(&mut self, additional: usize) {
+        self.trace.reserve(additional);
+    }
+
+    /// The recorded W per iteration (see [`Rls::record_trace`]).
+    pub fn trace(&self) -> &[f64] {
+        &self.trace
+    }
+
+    /// The current order (0-based sheep indices).
+    pub fn order(&self) -> &[usize] {
+        &self.order
+    }
+
+    /// The current W, maintained by O(1) deltas.
+    pub fn cost(&self) -> f64 {
+        self.cost
+    }
+
+    /// The initial order.
+    pub fn initial_order(&self) -> &[usize] {
+        &self.initial_order
+    }
+
+    /// W of the initial order.
+    pub fn initial_cost(&self) -> f64 {
+        self.initial_cost
+    }
+
+    /// The number of iterations run.
+    pub fn iteration(&self) -> u64 {
+        self.iteration
+    }
+
+    /// The number of accepted moves.
+    pub fn accepted(&self) -> u64 {
+        self.accepted
+    }
+
+    /// The mutation operator.
+    pub fn operator(&self) -> Operator {
+        self.operator
+    }
+
+    /// The instance.
+    pub fn problem(&self) -> &RouteProblem {
+        &self.problem
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::DVec2;
+
+    fn instance(n: usize, seed: u64) -> RouteProblem {
+        use rand::Rng as _;
+        let mut rng = stream(seed, Stream::Placement);
+        let sheep: Vec<DVec2> =
+            (0..n).map(|_| DVec2::new(rng.random_range(-80.0..80.0), rng.random_range(-80.0..80.0))).collect();
+        RouteProblem::new(DVec2::new(-30.0, 50.0), &sheep, DVec2::ZERO).unwrap()
+    }
+
+    #[test]
+    fn pairs_are_distinct_and_cover_all_ordered_pairs() {
+        let mut rng = stream(3, Stream::Route);
+        let n = 5;
+        let mut seen = vec![0u32; n * n];
+        for _ in 0..20_000 {
+            let (i, j) = distinct_pair(&mut rng, n as u32);
+            assert!(i < n && j < n && i != j);
+            seen[i * n + j] += 1;
+        }
+        for i in 0..n {
+            for j in 0..n {
+                if i != j {
+                    // 20 000 / 20 = 1000 expected per pair.
+                    assert!((800..1200).contains(&seen[i * n + j]), "pair ({i},{j}): {}", seen[i * n + j]);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn never_increases_and_tracks_full_recomputation() {
+        for op in Operator::ALL {
+            let mut rls = Rls::new(instance(30, 1), op, 9);
+            rls.record_trace(true);
+            let mut last = rls.cost();
+            for _ in 0..50 {
+                let p = rls.step(100);
+                assert!(p.current_cost <= last);
+                last = p.current_cost;
+                let full = rls.problem().cost(rls.order());
+                assert!((full - p.current_cost).abs() <= 1e-9 * full);
+            }
+            assert_eq!(rls.trace().len(), 5001);
+            assert!(rls.trace().windows(2).all(|w| w[1] <= w[0]));
+            assert!(rls.cost() < rls.initial_cost());
+        }
+    }
+
+    #[test]
+    fn batching_does_not_change_the_run() {
+        let mut a = Rls::new(instance(20, 2), Operator::Jump, 5);
+        let mut b = a.clone();
+        a.step(1000);
+        for _ in 0..10 {
+            b.step(73);
+        }
+        b.step(270);
+        assert_eq!(a.order(), b.order());
+        assert_eq!(a.cost().to_bits(), b.cost().to_bits());
+        assert_eq!(a.accepted(), b.accepted());
+    }
+
+    #[test]
+    fn ties_are_accepted() {
+        // Every sheep on one spot: every move leaves W unchanged, so every move is accepted.
+        let p = RouteProblem::new(DVec2::new(-30.0, 50.0), &[DVec2::new(5.0, 5.0); 6], DVec2::ZERO).unwrap();
+        for op in Operator::ALL {
+            let mut rls = Rls::new(p.clone(), op, 1);
+            let pr = rls.step(500);
+            assert_eq!(pr.accepted, 500);
+            assert_eq!(pr.iteration, 500);
+        }
+    }
+
+    #[test]
+    fn one_sheep_is_a_no_op() {
+        let p = RouteProblem::new(DVec2::ZERO, &[DVec2::new(1.0, 0.0)], DVec2::new(2.0, 0.0)).unwrap();
+        let mut rls = Rls::new(p, Operator::Reverse, 0);
+        rls.record_trace(true);
+        let pr = rls.step(10);
+        assert_eq!((pr.iteration, pr.accepted, pr.current_cost), (10, 0, 2.0));
+        assert_eq!(rls.trace(), &[2.0; 11]);
+    }
+}

@@ -1,0 +1,294 @@
+//! The sheep law, eqs. 1–7: separation, alignment, cohesion and flight from the dog.
+//!
+//! v_i[k] = K_s1 v_i,1 + K_s2 v_i,2 + K_s3 v_i,3 + K_s4 v_i,4 (eq. 3) and x_i[k+1] = x_i[k] + v_i[k] (eq. 2), with
+//! the neighbour set S_i[k] = { η ≠ i : ‖x_i − x_η‖ ≤ r_s } (eq. 1, a *closed* disk, i excluded).
+//!
+//! # Conventions for the cases the paper leaves open
+//! * **No neighbour** (S_i empty): v_i,1 = v_i,2 = v_i,3 = 0 (the means of eqs. 4–6 over an empty set).
+//! * **A neighbour at the same point** (‖x_η − x_i‖ = 0): it belongs to S_i (distance 0 ≤ r_s) and counts in
+//!   |S_i|, but contributes **zero** to separation and cohesion, whose direction is undefined. It still
+//!   contributes to alignment. (Pushing it apart along an arbitrary direction would need a random or
+//!   index-dependent choice; zero keeps the step a deterministic, finite function of the state.)
+//! * **A neighbour whose previous velocity is zero**, and **the very first step** (k = 0 of the settling, where
+//!   no v[k−1] exists and it is taken as 0): the unit vector v/‖v‖ is taken as 0, so that neighbour contributes
+//!   nothing to alignment but still counts in |S_i|.
+//! * **The dog on top of a sheep** (x_d = x_i): v_i,4 = 0.
+//! * **Ties** never arise in the sheep law; sums run over neighbours in increasing index order, so the grid and
+//!   the all-pairs search give bit-identical sums (see [`super::grid`]).
+//!
+//! Near-coincident pairs are *not* softened in the paper reading: two sheep 0.1 apart get a separation kick of
+//! K_s1 / 0.01 = 10⁴. The model option `step_cap` bounds ‖v_i[k]‖ (a documented variant, not the paper's).
+
+use glam::DVec2;
+
+use crate::params::{Alignment, Params};
+
+/// The gains and options of the sheep law, copied out of [`Params`] for the hot loop.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SheepLaw {
+    /// r_s.
+    pub radius: f64,
+    /// K_s1.
+    pub k_separation: f64,
+    /// K_s2.
+    pub k_alignment: f64,
+    /// K_s3.
+    pub k_cohesion: f64,
+    /// K_s4.
+    pub k_flight: f64,
+    /// Unit (eq. 5) or raw alignment.
+    pub alignment: Alignment,
+    /// Optional cap on ‖v_i[k]‖.
+    pub step_cap: Option<f64>,
+}
+
+impl SheepLaw {
+    /// The sheep law of `params`.
+    pub fn from_params(params: &Params) -> Self {
+        Self {
+            radius: params.interaction_radius,
+            k_separation: params.k_separation,
+            k_alignment: params.k_alignment,
+            k_cohesion: params.k_cohesion,
+            k_flight: params.k_flight,
+            alignment: params.model.alignment,
+            step_cap: params.model.step_cap,
+        }
+    }
+
+    /// Whether η at offset `offset = x_η − x_i` is in S_i (eq. 1, closed disk).
+    #[inline]
+    pub fn is_neighbour(&self, offset: DVec2) -> bool {
+        offset.length_squared() <= self.radius * self.radius
+    }
+}
+
+/// One neighbour's separation summand of eq. 4, (x_η − x_i) / ‖x_η − x_i‖³ (0 for coincident sheep).
+#[inline]
+pub fn separation_summand(offset: DVec2) -> DVec2 {
+    let d2 = offset.length_squared();
+    if d2 > 0.0 {
+        offset / (d2 * d2.sqrt())
+    } else {
+        DVec2::ZERO
+    }
+}
+
+/// One neighbour's alignment summand of eq. 5: v_η[k−1] / ‖v_η[k−1]‖ (0 for a zero velocity), or the raw
+/// velocity under [`Alignment::Raw`].
+#[inline]
+pub fn alignment_summand(previous_velocity: DVec2, alignment: Alignment) -> DVec2 {
+    match alignment {
+        Alignment::Unit => unit_or_zero(previous_velocity),
+        Alignment::Raw => previous_velocity,
+    }
+}
+
+/// One neighbour's cohesion summand of eq. 6, (x_η − x_i) / ‖x_η − x_i‖ (0 for coincident sheep).
+#[inline]
+pub fn cohesion_summand(offset: DVec2) -> DVec2 {
+    unit_or_zero(offset)
+}
+
+/// Flight from the dog, eq. 7: v_i,4 = −(x_d − x_i) / ‖x_d − x_i‖³ (0 when the dog is on the sheep).
+#[inline]
+pub fn flight(sheep: DVec2, dog: DVec2) -> DVec2 {
+    -separation_summand(dog - sheep)
+}
+
+/// v / ‖v‖, or 0 for the zero vector.
+#[inline]
+pub fn unit_or_zero(v: DVec2) -> DVec2 {
+    let d2 = v.length_squared();
+    if d2 > 0.0 {
+        v / d2.sqrt()
+    } else {
+        DVec2::ZERO
+    }
+}
+
+/// The three Boids means (v_i,1, v_i,2, v_i,3) of eqs. 4–6, accumulated neighbour by neighbour.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct BoidsTerms {
+    /// v_i,1: separation (already carrying its minus sign).
+    pub separation: DVec2,
+    /// v_i,2: alignment.
+    pub alignment: DVec2,
+    /// v_i,3: cohesion.
+    pub cohesion: DVec2,
+    /// |S_i|.
+    pub neighbours: usize,
+}
+
+impl BoidsTerms {
+    /// Adds neighbour η, at `offset = x_η − x_i` with previous velocity `previous_velocity`, to the sums.
+    #[inline]
+    pub fn add(&mut self, offset: DVec2, previous_velocity: DVec2, alignment: Alignment) {
+        self.separation -= separation_summand(offset);
+        self.alignment += alignment_summand(previous_velocity, alignment);
+        self.cohesion += cohesion_summand(offset);
+        self.neighbours += 1;
+    }
+
+    /// Divides the sums by |S_i| (eqs. 4–6); all three stay 0 when S_i is empty.
+    #[inline]
+    pub fn finish(mut self) -> Self {
+        if self.neighbours > 0 {
+            let inv = 1.0 / self.neighbours as f64;
+            self.separation *= inv;
+            self.alignment *= inv;
+            self.cohesion *= inv;
+        }
+        self
+    }
+}
+
+/// The sheep's velocity of eq. 3 from its Boids means and its flight term, with the optional step cap.
+///
+/// `flight` is v_i,4, or 0 when the dog is absent (settling without a dog).
+#[inline]
+pub fn sheep_velocity(law: &SheepLaw, terms: &BoidsTerms, flight: DVec2) -> DVec2 {
+    let v = law.k_separation * terms.separation
+        + law.k_alignment * terms.alignment
+        + law.k_cohesion * terms.cohesion
+        + law.k_flight * flight;
+    cap_length(v, law.step_cap)
+}
+
+/// Scales `v` down to length `cap` when it is longer (the `step_cap` model option).
+#[inline]
+pub fn cap_length(v: DVec2, cap: Option<f64>) -> DVec2 {
+    match cap {
+        Some(cap) => {
+            let d2 = v.length_squared();
+            if d2 > cap * cap {
+                v * (cap / d2.sqrt())
+            } else {
+                v
+            }
+        }
+        None => v,
+    }
+}
+
+/// The Boids means of sheep `i`, summing over every other sheep (the reference all-pairs search).
+pub fn boids_terms_all_pairs(law: &SheepLaw, positions: &[DVec2], previous: &[DVec2], i: usize) -> BoidsTerms {
+    let xi = positions[i];
+    let mut terms = BoidsTerms::default();
+    for (j, (&xj, &vj)) in positions.iter().zip(previous).enumerate() {
+        let offset = xj - xi;
+        if j != i && law.is_neighbour(offset) {
+            terms.add(offset, vj, law.alignment);
+        }
+    }
+    terms.finish()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn law() -> SheepLaw {
+        SheepLaw::from_params(&Params::default())
+    }
+
+    fn close(a: DVec2, b: DVec2) -> bool {
+        (a - b).length() <= 1e-12 * (1.0 + b.length())
+    }
+
+    #[test]
+    fn separation_by_hand() {
+        // One neighbour at (3, 4): offset/|offset|^3 = (3,4)/125; v1 = -(3,4)/125.
+        let pos = [DVec2::ZERO, DVec2::new(3.0, 4.0)];
+        let prev = [DVec2::ZERO; 2];
+        let t = boids_terms_all_pairs(&law(), &pos, &prev, 0);
+        assert!(close(t.separation, DVec2::new(-0.024, -0.032)));
+        assert!(close(t.cohesion, DVec2::new(0.6, 0.8)));
+        assert_eq!(t.neighbours, 1);
+    }
+
+    #[test]
+    fn means_over_two_neighbours() {
+        // Neighbours at (2,0) and (0,-1): v1 = -((1/4,0) + (0,-1))/2 = (-1/8, 1/2); v3 = ((1,0)+(0,-1))/2.
+        let pos = [DVec2::ZERO, DVec2::new(2.0, 0.0), DVec2::new(0.0, -1.0)];
+        let prev = [DVec2::ZERO, DVec2::new(0.0, 3.0), DVec2::new(-2.0, 0.0)];
+        let t = boids_terms_all_pairs(&law(), &pos, &prev, 0);
+        assert!(close(t.separation, DVec2::new(-0.125, 0.5)));
+        assert!(close(t.cohesion, DVec2::new(0.5, -0.5)));
+        // Unit alignment: ((0,1) + (-1,0))/2.
+        assert!(close(t.alignment, DVec2::new(-0.5, 0.5)));
+        let raw = SheepLaw { alignment: Alignment::Raw, ..law() };
+        let t = boids_terms_all_pairs(&raw, &pos, &prev, 0);
+        assert!(close(t.alignment, DVec2::new(-1.0, 1.5)));
+    }
+
+    #[test]
+    fn closed_disk_and_self_exclusion() {
+        let l = law();
+        let pos = [DVec2::ZERO, DVec2::new(20.0, 0.0), DVec2::new(20.000001, 0.0)];
+        let prev = [DVec2::ZERO; 3];
+        let t = boids_terms_all_pairs(&l, &pos, &prev, 0);
+        assert_eq!(t.neighbours, 1, "exactly r_s is a neighbour, just beyond is not, self is excluded");
+    }
+
+    #[test]
+    fn no_neighbour_gives_zero_boids_terms() {
+        let pos = [DVec2::ZERO, DVec2::new(100.0, 0.0)];
+        let prev = [DVec2::new(1.0, 1.0); 2];
+        let t = boids_terms_all_pairs(&law(), &pos, &prev, 0);
+        assert_eq!(t, BoidsTerms::default());
+        // The velocity is then the flight term alone.
+        let dog = DVec2::new(0.0, 10.0);
+        let v = sheep_velocity(&law(), &t, flight(pos[0], dog));
+        assert!(close(v, DVec2::new(0.0, -5.0)), "K_s4 / d^2 = 500 / 100 away from the dog: {v}");
+    }
+
+    #[test]
+    fn flight_by_hand() {
+        // Dog at (0, 2) from a sheep at origin: -(0,2)/8 = (0, -0.25).
+        assert!(close(flight(DVec2::ZERO, DVec2::new(0.0, 2.0)), DVec2::new(0.0, -0.25)));
+    }
+
+    #[test]
+    fn degenerate_cases_are_finite_and_documented() {
+        let l = law();
+        // Two sheep at the same point: counted, zero separation/cohesion, alignment still counts.
+        let pos = [DVec2::new(1.0, 1.0), DVec2::new(1.0, 1.0)];
+        let prev = [DVec2::ZERO, DVec2::new(0.0, 2.0)];
+        let t = boids_terms_all_pairs(&l, &pos, &prev, 0);
+        assert_eq!(t.neighbours, 1);
+        assert_eq!(t.separation, DVec2::ZERO);
+        assert_eq!(t.cohesion, DVec2::ZERO);
+        assert_eq!(t.alignment, DVec2::new(0.0, 1.0));
+        // A neighbour with zero previous velocity (and the first step): zero alignment summand.
+        let t = boids_terms_all_pairs(&l, &pos, &prev, 1);
+        assert_eq!(t.alignment, DVec2::ZERO);
+        assert_eq!(t.neighbours, 1);
+        // The dog on top of a sheep.
+        assert_eq!(flight(pos[0], pos[0]), DVec2::ZERO);
+        let v = sheep_velocity(&l, &t, flight(pos[0], pos[0]));
+        assert!(v.is_finite());
+    }
+
+    #[test]
+    fn step_cap_bounds_the_step_only_when_set() {
+        let v = DVec2::new(30.0, 40.0);
+        assert_eq!(cap_length(v, None), v);
+        assert!(close(cap_length(v, Some(10.0)), DVec2::new(6.0, 8.0)));
+        assert_eq!(cap_length(DVec2::new(1.0, 0.0), Some(10.0)), DVec2::new(1.0, 0.0));
+    }
+
+    #[test]
+    fn velocity_combines_gains() {
+        let l = law();
+        let t = BoidsTerms {
+            separation: DVec2::new(1.0, 0.0),
+            alignment: DVec2::new(0.0, 1.0),
+            cohesion: DVec2::new(1.0, 1.0),
+            neighbours: 1,
+        };
+        let v = sheep_velocity(&l, &t, DVec2::new(-1.0, 0.0));
+        // 100*(1,0) + 0.5*(0,1) + 2*(1,1) + 500*(-1,0) = (-398, 2.5)
+        assert!(close(v, DVec2::new(-398.0, 2.5)));
+    }
+}

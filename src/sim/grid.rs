@@ -1,0 +1,159 @@
+//! Neighbour search for eq. 1: a hashed uniform grid with cell side r_s.
+//!
+//! Each sheep is binned into the cell ⌊x / c⌋ with c = r_s (1 + 10⁻⁹) (the tiny margin guarantees that every pair
+//! within r_s, after rounding, lies in the same or an adjacent cell). Cells are hashed into a table of about 2N
+//! buckets (filled by a counting sort into flat, reused arrays, so a step allocates nothing once warm), which
+//! keeps memory O(N) however far a sheep wanders. A query visits the 3 × 3 block of cells around the sheep.
+//!
+//! **Bit-identical to all-pairs.** The candidates of a query are sorted by index and de-duplicated (two of the
+//! nine cells may share a bucket), then summed in increasing index order — exactly the order of the all-pairs
+//! loop — so both searches produce the *same* floating-point sums, not merely close ones. The grid is a pure
+//! acceleration: it cannot change a trajectory. Small flocks (N ≤ [`ALL_PAIRS_MAX`]) and r_s = 0 use the
+//! all-pairs loop directly, which is faster there.
+
+use glam::DVec2;
+
+use super::flock::{boids_terms_all_pairs, BoidsTerms, SheepLaw};
+
+/// Flocks up to this size use the all-pairs loop (faster than binning for small N).
+pub const ALL_PAIRS_MAX: usize = 64;
+
+/// Which neighbour search to use.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum SearchMode {
+    /// All-pairs for small flocks, the grid otherwise.
+    #[default]
+    Auto,
+    /// Always the O(N²) loop (the reference).
+    AllPairs,
+    /// Always the grid (when r_s > 0).
+    Grid,
+}
+
+/// Reusable buffers for the neighbour search.
+#[derive(Debug, Clone, Default)]
+pub struct NeighbourGrid {
+    mode: SearchMode,
+    cell_of: Vec<(i64, i64)>,
+    bucket_of: Vec<u32>,
+    bucket_start: Vec<u32>,
+    entries: Vec<u32>,
+    candidates: Vec<u32>,
+    mask: u64,
+}
+
+#[inline]
+fn hash_cell(cx: i64, cy: i64, mask: u64) -> usize {
+    let h = (cx as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ (cy as u64).wrapping_mul(0xC2B2_AE3D_27D4_EB4F);
+    ((h ^ (h >> 29)) & mask) as usize
+}
+
+impl NeighbourGrid {
+    /// An empty search in the given mode.
+    pub fn new(mode: SearchMode) -> Self {
+        Self { mode, ..Self::default() }
+    }
+
+    /// The search mode.
+    pub fn mode(&self) -> SearchMode {
+        self.mode
+    }
+
+    fn use_grid(&self, law: &SheepLaw, n: usize) -> bool {
+        law.radius > 0.0
+            && match self.mode {
+                SearchMode::Auto => n > ALL_PAIRS_MAX,
+                SearchMode::AllPairs => false,
+                SearchMode::Grid => true,
+            }
+    }
+
+    /// Computes the Boids means of every sheep into `out` (resized to N).
+    pub fn boids_terms(&mut self, law: &SheepLaw, positions: &[DVec2], previous: &[DVec2], out: &mut Vec<BoidsTerms>) {
+        let n = positions.len();
+        out.clear();
+        if !self.use_grid(law, n) {
+            out.extend((0..n).map(|i| boids_terms_all_pairs(law, positions, previous, i)));
+            return;
+        }
+        self.bin(law.radius, positions);
+        let mask = self.mask;
+        for i in 0..n {
+            let (cx, cy) = self.cell_of[i];
+            self.candidates.clear();
+            for dy in -1..=1_i64 {
+                for dx in -1..=1_i64 {
+                    let b = hash_cell(cx.saturating_add(dx), cy.saturating_add(dy), mask);
+                    let (s, e) = (self.bucket_start[b] as usize, self.bucket_start[b + 1] as usize);
+                    self.candidates.extend_from_slice(&self.entries[s..e]);
+                }
+            }
+            self.candidates.sort_unstable();
+            self.candidates.dedup();
+            let xi = positions[i];
+            let mut terms = BoidsTerms::default();
+            for &j in &self.candidates {
+                let j = j as usize;
+                let offset = positions[j] - xi;
+                if j != i && law.is_neighbour(offset) {
+                    terms.add(offset, previous[j], law.alignment);
+                }
+            }
+            out.push(terms.finish());
+        }
+    }
+
+    /// Bins every sheep into its hashed cell (counting sort into `entries`).
+    fn bin(&mut self, radius: f64, positions: &[DVec2]) {
+        let n = positions.len();
+        let buckets = (2 * n).next_power_of_two().max(16);
+        let mask = (buckets - 1) as u64;
+        let inv = 1.0 / (radius * (1.0 + 1e-9));
+        self.cell_of.clear();
+        self.bucket_of.clear();
+        self.bucket_start.clear();
+        self.bucket_start.resize(buckets + 2, 0);
+        for p in positions {
+            // `as i64` saturates for huge or infinite values, which keeps the binning total.
+            let c = ((p.x * inv).floor() as i64, (p.y * inv).floor() as i64);
+            let b = hash_cell(c.0, c.1, mask);
+            self.cell_of.push(c);
+            self.bucket_of.push(b as u32);
+            self.bucket_start[b + 2] += 1;
+        }
+        // Counts sit at [b + 2]; after the prefix sums [b + 1] is the start of bucket b, and it serves as the fill
+        // cursor, so that after the fill pass [b] .. [b + 1] is bucket b.
+        for b in 2..buckets + 2 {
+            self.bucket_start[b] += self.bucket_start[b - 1];
+        }
+        self.entries.clear();
+        self.entries.resize(n, 0);
+        for (i, &b) in self.bucket_of.iter().enumerate() {
+            let slot = &mut self.bucket_start[b as usize + 1];
+            self.entries[*slot as usize] = i as u32;
+            *slot += 1;
+        }
+        self.mask = mask;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::Params;
+    use rand::{Rng, SeedableRng};
+
+    #[test]
+    fn grid_equals_all_pairs_bitwise() {
+        let mut rng = rand_pcg::Pcg64::seed_from_u64(3);
+        let law = SheepLaw::from_params(&Params::default());
+        for &(n, spread) in &[(100usize, 60.0), (500, 200.0), (300, 20.0), (1, 5.0), (2, 0.0)] {
+            let pos: Vec<DVec2> = (0..n).map(|_| DVec2::new(rng.random_range(-spread..=spread), rng.random_range(-spread..=spread))).collect();
+            let prev: Vec<DVec2> = (0..n).map(|_| DVec2::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0))).collect();
+            let (mut a, mut b) = (Vec::new(), Vec::new());
+            NeighbourGrid::new(SearchMode::AllPairs).boids_terms(&law, &pos, &prev, &mut a);
+            NeighbourGrid::new(SearchMode::Grid).boids_terms(&law, &pos, &prev, &mut b);
+            assert_eq!(a, b, "n = {n}");
+        }
+    }
+}

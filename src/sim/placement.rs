@@ -1,0 +1,193 @@
+//! The initial flock: uniform on the disk of eq. 20, then the settling steps of section 4.1.
+//!
+//! 1. **Placement.** N sheep uniform on the closed disk of radius R_init = √(N / (π ρ)) centred at x_g (eq. 20),
+//!    drawn by rejection from the bounding square (two uniforms per try, kept when inside the disk). Rejection
+//!    uses only `+ − × ≤`, so the placement is bit-identical natively and in wasm (a polar draw would need
+//!    `sin`/`cos`, whose last bit differs between platform math libraries).
+//! 2. **Settling.** `settling_steps` (50) steps of the sheep law, eq. 2. The dog does **not move** while the flock
+//!    settles. Whether it *repels* is the model option `settle_with_dog`: the paper reading (`true`) keeps the
+//!    flight term of eq. 3 with the dog standing at x_d[0], because eq. 2 is the whole sheep law and the dog is
+//!    already placed there; `false` settles the flock as if the dog were absent.
+//! 3. The settled flock is the state at **k = 0**; the velocities of the last settling step are carried over as
+//!    v[−1], so the first guided step sees the flock's actual motion (with 0 settling steps, v[−1] = 0).
+//!    The dog's travel J counts from k = 0 only.
+
+use glam::DVec2;
+use rand::Rng as _;
+use serde::{Deserialize, Serialize};
+
+use super::flock::{flight, sheep_velocity, BoidsTerms, SheepLaw};
+use super::grid::{NeighbourGrid, SearchMode};
+use crate::error::Result;
+use crate::params::Params;
+use crate::rng::{self, Stream};
+
+/// Sheep positions and their previous velocities.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Flock {
+    /// x_i[k].
+    pub positions: Vec<DVec2>,
+    /// v_i[k − 1] (zeros when there is no previous step).
+    pub velocities: Vec<DVec2>,
+}
+
+impl Flock {
+    /// A flock at rest at the given positions.
+    pub fn at_rest(positions: Vec<DVec2>) -> Self {
+        let velocities = vec![DVec2::ZERO; positions.len()];
+        Self { positions, velocities }
+    }
+
+    /// The number of sheep.
+    pub fn len(&self) -> usize {
+        self.positions.len()
+    }
+
+    /// Whether the flock is empty.
+    pub fn is_empty(&self) -> bool {
+        self.positions.is_empty()
+    }
+}
+
+/// Advances a flock by the sheep law, reusing its buffers (allocation-free once warm).
+#[derive(Debug, Clone)]
+pub struct FlockDynamics {
+    law: SheepLaw,
+    grid: NeighbourGrid,
+    terms: Vec<BoidsTerms>,
+    next: Vec<DVec2>,
+}
+
+impl FlockDynamics {
+    /// The sheep law of `params` with the default neighbour search.
+    pub fn new(params: &Params) -> Self {
+        Self::with_search(params, SearchMode::Auto)
+    }
+
+    /// The sheep law of `params` with an explicit neighbour search.
+    pub fn with_search(params: &Params, mode: SearchMode) -> Self {
+        Self { law: SheepLaw::from_params(params), grid: NeighbourGrid::new(mode), terms: Vec::new(), next: Vec::new() }
+    }
+
+    /// The sheep law in use.
+    pub fn law(&self) -> &SheepLaw {
+        &self.law
+    }
+
+    /// Computes v_i[k] for every sheep (eq. 3) from the state at k; `dog` is `None` when it does not act.
+    pub fn velocities(&mut self, flock: &Flock, dog: Option<DVec2>) -> &[DVec2] {
+        self.grid.boids_terms(&self.law, &flock.positions, &flock.velocities, &mut self.terms);
+        self.next.clear();
+        let law = &self.law;
+        self.next.extend(flock.positions.iter().zip(&self.terms).map(|(&x, t)| {
+            let f = dog.map_or(DVec2::ZERO, |d| flight(x, d));
+            sheep_velocity(law, t, f)
+        }));
+        &self.next
+    }
+
+    /// Moves every sheep by the velocities last computed by [`Self::velocities`] (eq. 2) and stores them as the
+    /// flock's previous velocities.
+    pub fn apply(&mut self, flock: &mut Flock) {
+        for (x, v) in flock.positions.iter_mut().zip(&self.next) {
+            *x += *v;
+        }
+        std::mem::swap(&mut flock.velocities, &mut self.next);
+    }
+
+    /// One step of the sheep law alone (eqs. 2–7): computes and applies.
+    pub fn step(&mut self, flock: &mut Flock, dog: Option<DVec2>) {
+        self.velocities(flock, dog);
+        self.apply(flock);
+    }
+}
+
+/// Draws N positions uniformly on the disk of radius R_init around x_g (eq. 20), by rejection.
+pub fn scatter(params: &Params, rng: &mut rng::Rng) -> Vec<DVec2> {
+    let r = params.initial_radius();
+    let mut out = Vec::with_capacity(params.n);
+    while out.len() < params.n {
+        let u = DVec2::new(2.0 * rng.random::<f64>() - 1.0, 2.0 * rng.random::<f64>() - 1.0);
+        if u.length_squared() <= 1.0 {
+            out.push(params.goal + r * u);
+        }
+    }
+    out
+}
+
+/// Runs the settling steps of section 4.1 on a flock.
+pub fn settle(params: &Params, flock: &mut Flock) {
+    let mut dynamics = FlockDynamics::new(params);
+    let dog = params.model.settle_with_dog.then_some(params.dog_start);
+    for _ in 0..params.settling_steps {
+        dynamics.step(flock, dog);
+    }
+}
+
+/// The settled initial flock for (`params`, `seed`): placement, then settling.
+///
+/// # Errors
+/// [`crate::Error::OutOfRange`] if `params` is invalid.
+pub fn place(params: &Params, seed: u64) -> Result<Flock> {
+    params.validate()?;
+    let mut rng = rng::stream(seed, Stream::Placement);
+    let mut flock = Flock::at_rest(scatter(params, &mut rng));
+    settle(params, &mut flock);
+    Ok(flock)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn scatter_stays_on_the_disk_and_fills_it() {
+        let p = Params::with_flock(2000, 0.001);
+        let r = p.initial_radius();
+        let pts = scatter(&p, &mut rng::stream(1, Stream::Placement));
+        assert_eq!(pts.len(), 2000);
+        assert!(pts.iter().all(|x| x.distance(p.goal) <= r));
+        // Uniform on the disk: about a quarter inside r/2 (area ratio), about half in the upper half-plane.
+        let inner = pts.iter().filter(|x| x.distance(p.goal) <= r / 2.0).count() as f64 / 2000.0;
+        let upper = pts.iter().filter(|x| x.y > 0.0).count() as f64 / 2000.0;
+        assert!((inner - 0.25).abs() < 0.04, "inner fraction {inner}");
+        assert!((upper - 0.5).abs() < 0.04, "upper fraction {upper}");
+    }
+
+    #[test]
+    fn placement_is_a_function_of_the_seed() {
+        let p = Params::default();
+        assert_eq!(place(&p, 5).unwrap(), place(&p, 5).unwrap());
+        assert_ne!(place(&p, 5).unwrap(), place(&p, 6).unwrap());
+    }
+
+    #[test]
+    fn settling_moves_the_flock_and_carries_velocities() {
+        let p = Params::default();
+        let raw = Flock::at_rest(scatter(&p, &mut rng::stream(5, Stream::Placement)));
+        let settled = place(&p, 5).unwrap();
+        assert_ne!(raw.positions, settled.positions);
+        assert!(settled.velocities.iter().any(|v| *v != DVec2::ZERO));
+        let none = Params { settling_steps: 0, ..p.clone() };
+        let unsettled = place(&none, 5).unwrap();
+        assert_eq!(unsettled, raw);
+    }
+
+    #[test]
+    fn settling_with_and_without_the_dog_differ_only_by_flight() {
+        let p = Params::default();
+        let mut q = p.clone();
+        q.model.settle_with_dog = false;
+        let a = place(&p, 9).unwrap();
+        let b = place(&q, 9).unwrap();
+        assert_ne!(a, b, "the dog at x_d[0] sits inside the disk and must push some sheep");
+        let mut r = p.clone();
+        r.k_flight = 0.0;
+        assert_eq!(place(&r, 9).unwrap(), b, "with K_s4 = 0 the dog's presence is irrelevant");
+    }
+
+    #[test]
+    fn invalid_params_are_refused() {
+        assert!(place(&Params::with_flock(0, 0.001), 1).is_err());
+    }
+}
