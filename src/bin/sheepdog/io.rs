@@ -37,7 +37,7 @@ pub struct ParamArgs {
     #[arg(long, default_value_t = 20)]
     pub n: usize,
     /// ρ: the initial density (R_init = sqrt(N / (π ρ))).
-    #[arg(long, default_value_t = 0.0012)]
+    #[arg(long, default_value_t = 0.0012, allow_negative_numbers = true)]
     pub rho: f64,
     /// A JSON file of parameter overrides (any subset of the Params fields; see the README).
     #[arg(long, value_name = "FILE")]
@@ -49,7 +49,7 @@ pub struct ParamArgs {
     #[arg(long, value_parser = ["unit", "raw"])]
     pub alignment: Option<String>,
     /// Override the step cap of the preset (a positive length; `none` removes it).
-    #[arg(long, value_name = "LEN|none")]
+    #[arg(long, value_name = "LEN|none", allow_negative_numbers = true)]
     pub step_cap: Option<String>,
     /// Whether the standing dog repels the flock while it settles (paper: yes).
     #[arg(long, value_name = "BOOL")]
