@@ -80,24 +80,26 @@ impl NeighbourGrid {
         let mask = self.mask;
         for i in 0..n {
             let (cx, cy) = self.cell_of[i];
+            let xi = positions[i];
+            // Collect the true neighbours only (the distance test is cheap), then put them in index order.
             self.candidates.clear();
             for dy in -1..=1_i64 {
                 for dx in -1..=1_i64 {
                     let b = hash_cell(cx.saturating_add(dx), cy.saturating_add(dy), mask);
                     let (s, e) = (self.bucket_start[b] as usize, self.bucket_start[b + 1] as usize);
-                    self.candidates.extend_from_slice(&self.entries[s..e]);
+                    for &j in &self.entries[s..e] {
+                        if j as usize != i && law.is_neighbour(positions[j as usize] - xi) {
+                            self.candidates.push(j);
+                        }
+                    }
                 }
             }
             self.candidates.sort_unstable();
             self.candidates.dedup();
-            let xi = positions[i];
             let mut terms = BoidsTerms::default();
             for &j in &self.candidates {
                 let j = j as usize;
-                let offset = positions[j] - xi;
-                if j != i && law.is_neighbour(offset) {
-                    terms.add(offset, previous[j], law.alignment);
-                }
+                terms.add(positions[j] - xi, previous[j], law.alignment);
             }
             out.push(terms.finish());
         }
