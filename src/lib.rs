@@ -13,6 +13,8 @@
 //! the `wasm` module (wasm32 only) and the command line in `src/bin/sheepdog`.
 
 pub mod error;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod experiment;
 pub mod guidance;
 pub mod params;
 pub mod rng;

@@ -22,7 +22,8 @@
 //!   a flat f64 array of twice the length), indices are `Uint32Array`s (`usize` is 32 bits on wasm32). A view
 //!   must be rebuilt whenever `memory.buffer` changes (memory growth detaches the old buffer) and whenever a
 //!   pointer changes. The dog and J trails are reserved for x_d[0..=T] up front by the core, so their pointers
-//!   are stable for the whole run and `trail_capacity` elements may be viewed at once.
+//!   are stable for the whole run and one view of `trail_capacity()` points (T + 1: twice that many f64 for
+//!   the dog's trail) serves every frame.
 //! * Counters that may exceed 2³² (RLS iterations) are returned as `f64` (exact below 2⁵³).
 
 use glam::DVec2;
@@ -31,7 +32,7 @@ use wasm_bindgen::prelude::*;
 
 use crate::error::Error;
 use crate::guidance::{Guidance, Method, Phase, ProposedOptions};
-use crate::params::{self, Params};
+use crate::params::{self, ModelOptions, ModelPreset, Params};
 use crate::route::{self, Plan, RouteProblem, RouteSearch, Solver};
 use crate::sim::{place, Flock, Outcome, World};
 
@@ -110,6 +111,16 @@ pub fn check_solver(solver: JsValue) -> Result<(), JsError> {
     Ok(())
 }
 
+/// The model options of a named reading (`paper`, `raw`, `capped`, `raw-capped`, as the CLI's `--model`), as
+/// the plain object to put in `params.model`.
+///
+/// # Errors
+/// `invalid model …` for an unknown name.
+#[wasm_bindgen]
+pub fn model_options(name: &str) -> Result<JsValue, JsError> {
+    to_js(&ModelOptions::preset(name.parse::<ModelPreset>()?))
+}
+
 /// The core's limits, for the page's help texts and input ranges.
 #[derive(Serialize)]
 struct Limits {
@@ -160,7 +171,116 @@ fn from_js<T: for<'de> Deserialize<'de> + Default>(value: JsValue, what: &str) -
     if value.is_undefined() || value.is_null() {
         return Ok(T::default());
     }
-    serde_wasm_bindgen::from_value(value).map_err(|e| JsError::new(&format!("invalid {what}: {e}")))
+    T::deserialize(strict::Strict(value)).map_err(|e| JsError::new(&format!("invalid {what}: {e}")))
+}
+
+/// serde-wasm-bindgen reads only a struct's declared fields (and aliases) from a JS object and silently ignores
+/// the rest, which would defeat the core's `deny_unknown_fields` (a typo like `k_seperation` must be refused,
+/// as it is from JSON). This deserializer checks an object's own keys against the struct's fields first, and
+/// does so recursively for nested structs; everything else is serde-wasm-bindgen's.
+mod strict {
+    use serde::de::{self, value::StrDeserializer, DeserializeSeed, MapAccess, Visitor};
+    use serde_wasm_bindgen::{Deserializer as Inner, Error};
+    use wasm_bindgen::{JsCast, JsValue};
+
+    pub struct Strict(pub JsValue);
+
+    macro_rules! forward {
+        ($($method:ident)*) => {$(
+            fn $method<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, Error> {
+                de::Deserializer::$method(Inner::from(self.0), visitor)
+            }
+        )*};
+    }
+
+    impl<'de> de::Deserializer<'de> for Strict {
+        type Error = Error;
+
+        forward! {
+            deserialize_any deserialize_bool deserialize_i8 deserialize_i16 deserialize_i32 deserialize_i64
+            deserialize_i128 deserialize_u8 deserialize_u16 deserialize_u32 deserialize_u64 deserialize_u128
+            deserialize_f32 deserialize_f64 deserialize_char deserialize_str deserialize_string deserialize_bytes
+            deserialize_byte_buf deserialize_option deserialize_unit deserialize_seq deserialize_map
+            deserialize_identifier deserialize_ignored_any
+        }
+
+        fn deserialize_unit_struct<V: Visitor<'de>>(self, name: &'static str, v: V) -> Result<V::Value, Error> {
+            de::Deserializer::deserialize_unit_struct(Inner::from(self.0), name, v)
+        }
+
+        fn deserialize_newtype_struct<V: Visitor<'de>>(self, name: &'static str, v: V) -> Result<V::Value, Error> {
+            de::Deserializer::deserialize_newtype_struct(Inner::from(self.0), name, v)
+        }
+
+        fn deserialize_tuple<V: Visitor<'de>>(self, len: usize, v: V) -> Result<V::Value, Error> {
+            de::Deserializer::deserialize_tuple(Inner::from(self.0), len, v)
+        }
+
+        fn deserialize_tuple_struct<V: Visitor<'de>>(
+            self,
+            name: &'static str,
+            len: usize,
+            v: V,
+        ) -> Result<V::Value, Error> {
+            de::Deserializer::deserialize_tuple_struct(Inner::from(self.0), name, len, v)
+        }
+
+        fn deserialize_enum<V: Visitor<'de>>(
+            self,
+            name: &'static str,
+            variants: &'static [&'static str],
+            v: V,
+        ) -> Result<V::Value, Error> {
+            de::Deserializer::deserialize_enum(Inner::from(self.0), name, variants, v)
+        }
+
+        fn deserialize_struct<V: Visitor<'de>>(
+            self,
+            name: &'static str,
+            fields: &'static [&'static str],
+            visitor: V,
+        ) -> Result<V::Value, Error> {
+            if !self.0.is_object() {
+                return de::Deserializer::deserialize_struct(Inner::from(self.0), name, fields, visitor);
+            }
+            let obj: js_sys::Object = self.0.unchecked_into();
+            for key in js_sys::Object::keys(&obj).iter() {
+                let key = key.as_string().unwrap_or_default();
+                if !fields.contains(&key.as_str()) {
+                    return Err(de::Error::unknown_field(&key, fields));
+                }
+            }
+            visitor.visit_map(Fields { obj, fields, next: 0, value: None })
+        }
+    }
+
+    /// The declared fields present (not `undefined`) in an object, values deserialised strictly.
+    struct Fields {
+        obj: js_sys::Object,
+        fields: &'static [&'static str],
+        next: usize,
+        value: Option<JsValue>,
+    }
+
+    impl<'de> MapAccess<'de> for Fields {
+        type Error = Error;
+
+        fn next_key_seed<K: DeserializeSeed<'de>>(&mut self, seed: K) -> Result<Option<K::Value>, Error> {
+            while let Some(&field) = self.fields.get(self.next) {
+                self.next += 1;
+                let value = js_sys::Reflect::get(&self.obj, &JsValue::from_str(field)).unwrap_or(JsValue::UNDEFINED);
+                if !value.is_undefined() {
+                    self.value = Some(value);
+                    return seed.deserialize(StrDeserializer::<Error>::new(field)).map(Some);
+                }
+            }
+            Ok(None)
+        }
+
+        fn next_value_seed<V: DeserializeSeed<'de>>(&mut self, seed: V) -> Result<V::Value, Error> {
+            seed.deserialize(Strict(self.value.take().unwrap_or(JsValue::UNDEFINED)))
+        }
+    }
 }
 
 fn to_js<T: Serialize>(value: &T) -> Result<JsValue, JsError> {
@@ -179,7 +299,7 @@ fn parse_method(value: JsValue) -> Result<Method, JsError> {
     if value.is_undefined() || value.is_null() {
         return Err(JsError::new("invalid method: expected {method: \"fat\"} or {method: \"proposed\", solver: …}"));
     }
-    serde_wasm_bindgen::from_value(value).map_err(|e| JsError::new(&format!("invalid method: {e}")))
+    Method::deserialize(strict::Strict(value)).map_err(|e| JsError::new(&format!("invalid method: {e}")))
 }
 
 fn f64s(points: &[DVec2]) -> *const f64 {
@@ -253,9 +373,11 @@ impl RouteDesign {
         self.search.progress().accepted as f64
     }
 
-    /// W of the current order (the best so far: no solver here accepts a worse one).
+    /// W of the current order (the best so far: no solver here accepts a worse one), fully recomputed in
+    /// O(N) — the CLI's `route_cost` once done. (The trace holds the search's running values, which may differ
+    /// from it in the last bits.)
     pub fn cost(&self) -> f64 {
-        self.search.progress().best_cost
+        self.search.problem().cost(self.search.order())
     }
 
     /// W of the random initial order.

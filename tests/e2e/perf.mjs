@@ -1,0 +1,61 @@
+// Frame-time measurement of the real page in headless Chromium (not a test: it asserts nothing).
+//
+//   npm --prefix tests/e2e run perf            (after `make wasm`)
+//   FRAMES=600 npm --prefix tests/e2e run perf
+//
+// For each scenario the page is loaded with its settings in the URL and playing; after a warm-up the script
+// reads the page's own per-frame timings (window.__sheepdog.frameStats(): requestAnimationFrame deltas, the
+// time spent advancing the simulation and the whole work of the frame — simulation + drawing + metrics) over
+// FRAMES frames, and prints their mean, median, 95th percentile and maximum.
+//
+// Headless Chromium paces requestAnimationFrame itself (about 60 Hz here, software compositing, no GPU), so the
+// rAF delta shows whether frames were dropped, and the work time shows the headroom: a frame fits in 60 fps
+// when its work stays well under 16.7 ms.
+
+import { serve } from './server.mjs';
+import { launch, ROOT } from './browser.mjs';
+
+const FRAMES = Number(process.env.FRAMES || 300);
+const SCENARIOS = [
+  { name: 'N=50 proposed, herding, 60 steps/s', q: 'n=50&rho=0.0012&method=proposed&operator=reverse&seed=7&speed=60', phase: 'herd' },
+  { name: 'N=50 proposed, route design (2400 it/s)', q: 'n=50&rho=0.0012&method=proposed&operator=reverse&iterations=1000000&seed=7&speed=60', phase: 'design' },
+  { name: 'N=50 compare, herding, 60 steps/s', q: 'n=50&rho=0.0012&compare=1&operator=reverse&seed=7&speed=60', phase: 'herd' },
+  { name: 'N=2000 FAT, herding, 60 steps/s', q: 'n=2000&rho=0.0012&method=fat&seed=7&speed=60', phase: 'herd' },
+  { name: 'N=2000 proposed, route design (2400 it/s)', q: 'n=2000&rho=0.0012&method=proposed&operator=reverse&iterations=1000000&seed=7&speed=60', phase: 'design' },
+  { name: 'N=2000 proposed, herding, 60 steps/s', q: 'n=2000&rho=0.0012&method=proposed&operator=reverse&iterations=2000&seed=7&speed=60', phase: 'herd' },
+  { name: 'N=2000 FAT, speed max (10 ms budget)', q: 'n=2000&rho=0.0012&method=fat&seed=7&speed=max', phase: 'herd' },
+];
+
+function stats(xs) {
+  const s = [...xs].sort((a, b) => a - b);
+  const q = (p) => s[Math.min(s.length - 1, Math.floor(p * s.length))];
+  const mean = s.reduce((a, b) => a + b, 0) / s.length;
+  return { mean, median: q(0.5), p95: q(0.95), max: s[s.length - 1] };
+}
+
+const f = (v) => v.toFixed(2).padStart(6);
+
+const server = await serve(ROOT, '/perf/');
+const browser = await launch();
+const ua = await (await browser.newPage()).evaluate(() => navigator.userAgent);
+console.log(`frame times over ${FRAMES} frames, 1280×800 viewport at devicePixelRatio 1; ${ua}`);
+console.log('scenario'.padEnd(44) + ' | rAF Δ ms mean  med  p95  max |   fps | sim ms mean  p95 | work ms mean   p95   max | steps/s');
+for (const sc of SCENARIOS) {
+  const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+  page.on('pageerror', (e) => console.error('pageerror', e.message));
+  await page.goto(`${server.base}?${sc.q}&play=1`);
+  await page.waitForFunction(() => document.body.dataset.ready === '1');
+  await page.waitForFunction((ph) => document.body.dataset.state === ph, sc.phase, { timeout: 120_000 });
+  await page.waitForFunction(() => window.__sheepdog.app.frameCount > 30);
+  const k0 = await page.evaluate(() => window.__sheepdog.app.sides[0].sim?.k() ?? 0);
+  const start = await page.evaluate(() => [window.__sheepdog.app.frameCount, performance.now()]);
+  await page.waitForFunction((n) => window.__sheepdog.app.frameCount >= n, start[0] + FRAMES, { timeout: 300_000 });
+  const r = await page.evaluate((n) => ({ ...window.__sheepdog.frameStats(n), now: performance.now(), state: document.body.dataset.state, k: window.__sheepdog.app.sides[0].sim?.k() ?? 0 }), FRAMES);
+  const d = stats(r.deltas), s = stats(r.sim), w = stats(r.work);
+  const secs = (r.now - start[1]) / 1000;
+  const sps = sc.phase === 'herd' ? ((r.k - k0) / secs).toFixed(0) : '–';
+  console.log(`${sc.name.padEnd(44)} | ${f(d.mean)} ${f(d.median)} ${f(d.p95)} ${f(d.max)} | ${(1000 / d.mean).toFixed(1).padStart(5)} | ${f(s.mean)} ${f(s.p95)} | ${f(w.mean)} ${f(w.p95)} ${f(w.max)} | ${sps}${r.state !== sc.phase ? ` (ended in ${r.state})` : ''}`);
+  await page.close();
+}
+await browser.close();
+await server.close();
