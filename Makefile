@@ -1,0 +1,137 @@
+# sheepdog: build, demo and test entry points.
+#
+#   make demo   install what is missing, build the wasm page, serve it on http://127.0.0.1:$(PORT)
+#   make test   install what is missing, then fmt, clippy (native + wasm), cargo test,
+#               browser tests (tests/web.rs), wasm build, page e2e (tests/e2e)
+#
+# Both are idempotent: tools already installed at the right version are skipped in
+# seconds (see .ci/tools). Other targets: tools, wasm, bench, clean, help.
+
+SHELL := /bin/bash
+.SHELLFLAGS := -eu -o pipefail -c
+.DEFAULT_GOAL := help
+MAKEFLAGS += --no-builtin-rules --no-print-directory
+export PATH := $(or $(CARGO_HOME),$(HOME)/.cargo)/bin:$(PATH)
+
+PORT              ?= 8000
+CARGO             ?= cargo
+WASM_TARGET       := wasm32-unknown-unknown
+WASM_PACK_VERSION ?= 0.15.1
+WASM_OUT          := www/pkg
+E2E_DIR           := tests/e2e
+TARGET_DIR        := $(abspath $(or $(CARGO_TARGET_DIR),target))
+ARTIFACTS         := $(TARGET_DIR)/e2e
+CHROMIUM          := /usr/bin/chromium
+CHROMEDRIVER      := /usr/bin/chromedriver
+# wasm-opt from the npm package binaryen (installed by tests/e2e's package.json).
+# Never Debian's binaryen: it produces broken wasm. Set WASM_OPT= to skip.
+WASM_OPT          ?= $(E2E_DIR)/node_modules/.bin/wasm-opt
+WASM_OPT_FLAGS    ?= -O
+# Profile for the native test suite. Empty = the dev/test profile: on 2 cores a cold
+# `cargo test` builds in ~1 min of CPU vs ~4.5 min for --release (codegen-units=1 + LTO),
+# and re-linking each integration test with LTO after an edit costs minutes.
+# Pass CARGO_TEST_FLAGS=--release to test the optimised build.
+CARGO_TEST_FLAGS  ?=
+CLI_PROFILE_DIR   := $(if $(findstring --release,$(CARGO_TEST_FLAGS)),release,debug)
+# Extra flags for the browser tests, e.g. WASM_TEST_FLAGS=--release
+WASM_TEST_FLAGS   ?=
+# On CI the committed Cargo.lock must already be up to date.
+CARGO_LOCKED      ?= $(if $(CI),--locked,)
+
+export WASM_PACK_VERSION WASM_TARGET E2E_DIR
+
+.PHONY: help tools tools-rust tools-wasm-pack tools-wasm-bindgen tools-chromium tools-node \
+        wasm demo serve test fmt-check clippy test-native clippy-wasm test-web test-e2e bench clean
+
+help:
+	@echo 'make demo    build the WebAssembly page and serve it on http://127.0.0.1:$(PORT)/ (PORT=...)'
+	@echo 'make test    fmt, clippy, cargo test, browser tests, wasm build, page e2e'
+	@echo 'make tools   install what is missing (rust wasm target, wasm-pack, wasm-bindgen-cli, chromium, node deps)'
+	@echo 'make wasm    wasm-pack build into $(WASM_OUT) + wasm-opt'
+	@echo 'make bench   cargo bench'
+	@echo 'make clean   remove build outputs'
+
+# ---------------------------------------------------------------- tools
+tools: tools-rust tools-wasm-pack tools-wasm-bindgen tools-chromium tools-node
+
+tools-rust:
+	@.ci/tools rust
+tools-wasm-pack:
+	@.ci/tools wasm-pack
+tools-wasm-bindgen:
+	@.ci/tools wasm-bindgen
+tools-chromium:
+	@.ci/tools chromium
+tools-node:
+	@.ci/tools node
+
+# ---------------------------------------------------------------- wasm + demo
+# wasm-opt is off in Cargo.toml ([package.metadata.wasm-pack.profile.release]) and
+# --no-opt is passed, so wasm-pack never tries to download binaryen; --mode no-install
+# makes it use the wasm-bindgen on PATH (checked by tools-wasm-bindgen) and never fetch one.
+wasm: tools-rust tools-wasm-pack tools-wasm-bindgen tools-node
+	wasm-pack --log-level warn build --mode no-install --release --target web \
+	  --out-dir $(WASM_OUT) --no-pack --no-typescript --no-opt $(CARGO_LOCKED)
+	@.ci/wasm-opt "$(WASM_OPT)" $(WASM_OPT_FLAGS) -- $(WASM_OUT)/*_bg.wasm
+
+# `make demo` = build + serve; `make serve` serves what is already built.
+demo: wasm
+	@$(MAKE) serve
+
+serve:
+	@test -f index.html || { echo 'make: no index.html at the repo root yet' >&2; exit 1; }
+	@echo ''
+	@echo '  sheepdog demo: http://127.0.0.1:$(PORT)/   (Ctrl-C to stop; another port: make demo PORT=8080)'
+	@echo ''
+	python3 -m http.server --bind 127.0.0.1 $(PORT)
+
+# ---------------------------------------------------------------- test
+# Steps run in this order; `make -k test` (as .ci/run does) runs every step even
+# after one fails, skips only what depends on the failure, and still exits non-zero.
+test: tools fmt-check clippy test-native clippy-wasm test-web wasm test-e2e
+	@echo 'make test: all steps passed'
+
+fmt-check: tools-rust
+	$(CARGO) fmt --all --check $(if $(CI),-- --color=never,)
+
+clippy: tools-rust
+	$(CARGO) clippy $(CARGO_LOCKED) --all-targets -- -D warnings
+
+# --no-fail-fast: a failing unit test must not hide the integration tests' results.
+test-native: tools-rust
+	$(CARGO) test $(CARGO_LOCKED) --no-fail-fast $(CARGO_TEST_FLAGS)
+
+clippy-wasm: tools-rust
+	$(CARGO) clippy $(CARGO_LOCKED) --target $(WASM_TARGET) --lib -- -D warnings
+
+# Only tests/web.rs is a browser test; the other test files are cfg'd out on wasm32.
+# .ci/wasm-browser-test writes the WebDriver capabilities (root-safe Chromium flags,
+# fresh profile) to target/wasm-browser-test/webdriver.json and points
+# WASM_BINDGEN_TEST_WEBDRIVER_JSON at it, then runs
+#   wasm-pack test --headless --chrome --chromedriver /usr/bin/chromedriver -- --test web
+test-web: tools-rust tools-wasm-pack tools-wasm-bindgen tools-chromium
+	@if [ -f tests/web.rs ]; then \
+	  CHROMEDRIVER_BIN=$(CHROMEDRIVER) CHROMIUM_BIN=$(CHROMIUM) WASM_TEST_FLAGS="$(WASM_TEST_FLAGS)" .ci/wasm-browser-test -- $(CARGO_LOCKED) --test web; \
+	else echo 'test-web: no tests/web.rs yet: SKIPPED'; fi
+
+# The page test drives /usr/bin/chromium with playwright-core against the built page
+# and compares it with the native CLI. It gets: SHEEPDOG_ROOT (the directory it serves:
+# index.html, www/), SHEEPDOG_BIN (the CLI, built here from the current sources so a
+# stale target/release binary is never used), CHROMIUM_PATH, and ARTIFACTS_DIR
+# (screenshots, under target/ so they are git-ignored).
+test-e2e: wasm tools-node tools-chromium
+	@if [ -f $(E2E_DIR)/package.json ]; then \
+	  $(CARGO) build $(CARGO_LOCKED) $(CARGO_TEST_FLAGS) --bin sheepdog; \
+	  mkdir -p $(ARTIFACTS); \
+	  SHEEPDOG_ROOT=$(CURDIR) SHEEPDOG_BIN=$(TARGET_DIR)/$(CLI_PROFILE_DIR)/sheepdog \
+	  CHROMIUM_PATH=$(CHROMIUM) ARTIFACTS_DIR=$(ARTIFACTS) \
+	    npm --prefix $(E2E_DIR) test; \
+	else echo 'test-e2e: no $(E2E_DIR)/package.json yet: SKIPPED'; fi
+
+# ---------------------------------------------------------------- misc
+bench: tools-rust
+	$(CARGO) bench $(CARGO_LOCKED)
+
+clean:
+	$(CARGO) clean
+	rm -rf $(WASM_OUT) $(E2E_DIR)/node_modules
