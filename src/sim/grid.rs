@@ -13,7 +13,7 @@
 
 use glam::DVec2;
 
-use super::flock::{boids_terms_all_pairs, BoidsTerms, SheepLaw};
+use super::flock::{alignment_summand, cohesion_summand, separation_summand, BoidsTerms, SheepLaw};
 
 /// Flocks up to this size use the all-pairs loop (faster than binning for small N).
 pub const ALL_PAIRS_MAX: usize = 64;
@@ -73,7 +73,7 @@ impl NeighbourGrid {
         let n = positions.len();
         out.clear();
         if !self.use_grid(law, n) {
-            out.extend((0..n).map(|i| boids_terms_all_pairs(law, positions, previous, i)));
+            all_pairs_symmetric(law, positions, previous, out);
             return;
         }
         self.bin(law.radius, positions);
@@ -139,11 +139,59 @@ impl NeighbourGrid {
     }
 }
 
+/// The all-pairs Boids means of every sheep, visiting each unordered pair once.
+///
+/// For the pair i < j the summands of j are the exact negations of those of i (IEEE negation is exact and
+/// ‖−o‖² = ‖o‖²), and with i ascending in the outer loop every sheep still receives its neighbours' summands in
+/// increasing index order, so the result is bit-identical to
+/// [`boids_terms_all_pairs`](super::flock::boids_terms_all_pairs) sheep by sheep, at half the distance tests.
+pub fn all_pairs_symmetric(law: &SheepLaw, positions: &[DVec2], previous: &[DVec2], out: &mut Vec<BoidsTerms>) {
+    let n = positions.len();
+    out.clear();
+    out.resize(n, BoidsTerms::default());
+    for i in 0..n {
+        let xi = positions[i];
+        let vi = alignment_summand(previous[i], law.alignment);
+        for j in i + 1..n {
+            let offset = positions[j] - xi;
+            if law.is_neighbour(offset) {
+                let sep = separation_summand(offset);
+                let coh = cohesion_summand(offset);
+                let (a, b) = out.split_at_mut(j);
+                let (ti, tj) = (&mut a[i], &mut b[0]);
+                ti.separation -= sep;
+                ti.alignment += alignment_summand(previous[j], law.alignment);
+                ti.cohesion += coh;
+                ti.neighbours += 1;
+                tj.separation += sep;
+                tj.alignment += vi;
+                tj.cohesion -= coh;
+                tj.neighbours += 1;
+            }
+        }
+    }
+    for t in out.iter_mut() {
+        *t = t.finish();
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::params::Params;
     use rand::{Rng, SeedableRng};
+
+    #[test]
+    fn symmetric_all_pairs_equals_the_per_sheep_reference_bitwise() {
+        let mut rng = rand_pcg::Pcg64::seed_from_u64(5);
+        let law = SheepLaw::from_params(&Params::default());
+        let pos: Vec<DVec2> = (0..60).map(|_| DVec2::new(rng.random_range(-40.0..40.0), rng.random_range(-40.0..40.0))).collect();
+        let prev: Vec<DVec2> = (0..60).map(|_| DVec2::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0))).collect();
+        let mut a = Vec::new();
+        all_pairs_symmetric(&law, &pos, &prev, &mut a);
+        let b: Vec<BoidsTerms> = (0..60).map(|i| crate::sim::flock::boids_terms_all_pairs(&law, &pos, &prev, i)).collect();
+        assert_eq!(a, b);
+    }
 
     #[test]
     fn grid_equals_all_pairs_bitwise() {
