@@ -1,6 +1,6 @@
 //! The guidance cost W(π) of section 3.1 and the O(1) change in W of each RLS mutation.
 //!
-//! A [`RouteProblem`] numbers its points as *nodes*: node 0 is the dog's start x_d[0], nodes 1..=N are the sheep
+//! A [`RouteProblem`] numbers its points as *nodes*: node 0 is the dog's start x_d\[0\], nodes 1..=N are the sheep
 //! (sheep `s`, 0-based, is node `s + 1`) and node N + 1 is the goal x_g. It stores the (N + 2)² Euclidean
 //! distances once, in one flat row-major matrix, so that every cost evaluation afterwards is table look-ups and
 //! additions.
@@ -50,10 +50,7 @@ impl RouteProblem {
             return Err(Error::Input("the route needs at least one sheep".into()));
         }
         if sheep.len() > MAX_SHEEP {
-            return Err(Error::Input(format!(
-                "{} sheep: the route planner accepts at most {MAX_SHEEP}",
-                sheep.len()
-            )));
+            return Err(Error::Input(format!("{} sheep: the route planner accepts at most {MAX_SHEEP}", sheep.len())));
         }
         check_point("start", start)?;
         check_point("goal", goal)?;
@@ -118,7 +115,7 @@ impl RouteProblem {
     }
 
     /// W(π) for the order `order` (0-based sheep indices):
-    /// ‖x_d[0] − x_π₁‖ + Σ ‖x_πᵢ − x_πᵢ₊₁‖ + ‖x_π_N − x_g‖.
+    /// ‖x_d\[0\] − x_π₁‖ + Σ ‖x_πᵢ − x_πᵢ₊₁‖ + ‖x_π_N − x_g‖.
     ///
     /// `order` is not checked to be a permutation (see [`RouteProblem::check_order`]); any sequence of sheep
     /// indices is costed as the path start → those sheep → goal.

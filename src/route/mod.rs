@@ -1,10 +1,10 @@
 //! Route design (section 3.1): the order in which the dog visits the sheep, as a path TSP.
 //!
 //! # The cost
-//! The dog starts at x_d[0], visits every sheep once in the order π (a permutation of the sheep) and ends at
+//! The dog starts at x_d\[0\], visits every sheep once in the order π (a permutation of the sheep) and ends at
 //! the goal x_g. The guidance cost is
 //!
-//! W(π) = ‖x_d[0] − x_π₁‖ + Σ_{i=1}^{N−1} ‖x_πᵢ − x_πᵢ₊₁‖ + ‖x_π_N − x_g‖,
+//! W(π) = ‖x_d\[0\] − x_π₁‖ + Σ_{i=1}^{N−1} ‖x_πᵢ − x_πᵢ₊₁‖ + ‖x_π_N − x_g‖,
 //!
 //! on the positions at the moment of planning. (The paper's case formula for r_πᵢ has an index slip: read
 //! literally it drops the edge π_{N−1} → π_N and charges the first sheep twice; the formula above is the reading
@@ -30,9 +30,9 @@
 //!
 //! # Better than the paper, to measure it against
 //! * [`Solver::Exact`]: Held–Karp over subsets ([`held_karp`]), for N ≤ [`EXACT_MAX_SHEEP`] (= 20); larger
-//!   instances are an [`Error::Solver`](crate::Error::Solver).
-//! * [`Solver::TwoOpt`]: 2-opt + Or-opt to a local optimum, then kicked restarts (iterated local search,
-//!   [`LocalSearch`]); any N.
+//!   instances are an [`Error::Solver`].
+//! * [`Solver::TwoOpt`]: 2-opt + Or-opt to a local optimum, then `restarts` further rounds of iterated local
+//!   search (double-bridge kicks, and a fresh random order after a stagnation limit; [`LocalSearch`]); any N.
 //!
 //! # Stepping, randomness, determinism
 //! [`RouteSearch`] is the single steppable front door over all three (the page runs a batch of
@@ -61,9 +61,11 @@ pub use rls::Rls;
 /// The paper's number of RLS iterations (section 4.1).
 pub const DEFAULT_ITERATIONS: u32 = 10_000;
 /// The default number of kicked restarts of [`Solver::TwoOpt`].
-pub const DEFAULT_RESTARTS: u32 = 300;
+pub const DEFAULT_RESTARTS: u32 = 2000;
 /// The largest number of RLS iterations a [`RouteSearch`] accepts.
-pub const MAX_ITERATIONS: u32 = 1_000_000_000;
+pub const MAX_ITERATIONS: u32 = 100_000_000;
+/// The most values a trace keeps (the first ones; 128 MB of `f64`): recording stops there.
+pub const TRACE_CAP: usize = 1 << 24;
 /// The largest number of restarts a [`RouteSearch`] accepts.
 pub const MAX_RESTARTS: u32 = 10_000_000;
 
@@ -132,9 +134,9 @@ fn default_restarts() -> u32 {
 /// By name ([`FromStr`](std::str::FromStr) / [`Display`](std::fmt::Display)): `exchange`, `jump`, `reverse`
 /// (RLS with [`DEFAULT_ITERATIONS`]), `exact`, `two-opt` (with [`DEFAULT_RESTARTS`]). In JSON:
 /// `{"solver": "rls", "operator": "reverse", "iterations": 10000}`, `{"solver": "exact"}`,
-/// `{"solver": "two-opt", "restarts": 300}` (omitted fields take their defaults).
+/// `{"solver": "two-opt", "restarts": 2000}` (omitted fields take their defaults).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(tag = "solver", rename_all = "kebab-case")]
+#[serde(tag = "solver", rename_all = "kebab-case", deny_unknown_fields)]
 pub enum Solver {
     /// Randomized Local Search (section 3.1) with one operator for a number of iterations.
     Rls {
@@ -242,7 +244,8 @@ pub struct Progress {
     pub iteration: u64,
     /// W of the current order.
     pub current_cost: f64,
-    /// The lowest W seen (equal to `current_cost` for every solver here, none of which accepts a worse order).
+    /// The lowest W found: equal to `current_cost` for RLS and exact; for two-opt, the best over its restarts
+    /// (the current walk may have restarted from a fresh order).
     pub best_cost: f64,
     /// Accepted moves (RLS) or accepted rounds (two-opt; exact counts its one solve).
     pub accepted: u64,
@@ -280,9 +283,6 @@ enum Engine {
     Local(LocalSearch),
     Exact(ExactRun),
 }
-
-/// Traces longer than this are not reserved up front (they still grow, amortised, while stepping).
-const TRACE_RESERVE_CAP: u64 = 1 << 24;
 
 /// A steppable route search with any [`Solver`]: the page's and the experiments' single entry point.
 #[derive(Debug, Clone)]
@@ -387,15 +387,15 @@ impl RouteSearch {
 
     /// Starts (clearing any previous trace) or stops recording W after every iteration (RLS) or round
     /// (two-opt; exact records its one solve). When switched on, the trace starts with the current W, so
-    /// `trace()[t]` is W after `t` further iterations. The trace is reserved up front (up to 2²⁴ entries), so
+    /// `trace()[t]` is W after `t` further iterations, up to [`TRACE_CAP`] values. The trace is reserved up front, so
     /// recording allocates nothing inside `step`.
     pub fn record_trace(&mut self, on: bool) {
         match &mut self.engine {
             Engine::Rls { rls, budget } => {
                 rls.record_trace(on);
                 if on {
-                    let remaining = (*budget - rls.iteration()).min(TRACE_RESERVE_CAP);
-                    rls.reserve_trace(remaining as usize);
+                    let remaining = usize::try_from(*budget - rls.iteration()).unwrap_or(usize::MAX);
+                    rls.reserve_trace(remaining);
                 }
             }
             Engine::Local(ls) => ls.record_trace(on),
@@ -419,7 +419,7 @@ impl RouteSearch {
         }
     }
 
-    /// The current order (0-based sheep indices).
+    /// The current order (0-based sheep indices); for two-opt, the best found so far.
     pub fn order(&self) -> &[usize] {
         match &self.engine {
             Engine::Rls { rls, .. } => rls.order(),
@@ -428,9 +428,9 @@ impl RouteSearch {
         }
     }
 
-    /// W of the current order (for RLS, the running value maintained by O(1) deltas).
+    /// W of [`RouteSearch::order`] (for RLS, the running value maintained by O(1) deltas).
     pub fn cost(&self) -> f64 {
-        self.progress().current_cost
+        self.progress().best_cost
     }
 
     /// The random initial order the search started from.
@@ -528,6 +528,10 @@ mod tests {
             assert_eq!(serde_json::from_str::<Solver>(&serde_json::to_string(&s).unwrap()).unwrap(), s);
         }
         assert_eq!(serde_json::to_string(&Operator::Reverse).unwrap(), r#""reverse""#);
+        // A misspelt field is an error (serde cannot check the fields of the unit variant `exact`).
+        for typo in [r#"{"solver": "rls", "operater": "jump"}"#, r#"{"solver": "two-opt", "restart": 3}"#] {
+            assert!(serde_json::from_str::<Solver>(typo).is_err(), "{typo}");
+        }
     }
 
     #[test]
@@ -547,8 +551,8 @@ mod tests {
 
     #[test]
     fn budget_and_progress() {
-        let mut s = RouteSearch::new(instance(15), Solver::Rls { operator: Operator::Reverse, iterations: 250 }, 1)
-            .unwrap();
+        let mut s =
+            RouteSearch::new(instance(15), Solver::Rls { operator: Operator::Reverse, iterations: 250 }, 1).unwrap();
         s.record_trace(true);
         assert!(!s.progress().done);
         let p = s.step(100);

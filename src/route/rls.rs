@@ -9,7 +9,7 @@
 use rand::RngCore;
 
 use super::cost::{Move, RouteProblem};
-use super::{random_order, Operator, Progress};
+use super::{random_order, Operator, Progress, TRACE_CAP};
 use crate::error::Result;
 use crate::rng::{stream, Rng, Stream};
 
@@ -41,7 +41,8 @@ fn distinct_pair(rng: &mut Rng, n: u32) -> (usize, usize) {
         let r = rng.next_u64();
         let a = (r & 0xFFFF_FFFF) * u64::from(n);
         let b = (r >> 32) * u64::from(n1);
-        if ((a as u32) < n && (a as u32) < n.wrapping_neg() % n) || ((b as u32) < n1 && (b as u32) < n1.wrapping_neg() % n1)
+        if ((a as u32) < n && (a as u32) < n.wrapping_neg() % n)
+            || ((b as u32) < n1 && (b as u32) < n1.wrapping_neg() % n1)
         {
             continue;
         }
@@ -95,16 +96,15 @@ impl Rls {
     /// Runs `k` more iterations and reports where the search stands.
     pub fn step(&mut self, k: u64) -> Progress {
         let accepted_before = self.accepted;
-        if self.recording {
-            self.trace.reserve(usize::try_from(k).unwrap_or(usize::MAX));
+        // The first `recorded` iterations go to the trace (which keeps at most TRACE_CAP values), the rest not.
+        let room = if self.recording { TRACE_CAP.saturating_sub(self.trace.len()) } else { 0 };
+        let recorded = k.min(room as u64);
+        if recorded > 0 {
+            self.trace.reserve(recorded as usize);
+            self.run_with(true, recorded);
         }
-        match (self.operator, self.recording) {
-            (Operator::Exchange, false) => self.run::<EXCHANGE, false>(k),
-            (Operator::Exchange, true) => self.run::<EXCHANGE, true>(k),
-            (Operator::Jump, false) => self.run::<JUMP, false>(k),
-            (Operator::Jump, true) => self.run::<JUMP, true>(k),
-            (Operator::Reverse, false) => self.run::<REVERSE, false>(k),
-            (Operator::Reverse, true) => self.run::<REVERSE, true>(k),
+        if k > recorded {
+            self.run_with(false, k - recorded);
         }
         if self.accepted != accepted_before {
             for (o, &node) in self.order.iter_mut().zip(&self.tour[1..]) {
@@ -112,6 +112,17 @@ impl Rls {
             }
         }
         self.progress()
+    }
+
+    fn run_with(&mut self, trace: bool, k: u64) {
+        match (self.operator, trace) {
+            (Operator::Exchange, false) => self.run::<EXCHANGE, false>(k),
+            (Operator::Exchange, true) => self.run::<EXCHANGE, true>(k),
+            (Operator::Jump, false) => self.run::<JUMP, false>(k),
+            (Operator::Jump, true) => self.run::<JUMP, true>(k),
+            (Operator::Reverse, false) => self.run::<REVERSE, false>(k),
+            (Operator::Reverse, true) => self.run::<REVERSE, true>(k),
+        }
     }
 
     #[inline(never)]
@@ -122,7 +133,7 @@ impl Rls {
         if n < 2 {
             // No two distinct positions: every iteration is a no-op.
             if TRACE {
-                trace.resize(trace.len() + usize::try_from(k).unwrap_or(usize::MAX), *cost);
+                trace.resize(trace.len() + k as usize, *cost);
             }
             return;
         }
@@ -173,7 +184,7 @@ impl Rls {
     /// Starts (clearing any previous trace) or stops recording W after every iteration.
     ///
     /// When switched on, the trace starts with the current W, so after `k` further iterations it holds k + 1
-    /// values: `trace()[t]` is W after `t` of them.
+    /// values: `trace()[t]` is W after `t` of them. It keeps at most [`TRACE_CAP`] values (the first ones).
     pub fn record_trace(&mut self, on: bool) {
         self.recording = on;
         self.trace.clear();
@@ -182,9 +193,10 @@ impl Rls {
         }
     }
 
-    /// Reserves room for `additional` more trace entries, so that recording never allocates inside `step`.
+    /// Reserves room for `additional` more trace values (at most up to [`TRACE_CAP`]), so that recording
+    /// never allocates inside `step`.
     pub fn reserve_trace(&mut self, additional: usize) {
-        self.trace.reserve(additional);
+        self.trace.reserve(additional.min(TRACE_CAP.saturating_sub(self.trace.len())));
     }
 
     /// The recorded W per iteration (see [`Rls::record_trace`]).

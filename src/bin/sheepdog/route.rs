@@ -71,7 +71,8 @@ pub struct RouteArgs {
     /// The seed: the placement (with --from-placement) and the route search draw their own streams from it.
     #[arg(long, default_value_t = 1)]
     seed: u64,
-    /// Write W per iteration (RLS) or per round (two-opt) to FILE as CSV `iteration,cost`, from iteration 0.
+    /// Write W per iteration (RLS: the running W of the O(1) deltas) or the best W per round (two-opt) to
+    /// FILE as CSV `iteration,cost`, from iteration 0 (the initial order).
     #[arg(long, value_name = "FILE")]
     trace: Option<PathBuf>,
 }

@@ -1,0 +1,65 @@
+//! Route-design benchmarks (criterion): RLS per operator, Held–Karp, and the restarted 2-opt + Or-opt.
+//!
+//! `cargo bench --bench route -- --warm-up-time 1 --measurement-time 3`
+
+use criterion::{criterion_group, criterion_main, BatchSize, BenchmarkId, Criterion};
+use glam::DVec2;
+use rand::Rng as _;
+use sheepdog::rng::{stream, Stream};
+use sheepdog::route::{held_karp, improve, plan, Operator, Rls, RouteProblem, Solver};
+
+/// N sheep uniform on the disk of eq. 20 at density ρ (rejection sampling), the dog at Table 1's x_d[0].
+fn instance(n: usize, rho: f64, seed: u64) -> RouteProblem {
+    let r = (n as f64 / (std::f64::consts::PI * rho)).sqrt();
+    let mut rng = stream(seed, Stream::Placement);
+    let mut sheep = Vec::with_capacity(n);
+    while sheep.len() < n {
+        let p = DVec2::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0));
+        if p.length_squared() <= 1.0 {
+            sheep.push(p * r);
+        }
+    }
+    RouteProblem::new(DVec2::new(-30.0, 50.0), &sheep, DVec2::ZERO).unwrap()
+}
+
+fn rls(c: &mut Criterion) {
+    let mut g = c.benchmark_group("rls_10k");
+    for n in [20, 50] {
+        let p = instance(n, 0.001, 7);
+        for op in [Operator::Reverse, Operator::Jump, Operator::Exchange] {
+            let start = Rls::new(p.clone(), op, 7);
+            g.bench_with_input(BenchmarkId::new(op.name(), n), &start, |b, start| {
+                b.iter_batched(|| start.clone(), |mut r| r.step(10_000), BatchSize::SmallInput)
+            });
+        }
+    }
+    g.finish();
+}
+
+fn exact(c: &mut Criterion) {
+    let mut g = c.benchmark_group("held_karp");
+    g.sample_size(10);
+    for n in [12, 16, 20] {
+        let p = instance(n, 0.001, 3);
+        g.bench_with_input(BenchmarkId::from_parameter(n), &p, |b, p| b.iter(|| held_karp(p).unwrap()));
+    }
+    g.finish();
+}
+
+fn local(c: &mut Criterion) {
+    let mut g = c.benchmark_group("two_opt_n50");
+    let p = instance(50, 0.001, 5);
+    g.bench_function("descent", |b| {
+        let order: Vec<usize> = (0..50).collect();
+        b.iter_batched(|| order.clone(), |mut o| improve(&p, &mut o).unwrap(), BatchSize::SmallInput)
+    });
+    for restarts in [1000, 2000] {
+        g.bench_with_input(BenchmarkId::new("restarts", restarts), &restarts, |b, &restarts| {
+            b.iter(|| plan(&p, &Solver::TwoOpt { restarts }, 5).unwrap())
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, rls, exact, local);
+criterion_main!(benches);
