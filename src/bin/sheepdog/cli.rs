@@ -2,7 +2,7 @@
 
 use clap::{Parser, Subcommand};
 
-use crate::{route, simulate};
+use crate::{route, simulate, sweep};
 
 /// Route design in a sheepdog system: simulate, plan routes and run the paper's experiments.
 #[derive(Debug, Parser)]
@@ -24,6 +24,12 @@ enum Command {
     Compare(simulate::CompareArgs),
     /// Plan the order in which the dog visits the sheep (section 3.1) and print it as JSON.
     Route(route::RouteArgs),
+    /// Run the N × ρ sweep of section 4 into a runs CSV (parallel, resumable, shardable).
+    Sweep(sweep::SweepArgs),
+    /// Summarise runs CSVs: summary.csv, heatmaps (Figures 12, 13), Table 2 and the claims.
+    Report(sweep::ReportArgs),
+    /// Write the single-case figures of section 4.2 (routes, convergence, trajectories).
+    Figures(sweep::FiguresArgs),
 }
 
 /// Parses the arguments, runs the subcommand and returns the process exit code.
@@ -49,6 +55,9 @@ pub fn main() -> i32 {
         Command::Step(a) => simulate::step(a),
         Command::Route(a) => route::run(a),
         Command::Compare(a) => simulate::compare(a),
+        Command::Sweep(a) => sweep::sweep(a),
+        Command::Report(a) => sweep::report(a),
+        Command::Figures(a) => sweep::figures(a),
     };
     match result {
         Ok(()) => 0,

@@ -1,0 +1,389 @@
+//! `sweep`, `report` and `figures`: the paper's evaluation (section 4) from the command line.
+//!
+//! * `sheepdog sweep --out runs.csv` runs the N × ρ grid (resumable, shardable, parallel) into a runs CSV;
+//! * `sheepdog report runs.csv --out DIR` writes the summary, the heatmaps, Table 2 and the claims;
+//! * `sheepdog figures --out DIR` writes the single-case figures of section 4.2.
+
+use std::fmt::Write as _;
+use std::ops::ControlFlow;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::Instant;
+
+use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
+use sheepdog::experiment::grid::{
+    parse_nearest, parse_switch, Config, Shard, Sweep, SweepMethod, DEFAULT_MAX_STEPS,
+    DEFAULT_TRIALS,
+};
+use sheepdog::experiment::plot::{self, Metric};
+use sheepdog::experiment::record::{self, ConfigKey};
+use sheepdog::experiment::summary::{self, dedupe};
+use sheepdog::experiment::{pending_jobs, run_sweep, Event, SingleCase};
+use sheepdog::guidance::ProposedOptions;
+use sheepdog::params::{ModelOptions, ModelPreset, Params};
+use sheepdog::route::DEFAULT_ITERATIONS;
+
+use crate::io::write_file;
+
+fn options(switch: &str, nearest: &str) -> Result<ProposedOptions, String> {
+    Ok(ProposedOptions {
+        switch: parse_switch(switch).map_err(|e| e.to_string())?,
+        nearest: parse_nearest(nearest).map_err(|e| e.to_string())?,
+    })
+}
+
+/// `sheepdog sweep`.
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    /// N values (comma-separated).
+    #[arg(long, value_delimiter = ',', default_value = "10,20,30,40,50")]
+    n: Vec<usize>,
+    /// ρ values (comma-separated).
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "0.0006,0.0008,0.001,0.0012,0.0014"
+    )]
+    rho: Vec<f64>,
+    /// Methods (comma-separated): fat, reverse, exchange, jump (RLS operators), two-opt, exact (N ≤ 20 only).
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "fat,reverse,exchange,jump"
+    )]
+    methods: Vec<String>,
+    /// Trials per cell and method (trial t uses the same seed, hence the same flock, for every method).
+    #[arg(long, default_value_t = DEFAULT_TRIALS)]
+    trials: u32,
+    /// The base seed; trial t of cell (N, ρ) uses derive_seed(seed, [N, ρ bits, t]).
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Run only shard i of n (1-based): the trials whose seed ≡ i − 1 (mod n).
+    #[arg(long, value_name = "i/n")]
+    shard: Option<Shard>,
+    /// The runs CSV to append to (created if absent; rows already there are skipped).
+    #[arg(long, value_name = "FILE")]
+    out: PathBuf,
+    /// The model reading: paper (literal), raw, capped, raw-capped.
+    #[arg(long, default_value = "paper")]
+    model: ModelPreset,
+    /// When Operation B starts: all-joined (the text) or pseudocode (Algorithm 1's ν < N).
+    #[arg(long, default_value = "all-joined", value_parser = ["all-joined", "pseudocode"])]
+    switch: String,
+    /// Over which sheep "nearest" ranges in Operation A: gathered (eq. 24) or all.
+    #[arg(long, default_value = "gathered", value_parser = ["gathered", "all"])]
+    nearest: String,
+    /// RLS iterations.
+    #[arg(long, default_value_t = DEFAULT_ITERATIONS)]
+    iterations: u32,
+    /// T: the censoring time.
+    #[arg(long, default_value_t = DEFAULT_MAX_STEPS)]
+    max_steps: u32,
+    /// Worker threads (default: one per core).
+    #[arg(long)]
+    threads: Option<usize>,
+    /// No progress bar.
+    #[arg(long)]
+    quiet: bool,
+}
+
+/// Runs `sweep`.
+pub fn sweep(a: SweepArgs) -> Result<(), String> {
+    let config = Config {
+        model: a.model,
+        options: options(&a.switch, &a.nearest)?,
+        max_steps: a.max_steps,
+        iterations: a.iterations,
+        base_seed: a.seed,
+    };
+    let methods = a
+        .methods
+        .iter()
+        .map(|m| SweepMethod::parse(m.trim(), a.iterations))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| e.to_string())?;
+    let sweep = Sweep::new(config, a.n.clone(), a.rho.clone(), methods, a.trials)
+        .map_err(|e| e.to_string())?;
+    let shard = a.shard.unwrap_or(Shard::WHOLE);
+
+    let removed = record::repair_tail(&a.out).map_err(|e| e.to_string())?;
+    if removed > 0 {
+        eprintln!(
+            "sweep: removed a partial last line ({removed} bytes) from {}",
+            a.out.display()
+        );
+    }
+    let existing = if a.out.exists() {
+        record::read_rows(&a.out).map_err(|e| e.to_string())?
+    } else {
+        Vec::new()
+    };
+    let done = record::keys(&existing);
+    let all = sweep.jobs(shard);
+    let pending = pending_jobs(&sweep, shard, &done);
+    for (cell, m) in sweep.skipped() {
+        eprintln!(
+            "sweep: skipping {} at N = {}, ρ = {} (Held–Karp is limited to N ≤ 20)",
+            m.name(),
+            cell.n,
+            cell.rho
+        );
+    }
+    let threads = a.threads.unwrap_or(0);
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .map_err(|e| e.to_string())?;
+    eprintln!(
+        "sweep: model {}, {} cells × {} methods × {} trials, shard {shard}: {} runs, {} already in {}, {} to run on {} \
+         threads",
+        a.model,
+        sweep.cells().len(),
+        sweep.methods().len(),
+        a.trials,
+        all.len(),
+        all.len() - pending.len(),
+        a.out.display(),
+        pending.len(),
+        pool.current_num_threads()
+    );
+    if pending.is_empty() {
+        return Ok(());
+    }
+    let cells_total = {
+        let mut c: Vec<usize> = pending.iter().map(|j| j.cell.index).collect();
+        c.dedup();
+        c.len()
+    };
+    let file = record::open_append(&a.out).map_err(|e| e.to_string())?;
+    let mut out = std::io::BufWriter::new(file);
+    let bar = if a.quiet {
+        ProgressBar::hidden()
+    } else {
+        ProgressBar::new(pending.len() as u64)
+    };
+    bar.set_style(
+        ProgressStyle::with_template(
+            "{elapsed_precise} [{wide_bar}] {pos}/{len} runs, {msg}, ETA {eta}",
+        )
+        .map_err(|e| e.to_string())?
+        .progress_chars("=> "),
+    );
+    bar.set_message(format!("cells 0/{cells_total}"));
+    let cells_done = AtomicUsize::new(0);
+    let start = Instant::now();
+    let stats = pool
+        .install(|| {
+            run_sweep(&sweep, &pending, &mut out, |e| {
+                match e {
+                    Event::Run(_) => bar.inc(1),
+                    Event::CellWritten { .. } => {
+                        let c = cells_done.fetch_add(1, Ordering::Relaxed) + 1;
+                        bar.set_message(format!("cells {c}/{cells_total}"));
+                    }
+                }
+                ControlFlow::Continue(())
+            })
+        })
+        .map_err(|e| e.to_string())?;
+    bar.finish_and_clear();
+    eprintln!(
+        "sweep: {} runs in {} cells written to {} in {:.1} s",
+        stats.rows_written,
+        stats.cells_written,
+        a.out.display(),
+        start.elapsed().as_secs_f64()
+    );
+    Ok(())
+}
+
+/// `sheepdog report`.
+#[derive(Debug, Args)]
+pub struct ReportArgs {
+    /// Runs CSV files (e.g. the shards of one sweep); exact duplicate rows are counted once.
+    #[arg(required = true, value_name = "RUNS_CSV")]
+    inputs: Vec<PathBuf>,
+    /// The output directory (created if absent).
+    #[arg(long, value_name = "DIR")]
+    out: PathBuf,
+    /// Keep only the rows of this model reading.
+    #[arg(long)]
+    model: Option<String>,
+    /// Keep only the rows of this switch rule.
+    #[arg(long)]
+    switch: Option<String>,
+    /// Keep only the rows of this nearest-sheep scope.
+    #[arg(long)]
+    nearest: Option<String>,
+    /// Keep only the rows of this base seed.
+    #[arg(long)]
+    seed: Option<u64>,
+}
+
+fn describe(c: &ConfigKey) -> String {
+    format!(
+        "model {}, switch {}, nearest {}, T = {}, RLS iterations {}, base seed {}",
+        c.model, c.switch, c.nearest, c.max_steps, c.iterations, c.base_seed
+    )
+}
+
+/// Runs `report`.
+pub fn report(a: ReportArgs) -> Result<(), String> {
+    let mut rows = Vec::new();
+    for p in &a.inputs {
+        rows.extend(record::read_rows(p).map_err(|e| e.to_string())?);
+    }
+    let (rows, dropped) = dedupe(rows).map_err(|e| e.to_string())?;
+    if dropped > 0 {
+        eprintln!("report: {dropped} duplicate rows counted once");
+    }
+    let rows: Vec<_> = rows
+        .into_iter()
+        .filter(|r| a.model.as_ref().map_or(true, |m| &r.config.model == m))
+        .filter(|r| a.switch.as_ref().map_or(true, |m| &r.config.switch == m))
+        .filter(|r| a.nearest.as_ref().map_or(true, |m| &r.config.nearest == m))
+        .filter(|r| a.seed.map_or(true, |s| r.config.base_seed == s))
+        .collect();
+    let configs = summary::configs(&rows);
+    match configs.len() {
+        0 => return Err("no rows left to report (check the files and the filters)".into()),
+        1 => {}
+        _ => {
+            let list: Vec<String> = configs.iter().map(|c| format!("[{c}]")).collect();
+            return Err(format!(
+                "the rows hold {} configurations; pick one with --model/--switch/--nearest/--seed: {}",
+                configs.len(),
+                list.join(", ")
+            ));
+        }
+    }
+    let config = &configs[0];
+    std::fs::create_dir_all(&a.out)
+        .map_err(|e| format!("cannot create {}: {e}", a.out.display()))?;
+    let summaries = summary::summarize(&rows);
+    let claims = summary::claims(&rows).map_err(|e| e.to_string())?;
+    let t2 = summary::table2();
+    let runs_per = claims.min_runs;
+    let subtitle = format!(
+        "{}; {} runs per cell and method",
+        describe(config),
+        runs_per
+    );
+    let files: Vec<(&str, String, &str)> = vec![
+        ("summary.csv", summary::summary_csv(&summaries), "per cell and method: success rate, mean and sd of J over successful runs, mean k_end, mean J over all runs, mean W"),
+        ("heatmap_success.svg", plot::heatmaps(&summaries, Metric::Success, &subtitle).map_err(|e| e.to_string())?, "Figure 12 as heatmaps: success rate, one panel per method, N × ρ"),
+        ("heatmap_distance.svg", plot::heatmaps(&summaries, Metric::Distance, &subtitle).map_err(|e| e.to_string())?, "Figure 13 as heatmaps: mean J over successful runs, one panel per method, N × ρ"),
+        ("figure12_success.svg", plot::paper_panels(&summaries, Metric::Success, &subtitle).map_err(|e| e.to_string())?, "Figure 12 in the paper's layout: one panel per N, ρ horizontal, one line per method"),
+        ("figure13_distance.svg", plot::paper_panels(&summaries, Metric::Distance, &subtitle).map_err(|e| e.to_string())?, "Figure 13 in the paper's layout: one panel per N, ρ horizontal, one line per method"),
+        ("table2_initial_radius.csv", summary::table2_csv(&t2), "Table 2: R_init from eq. 20 against the printed values"),
+        ("table2_initial_radius.md", summary::table2_markdown(&t2), "Table 2 in the paper's layout"),
+        ("claims.md", claims.to_markdown(), "the paper's claims with the measured numbers and verdicts"),
+    ];
+    let mut index = String::new();
+    let _ = writeln!(index, "# Reproduction of section 4: {}\n", config.model);
+    let _ = writeln!(
+        index,
+        "Generated by `sheepdog report` from {} runs ({}).\n",
+        rows.len(),
+        describe(config)
+    );
+    let _ = writeln!(index, "| file | contents |\n|---|---|");
+    for (name, text, what) in &files {
+        write_file(&a.out.join(name), text)?;
+        let _ = writeln!(index, "| [{name}]({name}) | {what} |");
+    }
+    let _ = writeln!(
+        index,
+        "\nVerdicts (details and criteria in claims.md):\n\n| claim | verdict |\n|---|---|"
+    );
+    for (claim, verdict) in claims.verdicts() {
+        let _ = writeln!(index, "| {claim} | {verdict} |");
+    }
+    write_file(&a.out.join("README.md"), &index)?;
+    eprintln!(
+        "report: {} runs, {} cells → {}",
+        rows.len(),
+        summaries.len(),
+        a.out.display()
+    );
+    Ok(())
+}
+
+/// `sheepdog figures`.
+#[derive(Debug, Args)]
+pub struct FiguresArgs {
+    /// N.
+    #[arg(long, default_value_t = 20)]
+    n: usize,
+    /// ρ.
+    #[arg(long, default_value_t = 0.0012)]
+    rho: f64,
+    /// The seed (placement and route search).
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// The model reading: paper (literal), raw, capped, raw-capped.
+    #[arg(long, default_value = "paper")]
+    model: ModelPreset,
+    /// RLS iterations.
+    #[arg(long, default_value_t = DEFAULT_ITERATIONS)]
+    iterations: u32,
+    /// When Operation B starts: all-joined or pseudocode.
+    #[arg(long, default_value = "all-joined", value_parser = ["all-joined", "pseudocode"])]
+    switch: String,
+    /// Over which sheep "nearest" ranges in Operation A: gathered or all.
+    #[arg(long, default_value = "gathered", value_parser = ["gathered", "all"])]
+    nearest: String,
+    /// The output directory (created if absent).
+    #[arg(long, value_name = "DIR")]
+    out: PathBuf,
+}
+
+/// Runs `figures`.
+pub fn figures(a: FiguresArgs) -> Result<(), String> {
+    let params = Params {
+        model: ModelOptions::preset(a.model),
+        ..Params::with_flock(a.n, a.rho)
+    };
+    params.validate().map_err(|e| e.to_string())?;
+    let case = SingleCase::compute(
+        params,
+        a.seed,
+        a.iterations,
+        options(&a.switch, &a.nearest)?,
+    )
+    .map_err(|e| e.to_string())?;
+    std::fs::create_dir_all(&a.out)
+        .map_err(|e| format!("cannot create {}: {e}", a.out.display()))?;
+    let write = |name: &str,
+                 text: Result<String, sheepdog::experiment::ExperimentError>|
+     -> Result<(), String> {
+        write_file(&a.out.join(name), &text.map_err(|e| e.to_string())?)
+    };
+    for (i, op) in case.operators.iter().enumerate() {
+        write(
+            &format!("route_{}.svg", op.name),
+            plot::route_figure(&case, i),
+        )?;
+    }
+    write("convergence.svg", plot::convergence_figure(&case))?;
+    for (i, run) in case.runs.iter().enumerate() {
+        write(
+            &format!("trajectory_{}.svg", run.method),
+            plot::trajectory_figure(&case, i),
+        )?;
+    }
+    write_file(&a.out.join("single_case.md"), &case.to_markdown())?;
+    eprintln!(
+        "figures: N = {}, ρ = {}, seed {} → {}",
+        a.n,
+        a.rho,
+        a.seed,
+        display(&a.out)
+    );
+    Ok(())
+}
+
+fn display(p: &Path) -> String {
+    p.display().to_string()
+}

@@ -1,0 +1,888 @@
+//! SVG figures with plotters: the heatmaps and paper-layout panels of Figures 12 and 13, and the single-case
+//! figures of section 4.2 (Figures 3–5, 6 and 11). Every function returns the SVG document as a string.
+
+use glam::DVec2;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+use super::single::SingleCase;
+use super::summary::CellSummary;
+use super::{ExperimentError, Result};
+
+type Area<'a> = DrawingArea<SVGBackend<'a>, Shift>;
+
+fn pe<E: std::fmt::Display>(e: E) -> ExperimentError {
+    ExperimentError::Plot(e.to_string())
+}
+
+const FONT: &str = "sans-serif";
+const SHEEP: RGBColor = RGBColor(214, 39, 40);
+const DOG: RGBColor = RGBColor(31, 119, 180);
+const ROUTE: RGBColor = RGBColor(40, 40, 40);
+const GOAL: RGBColor = RGBColor(44, 160, 44);
+const MISSING: RGBColor = RGBColor(210, 210, 210);
+/// One colour per method, in [`super::grid::METHOD_ORDER`].
+const METHOD_COLORS: [RGBColor; 7] = [
+    RGBColor(80, 80, 80),
+    RGBColor(214, 39, 40),
+    RGBColor(31, 119, 180),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+    RGBColor(255, 127, 14),
+    RGBColor(140, 86, 75),
+];
+
+fn method_color(name: &str) -> RGBColor {
+    METHOD_COLORS[super::grid::method_rank(name).min(METHOD_COLORS.len() - 1)]
+}
+
+/// The label of a method in figures: `FAT`, `proposed (Reverse)`, …
+pub fn method_label(name: &str) -> String {
+    match name {
+        "fat" => "FAT".to_string(),
+        "reverse" => "proposed (Reverse)".to_string(),
+        "exchange" => "proposed (Exchange)".to_string(),
+        "jump" => "proposed (Jump)".to_string(),
+        "two-opt" => "proposed (2-opt)".to_string(),
+        "exact" => "proposed (exact)".to_string(),
+        other => format!("proposed ({other})"),
+    }
+}
+
+/// A viridis-like colour for `t` in [0, 1].
+fn colormap(t: f64) -> RGBColor {
+    const STOPS: [(f64, [f64; 3]); 5] = [
+        (0.0, [68.0, 1.0, 84.0]),
+        (0.25, [59.0, 82.0, 139.0]),
+        (0.5, [33.0, 145.0, 140.0]),
+        (0.75, [94.0, 201.0, 98.0]),
+        (1.0, [253.0, 231.0, 37.0]),
+    ];
+    let t = if t.is_finite() {
+        t.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let i = STOPS
+        .iter()
+        .rposition(|(s, _)| *s <= t)
+        .unwrap_or(0)
+        .min(STOPS.len() - 2);
+    let (t0, c0) = STOPS[i];
+    let (t1, c1) = STOPS[i + 1];
+    let u = (t - t0) / (t1 - t0);
+    let ch = |k: usize| (c0[k] + u * (c1[k] - c0[k])).round() as u8;
+    RGBColor(ch(0), ch(1), ch(2))
+}
+
+fn text_color_on(c: RGBColor) -> RGBColor {
+    let lum = 0.299 * f64::from(c.0) + 0.587 * f64::from(c.1) + 0.114 * f64::from(c.2);
+    if lum > 140.0 {
+        BLACK
+    } else {
+        WHITE
+    }
+}
+
+fn centered(size: u32, color: RGBColor) -> TextStyle<'static> {
+    (FONT, size)
+        .into_font()
+        .color(&color)
+        .pos(Pos::new(HPos::Center, VPos::Center))
+}
+
+/// The quantity shown by a heatmap.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Metric {
+    /// The success rate (Figure 12), printed in %.
+    Success,
+    /// The mean J over successful runs (Figure 13).
+    Distance,
+}
+
+impl Metric {
+    fn value(self, c: &CellSummary) -> Option<f64> {
+        match self {
+            Metric::Success => Some(c.success_rate),
+            Metric::Distance => c.mean_distance,
+        }
+    }
+
+    fn title(self) -> &'static str {
+        match self {
+            Metric::Success => "Guidance success rate (%)",
+            Metric::Distance => "Mean total distance J of the dog over the successful runs (n = their number, if not all)",
+        }
+    }
+
+    fn format(self, v: f64) -> String {
+        match self {
+            Metric::Success => format!("{:.0}", 100.0 * v),
+            Metric::Distance => format!("{v:.0}"),
+        }
+    }
+}
+
+/// The axes of a summary: N ascending, ρ ascending, methods in canonical order.
+fn axes(summaries: &[CellSummary]) -> (Vec<usize>, Vec<f64>, Vec<String>) {
+    let mut ns: Vec<usize> = summaries.iter().map(|c| c.n).collect();
+    ns.sort_unstable();
+    ns.dedup();
+    let mut rhos: Vec<f64> = summaries.iter().map(|c| c.rho).collect();
+    rhos.sort_by(f64::total_cmp);
+    rhos.dedup();
+    let mut methods: Vec<String> = summaries.iter().map(|c| c.method.clone()).collect();
+    methods.sort_by(|a, b| {
+        super::grid::method_rank(a)
+            .cmp(&super::grid::method_rank(b))
+            .then(a.cmp(b))
+    });
+    methods.dedup();
+    (ns, rhos, methods)
+}
+
+fn find<'a>(s: &'a [CellSummary], n: usize, rho: f64, m: &str) -> Option<&'a CellSummary> {
+    s.iter()
+        .find(|c| c.n == n && c.rho.to_bits() == rho.to_bits() && c.method == m)
+}
+
+fn rho_label(rho: f64) -> String {
+    let x = rho * 1e4;
+    if (x - x.round()).abs() < 1e-9 {
+        format!("{:.0}", x)
+    } else {
+        format!("{x}")
+    }
+}
+
+/// Heatmaps in the layout: one panel per method, N on the vertical axis (ascending upwards), ρ on the
+/// horizontal axis, the value printed in each cell; one colour scale shared by the panels (linear 0–100 % for
+/// success, logarithmic between the smallest and largest cell for J). Cells without a value are grey.
+///
+/// # Errors
+/// [`ExperimentError::Plot`] if drawing fails, [`ExperimentError::Input`] if `summaries` is empty.
+pub fn heatmaps(summaries: &[CellSummary], metric: Metric, subtitle: &str) -> Result<String> {
+    let (ns, rhos, methods) = axes(summaries);
+    if methods.is_empty() {
+        return Err(ExperimentError::Input(
+            "nothing to plot: the summary is empty".into(),
+        ));
+    }
+    let values: Vec<f64> = summaries
+        .iter()
+        .filter_map(|c| metric.value(c))
+        .filter(|v| v.is_finite())
+        .collect();
+    let (lo, hi) = match metric {
+        Metric::Success => (0.0, 1.0),
+        Metric::Distance => {
+            let lo = values
+                .iter()
+                .copied()
+                .fold(f64::INFINITY, f64::min)
+                .max(1e-9);
+            let hi = values
+                .iter()
+                .copied()
+                .fold(f64::NEG_INFINITY, f64::max)
+                .max(lo * 1.0001);
+            (lo, hi)
+        }
+    };
+    let scale = |v: f64| match metric {
+        Metric::Success => v,
+        Metric::Distance => (v.ln() - lo.ln()) / (hi.ln() - lo.ln()),
+    };
+    let cols = methods.len().min(4);
+    let rows = methods.len().div_ceil(cols);
+    let (pw, ph) = (360u32, 330u32);
+    let (w, h) = (pw * cols as u32, ph * rows as u32 + 110);
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
+        root.fill(&WHITE).map_err(pe)?;
+        let (top, rest) = root.split_vertically(56);
+        top.draw(&Text::new(
+            metric.title().to_string(),
+            (w as i32 / 2, 18),
+            centered(20, BLACK),
+        ))
+        .map_err(pe)?;
+        top.draw(&Text::new(
+            subtitle.to_string(),
+            (w as i32 / 2, 42),
+            centered(13, RGBColor(90, 90, 90)),
+        ))
+        .map_err(pe)?;
+        let (panels_area, bar) = rest.split_vertically(ph * rows as u32);
+        let panels = panels_area.split_evenly((rows, cols));
+        for (m, area) in methods.iter().zip(&panels) {
+            let (nc, nr) = (rhos.len() as f64, ns.len() as f64);
+            // Data coordinates: cells are unit squares at [i, i+1] × [j, j+1]; the labels live in the margin.
+            let mut chart = ChartBuilder::on(area)
+                .margin(8)
+                .build_cartesian_2d(-1.3..nc + 0.1, -1.1..nr + 0.75)
+                .map_err(pe)?;
+            chart
+                .draw_series(std::iter::once(Text::new(
+                    method_label(m),
+                    (nc / 2.0, nr + 0.4),
+                    centered(15, BLACK),
+                )))
+                .map_err(pe)?;
+            for (j, &n) in ns.iter().enumerate() {
+                for (i, &rho) in rhos.iter().enumerate() {
+                    let (x, y) = (i as f64, j as f64);
+                    let v = find(summaries, n, rho, m)
+                        .and_then(|c| metric.value(c))
+                        .filter(|v| v.is_finite());
+                    let fill = v.map_or(MISSING, |v| colormap(scale(v)));
+                    chart
+                        .draw_series(std::iter::once(Rectangle::new(
+                            [(x, y), (x + 1.0, y + 1.0)],
+                            fill.filled(),
+                        )))
+                        .map_err(pe)?;
+                    chart
+                        .draw_series(std::iter::once(Rectangle::new(
+                            [(x, y), (x + 1.0, y + 1.0)],
+                            WHITE.stroke_width(1),
+                        )))
+                        .map_err(pe)?;
+                    let label = v.map_or_else(|| "—".to_string(), |v| metric.format(v));
+                    let size = if label.len() > 4 { 11 } else { 13 };
+                    // A mean over fewer successful runs than runs says so: "n = 3" under the value.
+                    let partial = find(summaries, n, rho, m).filter(|c| {
+                        metric == Metric::Distance && c.successes > 0 && c.successes < c.runs
+                    });
+                    let y_label = if partial.is_some() { y + 0.6 } else { y + 0.5 };
+                    chart
+                        .draw_series(std::iter::once(Text::new(
+                            label,
+                            (x + 0.5, y_label),
+                            centered(size, text_color_on(fill)),
+                        )))
+                        .map_err(pe)?;
+                    if let Some(c) = partial {
+                        chart
+                            .draw_series(std::iter::once(Text::new(
+                                format!("n = {}", c.successes),
+                                (x + 0.5, y + 0.27),
+                                centered(9, text_color_on(fill)),
+                            )))
+                            .map_err(pe)?;
+                    }
+                }
+                chart
+                    .draw_series(std::iter::once(Text::new(
+                        n.to_string(),
+                        (-0.3, j as f64 + 0.5),
+                        centered(12, BLACK),
+                    )))
+                    .map_err(pe)?;
+            }
+            for (i, &rho) in rhos.iter().enumerate() {
+                chart
+                    .draw_series(std::iter::once(Text::new(
+                        rho_label(rho),
+                        (i as f64 + 0.5, -0.3),
+                        centered(12, BLACK),
+                    )))
+                    .map_err(pe)?;
+            }
+            chart
+                .draw_series(std::iter::once(Text::new(
+                    "ρ (×10⁻⁴)".to_string(),
+                    (nc / 2.0, -0.8),
+                    centered(13, BLACK),
+                )))
+                .map_err(pe)?;
+            chart
+                .draw_series(std::iter::once(Text::new(
+                    "N".to_string(),
+                    (-0.95, nr / 2.0),
+                    centered(13, BLACK),
+                )))
+                .map_err(pe)?;
+        }
+        // The colour bar.
+        let bar = bar.margin(10, 26, (w / 4) as i32, (w / 4) as i32);
+        let mut chart = ChartBuilder::on(&bar)
+            .build_cartesian_2d(0.0..1.0, 0.0..1.0)
+            .map_err(pe)?;
+        let steps = 100;
+        chart
+            .draw_series((0..steps).map(|k| {
+                let t0 = k as f64 / steps as f64;
+                Rectangle::new(
+                    [(t0, 0.0), (t0 + 1.0 / steps as f64 + 1e-3, 1.0)],
+                    colormap(t0).filled(),
+                )
+            }))
+            .map_err(pe)?;
+        let ticks: Vec<(f64, String)> = match metric {
+            Metric::Success => (0..=4)
+                .map(|k| (k as f64 / 4.0, format!("{} %", 25 * k)))
+                .collect(),
+            Metric::Distance => (0..=4)
+                .map(|k| {
+                    let t = k as f64 / 4.0;
+                    (
+                        t,
+                        format!("{:.0}", (lo.ln() + t * (hi.ln() - lo.ln())).exp()),
+                    )
+                })
+                .collect(),
+        };
+        let (bw, bh) = bar.dim_in_pixel();
+        for (t, label) in ticks {
+            bar.draw(&Text::new(
+                label,
+                ((t * f64::from(bw)) as i32, bh as i32 + 12),
+                centered(12, BLACK),
+            ))
+            .map_err(pe)?;
+        }
+        root.present().map_err(pe)?;
+    }
+    Ok(svg)
+}
+
+/// The paper's layout of Figures 12 and 13: one panel per N (sub-captioned "N = 10" …, three above and two
+/// below), ρ on the horizontal axis, the value on the vertical axis, one line per method.
+///
+/// # Errors
+/// As [`heatmaps`].
+pub fn paper_panels(summaries: &[CellSummary], metric: Metric, subtitle: &str) -> Result<String> {
+    let (ns, rhos, methods) = axes(summaries);
+    if methods.is_empty() {
+        return Err(ExperimentError::Input(
+            "nothing to plot: the summary is empty".into(),
+        ));
+    }
+    let ymax = match metric {
+        Metric::Success => 105.0,
+        Metric::Distance => {
+            summaries
+                .iter()
+                .filter_map(|c| c.mean_distance)
+                .fold(0.0, f64::max)
+                * 1.08
+                + 1.0
+        }
+    };
+    let ymin = match metric {
+        Metric::Success => {
+            let lo = summaries
+                .iter()
+                .map(|c| 100.0 * c.success_rate)
+                .fold(100.0, f64::min);
+            (lo - 5.0).clamp(0.0, 90.0).floor()
+        }
+        Metric::Distance => 0.0,
+    };
+    let per_row = ns.len().min(3);
+    let rows = ns.len().div_ceil(per_row);
+    let (pw, ph) = (400u32, 300u32);
+    let (w, h) = (pw * per_row as u32, ph * rows as u32 + 90);
+    let x0 = rhos.first().map_or(0.0, |r| r * 1e4) - 1.0;
+    let x1 = rhos.last().map_or(1.0, |r| r * 1e4) + 1.0;
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
+        root.fill(&WHITE).map_err(pe)?;
+        let (top, rest) = root.split_vertically(56);
+        top.draw(&Text::new(
+            metric.title().to_string(),
+            (w as i32 / 2, 18),
+            centered(20, BLACK),
+        ))
+        .map_err(pe)?;
+        top.draw(&Text::new(
+            subtitle.to_string(),
+            (w as i32 / 2, 42),
+            centered(13, RGBColor(90, 90, 90)),
+        ))
+        .map_err(pe)?;
+        let (rest, legend_area) = rest.split_vertically(ph * rows as u32);
+        let row_areas = rest.split_evenly((rows, 1));
+        let mut k = 0;
+        for (r, row_area) in row_areas.iter().enumerate() {
+            let in_row = (ns.len() - r * per_row).min(per_row);
+            // Centre a short last row, as in the paper (3 + 2).
+            let pad = (pw * (per_row - in_row) as u32 / 2) as i32;
+            let row_area = row_area.margin(0, 0, pad, pad);
+            for area in row_area.split_evenly((1, in_row)) {
+                let n = ns[k];
+                k += 1;
+                let mut chart = ChartBuilder::on(&area)
+                    .caption(format!("N = {n}"), (FONT, 15))
+                    .margin(10)
+                    .x_label_area_size(34)
+                    .y_label_area_size(50)
+                    .build_cartesian_2d(x0..x1, ymin..ymax)
+                    .map_err(pe)?;
+                chart
+                    .configure_mesh()
+                    .x_labels(rhos.len() + 2)
+                    .y_labels(6)
+                    .x_desc("ρ (×10⁻⁴)")
+                    .y_desc(if metric == Metric::Success {
+                        "success (%)"
+                    } else {
+                        "J"
+                    })
+                    .x_label_formatter(&|v| format!("{v:.0}"))
+                    .y_label_formatter(&|v| format!("{v:.0}"))
+                    .max_light_lines(1)
+                    .light_line_style(RGBColor(240, 240, 240))
+                    .draw()
+                    .map_err(pe)?;
+                for m in &methods {
+                    let color = method_color(m);
+                    // One polyline per run of consecutive ρ with a value: a missing cell breaks the line.
+                    let mut segments: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
+                    for &rho in &rhos {
+                        match find(summaries, n, rho, m)
+                            .and_then(|c| metric.value(c))
+                            .filter(|v| v.is_finite())
+                        {
+                            Some(v) => {
+                                let v = if metric == Metric::Success {
+                                    100.0 * v
+                                } else {
+                                    v
+                                };
+                                segments
+                                    .last_mut()
+                                    .expect("never empty")
+                                    .push((rho * 1e4, v));
+                            }
+                            None => segments.push(Vec::new()),
+                        }
+                    }
+                    for seg in segments.iter().filter(|s| !s.is_empty()) {
+                        chart
+                            .draw_series(LineSeries::new(seg.clone(), color.stroke_width(2)))
+                            .map_err(pe)?;
+                        chart
+                            .draw_series(seg.iter().map(|&p| Circle::new(p, 3, color.filled())))
+                            .map_err(pe)?;
+                    }
+                }
+            }
+        }
+        // A shared legend below the panels.
+        let (lw, _) = legend_area.dim_in_pixel();
+        let slot = (lw / methods.len() as u32) as i32;
+        for (i, m) in methods.iter().enumerate() {
+            let cx = slot * i as i32 + 20;
+            let color = method_color(m);
+            legend_area
+                .draw(&PathElement::new(
+                    vec![(cx, 16), (cx + 26, 16)],
+                    color.stroke_width(3),
+                ))
+                .map_err(pe)?;
+            legend_area
+                .draw(&Text::new(
+                    method_label(m),
+                    (cx + 32, 16),
+                    (FONT, 13)
+                        .into_font()
+                        .color(&BLACK)
+                        .pos(Pos::new(HPos::Left, VPos::Center)),
+                ))
+                .map_err(pe)?;
+        }
+        root.present().map_err(pe)?;
+    }
+    Ok(svg)
+}
+
+/// The bounds of a field figure: a square around `points` with a margin.
+fn square_bounds<'a>(points: impl IntoIterator<Item = &'a DVec2>) -> (f64, f64, f64, f64) {
+    let (mut lo, mut hi) = (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY));
+    for p in points {
+        lo = lo.min(*p);
+        hi = hi.max(*p);
+    }
+    let c = (lo + hi) / 2.0;
+    let half = ((hi - lo).max_element() / 2.0).max(1.0) * 1.08 + 10.0;
+    (c.x - half, c.x + half, c.y - half, c.y + half)
+}
+
+/// What a field panel shows.
+struct Field<'a> {
+    title: String,
+    sheep: &'a [DVec2],
+    /// Hollow sheep markers (e.g. the initial positions under the final ones).
+    ghost_sheep: &'a [DVec2],
+    dog: DVec2,
+    start: DVec2,
+    goal: DVec2,
+    goal_radius: f64,
+    /// The dashed planned route: start, the sheep in order, the goal.
+    route: Option<Vec<DVec2>>,
+    /// The dog's solid trajectory.
+    trail: Option<&'a [DVec2]>,
+    bounds: (f64, f64, f64, f64),
+}
+
+fn draw_field(area: &Area<'_>, f: &Field<'_>) -> Result<()> {
+    let (x0, x1, y0, y1) = f.bounds;
+    let mut chart = ChartBuilder::on(area)
+        .caption(&f.title, (FONT, 14))
+        .margin(8)
+        .x_label_area_size(26)
+        .y_label_area_size(40)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(pe)?;
+    chart
+        .configure_mesh()
+        .x_labels(5)
+        .y_labels(5)
+        .x_label_formatter(&|v| format!("{v:.0}"))
+        .y_label_formatter(&|v| format!("{v:.0}"))
+        .max_light_lines(1)
+        .light_line_style(RGBColor(240, 240, 240))
+        .draw()
+        .map_err(pe)?;
+    let disk: Vec<(f64, f64)> = (0..=96)
+        .map(|k| {
+            let a = std::f64::consts::TAU * f64::from(k) / 96.0;
+            (
+                f.goal.x + f.goal_radius * a.cos(),
+                f.goal.y + f.goal_radius * a.sin(),
+            )
+        })
+        .collect();
+    chart
+        .draw_series(std::iter::once(Polygon::new(
+            disk.clone(),
+            GOAL.mix(0.15).filled(),
+        )))
+        .map_err(pe)?;
+    chart
+        .draw_series(std::iter::once(PathElement::new(
+            disk,
+            GOAL.stroke_width(1),
+        )))
+        .map_err(pe)?;
+    if let Some(route) = &f.route {
+        let pts: Vec<(f64, f64)> = route.iter().map(|p| (p.x, p.y)).collect();
+        chart
+            .draw_series(DashedLineSeries::new(pts, 6, 4, ROUTE.stroke_width(1)))
+            .map_err(pe)?;
+    }
+    if let Some(trail) = f.trail {
+        // Drop consecutive points closer than 0.25 units: invisible, and they only bloat the file.
+        let mut pts: Vec<(f64, f64)> = Vec::with_capacity(trail.len());
+        let mut last: Option<DVec2> = None;
+        for (k, p) in trail.iter().enumerate() {
+            if k + 1 == trail.len() || last.map_or(true, |q| q.distance_squared(*p) >= 0.0625) {
+                pts.push((p.x, p.y));
+                last = Some(*p);
+            }
+        }
+        chart
+            .draw_series(LineSeries::new(pts, DOG.mix(0.8).stroke_width(1)))
+            .map_err(pe)?;
+    }
+    chart
+        .draw_series(
+            f.ghost_sheep
+                .iter()
+                .map(|p| Circle::new((p.x, p.y), 3, SHEEP.mix(0.6).stroke_width(1))),
+        )
+        .map_err(pe)?;
+    chart
+        .draw_series(
+            f.sheep
+                .iter()
+                .map(|p| Circle::new((p.x, p.y), 3, SHEEP.filled())),
+        )
+        .map_err(pe)?;
+    chart
+        .draw_series(std::iter::once(Circle::new(
+            (f.dog.x, f.dog.y),
+            5,
+            DOG.filled(),
+        )))
+        .map_err(pe)?;
+    let label = |s: &str, p: DVec2| {
+        Text::new(
+            s.to_string(),
+            (p.x, p.y),
+            (FONT, 15)
+                .into_font()
+                .color(&BLACK)
+                .pos(Pos::new(HPos::Left, VPos::Bottom)),
+        )
+    };
+    chart
+        .draw_series([label("S", f.start), label("G", f.goal)])
+        .map_err(pe)?;
+    Ok(())
+}
+
+fn route_points(case: &SingleCase, order: &[usize]) -> Vec<DVec2> {
+    let mut pts = Vec::with_capacity(order.len() + 2);
+    pts.push(case.params.dog_start);
+    pts.extend(order.iter().map(|&i| case.settled[i]));
+    pts.push(case.params.goal);
+    pts
+}
+
+fn case_bounds(case: &SingleCase) -> (f64, f64, f64, f64) {
+    let fixed = [case.params.dog_start, case.params.goal];
+    square_bounds(case.raw.iter().chain(&case.settled).chain(&fixed))
+}
+
+/// Figures 3–5 for one operator: the random placement, the settled flock, then the planned route at each
+/// recorded snapshot (i = iterations run, W = its cost), the last being the final route.
+///
+/// # Errors
+/// [`ExperimentError::Plot`] if drawing fails; [`ExperimentError::Input`] for an operator index out of range.
+pub fn route_figure(case: &SingleCase, operator_index: usize) -> Result<String> {
+    let op = case.operators.get(operator_index).ok_or_else(|| {
+        ExperimentError::Input(format!("no operator {operator_index} in the single case"))
+    })?;
+    let panels = 2 + op.snapshots.len();
+    let cols = 3;
+    let rows = panels.div_ceil(cols);
+    let side = 380u32;
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (side * cols as u32, side * rows as u32 + 50))
+            .into_drawing_area();
+        root.fill(&WHITE).map_err(pe)?;
+        let title = format!(
+            "Route design with {} (N = {}, ρ = {}, seed {}): sheep (red), dog (blue), S start, G goal, dashed route",
+            op.name,
+            case.params.n,
+            case.params.density,
+            case.seed
+        );
+        let (top, rest) = root.split_vertically(50);
+        top.draw(&Text::new(
+            title,
+            ((side * cols as u32 / 2) as i32, 25),
+            centered(15, BLACK),
+        ))
+        .map_err(pe)?;
+        let areas = rest.split_evenly((rows, cols));
+        let bounds = case_bounds(case);
+        let mut fields = vec![
+            Field {
+                title: "random placement".into(),
+                sheep: &case.raw,
+                ghost_sheep: &[],
+                dog: case.params.dog_start,
+                start: case.params.dog_start,
+                goal: case.params.goal,
+                goal_radius: case.params.goal_radius,
+                route: None,
+                trail: None,
+                bounds,
+            },
+            Field {
+                title: format!("after {} settling steps", case.params.settling_steps),
+                sheep: &case.settled,
+                ghost_sheep: &[],
+                dog: case.params.dog_start,
+                start: case.params.dog_start,
+                goal: case.params.goal,
+                goal_radius: case.params.goal_radius,
+                route: None,
+                trail: None,
+                bounds,
+            },
+        ];
+        for s in &op.snapshots {
+            fields.push(Field {
+                title: format!("i = {}, W = {:.4}", s.iteration, s.cost),
+                sheep: &case.settled,
+                ghost_sheep: &[],
+                dog: case.params.dog_start,
+                start: case.params.dog_start,
+                goal: case.params.goal,
+                goal_radius: case.params.goal_radius,
+                route: Some(route_points(case, &s.order)),
+                trail: None,
+                bounds,
+            });
+        }
+        for (f, area) in fields.iter().zip(&areas) {
+            draw_field(area, f)?;
+        }
+        root.present().map_err(pe)?;
+    }
+    Ok(svg)
+}
+
+/// Figure 6: W(π) against the iteration for every operator of the single case, log-scaled iteration axis
+/// (iteration 0, the random initial route, is drawn at 1).
+///
+/// # Errors
+/// [`ExperimentError::Plot`] if drawing fails.
+pub fn convergence_figure(case: &SingleCase) -> Result<String> {
+    let iters = case
+        .operators
+        .iter()
+        .map(|o| o.trace.len())
+        .max()
+        .unwrap_or(1)
+        .max(2) as f64;
+    let wmax = case
+        .operators
+        .iter()
+        .flat_map(|o| o.trace.iter().copied())
+        .fold(0.0, f64::max)
+        * 1.05
+        + 1.0;
+    let wmin = case
+        .operators
+        .iter()
+        .flat_map(|o| o.trace.iter().copied())
+        .fold(f64::INFINITY, f64::min);
+    let wmin = (wmin * 0.9).max(0.0);
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (760, 480)).into_drawing_area();
+        root.fill(&WHITE).map_err(pe)?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(
+                format!(
+                    "Guidance cost W(π) during RLS (N = {}, ρ = {}, seed {})",
+                    case.params.n, case.params.density, case.seed
+                ),
+                (FONT, 16),
+            )
+            .margin(14)
+            .x_label_area_size(40)
+            .y_label_area_size(60)
+            .build_cartesian_2d((1.0..iters).log_scale(), wmin..wmax)
+            .map_err(pe)?;
+        chart
+            .configure_mesh()
+            .x_desc("iteration (log scale)")
+            .y_desc("W(π)")
+            .x_label_formatter(&|v| format!("{v:.0}"))
+            .y_label_formatter(&|v| format!("{v:.0}"))
+            .max_light_lines(1)
+            .light_line_style(RGBColor(240, 240, 240))
+            .draw()
+            .map_err(pe)?;
+        for op in &case.operators {
+            // A step function through the changes only (the trace is piecewise constant).
+            let mut pts: Vec<(f64, f64)> = Vec::new();
+            let mut prev = f64::NAN;
+            for (t, &w) in op.trace.iter().enumerate() {
+                let x = (t as f64).max(1.0);
+                if w != prev {
+                    if !prev.is_nan() {
+                        pts.push((x, prev));
+                    }
+                    pts.push((x, w));
+                    prev = w;
+                }
+            }
+            pts.push((iters, prev));
+            let color = method_color(&op.name);
+            let label = format!(
+                "{} (final W = {:.4})",
+                op.name,
+                op.trace.last().copied().unwrap_or(f64::NAN)
+            );
+            chart
+                .draw_series(LineSeries::new(pts, color.stroke_width(2)))
+                .map_err(pe)?
+                .label(label)
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(3))
+                });
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.9))
+            .border_style(RGBColor(180, 180, 180))
+            .label_font((FONT, 13))
+            .draw()
+            .map_err(pe)?;
+        root.present().map_err(pe)?;
+    }
+    Ok(svg)
+}
+
+/// Figure 11 for one method of the single case: the dog's trajectory (solid), the planned route (dashed,
+/// proposed only), the sheep at k = 0 (hollow) and at the end (filled), the goal disk, S and G.
+///
+/// # Errors
+/// [`ExperimentError::Plot`] if drawing fails; [`ExperimentError::Input`] for a method index out of range.
+pub fn trajectory_figure(case: &SingleCase, method_index: usize) -> Result<String> {
+    let run = case.runs.get(method_index).ok_or_else(|| {
+        ExperimentError::Input(format!("no method {method_index} in the single case"))
+    })?;
+    let fixed = [case.params.dog_start, case.params.goal];
+    let bounds = square_bounds(
+        case.settled
+            .iter()
+            .chain(&run.final_sheep)
+            .chain(&fixed)
+            .chain(&run.dog_trail),
+    );
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (620, 660)).into_drawing_area();
+        root.fill(&WHITE).map_err(pe)?;
+        let (top, rest) = root.split_vertically(44);
+        let status = if run.summary.success {
+            format!("success at k = {}", run.summary.steps)
+        } else {
+            format!("censored at T = {}", run.summary.steps)
+        };
+        top.draw(&Text::new(
+            format!(
+                "{}: {status}, J = {:.1}",
+                method_label(&run.method),
+                run.summary.distance
+            ),
+            (310, 24),
+            centered(15, BLACK),
+        ))
+        .map_err(pe)?;
+        let f = Field {
+            title: "dog trajectory (solid), planned route (dashed), sheep at k = 0 (hollow) and at the end".into(),
+            sheep: &run.final_sheep,
+            ghost_sheep: &case.settled,
+            dog: run.dog_trail.last().copied().unwrap_or(case.params.dog_start),
+            start: case.params.dog_start,
+            goal: case.params.goal,
+            goal_radius: case.params.goal_radius,
+            route: run.plan.as_ref().map(|p| route_points(case, &p.order)),
+            trail: Some(&run.dog_trail),
+            bounds,
+        };
+        draw_field(&rest, &f)?;
+        root.present().map_err(pe)?;
+    }
+    Ok(svg)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn colormap_endpoints_and_contrast() {
+        assert_eq!(colormap(0.0), RGBColor(68, 1, 84));
+        assert_eq!(colormap(1.0), RGBColor(253, 231, 37));
+        assert_eq!(colormap(f64::NAN), colormap(0.0));
+        assert_eq!(text_color_on(colormap(0.0)), WHITE);
+        assert_eq!(text_color_on(colormap(1.0)), BLACK);
+        assert_eq!(rho_label(0.0006), "6");
+        assert_eq!(rho_label(0.0012), "12");
+    }
+}

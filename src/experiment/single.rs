@@ -1,0 +1,279 @@
+//! The single case of section 4.2 (N = 20, ρ = 0.0012, one seed): the placement, the settled flock, the route
+//! of each RLS operator with snapshots and its W-per-iteration trace, and the guided runs of every method.
+
+use std::fmt::Write as _;
+
+use glam::DVec2;
+
+use super::Result;
+use crate::guidance::{Method, ProposedOptions};
+use crate::params::Params;
+use crate::rng::{self, Stream};
+use crate::route::{Operator, Plan, RouteProblem, RouteSearch, Solver};
+use crate::sim::placement::{place, scatter};
+use crate::sim::{RunSummary, World};
+
+/// The paper's reported values for its own single case (section 4.2), for comparison.
+pub mod paper {
+    /// W(π_ini).
+    pub const INITIAL_COST: f64 = 1619.3436;
+    /// W(π_opt) and k_end per operator: Reverse, Exchange, Jump.
+    pub const OPERATORS: [(&str, f64, u32); 3] = [
+        ("reverse", 459.1970, 275),
+        ("exchange", 739.3775, 4686),
+        ("jump", 532.2572, 353),
+    ];
+    /// k_end of FAT.
+    pub const FAT_K_END: u32 = 479;
+}
+
+/// The route at one point of the search.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RouteSnapshot {
+    /// Iterations run.
+    pub iteration: u64,
+    /// The order (0-based sheep indices).
+    pub order: Vec<usize>,
+    /// W of the order.
+    pub cost: f64,
+}
+
+/// One RLS operator on the single case.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OperatorCase {
+    /// The operator's name.
+    pub name: String,
+    /// The route at the snapshot iterations (the last is the final route).
+    pub snapshots: Vec<RouteSnapshot>,
+    /// W after every iteration, starting with W(π_ini).
+    pub trace: Vec<f64>,
+}
+
+impl OperatorCase {
+    /// The final route.
+    pub fn last(&self) -> &RouteSnapshot {
+        self.snapshots.last().expect("at least one snapshot")
+    }
+
+    /// The last iteration at which W decreased (0 if it never did).
+    pub fn last_improvement(&self) -> usize {
+        self.trace
+            .windows(2)
+            .rposition(|w| w[1] < w[0])
+            .map_or(0, |i| i + 1)
+    }
+
+    /// The first iteration at which W is within `fraction` (e.g. 0.01) of its final value.
+    pub fn within_of_final(&self, fraction: f64) -> usize {
+        let last = self.trace.last().copied().unwrap_or(f64::NAN);
+        self.trace
+            .iter()
+            .position(|&w| w <= last * (1.0 + fraction))
+            .unwrap_or(0)
+    }
+}
+
+/// One guided run of the single case.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MethodCase {
+    /// The method's name (`fat`, `reverse`, …).
+    pub method: String,
+    /// Success, k_end and J.
+    pub summary: RunSummary,
+    /// The dog's positions x_d[0..=k_end].
+    pub dog_trail: Vec<DVec2>,
+    /// The sheep at the end of the run.
+    pub final_sheep: Vec<DVec2>,
+    /// The planned route (proposed only).
+    pub plan: Option<Plan>,
+}
+
+/// The single-case data.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SingleCase {
+    /// The parameters.
+    pub params: Params,
+    /// The seed (placement and route search).
+    pub seed: u64,
+    /// The random placement before settling.
+    pub raw: Vec<DVec2>,
+    /// The settled flock (k = 0).
+    pub settled: Vec<DVec2>,
+    /// The random initial order π_ini (shared by every operator).
+    pub initial_order: Vec<usize>,
+    /// W(π_ini).
+    pub initial_cost: f64,
+    /// Reverse, Exchange and Jump.
+    pub operators: Vec<OperatorCase>,
+    /// The guided runs: Reverse, Exchange, Jump, FAT (Figures 7–11).
+    pub runs: Vec<MethodCase>,
+}
+
+impl SingleCase {
+    /// Computes the single case for (`params`, `seed`) with `iterations` RLS iterations, snapshots of the route
+    /// after 0, 100 and 1 000 iterations (those below `iterations`) and at the end.
+    ///
+    /// # Errors
+    /// [`super::ExperimentError::Model`] if the parameters are invalid.
+    pub fn compute(
+        params: Params,
+        seed: u64,
+        iterations: u32,
+        options: ProposedOptions,
+    ) -> Result<Self> {
+        let flock = place(&params, seed)?;
+        let raw = scatter(&params, &mut rng::stream(seed, Stream::Placement));
+        let problem = RouteProblem::new(params.dog_start, &flock.positions, params.goal)?;
+        let order = [Operator::Reverse, Operator::Exchange, Operator::Jump];
+        let mut operators = Vec::new();
+        let (mut initial_order, mut initial_cost) = (Vec::new(), f64::NAN);
+        for op in order {
+            let mut search = RouteSearch::new(
+                problem.clone(),
+                Solver::Rls {
+                    operator: op,
+                    iterations,
+                },
+                seed,
+            )?;
+            search.record_trace(true);
+            initial_order = search.initial_order().to_vec();
+            initial_cost = search.initial_cost();
+            let mut snapshots = Vec::new();
+            let mut marks: Vec<u64> = [0u64, 100, 1000]
+                .into_iter()
+                .filter(|&m| m < u64::from(iterations))
+                .collect();
+            marks.push(u64::from(iterations));
+            let mut done = 0;
+            for m in marks {
+                search.step(m - done);
+                done = m;
+                let order = search.order().to_vec();
+                let cost = problem.cost(&order);
+                snapshots.push(RouteSnapshot {
+                    iteration: m,
+                    order,
+                    cost,
+                });
+            }
+            operators.push(OperatorCase {
+                name: op.name().to_string(),
+                snapshots,
+                trace: search.trace().to_vec(),
+            });
+        }
+        let mut runs = Vec::new();
+        let methods = order
+            .iter()
+            .map(|&op| Method::Proposed {
+                solver: Solver::Rls {
+                    operator: op,
+                    iterations,
+                },
+                options,
+            })
+            .chain(std::iter::once(Method::Fat));
+        for m in methods {
+            let mut world = World::new(params.clone(), &m, seed)?;
+            let summary = world.run();
+            runs.push(MethodCase {
+                method: m.solver().map_or("fat", |s| s.name()).to_string(),
+                summary,
+                dog_trail: world.dog_trail().to_vec(),
+                final_sheep: world.sheep().to_vec(),
+                plan: world.plan().cloned(),
+            });
+        }
+        Ok(Self {
+            params,
+            seed,
+            raw,
+            settled: flock.positions,
+            initial_order,
+            initial_cost,
+            operators,
+            runs,
+        })
+    }
+
+    /// The single case's numbers as Markdown, beside the paper's (whose flock is not reproducible: only the
+    /// orderings and orders of magnitude compare).
+    pub fn to_markdown(&self) -> String {
+        let one_based = |o: &[usize]| {
+            o.iter()
+                .map(|i| (i + 1).to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        let mut s = String::new();
+        let _ = writeln!(
+            s,
+            "# Single case (section 4.2): N = {}, ρ = {}, R_init = {:.2}, seed {}, model {}\n",
+            self.params.n,
+            self.params.density,
+            self.params.initial_radius(),
+            self.seed,
+            self.params.model.as_preset().map_or("custom", |p| p.name())
+        );
+        let _ = writeln!(
+            s,
+            "Orders are 1-based sheep indices, as in the paper. The paper's flock is its own random draw, so its \
+             numbers are not expected to recur; compare the orderings (which operator plans the cheapest route, \
+             which run is shortest) and the convergence.\n"
+        );
+        let _ = writeln!(s, "π_ini = [{}]\n", one_based(&self.initial_order));
+        let _ = writeln!(
+            s,
+            "W(π_ini) = {:.4} (paper: {:.4})\n",
+            self.initial_cost,
+            paper::INITIAL_COST
+        );
+        let _ = writeln!(
+            s,
+            "| operator | W(π_opt) | paper W | last improvement at i | within 1 % of final at i | success | k_end | \
+             paper k_end | J |"
+        );
+        let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|");
+        for op in &self.operators {
+            let run = self.runs.iter().find(|r| r.method == op.name);
+            let (pw, pk) = paper::OPERATORS
+                .iter()
+                .find(|(n, _, _)| *n == op.name)
+                .map_or((f64::NAN, 0), |&(_, w, k)| (w, k));
+            let _ = writeln!(
+                s,
+                "| {} | {:.4} | {:.4} | {} | {} | {} | {} | {} | {:.1} |",
+                op.name,
+                op.last().cost,
+                pw,
+                op.last_improvement(),
+                op.within_of_final(0.01),
+                run.map_or("—".into(), |r| r.summary.success.to_string()),
+                run.map_or("—".into(), |r| r.summary.steps.to_string()),
+                pk,
+                run.map_or(f64::NAN, |r| r.summary.distance)
+            );
+        }
+        if let Some(fat) = self.runs.iter().find(|r| r.method == "fat") {
+            let _ = writeln!(
+                s,
+                "| FAT | — | — | — | — | {} | {} | {} | {:.1} |",
+                fat.summary.success,
+                fat.summary.steps,
+                paper::FAT_K_END,
+                fat.summary.distance
+            );
+        }
+        s.push('\n');
+        for op in &self.operators {
+            let _ = writeln!(
+                s,
+                "π_opt ({}) = [{}]\n",
+                op.name,
+                one_based(&op.last().order)
+            );
+        }
+        s
+    }
+}

@@ -1,0 +1,434 @@
+#![cfg(not(target_arch = "wasm32"))]
+//! Tests of the batch experiment (section 4): seeds, shards, resume, the CSV round trip, the summary
+//! statistics on a hand-made file, the claims, the single case and the figures.
+
+use std::ops::ControlFlow;
+use std::path::PathBuf;
+
+use sheepdog::experiment::grid::{Config, Shard, Sweep, SweepMethod};
+use sheepdog::experiment::plot::{self, Metric};
+use sheepdog::experiment::record::{self, RunRow};
+use sheepdog::experiment::summary::{self, dedupe};
+use sheepdog::experiment::{pending_jobs, run_job, run_sweep, trial_seed, Event, SingleCase};
+use sheepdog::guidance::ProposedOptions;
+use sheepdog::params::{ModelPreset, Params};
+use sheepdog::rng::derive_seed;
+use sheepdog::sim::placement::place;
+
+/// A small, fast sweep: 2 × 2 cells, FAT and two operators, 3 trials, T = 400, 300 RLS iterations.
+fn small_sweep() -> Sweep {
+    let config = Config {
+        max_steps: 400,
+        iterations: 300,
+        base_seed: 42,
+        ..Config::default()
+    };
+    let methods = ["fat", "reverse", "jump"]
+        .iter()
+        .map(|m| SweepMethod::parse(m, 300).unwrap())
+        .collect();
+    Sweep::new(config, vec![10, 20], vec![0.0012, 0.0014], methods, 3).unwrap()
+}
+
+fn run_to_bytes(sweep: &Sweep, shard: Shard) -> Vec<u8> {
+    let mut out = record::header_line().into_bytes();
+    let jobs = pending_jobs(sweep, shard, &Default::default());
+    run_sweep(sweep, &jobs, &mut out, |_| ControlFlow::Continue(())).unwrap();
+    out
+}
+
+fn temp_path(name: &str) -> PathBuf {
+    let dir =
+        std::env::temp_dir().join(format!("sheepdog-experiment-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join("runs.csv")
+}
+
+#[test]
+fn trial_seeds_are_pinned() {
+    // Pinned: changing the derivation would silently change every published figure.
+    assert_eq!(trial_seed(1, 10, 0.001, 0), 17_254_604_585_290_757_808);
+    assert_eq!(trial_seed(1, 20, 0.0012, 0), 3_460_180_549_545_241_030);
+    assert_eq!(trial_seed(7, 50, 0.0006, 99), 6_624_108_212_397_614_535);
+    assert_eq!(
+        trial_seed(1, 20, 0.0012, 0),
+        derive_seed(1, &[20, 0.0012f64.to_bits(), 0])
+    );
+    assert_ne!(trial_seed(1, 20, 0.0012, 0), trial_seed(1, 20, 0.0012, 1));
+    assert_ne!(trial_seed(1, 20, 0.0012, 0), trial_seed(1, 20, 0.0014, 0));
+    assert_ne!(trial_seed(1, 20, 0.0012, 0), trial_seed(2, 20, 0.0012, 0));
+}
+
+#[test]
+fn every_method_of_a_trial_shares_the_seed_and_the_flock() {
+    let s = small_sweep();
+    let jobs = s.jobs(Shard::WHOLE);
+    assert_eq!(jobs.len(), 4 * 3 * 3);
+    for chunk in jobs.chunks(3) {
+        assert!(chunk
+            .iter()
+            .all(|j| j.seed == chunk[0].seed && j.trial == chunk[0].trial));
+        assert_eq!(
+            chunk[0].seed,
+            trial_seed(42, chunk[0].cell.n, chunk[0].cell.rho, chunk[0].trial)
+        );
+    }
+    // The flock depends on the seed alone: the placement the world starts from is the same for every method.
+    let j = jobs[0];
+    let p = s.config().params(j.cell.n, j.cell.rho);
+    assert_eq!(place(&p, j.seed).unwrap(), place(&p, j.seed).unwrap());
+    let rows: Vec<RunRow> = jobs[..3]
+        .iter()
+        .map(|j| run_job(s.config(), j).unwrap())
+        .collect();
+    assert!(rows[0].route_cost.is_none());
+    // Every RLS operator starts from the same random initial route.
+    assert_eq!(rows[1].initial_route_cost, rows[2].initial_route_cost);
+    assert_eq!(
+        run_job(s.config(), &jobs[1]).unwrap(),
+        rows[1],
+        "a run is a pure function of its job"
+    );
+}
+
+#[test]
+fn shards_partition_the_sweep_and_concatenate_to_the_whole() {
+    let s = small_sweep();
+    let whole = run_to_bytes(&s, Shard::WHOLE);
+    let mut expected = record::read_rows_from(whole.as_slice(), "whole").unwrap();
+    assert_eq!(expected.len(), 36);
+    // Three shards, each in its own file (with its own header), concatenated as `cat` would.
+    let mut cat = Vec::new();
+    let mut sizes = Vec::new();
+    for i in 1..=3 {
+        let shard = Shard { index: i, count: 3 };
+        let bytes = run_to_bytes(&s, shard);
+        sizes.push(
+            record::read_rows_from(bytes.as_slice(), "shard")
+                .unwrap()
+                .len(),
+        );
+        cat.extend(bytes);
+    }
+    assert_eq!(
+        sizes.iter().sum::<usize>(),
+        36,
+        "the shards are disjoint and cover the sweep"
+    );
+    let mut got = record::read_rows_from(cat.as_slice(), "cat").unwrap();
+    record::sort_canonical(&mut got);
+    record::sort_canonical(&mut expected);
+    assert_eq!(got, expected, "the same rows, bit for bit");
+    assert_eq!(
+        record::to_csv_string(&got),
+        record::to_csv_string(&expected)
+    );
+    // A shard holds whole trials (all methods of a seed together).
+    let one = s.jobs(Shard { index: 2, count: 3 });
+    assert!(one.iter().all(|j| j.seed % 3 == 1));
+    assert_eq!(one.len() % 3, 0);
+}
+
+#[test]
+fn the_whole_run_is_deterministic_and_in_grid_order() {
+    let s = small_sweep();
+    let a = run_to_bytes(&s, Shard::WHOLE);
+    assert_eq!(
+        a,
+        run_to_bytes(&s, Shard::WHOLE),
+        "byte-identical across runs, whatever the scheduling"
+    );
+    let rows = record::read_rows_from(a.as_slice(), "a").unwrap();
+    let mut sorted = rows.clone();
+    record::sort_canonical(&mut sorted);
+    assert_eq!(
+        rows, sorted,
+        "an uninterrupted run is already in canonical order"
+    );
+}
+
+#[test]
+fn an_interrupted_sweep_resumed_equals_an_uninterrupted_one() {
+    let s = small_sweep();
+    let uninterrupted = run_to_bytes(&s, Shard::WHOLE);
+
+    // Interrupt after the first written cell (as a kill between two flushes would).
+    let path = temp_path("resume");
+    let _ = std::fs::remove_file(&path);
+    {
+        let mut f = record::open_append(&path).unwrap();
+        let jobs = pending_jobs(&s, Shard::WHOLE, &Default::default());
+        let stats = run_sweep(&s, &jobs, &mut f, |e| match e {
+            Event::CellWritten { .. } => ControlFlow::Break(()),
+            Event::Run(_) => ControlFlow::Continue(()),
+        })
+        .unwrap();
+        assert!(stats.stopped);
+        assert!(
+            stats.cells_written >= 1 && stats.cells_written < 4,
+            "{stats:?}"
+        );
+    }
+    let partial = std::fs::read(&path).unwrap();
+    assert!(partial.len() < uninterrupted.len());
+    assert_eq!(
+        partial[..],
+        uninterrupted[..partial.len()],
+        "what was written is a prefix of the whole"
+    );
+
+    // A kill in the middle of a write leaves a partial line: the resume removes it.
+    {
+        use std::io::Write;
+        let mut f = std::fs::OpenOptions::new()
+            .append(true)
+            .open(&path)
+            .unwrap();
+        f.write_all(b"paper,all-joined,gathered,400,300,42,20,0.00")
+            .unwrap();
+    }
+    let resume = |path: &PathBuf| {
+        record::repair_tail(path).unwrap();
+        let done = record::keys(&record::read_rows(path).unwrap());
+        let jobs = pending_jobs(&s, Shard::WHOLE, &done);
+        let mut f = record::open_append(path).unwrap();
+        run_sweep(&s, &jobs, &mut f, |_| ControlFlow::Continue(())).unwrap()
+    };
+    let stats = resume(&path);
+    assert!(stats.rows_written > 0 && !stats.stopped);
+    assert_eq!(
+        std::fs::read(&path).unwrap(),
+        uninterrupted,
+        "byte-identical to the uninterrupted run"
+    );
+
+    // Resuming a complete file runs nothing and changes nothing.
+    let stats = resume(&path);
+    assert_eq!(stats.rows_written, 0);
+    assert_eq!(std::fs::read(&path).unwrap(), uninterrupted);
+    let _ = std::fs::remove_dir_all(path.parent().unwrap());
+}
+
+#[test]
+fn resume_skips_only_exact_key_matches() {
+    let s = small_sweep();
+    let rows = record::read_rows_from(run_to_bytes(&s, Shard::WHOLE).as_slice(), "a").unwrap();
+    let done = record::keys(&rows);
+    assert!(pending_jobs(&s, Shard::WHOLE, &done).is_empty());
+    // Another model reading, switch rule, T or base seed: nothing is done yet.
+    let other = |c: Config| {
+        let s2 = Sweep::new(
+            c,
+            s.ns().to_vec(),
+            s.rhos().to_vec(),
+            s.methods().to_vec(),
+            s.trials(),
+        )
+        .unwrap();
+        pending_jobs(&s2, Shard::WHOLE, &done).len()
+    };
+    let c = *s.config();
+    assert_eq!(
+        other(Config {
+            model: ModelPreset::Raw,
+            ..c
+        }),
+        36
+    );
+    assert_eq!(
+        other(Config {
+            max_steps: 401,
+            ..c
+        }),
+        36
+    );
+    assert_eq!(other(Config { base_seed: 43, ..c }), 36);
+    let pseudo = ProposedOptions {
+        switch: sheepdog::guidance::SwitchRule::Pseudocode,
+        ..c.options
+    };
+    assert_eq!(
+        other(Config {
+            options: pseudo,
+            ..c
+        }),
+        36
+    );
+    // More trials: only the new ones run.
+    let more = Sweep::new(
+        c,
+        s.ns().to_vec(),
+        s.rhos().to_vec(),
+        s.methods().to_vec(),
+        4,
+    )
+    .unwrap();
+    assert_eq!(pending_jobs(&more, Shard::WHOLE, &done).len(), 4 * 3);
+}
+
+/// A hand-made runs file: one cell (N = 10, ρ = 0.001), FAT 3 runs (one censored), Reverse 2 runs; and one
+/// cell (N = 20, ρ = 0.001) with FAT 1 run and Reverse 1 run.
+const HAND_MADE: &str = "\
+model,switch,nearest,max_steps,iterations,base_seed,n,rho,method,trial,seed,success,k_end,distance,route_cost,initial_route_cost
+paper,all-joined,gathered,10000,10000,1,10,0.001,fat,0,11,true,300,100,,
+paper,all-joined,gathered,10000,10000,1,10,0.001,fat,1,12,true,500,200,,
+paper,all-joined,gathered,10000,10000,1,10,0.001,fat,2,13,false,10000,5000,,
+paper,all-joined,gathered,10000,10000,1,10,0.001,reverse,0,11,true,100,50,40,90
+paper,all-joined,gathered,10000,10000,1,10,0.001,reverse,1,12,true,200,70,60,110
+paper,all-joined,gathered,10000,10000,1,20,0.001,reverse,0,21,true,400,300,100,200
+paper,all-joined,gathered,10000,10000,1,20,0.001,fat,0,21,true,800,1000,,
+";
+
+#[test]
+fn summary_statistics_on_a_hand_made_csv() {
+    let rows = record::read_rows_from(HAND_MADE.as_bytes(), "hand").unwrap();
+    let s = summary::summarize(&rows);
+    assert_eq!(s.len(), 4);
+    let names: Vec<(usize, &str)> = s.iter().map(|c| (c.n, c.method.as_str())).collect();
+    assert_eq!(
+        names,
+        vec![(10, "fat"), (10, "reverse"), (20, "fat"), (20, "reverse")],
+        "canonical order"
+    );
+    let fat = &s[0];
+    assert_eq!((fat.runs, fat.successes), (3, 2));
+    assert!((fat.success_rate - 2.0 / 3.0).abs() < 1e-15);
+    assert_eq!(fat.mean_distance, Some(150.0));
+    let sd = fat.sd_distance.unwrap();
+    assert!(
+        (sd - 5000f64.sqrt()).abs() < 1e-12,
+        "sample sd of 100, 200: {sd}"
+    );
+    assert_eq!(fat.mean_k_end, Some(400.0), "over the successful runs only");
+    assert!((fat.mean_distance_all - 5300.0 / 3.0).abs() < 1e-9);
+    assert_eq!(fat.mean_route_cost, None);
+    let rev = &s[1];
+    assert_eq!((rev.runs, rev.successes, rev.success_rate), (2, 2, 1.0));
+    assert_eq!(rev.mean_distance, Some(60.0));
+    assert_eq!(rev.mean_route_cost, Some(50.0));
+    assert_eq!(rev.mean_initial_route_cost, Some(100.0));
+    assert_eq!(s[2].sd_distance, None, "one run has no sample sd");
+
+    let csv = summary::summary_csv(&s);
+    let mut lines = csv.lines();
+    assert_eq!(lines.next().unwrap(), summary::SUMMARY_HEADER.join(","));
+    assert!(lines.next().unwrap().starts_with(
+        "paper,all-joined,gathered,10000,10000,1,10,0.001,56.418958354775626,fat,3,2,"
+    ));
+
+    let c = summary::claims(&rows).unwrap();
+    assert_eq!(c.ns, vec![10, 20]);
+    let r = &c.ratios[0];
+    assert_eq!(r.method, "reverse");
+    assert_eq!(r.success_means, vec![Some(60.0 / 150.0), Some(0.3)]);
+    // Paired: trials 0 and 1 both succeeded at N = 10 (50/100, 70/200); trial 0 at N = 20.
+    assert_eq!(r.paired[0], Some((0.5 + 0.35) / 2.0));
+    assert_eq!(r.paired[1], Some(0.3));
+    assert!(!c.success_near_100());
+    assert_eq!(c.equal_at_smallest_n("reverse"), Some(false));
+    assert_eq!((r.cells_compared, r.cells_below_fat), (1, 1));
+    assert_eq!(c.smaller_as_n_grows("reverse"), Some(true));
+    assert_eq!(c.strictly_falling("reverse"), Some(true));
+    assert_eq!(c.smaller_as_n_grows("fat"), None);
+    assert_eq!(c.reverse_best(), None, "one operator alone ranks nothing");
+    // Add a worse Jump at N = 10: Reverse is then the best operator.
+    let mut with_jump = rows.clone();
+    for r in rows.iter().filter(|r| r.method == "reverse") {
+        with_jump.push(RunRow {
+            method: "jump".into(),
+            distance: r.distance * 2.0,
+            ..r.clone()
+        });
+    }
+    let c2 = summary::claims(&with_jump).unwrap();
+    assert_eq!(c2.reverse_best(), Some(true));
+    assert_eq!(c2.ranking[0].method, "reverse");
+    assert_eq!(c2.ranking[1].cells_best_distance, 0);
+    let md = c.to_markdown();
+    assert!(
+        md.contains("| fat | 66.7 % | 83.3 % | 100.0 % | 1 of 2 |"),
+        "{md}"
+    );
+}
+
+#[test]
+fn duplicates_and_conflicts() {
+    let rows = record::read_rows_from(HAND_MADE.as_bytes(), "hand").unwrap();
+    let twice: Vec<RunRow> = rows.iter().chain(&rows).cloned().collect();
+    let (once, dropped) = dedupe(twice).unwrap();
+    assert_eq!((once.len(), dropped), (rows.len(), rows.len()));
+    let mut bad = rows.clone();
+    bad.push(RunRow {
+        distance: 101.0,
+        ..rows[0].clone()
+    });
+    assert!(dedupe(bad).is_err());
+    let mut mixed = rows.clone();
+    mixed.push(RunRow {
+        config: record::ConfigKey {
+            model: "raw".into(),
+            ..rows[0].config.clone()
+        },
+        ..rows[0].clone()
+    });
+    assert!(
+        summary::claims(&mixed).is_err(),
+        "the claims refuse to mix model readings"
+    );
+    assert_eq!(summary::configs(&mixed).len(), 2);
+}
+
+#[test]
+fn report_figures_are_svg() {
+    let rows = record::read_rows_from(HAND_MADE.as_bytes(), "hand").unwrap();
+    let s = summary::summarize(&rows);
+    for m in [Metric::Success, Metric::Distance] {
+        let svg = plot::heatmaps(&s, m, "test").unwrap();
+        assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+        assert!(svg.contains("proposed (Reverse)"));
+        let svg = plot::paper_panels(&s, m, "test").unwrap();
+        assert!(svg.contains("N = 20"));
+    }
+    assert!(plot::heatmaps(&[], Metric::Success, "").is_err());
+}
+
+#[test]
+fn single_case_is_consistent_with_the_runs() {
+    let params = Params {
+        max_steps: 600,
+        ..Params::with_flock(12, 0.0012)
+    };
+    let case = SingleCase::compute(params, 5, 2000, ProposedOptions::default()).unwrap();
+    assert_eq!(case.operators.len(), 3);
+    assert_eq!(case.runs.len(), 4);
+    for (op, run) in case.operators.iter().zip(&case.runs) {
+        assert_eq!(op.name, run.method);
+        assert_eq!(op.trace.len(), 2001);
+        assert_eq!(op.trace[0], case.initial_cost);
+        let iters: Vec<u64> = op.snapshots.iter().map(|s| s.iteration).collect();
+        assert_eq!(iters, vec![0, 100, 1000, 2000]);
+        assert_eq!(op.snapshots[0].order, case.initial_order);
+        // The stepped search ends where the world's own plan does.
+        assert_eq!(&op.last().order, &run.plan.as_ref().unwrap().order);
+        assert!(
+            op.trace.windows(2).all(|w| w[1] <= w[0]),
+            "RLS never accepts a worse route"
+        );
+        assert!(op.last_improvement() <= 2000 && op.within_of_final(0.01) <= op.last_improvement());
+    }
+    assert_eq!(case.runs[3].method, "fat");
+    for run in &case.runs {
+        assert_eq!(run.dog_trail.len(), run.summary.steps as usize + 1);
+    }
+    for i in 0..3 {
+        assert!(plot::route_figure(&case, i).unwrap().contains("i = 1000"));
+    }
+    assert!(plot::convergence_figure(&case).unwrap().contains("reverse"));
+    for i in 0..4 {
+        assert!(plot::trajectory_figure(&case, i)
+            .unwrap()
+            .starts_with("<svg"));
+    }
+    assert!(plot::route_figure(&case, 3).is_err());
+    assert!(case.to_markdown().contains("W(π_ini) ="));
+}
