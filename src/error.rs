@@ -29,8 +29,16 @@ pub enum Error {
 
 impl Error {
     /// Builds an [`Error::OutOfRange`] from any displayable value.
-    pub fn out_of_range(field: &'static str, value: impl std::fmt::Display, allowed: impl Into<String>) -> Self {
-        Error::OutOfRange { field, value: value.to_string(), allowed: allowed.into() }
+    pub fn out_of_range(
+        field: &'static str,
+        value: impl std::fmt::Display,
+        allowed: impl Into<String>,
+    ) -> Self {
+        Error::OutOfRange {
+            field,
+            value: value.to_string(),
+            allowed: allowed.into(),
+        }
     }
 }
 

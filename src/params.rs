@@ -78,7 +78,11 @@ impl Default for ModelOptions {
 impl ModelOptions {
     /// Eqs. 1–7 literally: unit alignment, no step cap, the stationary dog present while the flock settles.
     pub const fn paper() -> Self {
-        Self { alignment: Alignment::Unit, step_cap: None, settle_with_dog: true }
+        Self {
+            alignment: Alignment::Unit,
+            step_cap: None,
+            settle_with_dog: true,
+        }
     }
 
     /// The named preset `name` (see [`ModelPreset`]).
@@ -86,15 +90,27 @@ impl ModelOptions {
         let paper = Self::paper();
         match preset {
             ModelPreset::Paper => paper,
-            ModelPreset::Raw => Self { alignment: Alignment::Raw, ..paper },
-            ModelPreset::Capped => Self { step_cap: Some(DEFAULT_STEP_CAP), ..paper },
-            ModelPreset::RawCapped => Self { alignment: Alignment::Raw, step_cap: Some(DEFAULT_STEP_CAP), ..paper },
+            ModelPreset::Raw => Self {
+                alignment: Alignment::Raw,
+                ..paper
+            },
+            ModelPreset::Capped => Self {
+                step_cap: Some(DEFAULT_STEP_CAP),
+                ..paper
+            },
+            ModelPreset::RawCapped => Self {
+                alignment: Alignment::Raw,
+                step_cap: Some(DEFAULT_STEP_CAP),
+                ..paper
+            },
         }
     }
 
     /// The preset this option set equals, if any.
     pub fn as_preset(&self) -> Option<ModelPreset> {
-        ModelPreset::ALL.into_iter().find(|&p| Self::preset(p) == *self)
+        ModelPreset::ALL
+            .into_iter()
+            .find(|&p| Self::preset(p) == *self)
     }
 }
 
@@ -114,7 +130,12 @@ pub enum ModelPreset {
 
 impl ModelPreset {
     /// Every preset, in a fixed order.
-    pub const ALL: [ModelPreset; 4] = [ModelPreset::Paper, ModelPreset::Raw, ModelPreset::Capped, ModelPreset::RawCapped];
+    pub const ALL: [ModelPreset; 4] = [
+        ModelPreset::Paper,
+        ModelPreset::Raw,
+        ModelPreset::Capped,
+        ModelPreset::RawCapped,
+    ];
 
     /// The preset's name as used on the command line and in files.
     pub fn name(self) -> &'static str {
@@ -227,7 +248,11 @@ fn check_nonneg(field: &'static str, v: f64) -> Result<()> {
     if v.is_finite() && (0.0..=GAIN_BOUND).contains(&v) {
         Ok(())
     } else {
-        Err(Error::out_of_range(field, v, format!("a finite number in [0, {GAIN_BOUND:e}]")))
+        Err(Error::out_of_range(
+            field,
+            v,
+            format!("a finite number in [0, {GAIN_BOUND:e}]"),
+        ))
     }
 }
 
@@ -235,7 +260,11 @@ fn check_positive(field: &'static str, v: f64) -> Result<()> {
     if v.is_finite() && v > 0.0 && v <= GAIN_BOUND {
         Ok(())
     } else {
-        Err(Error::out_of_range(field, v, format!("a finite number in (0, {GAIN_BOUND:e}]")))
+        Err(Error::out_of_range(
+            field,
+            v,
+            format!("a finite number in (0, {GAIN_BOUND:e}]"),
+        ))
     }
 }
 
@@ -243,7 +272,11 @@ fn check_point(field: &'static str, p: DVec2) -> Result<()> {
     if p.is_finite() && p.abs().max_element() <= COORDINATE_BOUND {
         Ok(())
     } else {
-        Err(Error::out_of_range(field, format!("[{}, {}]", p.x, p.y), format!("finite coordinates within ±{COORDINATE_BOUND:e}")))
+        Err(Error::out_of_range(
+            field,
+            format!("[{}, {}]", p.x, p.y),
+            format!("finite coordinates within ±{COORDINATE_BOUND:e}"),
+        ))
     }
 }
 
@@ -255,7 +288,11 @@ pub fn validate_n(n: usize) -> Result<()> {
     if (1..=N_MAX).contains(&n) {
         Ok(())
     } else {
-        Err(Error::out_of_range("n", n, format!("an integer in 1..={N_MAX}")))
+        Err(Error::out_of_range(
+            "n",
+            n,
+            format!("an integer in 1..={N_MAX}"),
+        ))
     }
 }
 
@@ -268,14 +305,22 @@ pub fn validate_density(density: f64) -> Result<()> {
     if density.is_finite() && (lo..=hi).contains(&density) {
         Ok(())
     } else {
-        Err(Error::out_of_range("density", density, format!("a finite number in [{lo:e}, {hi}]")))
+        Err(Error::out_of_range(
+            "density",
+            density,
+            format!("a finite number in [{lo:e}, {hi}]"),
+        ))
     }
 }
 
 impl Params {
     /// Table 1 with the given flock size and density.
     pub fn with_flock(n: usize, density: f64) -> Self {
-        Self { n, density, ..Self::default() }
+        Self {
+            n,
+            density,
+            ..Self::default()
+        }
     }
 
     /// R_init = √(N / (π ρ)) (eq. 20): the radius of the disk the sheep are placed on.
@@ -311,7 +356,11 @@ impl Params {
         check_nonneg("k_repulsion", self.k_repulsion)?;
         check_nonneg("k_goal_repulsion", self.k_goal_repulsion)?;
         if self.max_steps == 0 || self.max_steps > MAX_STEPS_CAP {
-            return Err(Error::out_of_range("max_steps", self.max_steps, format!("an integer in 1..={MAX_STEPS_CAP}")));
+            return Err(Error::out_of_range(
+                "max_steps",
+                self.max_steps,
+                format!("an integer in 1..={MAX_STEPS_CAP}"),
+            ));
         }
         if self.settling_steps > SETTLING_STEPS_CAP {
             return Err(Error::out_of_range(
@@ -345,8 +394,14 @@ mod tests {
         assert_eq!(p.max_steps, 10_000);
         assert_eq!(p.dog_start, DVec2::new(-30.0, 50.0));
         assert_eq!(p.interaction_radius, 20.0);
-        assert_eq!((p.k_separation, p.k_alignment, p.k_cohesion, p.k_flight), (100.0, 0.5, 2.0, 500.0));
-        assert_eq!((p.k_attraction, p.k_repulsion, p.k_goal_repulsion), (10.0, 1000.0, 4.5));
+        assert_eq!(
+            (p.k_separation, p.k_alignment, p.k_cohesion, p.k_flight),
+            (100.0, 0.5, 2.0, 500.0)
+        );
+        assert_eq!(
+            (p.k_attraction, p.k_repulsion, p.k_goal_repulsion),
+            (10.0, 1000.0, 4.5)
+        );
         assert_eq!(p.settling_steps, 50);
         assert_eq!(p.model, ModelOptions::paper());
         assert!(p.validate().is_ok());
@@ -370,7 +425,10 @@ mod tests {
                     assert!((got - 95.37).abs() < 0.005, "{got}");
                     continue;
                 }
-                assert!((got - printed).abs() / printed < 5e-4, "N={n} rho={rho}: {got} vs {printed}");
+                assert!(
+                    (got - printed).abs() / printed < 5e-4,
+                    "N={n} rho={rho}: {got} vs {printed}"
+                );
             }
         }
     }
@@ -393,7 +451,10 @@ mod tests {
         bad(|p| p.density = f64::INFINITY, "density");
         bad(|p| p.k_flight = -1.0, "k_flight");
         bad(|p| p.k_separation = f64::NAN, "k_separation");
-        bad(|p| p.interaction_radius = f64::INFINITY, "interaction_radius");
+        bad(
+            |p| p.interaction_radius = f64::INFINITY,
+            "interaction_radius",
+        );
         bad(|p| p.goal_radius = -0.5, "goal_radius");
         bad(|p| p.max_steps = 0, "max_steps");
         bad(|p| p.max_steps = MAX_STEPS_CAP + 1, "max_steps");
@@ -403,13 +464,16 @@ mod tests {
 
     #[test]
     fn json_overrides_and_aliases() {
-        let p: Params = serde_json::from_str(r#"{"K_s1": 50, "rho": 0.001, "model": {"alignment": "raw"}}"#).unwrap();
+        let p: Params =
+            serde_json::from_str(r#"{"K_s1": 50, "rho": 0.001, "model": {"alignment": "raw"}}"#)
+                .unwrap();
         assert_eq!(p.k_separation, 50.0);
         assert_eq!(p.density, 0.001);
         assert_eq!(p.model.alignment, Alignment::Raw);
         assert_eq!(p.k_flight, 500.0);
         assert!(serde_json::from_str::<Params>(r#"{"k_seperation": 1}"#).is_err());
-        let round: Params = serde_json::from_str(&serde_json::to_string(&Params::default()).unwrap()).unwrap();
+        let round: Params =
+            serde_json::from_str(&serde_json::to_string(&Params::default()).unwrap()).unwrap();
         assert_eq!(round, Params::default());
     }
 

@@ -46,12 +46,17 @@ pub fn stream(seed: u64, stream: Stream) -> Rng {
     let hi = splitmix64(seed ^ splitmix64(stream.id()));
     let lo = splitmix64(hi ^ seed);
     let state = (u128::from(hi) << 64) | u128::from(lo);
-    Pcg64::new(state, u128::from(splitmix64(stream.id().wrapping_mul(0xA24B_AED4_963E_E407))) | 1)
+    Pcg64::new(
+        state,
+        u128::from(splitmix64(stream.id().wrapping_mul(0xA24B_AED4_963E_E407))) | 1,
+    )
 }
 
 /// Derives a child seed from a parent seed and a list of words (used for per-trial seeds in sweeps).
 pub fn derive_seed(parent: u64, words: &[u64]) -> u64 {
-    words.iter().fold(splitmix64(parent), |acc, &w| splitmix64(acc ^ splitmix64(w)))
+    words.iter().fold(splitmix64(parent), |acc, &w| {
+        splitmix64(acc ^ splitmix64(w))
+    })
 }
 
 #[cfg(test)]

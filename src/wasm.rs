@@ -66,7 +66,11 @@ fn parse_seed(text: &str) -> Result<u64, Error> {
             return Ok(seed);
         }
     }
-    Err(Error::out_of_range("seed", format!("{text:?}"), format!("an integer in 0..={}", u64::MAX)))
+    Err(Error::out_of_range(
+        "seed",
+        format!("{text:?}"),
+        format!("an integer in 0..={}", u64::MAX),
+    ))
 }
 
 /// Parses and normalises a seed (`" 007 "` → `"7"`).
@@ -85,7 +89,9 @@ pub fn check_seed(text: &str) -> Result<String, JsError> {
 #[wasm_bindgen]
 pub fn initial_radius(n: f64, density: f64) -> Result<f64, JsError> {
     if !(n.fract() == 0.0 && n >= 1.0 && n <= params::N_MAX as f64) {
-        return Err(Error::out_of_range("n", n, format!("an integer in 1..={}", params::N_MAX)).into());
+        return Err(
+            Error::out_of_range("n", n, format!("an integer in 1..={}", params::N_MAX)).into(),
+        );
     }
     params::validate_density(density)?;
     Ok(params::initial_radius(n as usize, density))
@@ -155,7 +161,10 @@ pub fn limits() -> Result<JsValue, JsError> {
 /// The phase names, indexed by [`Simulation::phase_code`]: `["fat", "approach", "gather", "drive"]`.
 #[wasm_bindgen]
 pub fn phase_names() -> Vec<String> {
-    [Phase::Fat, Phase::Approach, Phase::Gather, Phase::Drive].iter().map(|p| p.name().to_string()).collect()
+    [Phase::Fat, Phase::Approach, Phase::Gather, Phase::Drive]
+        .iter()
+        .map(|p| p.name().to_string())
+        .collect()
 }
 
 fn phase_code(p: Phase) -> u8 {
@@ -167,7 +176,10 @@ fn phase_code(p: Phase) -> u8 {
     }
 }
 
-fn from_js<T: for<'de> Deserialize<'de> + Default>(value: JsValue, what: &str) -> Result<T, JsError> {
+fn from_js<T: for<'de> Deserialize<'de> + Default>(
+    value: JsValue,
+    what: &str,
+) -> Result<T, JsError> {
     if value.is_undefined() || value.is_null() {
         return Ok(T::default());
     }
@@ -204,11 +216,19 @@ mod strict {
             deserialize_identifier deserialize_ignored_any
         }
 
-        fn deserialize_unit_struct<V: Visitor<'de>>(self, name: &'static str, v: V) -> Result<V::Value, Error> {
+        fn deserialize_unit_struct<V: Visitor<'de>>(
+            self,
+            name: &'static str,
+            v: V,
+        ) -> Result<V::Value, Error> {
             de::Deserializer::deserialize_unit_struct(Inner::from(self.0), name, v)
         }
 
-        fn deserialize_newtype_struct<V: Visitor<'de>>(self, name: &'static str, v: V) -> Result<V::Value, Error> {
+        fn deserialize_newtype_struct<V: Visitor<'de>>(
+            self,
+            name: &'static str,
+            v: V,
+        ) -> Result<V::Value, Error> {
             de::Deserializer::deserialize_newtype_struct(Inner::from(self.0), name, v)
         }
 
@@ -241,7 +261,12 @@ mod strict {
             visitor: V,
         ) -> Result<V::Value, Error> {
             if !self.0.is_object() {
-                return de::Deserializer::deserialize_struct(Inner::from(self.0), name, fields, visitor);
+                return de::Deserializer::deserialize_struct(
+                    Inner::from(self.0),
+                    name,
+                    fields,
+                    visitor,
+                );
             }
             let obj: js_sys::Object = self.0.unchecked_into();
             for key in js_sys::Object::keys(&obj).iter() {
@@ -250,7 +275,12 @@ mod strict {
                     return Err(de::Error::unknown_field(&key, fields));
                 }
             }
-            visitor.visit_map(Fields { obj, fields, next: 0, value: None })
+            visitor.visit_map(Fields {
+                obj,
+                fields,
+                next: 0,
+                value: None,
+            })
         }
     }
 
@@ -265,13 +295,19 @@ mod strict {
     impl<'de> MapAccess<'de> for Fields {
         type Error = Error;
 
-        fn next_key_seed<K: DeserializeSeed<'de>>(&mut self, seed: K) -> Result<Option<K::Value>, Error> {
+        fn next_key_seed<K: DeserializeSeed<'de>>(
+            &mut self,
+            seed: K,
+        ) -> Result<Option<K::Value>, Error> {
             while let Some(&field) = self.fields.get(self.next) {
                 self.next += 1;
-                let value = js_sys::Reflect::get(&self.obj, &JsValue::from_str(field)).unwrap_or(JsValue::UNDEFINED);
+                let value = js_sys::Reflect::get(&self.obj, &JsValue::from_str(field))
+                    .unwrap_or(JsValue::UNDEFINED);
                 if !value.is_undefined() {
                     self.value = Some(value);
-                    return seed.deserialize(StrDeserializer::<Error>::new(field)).map(Some);
+                    return seed
+                        .deserialize(StrDeserializer::<Error>::new(field))
+                        .map(Some);
                 }
             }
             Ok(None)
@@ -297,9 +333,12 @@ fn parse_params(value: JsValue) -> Result<Params, JsError> {
 
 fn parse_method(value: JsValue) -> Result<Method, JsError> {
     if value.is_undefined() || value.is_null() {
-        return Err(JsError::new("invalid method: expected {method: \"fat\"} or {method: \"proposed\", solver: …}"));
+        return Err(JsError::new(
+            "invalid method: expected {method: \"fat\"} or {method: \"proposed\", solver: …}",
+        ));
     }
-    Method::deserialize(strict::Strict(value)).map_err(|e| JsError::new(&format!("invalid method: {e}")))
+    Method::deserialize(strict::Strict(value))
+        .map_err(|e| JsError::new(&format!("invalid method: {e}")))
 }
 
 fn f64s(points: &[DVec2]) -> *const f64 {
@@ -335,7 +374,11 @@ impl RouteDesign {
         let problem = RouteProblem::new(params.dog_start, &flock.positions, params.goal)?;
         let mut search = RouteSearch::new(problem, solver, seed)?;
         search.record_trace(true);
-        Ok(RouteDesign { params, flock, search })
+        Ok(RouteDesign {
+            params,
+            flock,
+            search,
+        })
     }
 
     /// Runs up to `count` more iterations (RLS), rounds (two-opt) or the whole solve (exact); returns whether
@@ -470,7 +513,9 @@ impl Simulation {
             solver.validate()?;
         }
         let seed = parse_seed(seed)?;
-        Ok(Simulation { inner: World::new(params, &method, seed)? })
+        Ok(Simulation {
+            inner: World::new(params, &method, seed)?,
+        })
     }
 
     /// The settled flock of (`params`, `seed`) guided by FAT.
@@ -480,7 +525,9 @@ impl Simulation {
     pub fn fat(params: JsValue, seed: &str) -> Result<Simulation, JsError> {
         let params = parse_params(params)?;
         let seed = parse_seed(seed)?;
-        Ok(Simulation { inner: World::fat(params, seed)? })
+        Ok(Simulation {
+            inner: World::fat(params, seed)?,
+        })
     }
 
     /// The proposed method along the route `design` found, on the same settled flock (`options`:
@@ -491,7 +538,9 @@ impl Simulation {
     pub fn from_design(design: &RouteDesign, options: JsValue) -> Result<Simulation, JsError> {
         let options: ProposedOptions = from_js(options, "options")?;
         if !design.done() {
-            return Err(JsError::new("the route design has not finished: step or finish it first"));
+            return Err(JsError::new(
+                "the route design has not finished: step or finish it first",
+            ));
         }
         let search = &design.search;
         let order = search.order().to_vec();
@@ -590,12 +639,16 @@ impl Simulation {
 
     /// The point the flock was pushed towards in the last step (x_g or x_πν), x; NaN before the first step.
     pub fn push_x(&self) -> f64 {
-        self.inner.last_command().map_or(f64::NAN, |c| c.push_point.x)
+        self.inner
+            .last_command()
+            .map_or(f64::NAN, |c| c.push_point.x)
     }
 
     /// As [`Simulation::push_x`], y.
     pub fn push_y(&self) -> f64 {
-        self.inner.last_command().map_or(f64::NAN, |c| c.push_point.y)
+        self.inner
+            .last_command()
+            .map_or(f64::NAN, |c| c.push_point.y)
     }
 
     /// The sheep positions x_i[k] (`Float64Array`, 2N values).
@@ -635,22 +688,34 @@ impl Simulation {
 
     /// The planned order π (`Uint32Array`); length 0 under FAT.
     pub fn order_ptr(&self) -> *const usize {
-        self.inner.guidance().proposed().map_or(std::ptr::null(), |p| p.order().as_ptr())
+        self.inner
+            .guidance()
+            .proposed()
+            .map_or(std::ptr::null(), |p| p.order().as_ptr())
     }
 
     /// N under the proposed method, else 0.
     pub fn order_len(&self) -> usize {
-        self.inner.guidance().proposed().map_or(0, |p| p.order().len())
+        self.inner
+            .guidance()
+            .proposed()
+            .map_or(0, |p| p.order().len())
     }
 
     /// The set I in joining order (`Uint32Array`); length 0 under FAT.
     pub fn gathered_ptr(&self) -> *const usize {
-        self.inner.guidance().proposed().map_or(std::ptr::null(), |p| p.gathered().as_ptr())
+        self.inner
+            .guidance()
+            .proposed()
+            .map_or(std::ptr::null(), |p| p.gathered().as_ptr())
     }
 
     /// |I|.
     pub fn gathered_len(&self) -> usize {
-        self.inner.guidance().proposed().map_or(0, |p| p.gathered().len())
+        self.inner
+            .guidance()
+            .proposed()
+            .map_or(0, |p| p.gathered().len())
     }
 
     /// Whether sheep `i` is in I.
@@ -660,9 +725,15 @@ impl Simulation {
     pub fn is_gathered(&self, i: u32) -> Result<bool, JsError> {
         let n = self.n();
         if i as usize >= n {
-            return Err(Error::out_of_range("sheep index", i, format!("an integer in 0..{n}")).into());
+            return Err(
+                Error::out_of_range("sheep index", i, format!("an integer in 0..{n}")).into(),
+            );
         }
-        Ok(self.inner.guidance().proposed().is_some_and(|p| p.is_gathered(i as usize)))
+        Ok(self
+            .inner
+            .guidance()
+            .proposed()
+            .is_some_and(|p| p.is_gathered(i as usize)))
     }
 
     /// The position x_i[k] of sheep `i` as `[x, y]`.
@@ -671,15 +742,23 @@ impl Simulation {
     /// If `i` ≥ N.
     pub fn sheep_position(&self, i: u32) -> Result<Vec<f64>, JsError> {
         let sheep = self.inner.sheep();
-        let p = sheep
-            .get(i as usize)
-            .ok_or_else(|| Error::out_of_range("sheep index", i, format!("an integer in 0..{}", sheep.len())))?;
+        let p = sheep.get(i as usize).ok_or_else(|| {
+            Error::out_of_range(
+                "sheep index",
+                i,
+                format!("an integer in 0..{}", sheep.len()),
+            )
+        })?;
         Ok(vec![p.x, p.y])
     }
 
     /// π_ν, the sheep whose position is the provisional destination (gather phase), else −1.
     pub fn destination(&self) -> i32 {
-        self.inner.guidance().proposed().and_then(|p| p.destination_sheep()).map_or(-1, |s| s as i32)
+        self.inner
+            .guidance()
+            .proposed()
+            .and_then(|p| p.destination_sheep())
+            .map_or(-1, |s| s as i32)
     }
 
     /// ν (1-based, N + 1 once every sheep joined); 0 under FAT.
@@ -711,7 +790,11 @@ impl Simulation {
             phase: self.inner.phase().name(),
             in_goal: self.inner.in_goal(),
             n: self.n(),
-            method: if proposed.is_some() { "proposed" } else { "fat" },
+            method: if proposed.is_some() {
+                "proposed"
+            } else {
+                "fat"
+            },
             route_cost: self.inner.plan().map(|p| p.cost),
             route_initial_cost: self.inner.plan().map(|p| p.initial_cost),
             joins: proposed.map_or(0, |p| p.joins().len()),

@@ -21,24 +21,53 @@ fn sheepdog(args: &[&str], stdin: Option<&str>) -> Output {
 }
 
 fn json_of(out: &Output) -> Value {
-    assert!(out.status.success(), "stderr: {}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "stderr: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     serde_json::from_slice(&out.stdout).unwrap()
 }
 
 fn assert_clean_error(out: &Output, needle: &str) {
-    assert_eq!(out.status.code(), Some(2), "stdout: {}", String::from_utf8_lossy(&out.stdout));
+    assert_eq!(
+        out.status.code(),
+        Some(2),
+        "stdout: {}",
+        String::from_utf8_lossy(&out.stdout)
+    );
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains(needle), "stderr {err:?} should mention {needle:?}");
+    assert!(
+        err.contains(needle),
+        "stderr {err:?} should mention {needle:?}"
+    );
     assert!(!err.contains("panicked"), "no panic trace: {err}");
 }
 
 #[test]
 fn simulate_json_has_the_documented_fields() {
-    let v = json_of(&sheepdog(&["simulate", "--method", "fat", "--n", "10", "--rho", "0.001", "--seed", "6", "--json"], None));
+    let v = json_of(&sheepdog(
+        &[
+            "simulate", "--method", "fat", "--n", "10", "--rho", "0.001", "--seed", "6", "--json",
+        ],
+        None,
+    ));
     assert_eq!(v["success"], true);
     assert_eq!(v["steps"], 115);
     assert!(v["distance"].as_f64().unwrap() > 0.0);
-    let v = json_of(&sheepdog(&["simulate", "--method", "proposed", "--operator", "reverse", "--seed", "1", "--json"], None));
+    let v = json_of(&sheepdog(
+        &[
+            "simulate",
+            "--method",
+            "proposed",
+            "--operator",
+            "reverse",
+            "--seed",
+            "1",
+            "--json",
+        ],
+        None,
+    ));
     assert_eq!(v["method"], "proposed");
     assert_eq!(v["operator"], "reverse");
     assert_eq!(v["planned_order"].as_array().unwrap().len(), 20);
@@ -51,7 +80,20 @@ fn simulate_writes_a_trace() {
     let dir = std::env::temp_dir().join(format!("sheepdog-trace-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let csv = dir.join("t.csv");
-    let out = sheepdog(&["simulate", "--n", "10", "--rho", "0.001", "--seed", "6", "--trace", csv.to_str().unwrap()], None);
+    let out = sheepdog(
+        &[
+            "simulate",
+            "--n",
+            "10",
+            "--rho",
+            "0.001",
+            "--seed",
+            "6",
+            "--trace",
+            csv.to_str().unwrap(),
+        ],
+        None,
+    );
     assert!(out.status.success());
     let text = std::fs::read_to_string(&csv).unwrap();
     let mut lines = text.lines();
@@ -59,7 +101,20 @@ fn simulate_writes_a_trace() {
     // k = 0 ..= 115, one dog row and 10 sheep rows each.
     assert_eq!(text.lines().count(), 1 + 116 * 11);
     let json = dir.join("t.json");
-    let out = sheepdog(&["simulate", "--n", "10", "--rho", "0.001", "--seed", "6", "--trace", json.to_str().unwrap()], None);
+    let out = sheepdog(
+        &[
+            "simulate",
+            "--n",
+            "10",
+            "--rho",
+            "0.001",
+            "--seed",
+            "6",
+            "--trace",
+            json.to_str().unwrap(),
+        ],
+        None,
+    );
     assert!(out.status.success());
     let v: Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     assert_eq!(v["dog"].as_array().unwrap().len(), 116);
@@ -68,16 +123,26 @@ fn simulate_writes_a_trace() {
 
 #[test]
 fn placement_prints_the_settled_flock() {
-    let v = json_of(&sheepdog(&["placement", "--n", "15", "--rho", "0.001", "--seed", "3"], None));
+    let v = json_of(&sheepdog(
+        &["placement", "--n", "15", "--rho", "0.001", "--seed", "3"],
+        None,
+    ));
     assert_eq!(v["sheep"].as_array().unwrap().len(), 15);
     assert_eq!(v["dog"], serde_json::json!([-30.0, 50.0]));
-    assert!((v["initial_radius"].as_f64().unwrap() - (15.0 / (std::f64::consts::PI * 0.001)).sqrt()).abs() < 1e-12);
+    assert!(
+        (v["initial_radius"].as_f64().unwrap() - (15.0 / (std::f64::consts::PI * 0.001)).sqrt())
+            .abs()
+            < 1e-12
+    );
 }
 
 #[test]
 fn step_is_one_synchronous_fat_step() {
     // One sheep 10 below the dog, no neighbours: it flees 500/10² = 5; the dog runs FAT on the state at k.
-    let v = json_of(&sheepdog(&["step"], Some(r#"{"sheep": [[-30, 40]], "dog": [-30, 50]}"#)));
+    let v = json_of(&sheepdog(
+        &["step"],
+        Some(r#"{"sheep": [[-30, 40]], "dog": [-30, 50]}"#),
+    ));
     assert_eq!(v["sheep"], serde_json::json!([[-30.0, 35.0]]));
     assert_eq!(v["velocity"], serde_json::json!([[0.0, -5.0]]));
     let u = (-30.0f64 / 3400f64.sqrt(), 50.0 / 3400f64.sqrt());
@@ -96,16 +161,39 @@ fn step_is_one_synchronous_fat_step() {
 
 #[test]
 fn compare_rows_share_one_flock() {
-    let v = json_of(&sheepdog(&["compare", "--n", "12", "--rho", "0.001", "--seed", "2", "--operators", "reverse,exact", "--json"], None));
+    let v = json_of(&sheepdog(
+        &[
+            "compare",
+            "--n",
+            "12",
+            "--rho",
+            "0.001",
+            "--seed",
+            "2",
+            "--operators",
+            "reverse,exact",
+            "--json",
+        ],
+        None,
+    ));
     let rows = v.as_array().unwrap();
     assert_eq!(rows.len(), 3);
     assert_eq!(rows[0]["method"], "fat");
     assert!(rows[0]["route_cost"].is_null());
-    for key in ["method", "operator", "success", "steps", "distance", "route_cost"] {
+    for key in [
+        "method",
+        "operator",
+        "success",
+        "steps",
+        "distance",
+        "route_cost",
+    ] {
         assert!(rows[1].get(key).is_some(), "{key}");
     }
     // The exact optimum is never worse than RLS on the same flock.
-    assert!(rows[2]["route_cost"].as_f64().unwrap() <= rows[1]["route_cost"].as_f64().unwrap() + 1e-9);
+    assert!(
+        rows[2]["route_cost"].as_f64().unwrap() <= rows[1]["route_cost"].as_f64().unwrap() + 1e-9
+    );
 }
 
 #[test]
@@ -113,15 +201,59 @@ fn bad_input_is_one_line_and_exit_2() {
     assert_clean_error(&sheepdog(&["simulate", "--n", "0"], None), "n");
     assert_clean_error(&sheepdog(&["simulate", "--rho", "-1"], None), "density");
     assert_clean_error(&sheepdog(&["simulate", "--rho", "abc"], None), "rho");
-    assert_clean_error(&sheepdog(&["simulate", "--method", "proposed", "--operator", "nope"], None), "solver");
-    assert_clean_error(&sheepdog(&["simulate", "--method", "proposed", "--operator", "exact", "--n", "40"], None), "route solver");
-    assert_clean_error(&sheepdog(&["simulate", "--step-cap", "-3"], None), "step_cap");
+    assert_clean_error(
+        &sheepdog(
+            &["simulate", "--method", "proposed", "--operator", "nope"],
+            None,
+        ),
+        "solver",
+    );
+    assert_clean_error(
+        &sheepdog(
+            &[
+                "simulate",
+                "--method",
+                "proposed",
+                "--operator",
+                "exact",
+                "--n",
+                "40",
+            ],
+            None,
+        ),
+        "route solver",
+    );
+    assert_clean_error(
+        &sheepdog(&["simulate", "--step-cap", "-3"], None),
+        "step_cap",
+    );
     assert_clean_error(&sheepdog(&["step"], Some("not json")), "invalid JSON");
-    assert_clean_error(&sheepdog(&["step"], Some(r#"{"sheep": [], "dog": [0, 0]}"#)), "empty");
-    assert_clean_error(&sheepdog(&["step"], Some(r#"{"sheep": [[0, 0]], "dog": [0, 0], "params": {"K_s9": 1}}"#)), "K_s9");
-    assert_clean_error(&sheepdog(&["step"], Some(r#"{"sheep": [[0, 0]], "prev_velocity": [], "dog": [0, 0]}"#)), "velocities");
-    assert_clean_error(&sheepdog(&["step", "/nonexistent/state.json"], None), "cannot read");
+    assert_clean_error(
+        &sheepdog(&["step"], Some(r#"{"sheep": [], "dog": [0, 0]}"#)),
+        "empty",
+    );
+    assert_clean_error(
+        &sheepdog(
+            &["step"],
+            Some(r#"{"sheep": [[0, 0]], "dog": [0, 0], "params": {"K_s9": 1}}"#),
+        ),
+        "K_s9",
+    );
+    assert_clean_error(
+        &sheepdog(
+            &["step"],
+            Some(r#"{"sheep": [[0, 0]], "prev_velocity": [], "dog": [0, 0]}"#),
+        ),
+        "velocities",
+    );
+    assert_clean_error(
+        &sheepdog(&["step", "/nonexistent/state.json"], None),
+        "cannot read",
+    );
     assert_clean_error(&sheepdog(&["frobnicate"], None), "frobnicate");
     let out = sheepdog(&["simulate", "--n", "0"], None);
-    assert_eq!(String::from_utf8_lossy(&out.stderr).trim().lines().count(), 1);
+    assert_eq!(
+        String::from_utf8_lossy(&out.stderr).trim().lines().count(),
+        1
+    );
 }

@@ -17,11 +17,19 @@ fn assert_close(got: f64, want: f64) {
 #[test]
 fn fat_pinned_successes_and_a_censored_run() {
     let p = Params::with_flock(10, 0.001);
-    for (seed, steps, distance) in [(2, 540, 3146.0324207601057), (3, 310, 1709.428542481823), (6, 115, 614.7392896385371)] {
+    for (seed, steps, distance) in [
+        (2, 540, 3146.0324207601057),
+        (3, 310, 1709.428542481823),
+        (6, 115, 614.7392896385371),
+    ] {
         let mut w = World::fat(p.clone(), seed).unwrap();
         let s = w.run();
         assert!(s.success, "seed {seed}");
-        assert_eq!(w.outcome(), Outcome::Success { k_end: steps }, "seed {seed}");
+        assert_eq!(
+            w.outcome(),
+            Outcome::Success { k_end: steps },
+            "seed {seed}"
+        );
         assert_close(s.distance, distance);
     }
     let mut w = World::fat(p, 1).unwrap();
@@ -34,7 +42,10 @@ fn fat_pinned_successes_and_a_censored_run() {
 #[test]
 fn proposed_reverse_pinned_on_the_papers_case() {
     let p = Params::with_flock(20, 0.0012);
-    let method = Method::Proposed { solver: Solver::paper(Operator::Reverse), options: ProposedOptions::default() };
+    let method = Method::Proposed {
+        solver: Solver::paper(Operator::Reverse),
+        options: ProposedOptions::default(),
+    };
     for (seed, steps, distance, w_route) in [
         (1, 253, 913.9421278223489, 419.0056905364557),
         (2, 400, 1485.064117522256, 467.883015520087),

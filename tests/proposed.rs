@@ -7,7 +7,10 @@ use sheepdog::route::{Operator, Solver};
 use sheepdog::sim::{Outcome, World};
 
 fn proposed(operator: Operator, options: ProposedOptions) -> Method {
-    Method::Proposed { solver: Solver::paper(operator), options }
+    Method::Proposed {
+        solver: Solver::paper(operator),
+        options,
+    }
 }
 
 fn phase_rank(p: Phase) -> u8 {
@@ -33,16 +36,26 @@ fn check_invariants(params: &Params, method: &Method, seed: u64) -> World {
         assert!(rank >= last_rank, "phases happen in order");
         last_rank = rank;
         let gathered = p.gathered();
-        assert!(gathered.len() >= last_len && gathered.len() <= last_len + 1, "I only grows, one sheep at a time");
+        assert!(
+            gathered.len() >= last_len && gathered.len() <= last_len + 1,
+            "I only grows, one sheep at a time"
+        );
         last_len = gathered.len();
         // I is a prefix of the planned order, with no repeats.
         assert_eq!(gathered, &p.order()[..gathered.len()]);
         let mut seen = vec![false; n];
         for &s in gathered {
-            assert!(!std::mem::replace(&mut seen[s], true), "sheep {s} joined twice");
+            assert!(
+                !std::mem::replace(&mut seen[s], true),
+                "sheep {s} joined twice"
+            );
         }
         if all_joined_rule && w.phase() == Phase::Drive {
-            assert_eq!(gathered.len(), n, "Operation B only once I holds every sheep");
+            assert_eq!(
+                gathered.len(),
+                n,
+                "Operation B only once I holds every sheep"
+            );
         }
         if !going {
             break;
@@ -60,13 +73,20 @@ fn algorithm_1_invariants_and_success_on_the_papers_case() {
             let p = w.guidance().proposed().unwrap();
             if op == Operator::Reverse {
                 // Pinned: Reverse succeeds on these seeds (Jump seed 2 is censored, for instance).
-                assert!(matches!(w.outcome(), Outcome::Success { .. }), "{op:?} seed {seed}: {:?}", w.outcome());
+                assert!(
+                    matches!(w.outcome(), Outcome::Success { .. }),
+                    "{op:?} seed {seed}: {:?}",
+                    w.outcome()
+                );
             }
             if w.phase() == Phase::Drive {
                 assert_eq!(p.joins().len(), 20, "each sheep joined once");
             }
             let steps: Vec<u32> = p.joins().iter().map(|j| j.step).collect();
-            assert!(steps.windows(2).all(|s| s[0] < s[1]), "joins happen at increasing steps");
+            assert!(
+                steps.windows(2).all(|s| s[0] < s[1]),
+                "joins happen at increasing steps"
+            );
         }
     }
 }
@@ -75,8 +95,14 @@ fn algorithm_1_invariants_and_success_on_the_papers_case() {
 fn the_named_options_keep_the_invariants() {
     let params = Params::with_flock(20, 0.0012);
     for options in [
-        ProposedOptions { switch: SwitchRule::Pseudocode, nearest: NearestScope::Gathered },
-        ProposedOptions { switch: SwitchRule::AllJoined, nearest: NearestScope::All },
+        ProposedOptions {
+            switch: SwitchRule::Pseudocode,
+            nearest: NearestScope::Gathered,
+        },
+        ProposedOptions {
+            switch: SwitchRule::AllJoined,
+            nearest: NearestScope::All,
+        },
     ] {
         check_invariants(&params, &proposed(Operator::Reverse, options), 1);
     }
@@ -91,15 +117,29 @@ fn fat_and_proposed_start_from_the_same_flock() {
         assert_eq!(fat.flock(), pro.flock());
         assert_eq!(fat.dog(), pro.dog());
     }
-    let exact = Method::Proposed { solver: Solver::Exact, options: ProposedOptions::default() };
+    let exact = Method::Proposed {
+        solver: Solver::Exact,
+        options: ProposedOptions::default(),
+    };
     let small = Params::with_flock(12, 0.001);
-    assert_eq!(World::new(small.clone(), &exact, 9).unwrap().flock(), World::new(small, &Method::Fat, 9).unwrap().flock());
+    assert_eq!(
+        World::new(small.clone(), &exact, 9).unwrap().flock(),
+        World::new(small, &Method::Fat, 9).unwrap().flock()
+    );
 }
 
 #[test]
 fn a_run_that_cannot_finish_is_censored_not_an_error() {
-    let params = Params { max_steps: 30, ..Params::with_flock(20, 0.0012) };
-    let mut w = World::new(params, &proposed(Operator::Reverse, ProposedOptions::default()), 1).unwrap();
+    let params = Params {
+        max_steps: 30,
+        ..Params::with_flock(20, 0.0012)
+    };
+    let mut w = World::new(
+        params,
+        &proposed(Operator::Reverse, ProposedOptions::default()),
+        1,
+    )
+    .unwrap();
     let s = w.run();
     assert_eq!(w.outcome(), Outcome::Censored);
     assert!(!s.success);
@@ -108,6 +148,9 @@ fn a_run_that_cannot_finish_is_censored_not_an_error() {
 
 #[test]
 fn solver_limits_are_errors_not_panics() {
-    let exact = Method::Proposed { solver: Solver::Exact, options: ProposedOptions::default() };
+    let exact = Method::Proposed {
+        solver: Solver::Exact,
+        options: ProposedOptions::default(),
+    };
     assert!(World::new(Params::with_flock(200, 0.001), &exact, 1).is_err());
 }

@@ -7,7 +7,8 @@ use proptest::prelude::*;
 use rand::Rng as _;
 use sheepdog::rng::{derive_seed, stream, Stream};
 use sheepdog::route::{
-    held_karp, improve, plan, Move, Operator, Progress, RouteProblem, RouteSearch, Solver, DEFAULT_RESTARTS,
+    held_karp, improve, plan, Move, Operator, Progress, RouteProblem, RouteSearch, Solver,
+    DEFAULT_RESTARTS,
 };
 
 const DOG: DVec2 = DVec2::new(-30.0, 50.0);
@@ -55,13 +56,21 @@ fn brute_force(p: &RouteProblem) -> f64 {
 #[test]
 fn cost_on_hand_made_instances() {
     // Dog at the origin, three sheep on a unit square's corners, goal at (2, 0).
-    let sheep = [DVec2::new(0.0, 1.0), DVec2::new(1.0, 1.0), DVec2::new(1.0, 0.0)];
+    let sheep = [
+        DVec2::new(0.0, 1.0),
+        DVec2::new(1.0, 1.0),
+        DVec2::new(1.0, 0.0),
+    ];
     let p = RouteProblem::new(DVec2::ZERO, &sheep, DVec2::new(2.0, 0.0)).unwrap();
     assert_eq!(p.cost(&[0, 1, 2]), 4.0);
     assert_eq!(p.cost(&[2, 1, 0]), 3.0 + 5f64.sqrt());
     // 3-4-5 triangles: dog (0,0) → (3,4) → (6,0) → goal (6,8).
-    let p =
-        RouteProblem::new(DVec2::ZERO, &[DVec2::new(6.0, 0.0), DVec2::new(3.0, 4.0)], DVec2::new(6.0, 8.0)).unwrap();
+    let p = RouteProblem::new(
+        DVec2::ZERO,
+        &[DVec2::new(6.0, 0.0), DVec2::new(3.0, 4.0)],
+        DVec2::new(6.0, 8.0),
+    )
+    .unwrap();
     assert_eq!(p.cost(&[1, 0]), 5.0 + 5.0 + 8.0);
     assert_eq!(p.cost(&[0, 1]), 6.0 + 5.0 + 5.0);
     assert_eq!(held_karp(&p).unwrap(), (vec![0, 1], 16.0));
@@ -129,17 +138,37 @@ fn rls_accepts_equal_cost_moves() {
     let mut sheep = vec![DVec2::new(10.0, 10.0); 4];
     sheep.extend([DVec2::new(-20.0, 5.0); 4]);
     let p = RouteProblem::new(DOG, &sheep, DVec2::ZERO).unwrap();
-    let mut s = RouteSearch::new(p, Solver::Rls { operator: Operator::Exchange, iterations: 20_000 }, 3).unwrap();
+    let mut s = RouteSearch::new(
+        p,
+        Solver::Rls {
+            operator: Operator::Exchange,
+            iterations: 20_000,
+        },
+        3,
+    )
+    .unwrap();
     let first = s.step(10_000);
     let second = s.step(10_000);
     // Converged, a proposal is a tie (a same-group swap: 24 of the 56 ordered pairs) or worse; ties are taken.
     assert_eq!(first.current_cost, second.current_cost);
     let accepted = second.accepted - first.accepted;
-    assert!((4000..4600).contains(&accepted), "accepted {accepted} of 10 000 (expected about 4286)");
+    assert!(
+        (4000..4600).contains(&accepted),
+        "accepted {accepted} of 10 000 (expected about 4286)"
+    );
     // All sheep on one spot: every single move is a tie, and every one is accepted.
     let p = RouteProblem::new(DOG, &[DVec2::new(7.0, 7.0); 9], DVec2::ZERO).unwrap();
     for op in Operator::ALL {
-        let pr = RouteSearch::new(p.clone(), Solver::Rls { operator: op, iterations: 1000 }, 1).unwrap().finish();
+        let pr = RouteSearch::new(
+            p.clone(),
+            Solver::Rls {
+                operator: op,
+                iterations: 1000,
+            },
+            1,
+        )
+        .unwrap()
+        .finish();
         assert_eq!((pr.accepted, pr.iteration), (1000, 1000));
     }
 }
@@ -153,7 +182,10 @@ fn held_karp_equals_brute_force() {
             p.check_order(&order).unwrap();
             assert_eq!(w, p.cost(&order));
             let bf = brute_force(&p);
-            assert!((w - bf).abs() <= 1e-9 * bf, "N = {n}: Held–Karp {w} vs brute force {bf}");
+            assert!(
+                (w - bf).abs() <= 1e-9 * bf,
+                "N = {n}: Held–Karp {w} vs brute force {bf}"
+            );
         }
     }
 }
@@ -175,18 +207,35 @@ fn two_opt_reaches_the_optimum_on_small_instances_and_never_beats_it() {
             let (_, opt) = held_karp(&p).unwrap();
             let tol = 1e-9 * opt;
             let descent = plan(&p, &Solver::TwoOpt { restarts: 0 }, seed).unwrap();
-            let ils = plan(&p, &Solver::TwoOpt { restarts: DEFAULT_RESTARTS }, seed).unwrap();
+            let ils = plan(
+                &p,
+                &Solver::TwoOpt {
+                    restarts: DEFAULT_RESTARTS,
+                },
+                seed,
+            )
+            .unwrap();
             for pl in [&descent, &ils] {
                 p.check_order(&pl.order).unwrap();
-                assert!(pl.cost >= opt - tol, "N = {n}: {} below the optimum {opt}", pl.cost);
+                assert!(
+                    pl.cost >= opt - tol,
+                    "N = {n}: {} below the optimum {opt}",
+                    pl.cost
+                );
             }
             at_opt_descent += usize::from(descent.cost <= opt + tol);
             at_opt_ils += usize::from(ils.cost <= opt + tol);
             total += 1;
         }
     }
-    assert!(at_opt_descent * 2 >= total, "one descent at the optimum on {at_opt_descent}/{total}");
-    assert!(at_opt_ils * 100 >= total * 95, "restarted at the optimum on {at_opt_ils}/{total}");
+    assert!(
+        at_opt_descent * 2 >= total,
+        "one descent at the optimum on {at_opt_descent}/{total}"
+    );
+    assert!(
+        at_opt_ils * 100 >= total * 95,
+        "restarted at the optimum on {at_opt_ils}/{total}"
+    );
 }
 
 #[test]
@@ -209,7 +258,11 @@ fn run_recorded(solver: Solver, seed: u64, batch: u64) -> (Vec<usize>, Vec<u64>,
     while !pr.done {
         pr = s.step(batch);
     }
-    (s.order().to_vec(), s.trace().iter().map(|w| w.to_bits()).collect(), pr)
+    (
+        s.order().to_vec(),
+        s.trace().iter().map(|w| w.to_bits()).collect(),
+        pr,
+    )
 }
 
 #[test]
@@ -237,11 +290,17 @@ fn reverse_beats_exchange_on_average() {
     let mut mean = [0.0; 3];
     for seed in 0..20 {
         let p = disk_instance(20, 0.0012, derive_seed(seed, &[20]));
-        for (k, op) in [Operator::Reverse, Operator::Jump, Operator::Exchange].into_iter().enumerate() {
+        for (k, op) in [Operator::Reverse, Operator::Jump, Operator::Exchange]
+            .into_iter()
+            .enumerate()
+        {
             mean[k] += plan(&p, &Solver::paper(op), seed).unwrap().cost / 20.0;
         }
     }
-    assert!(mean[0] < mean[1] && mean[1] < mean[2], "Reverse, Jump, Exchange means: {mean:?}");
+    assert!(
+        mean[0] < mean[1] && mean[1] < mean[2],
+        "Reverse, Jump, Exchange means: {mean:?}"
+    );
 }
 
 fn cli(args: &[&str], stdin: &str) -> (i32, String, String) {
@@ -258,7 +317,11 @@ fn cli(args: &[&str], stdin: &str) -> (i32, String, String) {
     // The child may exit (bad flags) before reading its input.
     let _ = child.stdin.take().unwrap().write_all(stdin.as_bytes());
     let out = child.wait_with_output().unwrap();
-    (out.status.code().unwrap_or(-1), String::from_utf8(out.stdout).unwrap(), String::from_utf8(out.stderr).unwrap())
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
 }
 
 #[test]
@@ -268,12 +331,23 @@ fn cli_plans_and_rejects_bad_input() {
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     let order: Vec<usize> = serde_json::from_value(v["order"].clone()).unwrap();
-    let sheep = [[10.0, 10.0], [20.0, -5.0], [-15.0, 30.0], [40.0, 40.0], [0.0, 5.0]].map(|[x, y]| DVec2::new(x, y));
+    let sheep = [
+        [10.0, 10.0],
+        [20.0, -5.0],
+        [-15.0, 30.0],
+        [40.0, 40.0],
+        [0.0, 5.0],
+    ]
+    .map(|[x, y]| DVec2::new(x, y));
     let p = RouteProblem::new(DOG, &sheep, DVec2::ZERO).unwrap();
     assert_eq!(v["cost"].as_f64().unwrap(), p.cost(&order));
     assert_eq!(v["cost"].as_f64().unwrap(), held_karp(&p).unwrap().1);
 
-    for args in [["--solver", "rls"], ["--operator", "jump"], ["--solver", "two-opt"]] {
+    for args in [
+        ["--solver", "rls"],
+        ["--operator", "jump"],
+        ["--solver", "two-opt"],
+    ] {
         let (code, out, err) = cli(&args, doc);
         assert_eq!(code, 0, "{args:?}: {err}");
         let v: serde_json::Value = serde_json::from_str(&out).unwrap();
@@ -281,10 +355,23 @@ fn cli_plans_and_rejects_bad_input() {
     }
 
     // A generated, settled flock, with the per-iteration trace.
-    let trace = std::env::temp_dir().join(format!("sheepdog-route-trace-{}.csv", std::process::id()));
+    let trace =
+        std::env::temp_dir().join(format!("sheepdog-route-trace-{}.csv", std::process::id()));
     let trace_arg = trace.to_str().unwrap();
-    let (code, out, err) =
-        cli(&["--from-placement", "--n", "12", "--seed", "3", "--iterations", "500", "--trace", trace_arg], "");
+    let (code, out, err) = cli(
+        &[
+            "--from-placement",
+            "--n",
+            "12",
+            "--seed",
+            "3",
+            "--iterations",
+            "500",
+            "--trace",
+            trace_arg,
+        ],
+        "",
+    );
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     let sheep: Vec<DVec2> = serde_json::from_value(v["sheep"].clone()).unwrap();
@@ -297,7 +384,10 @@ fn cli_plans_and_rejects_bad_input() {
     let rows: Vec<&str> = csv.lines().collect();
     assert_eq!(rows.len(), 502);
     assert_eq!(rows[0], "iteration,cost");
-    assert_eq!(rows[1].split(',').nth(1).unwrap().parse::<f64>().unwrap(), v["initial_cost"].as_f64().unwrap());
+    assert_eq!(
+        rows[1].split(',').nth(1).unwrap().parse::<f64>().unwrap(),
+        v["initial_cost"].as_f64().unwrap()
+    );
     // The trace is the running W of the O(1) deltas; "cost" is a full recomputation: equal to rounding.
     let last: f64 = rows[501].strip_prefix("500,").unwrap().parse().unwrap();
     assert!((last - v["cost"].as_f64().unwrap()).abs() <= 1e-9 * last);
@@ -309,7 +399,10 @@ fn cli_plans_and_rejects_bad_input() {
         (&["--operator", "swap"][..], doc),
         (
             &["--solver", "exact"][..],
-            &format!(r#"{{"start": [0, 0], "goal": [0, 0], "sheep": {:?}}}"#, [[1.0, 2.0]; 21]),
+            &format!(
+                r#"{{"start": [0, 0], "goal": [0, 0], "sheep": {:?}}}"#,
+                [[1.0, 2.0]; 21]
+            ),
         ),
     ] {
         let (code, out, err) = cli(args, input);
@@ -327,7 +420,10 @@ fn certificate_agrees_with_held_karp() {
         for ub in [opt, opt * 1.05] {
             let (found, _) = certify::optimum(&p, ub, 100_000);
             let found = found.expect("within the node limit");
-            assert!((found - opt).abs() <= 1e-9 * opt, "seed {seed}, ub {ub}: {found} vs {opt}");
+            assert!(
+                (found - opt).abs() <= 1e-9 * opt,
+                "seed {seed}, ub {ub}: {found} vs {opt}"
+            );
         }
     }
 }
@@ -342,11 +438,17 @@ fn certificate_agrees_with_held_karp() {
 #[ignore]
 fn route_quality_study() {
     use std::time::Instant;
-    let placements: u64 = std::env::var("PLACEMENTS").ok().and_then(|s| s.parse().ok()).unwrap_or(50);
+    let placements: u64 = std::env::var("PLACEMENTS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(50);
     let sizes: Vec<usize> = std::env::var("STUDY_N")
         .map(|s| s.split(',').map(|x| x.trim().parse().unwrap()).collect())
         .unwrap_or_else(|_| vec![10, 20, 50]);
-    let first: u64 = std::env::var("FIRST_SEED").ok().and_then(|s| s.parse().ok()).unwrap_or(0);
+    let first: u64 = std::env::var("FIRST_SEED")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0);
     let ops = [Operator::Reverse, Operator::Jump, Operator::Exchange];
     let two_opt = [100u32, 1000, DEFAULT_RESTARTS];
     let stats = |mut v: Vec<f64>| {
@@ -373,18 +475,31 @@ fn route_quality_study() {
                 held_karp(&p).unwrap().1
             } else {
                 let best = (0..8)
-                    .map(|k| plan(&p, &Solver::TwoOpt { restarts: 5000 }, derive_seed(seed, &[k, 99])).unwrap().cost)
+                    .map(|k| {
+                        plan(
+                            &p,
+                            &Solver::TwoOpt { restarts: 5000 },
+                            derive_seed(seed, &[k, 99]),
+                        )
+                        .unwrap()
+                        .cost
+                    })
                     .fold(f64::INFINITY, f64::min);
                 let t = Instant::now();
                 let (opt, nodes) = certify::optimum(&p, best, 100_000);
                 bnb_s += t.elapsed().as_secs_f64();
                 bnb_nodes += nodes;
                 if std::env::var("VERBOSE").is_ok() {
-                    println!("seed {seed}: {nodes} B&B nodes, {:.2} s", t.elapsed().as_secs_f64());
+                    println!(
+                        "seed {seed}: {nodes} B&B nodes, {:.2} s",
+                        t.elapsed().as_secs_f64()
+                    );
                 }
                 match opt {
                     Some(opt) if opt >= best * (1.0 - 1e-9) => certified += 1,
-                    Some(opt) => panic!("seed {seed}: branch and bound found {opt} below the reference {best}"),
+                    Some(opt) => panic!(
+                        "seed {seed}: branch and bound found {opt} below the reference {best}"
+                    ),
                     None => println!("seed {seed}: not certified within 100 000 nodes"),
                 }
                 best
@@ -396,7 +511,10 @@ fn route_quality_study() {
                 let t = Instant::now();
                 let w = plan(&p, &Solver::TwoOpt { restarts }, seed).unwrap().cost;
                 ms[k] += t.elapsed().as_secs_f64() * 1e3 / placements as f64;
-                assert!(w >= reference * (1.0 - 1e-9), "N = {n}, seed {seed}: {w} below the reference {reference}");
+                assert!(
+                    w >= reference * (1.0 - 1e-9),
+                    "N = {n}, seed {seed}: {w} below the reference {reference}"
+                );
                 hits[k] += usize::from(w <= reference * (1.0 + 1e-9));
             }
         }
@@ -416,7 +534,10 @@ fn route_quality_study() {
             s[1].1,
             s[2].0,
             s[2].1,
-            (0..3).map(|k| format!("{}/{placements} ({:.2})", hits[k], ms[k])).collect::<Vec<_>>().join(", ")
+            (0..3)
+                .map(|k| format!("{}/{placements} ({:.2})", hits[k], ms[k]))
+                .collect::<Vec<_>>()
+                .join(", ")
         );
     }
 
@@ -426,7 +547,10 @@ fn route_quality_study() {
         let params = sheepdog::Params::with_flock(20, 0.0012);
         let flock = sheepdog::sim::placement::place(&params, seed).unwrap();
         let p = RouteProblem::new(params.dog_start, &flock.positions, params.goal).unwrap();
-        let plans: Vec<_> = ops.iter().map(|&op| plan(&p, &Solver::paper(op), seed).unwrap()).collect();
+        let plans: Vec<_> = ops
+            .iter()
+            .map(|&op| plan(&p, &Solver::paper(op), seed).unwrap())
+            .collect();
         sums[0] += plans[0].initial_cost;
         for k in 0..3 {
             sums[k + 1] += plans[k].cost;
@@ -497,7 +621,12 @@ mod certify {
                     }
                 }
                 if !best[v].is_finite() {
-                    return Tree { value, deg, edges, feasible: false };
+                    return Tree {
+                        value,
+                        deg,
+                        edges,
+                        feasible: false,
+                    };
                 }
                 in_tree[v] = true;
                 value += best[v];
@@ -528,7 +657,12 @@ mod certify {
             }
             for (x, j) in two {
                 if !x.is_finite() {
-                    return Tree { value, deg, edges, feasible: false };
+                    return Tree {
+                        value,
+                        deg,
+                        edges,
+                        feasible: false,
+                    };
                 }
                 value += x;
                 forced += usize::from(self.fix[j] == 1);
@@ -540,7 +674,12 @@ mod certify {
             // Every fixed edge must be in the tree, or the fixings are contradictory.
             let feasible = forced == total_forced;
             let value = value + BIG * forced as f64 - 2.0 * pi.iter().sum::<f64>();
-            Tree { value, deg, edges, feasible }
+            Tree {
+                value,
+                deg,
+                edges,
+                feasible,
+            }
         }
 
         /// Subgradient ascent from `pi`; the best bound and its tree.
@@ -559,7 +698,12 @@ mod certify {
                 }
                 if best.as_ref().map_or(true, |(b, _)| t.value > b.value) {
                     best = Some((
-                        Tree { value: t.value, deg: t.deg.clone(), edges: t.edges.clone(), feasible: true },
+                        Tree {
+                            value: t.value,
+                            deg: t.deg.clone(),
+                            edges: t.edges.clone(),
+                            feasible: true,
+                        },
                         pi.clone(),
                     ));
                     stall = 0;
@@ -573,7 +717,11 @@ mod certify {
                 if t.value >= self.ub - self.tol || lambda < 1e-5 {
                     break;
                 }
-                let g2: f64 = t.deg.iter().map(|&d| (d as f64 - 2.0) * (d as f64 - 2.0)).sum();
+                let g2: f64 = t
+                    .deg
+                    .iter()
+                    .map(|&d| (d as f64 - 2.0) * (d as f64 - 2.0))
+                    .sum();
                 let step = lambda * (self.ub - t.value) / g2;
                 for (x, &d) in pi.iter_mut().zip(&t.deg) {
                     *x += step * (d as f64 - 2.0);
@@ -621,7 +769,8 @@ mod certify {
                 let (mut prev, mut cur, mut len) = (usize::MAX, s, 0);
                 seen[s] = true;
                 loop {
-                    let next = (0..m).find(|&y| y != prev && y != cur && self.fix[cur * m + y] == 1);
+                    let next =
+                        (0..m).find(|&y| y != prev && y != cur && self.fix[cur * m + y] == 1);
                     match next {
                         Some(n) if n == s => return len + 1 == m,
                         Some(n) if seen[n] => break,
@@ -645,7 +794,11 @@ mod certify {
             let mut adj: Vec<Vec<(usize, f64)>> = vec![Vec::new(); m];
             let mut zero: Vec<f64> = Vec::new();
             for &(a, b) in &t.edges {
-                let w = if self.fix[a * m + b] == 1 { f64::NEG_INFINITY } else { self.w(pi, a, b) };
+                let w = if self.fix[a * m + b] == 1 {
+                    f64::NEG_INFINITY
+                } else {
+                    self.w(pi, a, b)
+                };
                 if a == 0 {
                     zero.push(w);
                 } else {
@@ -681,7 +834,9 @@ mod certify {
             }
             if zero_max.is_finite() {
                 for j in 1..m {
-                    if self.fix[j] == 0 && t.value + self.w(pi, 0, j) - zero_max >= self.ub - self.tol {
+                    if self.fix[j] == 0
+                        && t.value + self.w(pi, 0, j) - zero_max >= self.ub - self.tol
+                    {
                         self.set(0, j, -1);
                     }
                 }
@@ -713,7 +868,9 @@ mod certify {
             }
             self.eliminate(&t, &pi);
             let m = self.m;
-            let v = (0..m).max_by_key(|&x| (t.deg[x], std::cmp::Reverse(x))).unwrap();
+            let v = (0..m)
+                .max_by_key(|&x| (t.deg[x], std::cmp::Reverse(x)))
+                .unwrap();
             let free: Vec<usize> = t
                 .edges
                 .iter()
@@ -756,7 +913,15 @@ mod certify {
         let mut c: Vec<f64> = (0..m * m).map(|x| p.dist(x / m, x % m)).collect();
         c[m - 1] = 0.0;
         c[(m - 1) * m] = 0.0;
-        let mut b = Bnb { m, c, fix: vec![0; m * m], ub, tol: 1e-9 * ub, nodes: 0, limit };
+        let mut b = Bnb {
+            m,
+            c,
+            fix: vec![0; m * m],
+            ub,
+            tol: 1e-9 * ub,
+            nodes: 0,
+            limit,
+        };
         for i in 0..m {
             b.fix[i * m + i] = -1;
         }

@@ -59,8 +59,14 @@ fn grid_and_all_pairs_give_the_same_trajectory() {
 fn arb_flock(max_n: usize, spread: f64) -> impl Strategy<Value = (Vec<DVec2>, Vec<DVec2>)> {
     (1..max_n).prop_flat_map(move |n| {
         (
-            prop::collection::vec((-spread..spread, -spread..spread).prop_map(|(x, y)| DVec2::new(x, y)), n),
-            prop::collection::vec((-3.0..3.0f64, -3.0..3.0f64).prop_map(|(x, y)| DVec2::new(x, y)), n),
+            prop::collection::vec(
+                (-spread..spread, -spread..spread).prop_map(|(x, y)| DVec2::new(x, y)),
+                n,
+            ),
+            prop::collection::vec(
+                (-3.0..3.0f64, -3.0..3.0f64).prop_map(|(x, y)| DVec2::new(x, y)),
+                n,
+            ),
         )
     })
 }
@@ -138,7 +144,10 @@ fn n_10000_runs() {
 
 #[test]
 fn censoring_is_a_failure_not_an_error() {
-    let p = Params { max_steps: 20, ..Params::with_flock(30, 0.0006) };
+    let p = Params {
+        max_steps: 20,
+        ..Params::with_flock(30, 0.0006)
+    };
     let mut w = World::fat(p, 1).unwrap();
     let s = w.run();
     assert_eq!(w.outcome(), Outcome::Censored);

@@ -37,7 +37,13 @@ const PINNED: [Pinned; 3] = [
         distance: 1491.9020530693404,
         route_cost: Some(486.34285213441365),
     },
-    Pinned { operator: None, success: false, steps: 10000, distance: 81280.87781758231, route_cost: None },
+    Pinned {
+        operator: None,
+        success: false,
+        steps: 10000,
+        distance: 81280.87781758231,
+        route_cost: None,
+    },
 ];
 const SEED: u64 = 7;
 
@@ -53,8 +59,19 @@ fn method(operator: Option<&str>) -> Method {
 
 #[test]
 fn native_results_equal_the_constants_pinned_for_wasm() {
-    for Pinned { operator, success, steps, distance, route_cost: cost } in PINNED {
-        let name = if operator.is_some() { "proposed" } else { "fat" };
+    for Pinned {
+        operator,
+        success,
+        steps,
+        distance,
+        route_cost: cost,
+    } in PINNED
+    {
+        let name = if operator.is_some() {
+            "proposed"
+        } else {
+            "fat"
+        };
         let mut world = World::new(Params::default(), &method(operator), SEED).unwrap();
         let s = world.run();
         let got = (s.success, s.steps, s.distance, world.plan().map(|p| p.cost));
@@ -84,10 +101,15 @@ fn stepped_design_then_herding_equals_one_call() {
             initial_cost: search.initial_cost(),
             initial_order: search.initial_order().to_vec(),
         };
-        let mut paged = World::with_plan(params.clone(), flock, plan, ProposedOptions::default()).unwrap();
+        let mut paged =
+            World::with_plan(params.clone(), flock, plan, ProposedOptions::default()).unwrap();
         let mut direct = World::new(params.clone(), &method(Some(op.name())), SEED).unwrap();
         let (a, b) = (paged.run(), direct.run());
-        assert_eq!((a.success, a.steps, a.distance.to_bits()), (b.success, b.steps, b.distance.to_bits()), "{op}");
+        assert_eq!(
+            (a.success, a.steps, a.distance.to_bits()),
+            (b.success, b.steps, b.distance.to_bits()),
+            "{op}"
+        );
         assert_eq!(paged.plan(), direct.plan(), "{op}");
     }
 }

@@ -49,7 +49,13 @@ const PINNED: [Pinned; 3] = [
         distance: 1491.9020530693404,
         route_cost: Some(486.34285213441365),
     },
-    Pinned { operator: None, success: false, steps: 10000, distance: 81280.87781758231, route_cost: None },
+    Pinned {
+        operator: None,
+        success: false,
+        steps: 10000,
+        distance: 81280.87781758231,
+        route_cost: None,
+    },
 ];
 const SEED: &str = "7";
 
@@ -66,7 +72,11 @@ fn paper_params() -> JsValue {
 }
 
 fn rls(operator: &str, iterations: u32) -> JsValue {
-    obj(&[("solver", "rls".into()), ("operator", operator.into()), ("iterations", iterations.into())])
+    obj(&[
+        ("solver", "rls".into()),
+        ("operator", operator.into()),
+        ("iterations", iterations.into()),
+    ])
 }
 
 #[track_caller]
@@ -75,13 +85,21 @@ fn message<T>(r: Result<T, wasm_bindgen::JsError>) -> String {
         Ok(_) => panic!("expected an error"),
         Err(e) => {
             let v: JsValue = e.into();
-            v.dyn_into::<js_sys::Error>().expect("a JS Error").message().into()
+            v.dyn_into::<js_sys::Error>()
+                .expect("a JS Error")
+                .message()
+                .into()
         }
     }
 }
 
 fn buffer() -> js_sys::ArrayBuffer {
-    wasm_bindgen::memory().dyn_into::<WebAssembly::Memory>().unwrap().buffer().dyn_into().unwrap()
+    wasm_bindgen::memory()
+        .dyn_into::<WebAssembly::Memory>()
+        .unwrap()
+        .buffer()
+        .dyn_into()
+        .unwrap()
 }
 
 fn f64_view(ptr: *const f64, len: usize) -> Vec<f64> {
@@ -145,15 +163,26 @@ fn route_design_improves_and_hands_over() {
     assert_eq!((d.n(), d.iteration(), d.budget()), (20, 0.0, 10_000.0));
     assert_eq!(d.cost(), d.initial_cost());
     assert_eq!(d.trace_len(), 1);
-    assert!(Simulation::from_design(&d, JsValue::UNDEFINED).is_err(), "not finished yet");
+    assert!(
+        Simulation::from_design(&d, JsValue::UNDEFINED).is_err(),
+        "not finished yet"
+    );
     let mut last = d.cost();
     while d.step(333) {
-        assert!(d.cost() <= last * (1.0 + 1e-12), "RLS never accepts a worse order");
+        assert!(
+            d.cost() <= last * (1.0 + 1e-12),
+            "RLS never accepts a worse order"
+        );
         last = d.cost();
     }
     assert!(d.done());
     assert_eq!(d.iteration(), 10_000.0);
-    assert!(d.cost() < 0.6 * d.initial_cost(), "W fell: {} → {}", d.initial_cost(), d.cost());
+    assert!(
+        d.cost() < 0.6 * d.initial_cost(),
+        "W fell: {} → {}",
+        d.initial_cost(),
+        d.cost()
+    );
     assert!(d.accepted() > 0.0);
     let trace = f64_view(d.trace_ptr(), d.trace_len());
     assert_eq!(trace.len(), 10_001);
@@ -161,11 +190,18 @@ fn route_design_improves_and_hands_over() {
     assert!(trace.windows(2).all(|w| w[1] <= w[0]));
     let mut order = u32_view(d.order_ptr(), d.order_len());
     order.sort_unstable();
-    assert_eq!(order, (0..20).collect::<Vec<u32>>(), "the route is a permutation");
+    assert_eq!(
+        order,
+        (0..20).collect::<Vec<u32>>(),
+        "the route is a permutation"
+    );
 
     let mut sim = Simulation::from_design(&d, JsValue::UNDEFINED).unwrap();
     assert_eq!(sim.method(), "proposed");
-    assert_eq!(u32_view(sim.order_ptr(), sim.order_len()), u32_view(d.order_ptr(), d.order_len()));
+    assert_eq!(
+        u32_view(sim.order_ptr(), sim.order_len()),
+        u32_view(d.order_ptr(), d.order_len())
+    );
     assert_eq!(wasm::phase_names()[sim.phase_code() as usize], "approach");
     sim.finish();
     assert_eq!(sim.gathered_len(), 20);
@@ -175,8 +211,19 @@ fn route_design_improves_and_hands_over() {
 
 #[wasm_bindgen_test]
 fn bindings_equal_core_and_pinned_native() {
-    for Pinned { operator, success, steps, distance, route_cost: cost } in PINNED {
-        let method = if operator.is_some() { "proposed" } else { "fat" };
+    for Pinned {
+        operator,
+        success,
+        steps,
+        distance,
+        route_cost: cost,
+    } in PINNED
+    {
+        let method = if operator.is_some() {
+            "proposed"
+        } else {
+            "fat"
+        };
         // Through the bindings, the page's way: animate the design, then herd.
         let mut sim = match operator {
             Some(op) => {
@@ -189,11 +236,25 @@ fn bindings_equal_core_and_pinned_native() {
         sim.finish();
         let label = format!("{method} {operator:?}");
         assert_eq!(summary_field(&sim, "success"), success, "{label}");
-        assert_eq!(summary_field(&sim, "steps").as_f64(), Some(f64::from(steps)), "{label}");
+        assert_eq!(
+            summary_field(&sim, "steps").as_f64(),
+            Some(f64::from(steps)),
+            "{label}"
+        );
         assert_eq!(sim.k(), steps, "{label}");
-        assert_eq!(sim.distance().to_bits(), distance.to_bits(), "{label}: J = {:?}", sim.distance());
+        assert_eq!(
+            sim.distance().to_bits(),
+            distance.to_bits(),
+            "{label}: J = {:?}",
+            sim.distance()
+        );
         match cost {
-            Some(w) => assert_eq!(sim.route_cost().to_bits(), w.to_bits(), "{label}: W = {:?}", sim.route_cost()),
+            Some(w) => assert_eq!(
+                sim.route_cost().to_bits(),
+                w.to_bits(),
+                "{label}: W = {:?}",
+                sim.route_cost()
+            ),
             None => assert!(sim.route_cost().is_nan()),
         }
         // The core in this same wasm module, in one call.
@@ -235,14 +296,24 @@ fn bad_inputs_are_errors_not_panics() {
     let m = message(Simulation::fat(obj(&[("density", "abc".into())]), SEED));
     assert!(m.starts_with("invalid parameters"), "{m}");
     let m = message(Simulation::fat(with("k_seperation", 1.into()), SEED));
-    assert!(m.contains("k_seperation"), "unknown fields are refused: {m}");
-    let m = message(Simulation::fat(with("model", obj(&[("alignmnt", "raw".into())])), SEED));
+    assert!(
+        m.contains("k_seperation"),
+        "unknown fields are refused: {m}"
+    );
+    let m = message(Simulation::fat(
+        with("model", obj(&[("alignmnt", "raw".into())])),
+        SEED,
+    ));
     assert!(m.contains("alignmnt"), "also in nested objects: {m}");
     let raw = Simulation::fat(with("model", obj(&[("alignment", "raw".into())])), SEED).unwrap();
     let model = Reflect::get(&raw.params().unwrap(), &"model".into()).unwrap();
     assert_eq!(Reflect::get(&model, &"alignment".into()).unwrap(), "raw");
     let aliased = Simulation::fat(obj(&[("N", 12.into()), ("rho", 0.001.into())]), SEED).unwrap();
-    assert_eq!(aliased.n(), 12, "the paper's symbols are accepted as aliases");
+    assert_eq!(
+        aliased.n(),
+        12,
+        "the paper's symbols are accepted as aliases"
+    );
     let m = message(Simulation::fat(with("k_flight", (-5.0).into()), SEED));
     assert!(m.starts_with("invalid k_flight"), "{m}");
     let m = message(Simulation::fat(JsValue::from_str("n=20"), SEED));
@@ -252,22 +323,44 @@ fn bad_inputs_are_errors_not_panics() {
         assert!(m.starts_with("invalid seed"), "{seed:?}: {m}");
     }
     assert_eq!(wasm::check_seed(" 007 ").unwrap(), "7");
-    assert_eq!(wasm::check_seed("18446744073709551615").unwrap(), "18446744073709551615");
-    let m = message(RouteDesign::new(obj(&[("n", 30.into())]), obj(&[("solver", "exact".into())]), SEED));
+    assert_eq!(
+        wasm::check_seed("18446744073709551615").unwrap(),
+        "18446744073709551615"
+    );
+    let m = message(RouteDesign::new(
+        obj(&[("n", 30.into())]),
+        obj(&[("solver", "exact".into())]),
+        SEED,
+    ));
     assert!(m.starts_with("route solver:"), "{m}");
-    let m = message(RouteDesign::new(paper_params(), rls("reverse", 2_000_000_000), SEED));
+    let m = message(RouteDesign::new(
+        paper_params(),
+        rls("reverse", 2_000_000_000),
+        SEED,
+    ));
     assert!(m.starts_with("invalid iterations"), "{m}");
     let m = message(RouteDesign::new(paper_params(), rls("swap", 10), SEED));
     assert!(m.starts_with("invalid solver"), "{m}");
-    let m = message(RouteDesign::new(obj(&[("n", 5000.into())]), rls("reverse", 10), SEED));
+    let m = message(RouteDesign::new(
+        obj(&[("n", 5000.into())]),
+        rls("reverse", 10),
+        SEED,
+    ));
     assert!(m.contains("route planner accepts at most"), "{m}");
     let m = message(Simulation::new(paper_params(), JsValue::UNDEFINED, SEED));
     assert!(m.starts_with("invalid method"), "{m}");
-    let m = message(Simulation::new(paper_params(), obj(&[("method", "sheep".into())]), SEED));
+    let m = message(Simulation::new(
+        paper_params(),
+        obj(&[("method", "sheep".into())]),
+        SEED,
+    ));
     assert!(m.starts_with("invalid method"), "{m}");
     assert!(wasm::check_params(with("goal_radius", (-1.0).into())).is_err());
     assert!(wasm::check_params(paper_params()).is_ok());
-    assert!(wasm::check_params(JsValue::UNDEFINED).is_ok(), "undefined = Table 1");
+    assert!(
+        wasm::check_params(JsValue::UNDEFINED).is_ok(),
+        "undefined = Table 1"
+    );
     assert!(wasm::check_solver(rls("exchange", 0)).is_ok());
     assert!(wasm::initial_radius(0.0, 0.0012).is_err());
     assert!(wasm::initial_radius(2.5, 0.0012).is_err());
@@ -288,8 +381,16 @@ fn seeds_and_limits() {
         assert!(s.parse::<u64>().unwrap() <= u64::from(u32::MAX));
     }
     let l = wasm::limits().unwrap();
-    assert_eq!(Reflect::get(&l, &"n_max".into()).unwrap().as_f64(), Some(20_000.0));
-    assert_eq!(Reflect::get(&l, &"exact_max_sheep".into()).unwrap().as_f64(), Some(20.0));
+    assert_eq!(
+        Reflect::get(&l, &"n_max".into()).unwrap().as_f64(),
+        Some(20_000.0)
+    );
+    assert_eq!(
+        Reflect::get(&l, &"exact_max_sheep".into())
+            .unwrap()
+            .as_f64(),
+        Some(20.0)
+    );
     assert!(!wasm::version().is_empty());
     // Named model readings, as the CLI's --model, plug into params.model.
     let raw = wasm::model_options("raw").unwrap();
@@ -298,12 +399,18 @@ fn seeds_and_limits() {
     let mut sim = Simulation::fat(obj(&[("model", raw)]), SEED).unwrap();
     sim.finish();
     let native = World::fat(
-        Params { model: sheepdog::ModelOptions::preset(sheepdog::ModelPreset::Raw), ..Params::default() },
+        Params {
+            model: sheepdog::ModelOptions::preset(sheepdog::ModelPreset::Raw),
+            ..Params::default()
+        },
         7,
     )
     .unwrap()
     .run();
-    assert_eq!((sim.k(), sim.distance().to_bits()), (native.steps, native.distance.to_bits()));
+    assert_eq!(
+        (sim.k(), sim.distance().to_bits()),
+        (native.steps, native.distance.to_bits())
+    );
 }
 
 #[wasm_bindgen_test]
@@ -315,8 +422,16 @@ fn views_survive_memory_growth() {
     // current memory must grow it whatever earlier tests left behind.
     let big = RouteDesign::new(obj(&[("n", 2000.into())]), rls("reverse", 100), SEED).unwrap();
     let block = vec![1u8; old.byte_length() as usize + (1 << 20)];
-    assert_eq!(old.byte_length(), 0, "growth detaches the old buffer: views must be rebuilt");
-    assert_eq!(f64_view(sim.sheep_ptr(), sim.sheep_len()), before, "same pointer, new buffer, same data");
+    assert_eq!(
+        old.byte_length(),
+        0,
+        "growth detaches the old buffer: views must be rebuilt"
+    );
+    assert_eq!(
+        f64_view(sim.sheep_ptr(), sim.sheep_len()),
+        before,
+        "same pointer, new buffer, same data"
+    );
     assert_eq!(big.sheep_len(), 4000);
     assert_eq!(block[block.len() - 1], 1);
 }

@@ -24,10 +24,20 @@ impl Fat {
 ///
 /// # Panics
 /// If `ids` is empty.
-pub fn fat_command(sheep: &[DVec2], ids: impl Iterator<Item = usize> + Clone, dog: DVec2, push_point: DVec2) -> DogCommand {
-    let target = farthest_from(sheep, ids.clone(), push_point).expect("FAT needs at least one sheep");
+pub fn fat_command(
+    sheep: &[DVec2],
+    ids: impl Iterator<Item = usize> + Clone,
+    dog: DVec2,
+    push_point: DVec2,
+) -> DogCommand {
+    let target =
+        farthest_from(sheep, ids.clone(), push_point).expect("FAT needs at least one sheep");
     let nearest = nearest_to(sheep, ids, dog).expect("FAT needs at least one sheep");
-    DogCommand { target, nearest, push_point }
+    DogCommand {
+        target,
+        nearest,
+        push_point,
+    }
 }
 
 #[cfg(test)]
@@ -36,8 +46,19 @@ mod tests {
 
     #[test]
     fn targets_farthest_from_goal_and_nearest_to_dog() {
-        let sheep = [DVec2::new(10.0, 0.0), DVec2::new(-50.0, 0.0), DVec2::new(0.0, 30.0)];
+        let sheep = [
+            DVec2::new(10.0, 0.0),
+            DVec2::new(-50.0, 0.0),
+            DVec2::new(0.0, 30.0),
+        ];
         let c = Fat.command(&sheep, DVec2::new(0.0, 40.0), DVec2::ZERO);
-        assert_eq!(c, DogCommand { target: 1, nearest: 2, push_point: DVec2::ZERO });
+        assert_eq!(
+            c,
+            DogCommand {
+                target: 1,
+                nearest: 2,
+                push_point: DVec2::ZERO
+            }
+        );
     }
 }

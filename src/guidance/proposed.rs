@@ -94,12 +94,19 @@ impl Proposed {
     ///
     /// # Errors
     /// [`Error::Input`] if `order` is not a permutation of 0..N with N ≥ 1.
-    pub fn new(order: Vec<usize>, options: ProposedOptions, capture_radius: f64, goal_radius: f64) -> Result<Self> {
+    pub fn new(
+        order: Vec<usize>,
+        options: ProposedOptions,
+        capture_radius: f64,
+        goal_radius: f64,
+    ) -> Result<Self> {
         let n = order.len();
         let mut seen = vec![false; n];
         for &i in &order {
             if i >= n || std::mem::replace(&mut seen[i], true) {
-                return Err(Error::Input(format!("the route {order:?} is not a permutation of 0..{n}")));
+                return Err(Error::Input(format!(
+                    "the route {order:?} is not a permutation of 0..{n}"
+                )));
             }
         }
         if n == 0 {
@@ -185,13 +192,19 @@ impl Proposed {
     pub fn command(&mut self, k: u32, sheep: &[DVec2], dog: DVec2, goal: DVec2) -> DogCommand {
         let n = self.order.len();
         if self.next == 0 {
-            if sheep[self.order[0]].distance_squared(dog) <= self.capture_radius * self.capture_radius {
+            if sheep[self.order[0]].distance_squared(dog)
+                <= self.capture_radius * self.capture_radius
+            {
                 self.join(k);
             }
         } else if self.next < n {
             let dest = sheep[self.order[self.next]];
             let r2 = self.goal_radius * self.goal_radius;
-            if self.gathered.iter().all(|&i| sheep[i].distance_squared(dest) <= r2) {
+            if self
+                .gathered
+                .iter()
+                .all(|&i| sheep[i].distance_squared(dest) <= r2)
+            {
                 self.join(k);
             }
         }
@@ -201,19 +214,30 @@ impl Proposed {
                 let first = self.order[0];
                 let nearest = match self.options.nearest {
                     NearestScope::Gathered => first,
-                    NearestScope::All => nearest_to(sheep, 0..sheep.len(), dog).expect("non-empty flock"),
+                    NearestScope::All => {
+                        nearest_to(sheep, 0..sheep.len(), dog).expect("non-empty flock")
+                    }
                 };
-                DogCommand { target: first, nearest, push_point: goal }
+                DogCommand {
+                    target: first,
+                    nearest,
+                    push_point: goal,
+                }
             }
             Phase::Gather => {
                 let dest = sheep[self.order[self.next]];
-                let target = farthest_from(sheep, self.gathered.iter().copied(), dest).expect("I is non-empty");
+                let target = farthest_from(sheep, self.gathered.iter().copied(), dest)
+                    .expect("I is non-empty");
                 let nearest = match self.options.nearest {
                     NearestScope::Gathered => nearest_to(sheep, self.gathered.iter().copied(), dog),
                     NearestScope::All => nearest_to(sheep, 0..sheep.len(), dog),
                 }
                 .expect("non-empty set");
-                DogCommand { target, nearest, push_point: dest }
+                DogCommand {
+                    target,
+                    nearest,
+                    push_point: dest,
+                }
             }
         }
     }
@@ -224,7 +248,16 @@ mod tests {
     use super::*;
 
     fn strategy(order: Vec<usize>, switch: SwitchRule) -> Proposed {
-        Proposed::new(order, ProposedOptions { switch, ..Default::default() }, 30.0, 20.0).unwrap()
+        Proposed::new(
+            order,
+            ProposedOptions {
+                switch,
+                ..Default::default()
+            },
+            30.0,
+            20.0,
+        )
+        .unwrap()
     }
 
     #[test]
@@ -237,19 +270,37 @@ mod tests {
     #[test]
     fn approach_then_gather_then_drive() {
         // Three sheep; route 2 → 0 → 1.
-        let mut sheep = vec![DVec2::new(100.0, 0.0), DVec2::new(200.0, 0.0), DVec2::new(0.0, 100.0)];
+        let mut sheep = vec![
+            DVec2::new(100.0, 0.0),
+            DVec2::new(200.0, 0.0),
+            DVec2::new(0.0, 100.0),
+        ];
         let goal = DVec2::ZERO;
         let mut p = strategy(vec![2, 0, 1], SwitchRule::AllJoined);
         // Dog far from π1 = 2: approach, targeting sheep 2, pushing to the goal.
         let c = p.command(0, &sheep, DVec2::new(0.0, 200.0), goal);
         assert_eq!(p.phase(), Phase::Approach);
-        assert_eq!(c, DogCommand { target: 2, nearest: 2, push_point: goal });
+        assert_eq!(
+            c,
+            DogCommand {
+                target: 2,
+                nearest: 2,
+                push_point: goal
+            }
+        );
         // Dog within r_d of sheep 2: it joins; ν = 2; destination = sheep 0.
         let c = p.command(1, &sheep, DVec2::new(0.0, 125.0), goal);
         assert_eq!(p.gathered(), &[2]);
         assert_eq!(p.nu(), 2);
         assert_eq!(p.phase(), Phase::Gather);
-        assert_eq!(c, DogCommand { target: 2, nearest: 2, push_point: sheep[0] });
+        assert_eq!(
+            c,
+            DogCommand {
+                target: 2,
+                nearest: 2,
+                push_point: sheep[0]
+            }
+        );
         // Sheep 2 not yet near sheep 0: no join.
         p.command(2, &sheep, DVec2::new(0.0, 125.0), goal);
         assert_eq!(p.gathered(), &[2]);
@@ -258,7 +309,10 @@ mod tests {
         let c = p.command(3, &sheep, DVec2::new(60.0, 10.0), goal);
         assert_eq!(p.gathered(), &[2, 0]);
         assert_eq!(c.push_point, sheep[1]);
-        assert_eq!(c.target, 2, "sheep 2 at (85,5) is farther from (200,0) than sheep 0");
+        assert_eq!(
+            c.target, 2,
+            "sheep 2 at (85,5) is farther from (200,0) than sheep 0"
+        );
         assert_eq!(p.destination_sheep(), Some(1));
         // Bring both within g_r of sheep 1: it joins, Operation B.
         sheep[0] = DVec2::new(190.0, 0.0);
@@ -266,7 +320,13 @@ mod tests {
         let c = p.command(4, &sheep, DVec2::new(150.0, 10.0), goal);
         assert_eq!(p.phase(), Phase::Drive);
         assert_eq!(c.push_point, goal);
-        assert_eq!(p.joins().iter().map(|j| (j.sheep, j.step)).collect::<Vec<_>>(), vec![(2, 1), (0, 3), (1, 4)]);
+        assert_eq!(
+            p.joins()
+                .iter()
+                .map(|j| (j.sheep, j.step))
+                .collect::<Vec<_>>(),
+            vec![(2, 1), (0, 3), (1, 4)]
+        );
         assert_eq!(p.destination_sheep(), None);
         assert_eq!(p.nu(), 4);
     }
@@ -285,11 +345,21 @@ mod tests {
 
     #[test]
     fn nearest_scope_all_looks_beyond_the_gathered_set() {
-        let sheep = vec![DVec2::new(0.0, 0.0), DVec2::new(100.0, 0.0), DVec2::new(0.0, 60.0)];
-        let opts = ProposedOptions { nearest: NearestScope::All, ..Default::default() };
+        let sheep = vec![
+            DVec2::new(0.0, 0.0),
+            DVec2::new(100.0, 0.0),
+            DVec2::new(0.0, 60.0),
+        ];
+        let opts = ProposedOptions {
+            nearest: NearestScope::All,
+            ..Default::default()
+        };
         let mut p = Proposed::new(vec![0, 1, 2], opts, 30.0, 20.0).unwrap();
         let c = p.command(0, &sheep, DVec2::new(0.0, 50.0), DVec2::ZERO);
-        assert_eq!(c.nearest, 2, "sheep 2 is nearest to the dog although it is not gathered");
+        assert_eq!(
+            c.nearest, 2,
+            "sheep 2 is nearest to the dog although it is not gathered"
+        );
         let mut q = strategy(vec![0, 1, 2], SwitchRule::AllJoined);
         let c = q.command(0, &sheep, DVec2::new(0.0, 50.0), DVec2::ZERO);
         assert_eq!(c.nearest, 0);

@@ -50,7 +50,10 @@ impl RouteProblem {
             return Err(Error::Input("the route needs at least one sheep".into()));
         }
         if sheep.len() > MAX_SHEEP {
-            return Err(Error::Input(format!("{} sheep: the route planner accepts at most {MAX_SHEEP}", sheep.len())));
+            return Err(Error::Input(format!(
+                "{} sheep: the route planner accepts at most {MAX_SHEEP}",
+                sheep.len()
+            )));
         }
         check_point("start", start)?;
         check_point("goal", goal)?;
@@ -138,15 +141,24 @@ impl RouteProblem {
     /// [`Error::Input`] naming the wrong length, the out-of-range index or the repeated index.
     pub fn check_order(&self, order: &[usize]) -> Result<()> {
         if order.len() != self.n {
-            return Err(Error::Input(format!("the order has {} entries but there are {} sheep", order.len(), self.n)));
+            return Err(Error::Input(format!(
+                "the order has {} entries but there are {} sheep",
+                order.len(),
+                self.n
+            )));
         }
         let mut seen = vec![false; self.n];
         for &s in order {
             if s >= self.n {
-                return Err(Error::Input(format!("sheep index {s} in the order is not below {}", self.n)));
+                return Err(Error::Input(format!(
+                    "sheep index {s} in the order is not below {}",
+                    self.n
+                )));
             }
             if std::mem::replace(&mut seen[s], true) {
-                return Err(Error::Input(format!("sheep index {s} appears twice in the order")));
+                return Err(Error::Input(format!(
+                    "sheep index {s} appears twice in the order"
+                )));
             }
         }
         Ok(())
@@ -198,7 +210,11 @@ impl RouteProblem {
     /// The change in W of [`Move::Exchange`]`(i, j)` on `tour` (positions in the order, 0-based).
     #[inline(always)]
     pub(crate) fn exchange_delta(&self, t: &[u32], i: usize, j: usize) -> f64 {
-        let (i, j) = if i < j { (i + 1, j + 1) } else { (j + 1, i + 1) };
+        let (i, j) = if i < j {
+            (i + 1, j + 1)
+        } else {
+            (j + 1, i + 1)
+        };
         let (a, b, c, d) = (t[i - 1], t[i], t[j], t[j + 1]);
         if j == i + 1 {
             // … a b c d … → … a c b d …; the edge b–c stays.
@@ -218,18 +234,24 @@ impl RouteProblem {
         if i < j {
             // … p x q … t[j] r … → … p q … t[j] x r …
             let (y, r) = (t[j], t[j + 1]);
-            (self.d(p, q) + self.d(y, x) + self.d(x, r)) - (self.d(p, x) + self.d(x, q) + self.d(y, r))
+            (self.d(p, q) + self.d(y, x) + self.d(x, r))
+                - (self.d(p, x) + self.d(x, q) + self.d(y, r))
         } else {
             // … l t[j] … p x q … → … l x t[j] … p q …
             let (l, y) = (t[j - 1], t[j]);
-            (self.d(l, x) + self.d(x, y) + self.d(p, q)) - (self.d(l, y) + self.d(p, x) + self.d(x, q))
+            (self.d(l, x) + self.d(x, y) + self.d(p, q))
+                - (self.d(l, y) + self.d(p, x) + self.d(x, q))
         }
     }
 
     /// The change in W of [`Move::Reverse`]`(i, j)` on `tour`.
     #[inline(always)]
     pub(crate) fn reverse_delta(&self, t: &[u32], i: usize, j: usize) -> f64 {
-        let (i, j) = if i < j { (i + 1, j + 1) } else { (j + 1, i + 1) };
+        let (i, j) = if i < j {
+            (i + 1, j + 1)
+        } else {
+            (j + 1, i + 1)
+        };
         let (a, b, c, d) = (t[i - 1], t[i], t[j], t[j + 1]);
         (self.d(a, c) + self.d(b, d)) - (self.d(a, b) + self.d(c, d))
     }
@@ -281,7 +303,11 @@ mod tests {
         // Start (0,0), sheep at (0,1) (1,1) (1,0), goal (2,0).
         RouteProblem::new(
             DVec2::ZERO,
-            &[DVec2::new(0.0, 1.0), DVec2::new(1.0, 1.0), DVec2::new(1.0, 0.0)],
+            &[
+                DVec2::new(0.0, 1.0),
+                DVec2::new(1.0, 1.0),
+                DVec2::new(1.0, 0.0),
+            ],
             DVec2::new(2.0, 0.0),
         )
         .unwrap()
@@ -296,7 +322,8 @@ mod tests {
         assert!((p.cost(&[1, 0, 2]) - (diag + 1.0 + diag + 1.0)).abs() < 1e-12);
         assert_eq!(p.tour_cost(&p.tour(&[0, 1, 2])), 4.0);
         // One sheep: start → sheep → goal.
-        let one = RouteProblem::new(DVec2::ZERO, &[DVec2::new(3.0, 4.0)], DVec2::new(3.0, 0.0)).unwrap();
+        let one =
+            RouteProblem::new(DVec2::ZERO, &[DVec2::new(3.0, 4.0)], DVec2::new(3.0, 0.0)).unwrap();
         assert_eq!(one.cost(&[0]), 9.0);
     }
 
@@ -315,7 +342,9 @@ mod tests {
     fn every_move_delta_matches_recomputation() {
         let p = RouteProblem::new(
             DVec2::new(-30.0, 50.0),
-            &(0..7).map(|k| DVec2::new((k * 37 % 11) as f64, (k * 53 % 13) as f64 * 1.5)).collect::<Vec<_>>(),
+            &(0..7)
+                .map(|k| DVec2::new((k * 37 % 11) as f64, (k * 53 % 13) as f64 * 1.5))
+                .collect::<Vec<_>>(),
             DVec2::ZERO,
         )
         .unwrap();
@@ -334,7 +363,12 @@ mod tests {
                     mv.apply_to_tour(&mut t);
                     assert_eq!(t, p.tour(&o));
                     let d = p.delta(&tour, mv);
-                    assert!((w + d - p.cost(&o)).abs() < 1e-9, "{mv:?}: {} vs {}", w + d, p.cost(&o));
+                    assert!(
+                        (w + d - p.cost(&o)).abs() < 1e-9,
+                        "{mv:?}: {} vs {}",
+                        w + d,
+                        p.cost(&o)
+                    );
                 }
             }
         }
@@ -360,8 +394,15 @@ mod tests {
     fn bad_input_is_an_error() {
         assert!(RouteProblem::new(DVec2::ZERO, &[], DVec2::ZERO).is_err());
         assert!(RouteProblem::new(DVec2::new(f64::NAN, 0.0), &[DVec2::ZERO], DVec2::ZERO).is_err());
-        assert!(RouteProblem::new(DVec2::ZERO, &[DVec2::ZERO], DVec2::new(0.0, f64::INFINITY)).is_err());
-        let e = RouteProblem::new(DVec2::ZERO, &[DVec2::ZERO, DVec2::new(2e9, 0.0)], DVec2::ZERO).unwrap_err();
+        assert!(
+            RouteProblem::new(DVec2::ZERO, &[DVec2::ZERO], DVec2::new(0.0, f64::INFINITY)).is_err()
+        );
+        let e = RouteProblem::new(
+            DVec2::ZERO,
+            &[DVec2::ZERO, DVec2::new(2e9, 0.0)],
+            DVec2::ZERO,
+        )
+        .unwrap_err();
         assert!(e.to_string().contains("sheep[1]"), "{e}");
         let p = square();
         assert!(p.check_order(&[0, 1, 2]).is_ok());

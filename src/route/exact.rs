@@ -27,7 +27,9 @@ pub fn held_karp(problem: &RouteProblem) -> Result<(Vec<usize>, f64)> {
         )));
     }
     // Sheep-only matrix (sheep k is node k + 1), and the distances from the start and to the goal.
-    let ds: Vec<f64> = (0..n * n).map(|x| problem.dist(x / n + 1, x % n + 1)).collect();
+    let ds: Vec<f64> = (0..n * n)
+        .map(|x| problem.dist(x / n + 1, x % n + 1))
+        .collect();
     let from_start: Vec<f64> = (0..n).map(|k| problem.dist(0, k + 1)).collect();
     let to_goal: Vec<f64> = (0..n).map(|k| problem.dist(k + 1, n + 1)).collect();
 
@@ -105,7 +107,10 @@ mod tests {
 
     #[test]
     fn collinear_sheep_are_visited_in_line() {
-        let sheep: Vec<DVec2> = [3.0, 1.0, 4.0, 2.0].iter().map(|&x| DVec2::new(x, 0.0)).collect();
+        let sheep: Vec<DVec2> = [3.0, 1.0, 4.0, 2.0]
+            .iter()
+            .map(|&x| DVec2::new(x, 0.0))
+            .collect();
         let p = RouteProblem::new(DVec2::ZERO, &sheep, DVec2::new(5.0, 0.0)).unwrap();
         let (order, cost) = held_karp(&p).unwrap();
         assert_eq!(order, vec![1, 3, 0, 2]);

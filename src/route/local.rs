@@ -64,7 +64,15 @@ impl Opt {
         }
         // The largest nearest-neighbour distance sets the scale; improvements below 1e-12 of it are noise.
         let eps = max_d * 1e-12;
-        Self { m, k, neigh, pos: vec![0; m], queue: VecDeque::with_capacity(m), queued: vec![false; m], eps }
+        Self {
+            m,
+            k,
+            neigh,
+            pos: vec![0; m],
+            queue: VecDeque::with_capacity(m),
+            queued: vec![false; m],
+            eps,
+        }
     }
 
     fn load(&mut self, t: &[u32]) {
@@ -417,7 +425,11 @@ impl LocalSearch {
             }
             self.opt.run(p, &mut self.candidate);
             let w = p.tour_cost(&self.candidate);
-            self.since_improvement = if w < self.walk_cost { 0 } else { self.since_improvement + 1 };
+            self.since_improvement = if w < self.walk_cost {
+                0
+            } else {
+                self.since_improvement + 1
+            };
             if w <= self.walk_cost {
                 std::mem::swap(&mut self.tour, &mut self.candidate);
                 self.walk_cost = w;
@@ -448,7 +460,8 @@ impl LocalSearch {
         self.recording = on;
         self.trace.clear();
         if on {
-            let remaining = usize::try_from(self.total_rounds() - self.rounds + 1).unwrap_or(usize::MAX);
+            let remaining =
+                usize::try_from(self.total_rounds() - self.rounds + 1).unwrap_or(usize::MAX);
             self.trace.reserve(remaining.min(TRACE_CAP));
             self.trace.push(self.best_cost);
         }
@@ -494,8 +507,9 @@ mod tests {
 
     fn instance(n: usize, seed: u64) -> RouteProblem {
         let mut rng = stream(seed, Stream::Placement);
-        let sheep: Vec<DVec2> =
-            (0..n).map(|_| DVec2::new(rng.random_range(-80.0..80.0), rng.random_range(-80.0..80.0))).collect();
+        let sheep: Vec<DVec2> = (0..n)
+            .map(|_| DVec2::new(rng.random_range(-80.0..80.0), rng.random_range(-80.0..80.0)))
+            .collect();
         RouteProblem::new(DVec2::new(-30.0, 50.0), &sheep, DVec2::ZERO).unwrap()
     }
 
@@ -513,7 +527,11 @@ mod tests {
                 for j in 0..9 {
                     if i != j {
                         let mv = Move::Reverse(i, j);
-                        assert!(p.delta(&t, mv) > -1e-9, "seed {seed}: {mv:?} improves by {}", p.delta(&t, mv));
+                        assert!(
+                            p.delta(&t, mv) > -1e-9,
+                            "seed {seed}: {mv:?} improves by {}",
+                            p.delta(&t, mv)
+                        );
                     }
                 }
             }

@@ -170,7 +170,10 @@ impl Solver {
 
     /// RLS with `operator` and the paper's 10 000 iterations.
     pub const fn paper(operator: Operator) -> Self {
-        Solver::Rls { operator, iterations: DEFAULT_ITERATIONS }
+        Solver::Rls {
+            operator,
+            iterations: DEFAULT_ITERATIONS,
+        }
     }
 
     /// The solver named `name` (see [`Solver::NAMES`]), with `iterations` RLS iterations if it is an RLS
@@ -181,10 +184,20 @@ impl Solver {
     pub fn parse_with_iterations(name: &str, iterations: u64) -> Result<Self> {
         let solver = match name.parse::<Solver>()? {
             Solver::Rls { operator, .. } => {
-                let iterations = u32::try_from(iterations).ok().filter(|&i| i <= MAX_ITERATIONS).ok_or_else(|| {
-                    Error::out_of_range("iterations", iterations, format!("an integer in 0..={MAX_ITERATIONS}"))
-                })?;
-                Solver::Rls { operator, iterations }
+                let iterations = u32::try_from(iterations)
+                    .ok()
+                    .filter(|&i| i <= MAX_ITERATIONS)
+                    .ok_or_else(|| {
+                        Error::out_of_range(
+                            "iterations",
+                            iterations,
+                            format!("an integer in 0..={MAX_ITERATIONS}"),
+                        )
+                    })?;
+                Solver::Rls {
+                    operator,
+                    iterations,
+                }
             }
             other => other,
         };
@@ -207,11 +220,17 @@ impl Solver {
     pub fn validate(&self) -> Result<()> {
         match *self {
             Solver::Rls { iterations, .. } if iterations > MAX_ITERATIONS => {
-                Err(Error::out_of_range("iterations", iterations, format!("an integer in 0..={MAX_ITERATIONS}")))
+                Err(Error::out_of_range(
+                    "iterations",
+                    iterations,
+                    format!("an integer in 0..={MAX_ITERATIONS}"),
+                ))
             }
-            Solver::TwoOpt { restarts } if restarts > MAX_RESTARTS => {
-                Err(Error::out_of_range("restarts", restarts, format!("an integer in 0..={MAX_RESTARTS}")))
-            }
+            Solver::TwoOpt { restarts } if restarts > MAX_RESTARTS => Err(Error::out_of_range(
+                "restarts",
+                restarts,
+                format!("an integer in 0..={MAX_RESTARTS}"),
+            )),
             _ => Ok(()),
         }
     }
@@ -222,11 +241,16 @@ impl std::str::FromStr for Solver {
     fn from_str(s: &str) -> Result<Self> {
         match s {
             "exact" => Ok(Solver::Exact),
-            "two-opt" => Ok(Solver::TwoOpt { restarts: DEFAULT_RESTARTS }),
-            _ => s
-                .parse::<Operator>()
-                .map(Solver::paper)
-                .map_err(|_| Error::out_of_range("solver", s, "one of exchange, jump, reverse, exact, two-opt")),
+            "two-opt" => Ok(Solver::TwoOpt {
+                restarts: DEFAULT_RESTARTS,
+            }),
+            _ => s.parse::<Operator>().map(Solver::paper).map_err(|_| {
+                Error::out_of_range(
+                    "solver",
+                    s,
+                    "one of exchange, jump, reverse, exact, two-opt",
+                )
+            }),
         }
     }
 }
@@ -309,12 +333,19 @@ impl RouteSearch {
         let mut rng = stream(seed, Stream::Route);
         let initial = random_order(n, &mut rng);
         let engine = match solver {
-            Solver::Rls { operator, iterations } => {
-                Engine::Rls { rls: Rls::from_order(problem, operator, &initial, rng)?, budget: u64::from(iterations) }
-            }
-            Solver::TwoOpt { restarts } => {
-                Engine::Local(LocalSearch::new(problem, &initial, restarts, stream(seed, Stream::Restarts))?)
-            }
+            Solver::Rls {
+                operator,
+                iterations,
+            } => Engine::Rls {
+                rls: Rls::from_order(problem, operator, &initial, rng)?,
+                budget: u64::from(iterations),
+            },
+            Solver::TwoOpt { restarts } => Engine::Local(LocalSearch::new(
+                problem,
+                &initial,
+                restarts,
+                stream(seed, Stream::Restarts),
+            )?),
             Solver::Exact => {
                 let cost = problem.cost(&initial);
                 Engine::Exact(ExactRun {
@@ -373,7 +404,10 @@ impl RouteSearch {
     /// Where the search stands, without stepping.
     pub fn progress(&self) -> Progress {
         match &self.engine {
-            Engine::Rls { rls, budget } => Progress { done: rls.iteration() >= *budget, ..rls.progress() },
+            Engine::Rls { rls, budget } => Progress {
+                done: rls.iteration() >= *budget,
+                ..rls.progress()
+            },
             Engine::Local(ls) => ls.progress(),
             Engine::Exact(run) => Progress {
                 iteration: u64::from(run.solved),
@@ -394,7 +428,8 @@ impl RouteSearch {
             Engine::Rls { rls, budget } => {
                 rls.record_trace(on);
                 if on {
-                    let remaining = usize::try_from(*budget - rls.iteration()).unwrap_or(usize::MAX);
+                    let remaining =
+                        usize::try_from(*budget - rls.iteration()).unwrap_or(usize::MAX);
                     rls.reserve_trace(remaining);
                 }
             }
@@ -500,8 +535,14 @@ mod tests {
     use glam::DVec2;
 
     fn instance(n: usize) -> RouteProblem {
-        let sheep: Vec<DVec2> =
-            (0..n).map(|k| DVec2::new((k * 37 % 23) as f64 * 5.0, (k * 53 % 19) as f64 * 7.0 - 40.0)).collect();
+        let sheep: Vec<DVec2> = (0..n)
+            .map(|k| {
+                DVec2::new(
+                    (k * 37 % 23) as f64 * 5.0,
+                    (k * 53 % 19) as f64 * 7.0 - 40.0,
+                )
+            })
+            .collect();
         RouteProblem::new(DVec2::new(-30.0, 50.0), &sheep, DVec2::ZERO).unwrap()
     }
 
@@ -521,15 +562,39 @@ mod tests {
     #[test]
     fn serde_forms() {
         let s: Solver = serde_json::from_str(r#"{"solver": "rls", "operator": "jump"}"#).unwrap();
-        assert_eq!(s, Solver::Rls { operator: Operator::Jump, iterations: DEFAULT_ITERATIONS });
+        assert_eq!(
+            s,
+            Solver::Rls {
+                operator: Operator::Jump,
+                iterations: DEFAULT_ITERATIONS
+            }
+        );
         let s: Solver = serde_json::from_str(r#"{"solver": "two-opt"}"#).unwrap();
-        assert_eq!(s, Solver::TwoOpt { restarts: DEFAULT_RESTARTS });
-        for s in [Solver::Exact, Solver::TwoOpt { restarts: 7 }, Solver::paper(Operator::Exchange)] {
-            assert_eq!(serde_json::from_str::<Solver>(&serde_json::to_string(&s).unwrap()).unwrap(), s);
+        assert_eq!(
+            s,
+            Solver::TwoOpt {
+                restarts: DEFAULT_RESTARTS
+            }
+        );
+        for s in [
+            Solver::Exact,
+            Solver::TwoOpt { restarts: 7 },
+            Solver::paper(Operator::Exchange),
+        ] {
+            assert_eq!(
+                serde_json::from_str::<Solver>(&serde_json::to_string(&s).unwrap()).unwrap(),
+                s
+            );
         }
-        assert_eq!(serde_json::to_string(&Operator::Reverse).unwrap(), r#""reverse""#);
+        assert_eq!(
+            serde_json::to_string(&Operator::Reverse).unwrap(),
+            r#""reverse""#
+        );
         // A misspelt field is an error (serde cannot check the fields of the unit variant `exact`).
-        for typo in [r#"{"solver": "rls", "operater": "jump"}"#, r#"{"solver": "two-opt", "restart": 3}"#] {
+        for typo in [
+            r#"{"solver": "rls", "operater": "jump"}"#,
+            r#"{"solver": "two-opt", "restart": 3}"#,
+        ] {
             assert!(serde_json::from_str::<Solver>(typo).is_err(), "{typo}");
         }
     }
@@ -537,10 +602,14 @@ mod tests {
     #[test]
     fn all_solvers_share_the_initial_order() {
         let p = instance(12);
-        let plans: Vec<Plan> = [Solver::paper(Operator::Jump), Solver::Exact, Solver::TwoOpt { restarts: 20 }]
-            .into_iter()
-            .map(|s| plan(&p, &s, 42).unwrap())
-            .collect();
+        let plans: Vec<Plan> = [
+            Solver::paper(Operator::Jump),
+            Solver::Exact,
+            Solver::TwoOpt { restarts: 20 },
+        ]
+        .into_iter()
+        .map(|s| plan(&p, &s, 42).unwrap())
+        .collect();
         for pl in &plans {
             assert_eq!(pl.initial_order, plans[0].initial_order);
             assert_eq!(pl.initial_cost, plans[0].initial_cost);
@@ -551,8 +620,15 @@ mod tests {
 
     #[test]
     fn budget_and_progress() {
-        let mut s =
-            RouteSearch::new(instance(15), Solver::Rls { operator: Operator::Reverse, iterations: 250 }, 1).unwrap();
+        let mut s = RouteSearch::new(
+            instance(15),
+            Solver::Rls {
+                operator: Operator::Reverse,
+                iterations: 250,
+            },
+            1,
+        )
+        .unwrap();
         s.record_trace(true);
         assert!(!s.progress().done);
         let p = s.step(100);
@@ -571,15 +647,32 @@ mod tests {
 
     #[test]
     fn limits_are_errors() {
-        assert!(matches!(RouteSearch::new(instance(21), Solver::Exact, 0), Err(Error::Solver(_))));
-        let big = Solver::Rls { operator: Operator::Jump, iterations: MAX_ITERATIONS + 1 };
-        assert!(matches!(RouteSearch::new(instance(5), big, 0), Err(Error::OutOfRange { .. })));
+        assert!(matches!(
+            RouteSearch::new(instance(21), Solver::Exact, 0),
+            Err(Error::Solver(_))
+        ));
+        let big = Solver::Rls {
+            operator: Operator::Jump,
+            iterations: MAX_ITERATIONS + 1,
+        };
+        assert!(matches!(
+            RouteSearch::new(instance(5), big, 0),
+            Err(Error::OutOfRange { .. })
+        ));
     }
 
     #[test]
     fn zero_iterations_is_the_initial_order() {
         let p = instance(8);
-        let pl = plan(&p, &Solver::Rls { operator: Operator::Reverse, iterations: 0 }, 3).unwrap();
+        let pl = plan(
+            &p,
+            &Solver::Rls {
+                operator: Operator::Reverse,
+                iterations: 0,
+            },
+            3,
+        )
+        .unwrap();
         assert_eq!(pl.order, pl.initial_order);
         assert_eq!(pl.cost, pl.initial_cost);
     }

@@ -69,7 +69,12 @@ impl Rls {
     ///
     /// # Errors
     /// [`crate::Error::Input`] if `order` is not a permutation of the sheep.
-    pub fn from_order(problem: RouteProblem, operator: Operator, order: &[usize], rng: Rng) -> Result<Self> {
+    pub fn from_order(
+        problem: RouteProblem,
+        operator: Operator,
+        order: &[usize],
+        rng: Rng,
+    ) -> Result<Self> {
         problem.check_order(order)?;
         Ok(Self::build(problem, operator, order.to_vec(), rng))
     }
@@ -97,7 +102,11 @@ impl Rls {
     pub fn step(&mut self, k: u64) -> Progress {
         let accepted_before = self.accepted;
         // The first `recorded` iterations go to the trace (which keeps at most TRACE_CAP values), the rest not.
-        let room = if self.recording { TRACE_CAP.saturating_sub(self.trace.len()) } else { 0 };
+        let room = if self.recording {
+            TRACE_CAP.saturating_sub(self.trace.len())
+        } else {
+            0
+        };
         let recorded = k.min(room as u64);
         if recorded > 0 {
             self.trace.reserve(recorded as usize);
@@ -127,7 +136,16 @@ impl Rls {
 
     #[inline(never)]
     fn run<const OP: u8, const TRACE: bool>(&mut self, k: u64) {
-        let Self { problem, rng, tour, cost, iteration, accepted, trace, .. } = self;
+        let Self {
+            problem,
+            rng,
+            tour,
+            cost,
+            iteration,
+            accepted,
+            trace,
+            ..
+        } = self;
         let n = problem.n_sheep();
         *iteration += k;
         if n < 2 {
@@ -157,7 +175,8 @@ impl Rls {
                 w += d;
                 acc += 1;
                 debug_assert!(
-                    (w - problem.tour_cost(tour)).abs() <= 1e-9 * problem.tour_cost(tour).max(f64::MIN_POSITIVE),
+                    (w - problem.tour_cost(tour)).abs()
+                        <= 1e-9 * problem.tour_cost(tour).max(f64::MIN_POSITIVE),
                     "running W {w} drifted from {}",
                     problem.tour_cost(tour)
                 );
@@ -196,7 +215,8 @@ impl Rls {
     /// Reserves room for `additional` more trace values (at most up to [`TRACE_CAP`]), so that recording
     /// never allocates inside `step`.
     pub fn reserve_trace(&mut self, additional: usize) {
-        self.trace.reserve(additional.min(TRACE_CAP.saturating_sub(self.trace.len())));
+        self.trace
+            .reserve(additional.min(TRACE_CAP.saturating_sub(self.trace.len())));
     }
 
     /// The recorded W per iteration (see [`Rls::record_trace`]).
@@ -253,8 +273,9 @@ mod tests {
     fn instance(n: usize, seed: u64) -> RouteProblem {
         use rand::Rng as _;
         let mut rng = stream(seed, Stream::Placement);
-        let sheep: Vec<DVec2> =
-            (0..n).map(|_| DVec2::new(rng.random_range(-80.0..80.0), rng.random_range(-80.0..80.0))).collect();
+        let sheep: Vec<DVec2> = (0..n)
+            .map(|_| DVec2::new(rng.random_range(-80.0..80.0), rng.random_range(-80.0..80.0)))
+            .collect();
         RouteProblem::new(DVec2::new(-30.0, 50.0), &sheep, DVec2::ZERO).unwrap()
     }
 
@@ -272,7 +293,11 @@ mod tests {
             for j in 0..n {
                 if i != j {
                     // 20 000 / 20 = 1000 expected per pair.
-                    assert!((800..1200).contains(&seen[i * n + j]), "pair ({i},{j}): {}", seen[i * n + j]);
+                    assert!(
+                        (800..1200).contains(&seen[i * n + j]),
+                        "pair ({i},{j}): {}",
+                        seen[i * n + j]
+                    );
                 }
             }
         }
@@ -314,7 +339,12 @@ mod tests {
     #[test]
     fn ties_are_accepted() {
         // Every sheep on one spot: every move leaves W unchanged, so every move is accepted.
-        let p = RouteProblem::new(DVec2::new(-30.0, 50.0), &[DVec2::new(5.0, 5.0); 6], DVec2::ZERO).unwrap();
+        let p = RouteProblem::new(
+            DVec2::new(-30.0, 50.0),
+            &[DVec2::new(5.0, 5.0); 6],
+            DVec2::ZERO,
+        )
+        .unwrap();
         for op in Operator::ALL {
             let mut rls = Rls::new(p.clone(), op, 1);
             let pr = rls.step(500);
@@ -325,7 +355,8 @@ mod tests {
 
     #[test]
     fn one_sheep_is_a_no_op() {
-        let p = RouteProblem::new(DVec2::ZERO, &[DVec2::new(1.0, 0.0)], DVec2::new(2.0, 0.0)).unwrap();
+        let p =
+            RouteProblem::new(DVec2::ZERO, &[DVec2::new(1.0, 0.0)], DVec2::new(2.0, 0.0)).unwrap();
         let mut rls = Rls::new(p, Operator::Reverse, 0);
         rls.record_trace(true);
         let pr = rls.step(10);

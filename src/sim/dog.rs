@@ -33,7 +33,11 @@ pub struct DogGains {
 impl DogGains {
     /// The gains of `params`.
     pub fn from_params(params: &Params) -> Self {
-        Self { attraction: params.k_attraction, repulsion: params.k_repulsion, push_repulsion: params.k_goal_repulsion }
+        Self {
+            attraction: params.k_attraction,
+            repulsion: params.k_repulsion,
+            push_repulsion: params.k_goal_repulsion,
+        }
     }
 }
 
@@ -58,19 +62,33 @@ pub fn push_repulsion(dog: DVec2, push_point: DVec2) -> DVec2 {
 
 /// The FAT control law (eq. 11) for a given target sheep position, nearest sheep position and push point.
 #[inline]
-pub fn control_velocity(gains: &DogGains, dog: DVec2, target: DVec2, nearest: DVec2, push_point: DVec2) -> DVec2 {
+pub fn control_velocity(
+    gains: &DogGains,
+    dog: DVec2,
+    target: DVec2,
+    nearest: DVec2,
+    push_point: DVec2,
+) -> DVec2 {
     gains.attraction * attraction(dog, target)
         + gains.repulsion * repulsion(dog, nearest)
         + gains.push_repulsion * push_repulsion(dog, push_point)
 }
 
 /// The index in `ids` of the sheep farthest from `point` (eq. 15); ties to the lowest index; `None` if empty.
-pub fn farthest_from(positions: &[DVec2], ids: impl IntoIterator<Item = usize>, point: DVec2) -> Option<usize> {
+pub fn farthest_from(
+    positions: &[DVec2],
+    ids: impl IntoIterator<Item = usize>,
+    point: DVec2,
+) -> Option<usize> {
     extremum(positions, ids, point, |d, best| d > best)
 }
 
 /// The index in `ids` of the sheep nearest to `point` (eq. 16); ties to the lowest index; `None` if empty.
-pub fn nearest_to(positions: &[DVec2], ids: impl IntoIterator<Item = usize>, point: DVec2) -> Option<usize> {
+pub fn nearest_to(
+    positions: &[DVec2],
+    ids: impl IntoIterator<Item = usize>,
+    point: DVec2,
+) -> Option<usize> {
     extremum(positions, ids, point, |d, best| d < best)
 }
 
@@ -103,16 +121,31 @@ mod tests {
     #[test]
     fn each_term_by_hand() {
         let dog = DVec2::new(0.0, 0.0);
-        assert!(close(attraction(dog, DVec2::new(3.0, 4.0)), DVec2::new(0.6, 0.8)));
+        assert!(close(
+            attraction(dog, DVec2::new(3.0, 4.0)),
+            DVec2::new(0.6, 0.8)
+        ));
         // (0,0)-(0,2) = (0,-2); /8 = (0,-0.25)
-        assert!(close(repulsion(dog, DVec2::new(0.0, 2.0)), DVec2::new(0.0, -0.25)));
-        assert!(close(push_repulsion(dog, DVec2::new(-5.0, 0.0)), DVec2::new(1.0, 0.0)));
+        assert!(close(
+            repulsion(dog, DVec2::new(0.0, 2.0)),
+            DVec2::new(0.0, -0.25)
+        ));
+        assert!(close(
+            push_repulsion(dog, DVec2::new(-5.0, 0.0)),
+            DVec2::new(1.0, 0.0)
+        ));
     }
 
     #[test]
     fn control_law_with_table_1_gains() {
         let g = DogGains::from_params(&Params::default());
-        let v = control_velocity(&g, DVec2::ZERO, DVec2::new(3.0, 4.0), DVec2::new(0.0, 2.0), DVec2::new(-5.0, 0.0));
+        let v = control_velocity(
+            &g,
+            DVec2::ZERO,
+            DVec2::new(3.0, 4.0),
+            DVec2::new(0.0, 2.0),
+            DVec2::new(-5.0, 0.0),
+        );
         // 10*(0.6,0.8) + 1000*(0,-0.25) + 4.5*(1,0) = (10.5, -242)
         assert!(close(v, DVec2::new(10.5, -242.0)));
     }
@@ -126,7 +159,12 @@ mod tests {
 
     #[test]
     fn farthest_and_nearest_with_ties_to_lowest_index() {
-        let pos = [DVec2::new(1.0, 0.0), DVec2::new(0.0, 5.0), DVec2::new(-5.0, 0.0), DVec2::new(0.0, 1.0)];
+        let pos = [
+            DVec2::new(1.0, 0.0),
+            DVec2::new(0.0, 5.0),
+            DVec2::new(-5.0, 0.0),
+            DVec2::new(0.0, 1.0),
+        ];
         assert_eq!(farthest_from(&pos, 0..4, DVec2::ZERO), Some(1));
         assert_eq!(farthest_from(&pos, [2, 1], DVec2::ZERO), Some(1));
         assert_eq!(nearest_to(&pos, 0..4, DVec2::ZERO), Some(0));

@@ -130,6 +130,16 @@ impl BoidsTerms {
         self.neighbours += 1;
     }
 
+    /// As [`BoidsTerms::add`], with the neighbour's alignment summand already computed ([`alignment_summand`]
+    /// of its previous velocity): the same sums, bit for bit.
+    #[inline]
+    pub fn add_aligned(&mut self, offset: DVec2, aligned: DVec2) {
+        self.separation -= separation_summand(offset);
+        self.alignment += aligned;
+        self.cohesion += cohesion_summand(offset);
+        self.neighbours += 1;
+    }
+
     /// Divides the sums by |S_i| (eqs. 4–6); all three stay 0 when S_i is empty.
     #[inline]
     pub fn finish(mut self) -> Self {
@@ -172,7 +182,12 @@ pub fn cap_length(v: DVec2, cap: Option<f64>) -> DVec2 {
 }
 
 /// The Boids means of sheep `i`, summing over every other sheep (the reference all-pairs search).
-pub fn boids_terms_all_pairs(law: &SheepLaw, positions: &[DVec2], previous: &[DVec2], i: usize) -> BoidsTerms {
+pub fn boids_terms_all_pairs(
+    law: &SheepLaw,
+    positions: &[DVec2],
+    previous: &[DVec2],
+    i: usize,
+) -> BoidsTerms {
     let xi = positions[i];
     let mut terms = BoidsTerms::default();
     for (j, (&xj, &vj)) in positions.iter().zip(previous).enumerate() {
@@ -217,7 +232,10 @@ mod tests {
         assert!(close(t.cohesion, DVec2::new(0.5, -0.5)));
         // Unit alignment: ((0,1) + (-1,0))/2.
         assert!(close(t.alignment, DVec2::new(-0.5, 0.5)));
-        let raw = SheepLaw { alignment: Alignment::Raw, ..law() };
+        let raw = SheepLaw {
+            alignment: Alignment::Raw,
+            ..law()
+        };
         let t = boids_terms_all_pairs(&raw, &pos, &prev, 0);
         assert!(close(t.alignment, DVec2::new(-1.0, 1.5)));
     }
@@ -225,10 +243,17 @@ mod tests {
     #[test]
     fn closed_disk_and_self_exclusion() {
         let l = law();
-        let pos = [DVec2::ZERO, DVec2::new(20.0, 0.0), DVec2::new(20.000001, 0.0)];
+        let pos = [
+            DVec2::ZERO,
+            DVec2::new(20.0, 0.0),
+            DVec2::new(20.000001, 0.0),
+        ];
         let prev = [DVec2::ZERO; 3];
         let t = boids_terms_all_pairs(&l, &pos, &prev, 0);
-        assert_eq!(t.neighbours, 1, "exactly r_s is a neighbour, just beyond is not, self is excluded");
+        assert_eq!(
+            t.neighbours, 1,
+            "exactly r_s is a neighbour, just beyond is not, self is excluded"
+        );
     }
 
     #[test]
@@ -240,13 +265,19 @@ mod tests {
         // The velocity is then the flight term alone.
         let dog = DVec2::new(0.0, 10.0);
         let v = sheep_velocity(&law(), &t, flight(pos[0], dog));
-        assert!(close(v, DVec2::new(0.0, -5.0)), "K_s4 / d^2 = 500 / 100 away from the dog: {v}");
+        assert!(
+            close(v, DVec2::new(0.0, -5.0)),
+            "K_s4 / d^2 = 500 / 100 away from the dog: {v}"
+        );
     }
 
     #[test]
     fn flight_by_hand() {
         // Dog at (0, 2) from a sheep at origin: -(0,2)/8 = (0, -0.25).
-        assert!(close(flight(DVec2::ZERO, DVec2::new(0.0, 2.0)), DVec2::new(0.0, -0.25)));
+        assert!(close(
+            flight(DVec2::ZERO, DVec2::new(0.0, 2.0)),
+            DVec2::new(0.0, -0.25)
+        ));
     }
 
     #[test]
@@ -275,7 +306,10 @@ mod tests {
         let v = DVec2::new(30.0, 40.0);
         assert_eq!(cap_length(v, None), v);
         assert!(close(cap_length(v, Some(10.0)), DVec2::new(6.0, 8.0)));
-        assert_eq!(cap_length(DVec2::new(1.0, 0.0), Some(10.0)), DVec2::new(1.0, 0.0));
+        assert_eq!(
+            cap_length(DVec2::new(1.0, 0.0), Some(10.0)),
+            DVec2::new(1.0, 0.0)
+        );
     }
 
     #[test]

@@ -40,18 +40,24 @@ pub struct NeighbourGrid {
     entries: Vec<u32>,
     candidates: Vec<u32>,
     mask: u64,
+    /// Every sheep's alignment summand (eq. 5), computed once per step rather than once per pair.
+    aligned: Vec<DVec2>,
 }
 
 #[inline]
 fn hash_cell(cx: i64, cy: i64, mask: u64) -> usize {
-    let h = (cx as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ (cy as u64).wrapping_mul(0xC2B2_AE3D_27D4_EB4F);
+    let h = (cx as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15)
+        ^ (cy as u64).wrapping_mul(0xC2B2_AE3D_27D4_EB4F);
     ((h ^ (h >> 29)) & mask) as usize
 }
 
 impl NeighbourGrid {
     /// An empty search in the given mode.
     pub fn new(mode: SearchMode) -> Self {
-        Self { mode, ..Self::default() }
+        Self {
+            mode,
+            ..Self::default()
+        }
     }
 
     /// The search mode.
@@ -69,11 +75,23 @@ impl NeighbourGrid {
     }
 
     /// Computes the Boids means of every sheep into `out` (resized to N).
-    pub fn boids_terms(&mut self, law: &SheepLaw, positions: &[DVec2], previous: &[DVec2], out: &mut Vec<BoidsTerms>) {
+    pub fn boids_terms(
+        &mut self,
+        law: &SheepLaw,
+        positions: &[DVec2],
+        previous: &[DVec2],
+        out: &mut Vec<BoidsTerms>,
+    ) {
         let n = positions.len();
         out.clear();
+        self.aligned.clear();
+        self.aligned.extend(
+            previous
+                .iter()
+                .map(|&v| alignment_summand(v, law.alignment)),
+        );
         if !self.use_grid(law, n) {
-            all_pairs_symmetric(law, positions, previous, out);
+            all_pairs_symmetric_aligned(law, positions, &self.aligned, out);
             return;
         }
         self.bin(law.radius, positions);
@@ -86,7 +104,10 @@ impl NeighbourGrid {
             for dy in -1..=1_i64 {
                 for dx in -1..=1_i64 {
                     let b = hash_cell(cx.saturating_add(dx), cy.saturating_add(dy), mask);
-                    let (s, e) = (self.bucket_start[b] as usize, self.bucket_start[b + 1] as usize);
+                    let (s, e) = (
+                        self.bucket_start[b] as usize,
+                        self.bucket_start[b + 1] as usize,
+                    );
                     for &j in &self.entries[s..e] {
                         if j as usize != i && law.is_neighbour(positions[j as usize] - xi) {
                             self.candidates.push(j);
@@ -99,7 +120,7 @@ impl NeighbourGrid {
             let mut terms = BoidsTerms::default();
             for &j in &self.candidates {
                 let j = j as usize;
-                terms.add(positions[j] - xi, previous[j], law.alignment);
+                terms.add_aligned(positions[j] - xi, self.aligned[j]);
             }
             out.push(terms.finish());
         }
@@ -145,13 +166,34 @@ impl NeighbourGrid {
 /// ‖−o‖² = ‖o‖²), and with i ascending in the outer loop every sheep still receives its neighbours' summands in
 /// increasing index order, so the result is bit-identical to
 /// [`boids_terms_all_pairs`](super::flock::boids_terms_all_pairs) sheep by sheep, at half the distance tests.
-pub fn all_pairs_symmetric(law: &SheepLaw, positions: &[DVec2], previous: &[DVec2], out: &mut Vec<BoidsTerms>) {
+pub fn all_pairs_symmetric(
+    law: &SheepLaw,
+    positions: &[DVec2],
+    previous: &[DVec2],
+    out: &mut Vec<BoidsTerms>,
+) {
+    let aligned: Vec<DVec2> = previous
+        .iter()
+        .map(|&v| alignment_summand(v, law.alignment))
+        .collect();
+    all_pairs_symmetric_aligned(law, positions, &aligned, out);
+}
+
+/// [`all_pairs_symmetric`] with every sheep's alignment summand already computed (`aligned[j]` =
+/// [`alignment_summand`] of v_j\[k − 1\]): the same values, bit for bit, without a square root and a division per
+/// pair.
+pub fn all_pairs_symmetric_aligned(
+    law: &SheepLaw,
+    positions: &[DVec2],
+    aligned: &[DVec2],
+    out: &mut Vec<BoidsTerms>,
+) {
     let n = positions.len();
     out.clear();
     out.resize(n, BoidsTerms::default());
     for i in 0..n {
         let xi = positions[i];
-        let vi = alignment_summand(previous[i], law.alignment);
+        let vi = aligned[i];
         for j in i + 1..n {
             let offset = positions[j] - xi;
             if law.is_neighbour(offset) {
@@ -160,7 +202,7 @@ pub fn all_pairs_symmetric(law: &SheepLaw, positions: &[DVec2], previous: &[DVec
                 let (a, b) = out.split_at_mut(j);
                 let (ti, tj) = (&mut a[i], &mut b[0]);
                 ti.separation -= sep;
-                ti.alignment += alignment_summand(previous[j], law.alignment);
+                ti.alignment += aligned[j];
                 ti.cohesion += coh;
                 ti.neighbours += 1;
                 tj.separation += sep;
@@ -185,11 +227,17 @@ mod tests {
     fn symmetric_all_pairs_equals_the_per_sheep_reference_bitwise() {
         let mut rng = rand_pcg::Pcg64::seed_from_u64(5);
         let law = SheepLaw::from_params(&Params::default());
-        let pos: Vec<DVec2> = (0..60).map(|_| DVec2::new(rng.random_range(-40.0..40.0), rng.random_range(-40.0..40.0))).collect();
-        let prev: Vec<DVec2> = (0..60).map(|_| DVec2::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0))).collect();
+        let pos: Vec<DVec2> = (0..60)
+            .map(|_| DVec2::new(rng.random_range(-40.0..40.0), rng.random_range(-40.0..40.0)))
+            .collect();
+        let prev: Vec<DVec2> = (0..60)
+            .map(|_| DVec2::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0)))
+            .collect();
         let mut a = Vec::new();
         all_pairs_symmetric(&law, &pos, &prev, &mut a);
-        let b: Vec<BoidsTerms> = (0..60).map(|i| crate::sim::flock::boids_terms_all_pairs(&law, &pos, &prev, i)).collect();
+        let b: Vec<BoidsTerms> = (0..60)
+            .map(|i| crate::sim::flock::boids_terms_all_pairs(&law, &pos, &prev, i))
+            .collect();
         assert_eq!(a, b);
     }
 
@@ -197,9 +245,24 @@ mod tests {
     fn grid_equals_all_pairs_bitwise() {
         let mut rng = rand_pcg::Pcg64::seed_from_u64(3);
         let law = SheepLaw::from_params(&Params::default());
-        for &(n, spread) in &[(100usize, 60.0), (500, 200.0), (300, 20.0), (1, 5.0), (2, 0.0)] {
-            let pos: Vec<DVec2> = (0..n).map(|_| DVec2::new(rng.random_range(-spread..=spread), rng.random_range(-spread..=spread))).collect();
-            let prev: Vec<DVec2> = (0..n).map(|_| DVec2::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0))).collect();
+        for &(n, spread) in &[
+            (100usize, 60.0),
+            (500, 200.0),
+            (300, 20.0),
+            (1, 5.0),
+            (2, 0.0),
+        ] {
+            let pos: Vec<DVec2> = (0..n)
+                .map(|_| {
+                    DVec2::new(
+                        rng.random_range(-spread..=spread),
+                        rng.random_range(-spread..=spread),
+                    )
+                })
+                .collect();
+            let prev: Vec<DVec2> = (0..n)
+                .map(|_| DVec2::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0)))
+                .collect();
             let (mut a, mut b) = (Vec::new(), Vec::new());
             NeighbourGrid::new(SearchMode::AllPairs).boids_terms(&law, &pos, &prev, &mut a);
             NeighbourGrid::new(SearchMode::Grid).boids_terms(&law, &pos, &prev, &mut b);

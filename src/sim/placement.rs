@@ -35,7 +35,10 @@ impl Flock {
     /// A flock at rest at the given positions.
     pub fn at_rest(positions: Vec<DVec2>) -> Self {
         let velocities = vec![DVec2::ZERO; positions.len()];
-        Self { positions, velocities }
+        Self {
+            positions,
+            velocities,
+        }
     }
 
     /// The number of sheep.
@@ -66,7 +69,12 @@ impl FlockDynamics {
 
     /// The sheep law of `params` with an explicit neighbour search.
     pub fn with_search(params: &Params, mode: SearchMode) -> Self {
-        Self { law: SheepLaw::from_params(params), grid: NeighbourGrid::new(mode), terms: Vec::new(), next: Vec::new() }
+        Self {
+            law: SheepLaw::from_params(params),
+            grid: NeighbourGrid::new(mode),
+            terms: Vec::new(),
+            next: Vec::new(),
+        }
     }
 
     /// The sheep law in use.
@@ -76,13 +84,19 @@ impl FlockDynamics {
 
     /// Computes v_i[k] for every sheep (eq. 3) from the state at k; `dog` is `None` when it does not act.
     pub fn velocities(&mut self, flock: &Flock, dog: Option<DVec2>) -> &[DVec2] {
-        self.grid.boids_terms(&self.law, &flock.positions, &flock.velocities, &mut self.terms);
+        self.grid.boids_terms(
+            &self.law,
+            &flock.positions,
+            &flock.velocities,
+            &mut self.terms,
+        );
         self.next.clear();
         let law = &self.law;
-        self.next.extend(flock.positions.iter().zip(&self.terms).map(|(&x, t)| {
-            let f = dog.map_or(DVec2::ZERO, |d| flight(x, d));
-            sheep_velocity(law, t, f)
-        }));
+        self.next
+            .extend(flock.positions.iter().zip(&self.terms).map(|(&x, t)| {
+                let f = dog.map_or(DVec2::ZERO, |d| flight(x, d));
+                sheep_velocity(law, t, f)
+            }));
         &self.next
     }
 
@@ -107,7 +121,10 @@ pub fn scatter(params: &Params, rng: &mut rng::Rng) -> Vec<DVec2> {
     let r = params.initial_radius();
     let mut out = Vec::with_capacity(params.n);
     while out.len() < params.n {
-        let u = DVec2::new(2.0 * rng.random::<f64>() - 1.0, 2.0 * rng.random::<f64>() - 1.0);
+        let u = DVec2::new(
+            2.0 * rng.random::<f64>() - 1.0,
+            2.0 * rng.random::<f64>() - 1.0,
+        );
         if u.length_squared() <= 1.0 {
             out.push(params.goal + r * u);
         }
@@ -168,7 +185,10 @@ mod tests {
         let settled = place(&p, 5).unwrap();
         assert_ne!(raw.positions, settled.positions);
         assert!(settled.velocities.iter().any(|v| *v != DVec2::ZERO));
-        let none = Params { settling_steps: 0, ..p.clone() };
+        let none = Params {
+            settling_steps: 0,
+            ..p.clone()
+        };
         let unsettled = place(&none, 5).unwrap();
         assert_eq!(unsettled, raw);
     }
@@ -180,10 +200,17 @@ mod tests {
         q.model.settle_with_dog = false;
         let a = place(&p, 9).unwrap();
         let b = place(&q, 9).unwrap();
-        assert_ne!(a, b, "the dog at x_d[0] sits inside the disk and must push some sheep");
+        assert_ne!(
+            a, b,
+            "the dog at x_d[0] sits inside the disk and must push some sheep"
+        );
         let mut r = p.clone();
         r.k_flight = 0.0;
-        assert_eq!(place(&r, 9).unwrap(), b, "with K_s4 = 0 the dog's presence is irrelevant");
+        assert_eq!(
+            place(&r, 9).unwrap(),
+            b,
+            "with K_s4 = 0 the dog's presence is irrelevant"
+        );
     }
 
     #[test]

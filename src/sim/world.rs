@@ -100,8 +100,18 @@ impl World {
     ///
     /// # Errors
     /// As [`World::from_flock`]; [`crate::Error::Input`] if the plan's order is not a permutation of the flock.
-    pub fn with_plan(params: Params, flock: Flock, plan: Plan, options: ProposedOptions) -> Result<Self> {
-        let strategy = Proposed::new(plan.order.clone(), options, params.capture_radius, params.goal_radius)?;
+    pub fn with_plan(
+        params: Params,
+        flock: Flock,
+        plan: Plan,
+        options: ProposedOptions,
+    ) -> Result<Self> {
+        let strategy = Proposed::new(
+            plan.order.clone(),
+            options,
+            params.capture_radius,
+            params.goal_radius,
+        )?;
         if plan.order.len() != flock.len() {
             return Err(crate::Error::Input(format!(
                 "the route visits {} sheep but the flock has {}",
@@ -155,8 +165,16 @@ impl World {
         if self.outcome != Outcome::Running {
             return;
         }
-        let (g, r2) = (self.params.goal, self.params.goal_radius * self.params.goal_radius);
-        self.in_goal = self.flock.positions.iter().filter(|x| x.distance_squared(g) <= r2).count();
+        let (g, r2) = (
+            self.params.goal,
+            self.params.goal_radius * self.params.goal_radius,
+        );
+        self.in_goal = self
+            .flock
+            .positions
+            .iter()
+            .filter(|x| x.distance_squared(g) <= r2)
+            .count();
         if self.in_goal == self.flock.len() {
             self.outcome = Outcome::Success { k_end: self.k };
         } else if self.k >= self.params.max_steps {
@@ -175,9 +193,17 @@ impl World {
     /// Advances one step of the bare dynamics even if the run has finished (used by `sheepdog step`, which
     /// advances any given state). Returns whether the run is still going.
     pub fn force_step(&mut self) -> bool {
-        let cmd = self.guidance.command(self.k, &self.flock.positions, self.dog, self.params.goal);
+        let cmd = self
+            .guidance
+            .command(self.k, &self.flock.positions, self.dog, self.params.goal);
         let x = &self.flock.positions;
-        let vd = control_velocity(&self.gains, self.dog, x[cmd.target], x[cmd.nearest], cmd.push_point);
+        let vd = control_velocity(
+            &self.gains,
+            self.dog,
+            x[cmd.target],
+            x[cmd.nearest],
+            cmd.push_point,
+        );
         self.dynamics.velocities(&self.flock, Some(self.dog));
         self.dynamics.apply(&mut self.flock);
         self.dog += vd;
@@ -209,7 +235,11 @@ impl World {
 
     /// The summary so far.
     pub fn summary(&self) -> RunSummary {
-        RunSummary { success: matches!(self.outcome, Outcome::Success { .. }), steps: self.k, distance: self.distance }
+        RunSummary {
+            success: matches!(self.outcome, Outcome::Success { .. }),
+            steps: self.k,
+            distance: self.distance,
+        }
     }
 
     /// The parameters.
@@ -295,10 +325,16 @@ impl World {
 pub fn validate_flock(flock: &Flock) -> Result<()> {
     use crate::error::Error;
     if flock.positions.is_empty() {
-        return Err(Error::Input("the flock is empty: at least one sheep is needed".into()));
+        return Err(Error::Input(
+            "the flock is empty: at least one sheep is needed".into(),
+        ));
     }
     if flock.positions.len() > crate::params::N_MAX {
-        return Err(Error::out_of_range("n", flock.positions.len(), format!("at most {}", crate::params::N_MAX)));
+        return Err(Error::out_of_range(
+            "n",
+            flock.positions.len(),
+            format!("at most {}", crate::params::N_MAX),
+        ));
     }
     if flock.velocities.len() != flock.positions.len() {
         return Err(Error::Input(format!(
@@ -309,8 +345,14 @@ pub fn validate_flock(flock: &Flock) -> Result<()> {
     }
     let bound = crate::params::COORDINATE_BOUND;
     for (i, (p, v)) in flock.positions.iter().zip(&flock.velocities).enumerate() {
-        if !(p.is_finite() && v.is_finite() && p.abs().max_element() <= bound && v.abs().max_element() <= bound) {
-            return Err(Error::Input(format!("sheep {i}: coordinates must be finite and within ±{bound:e}")));
+        if !(p.is_finite()
+            && v.is_finite()
+            && p.abs().max_element() <= bound
+            && v.abs().max_element() <= bound)
+        {
+            return Err(Error::Input(format!(
+                "sheep {i}: coordinates must be finite and within ±{bound:e}"
+            )));
         }
     }
     Ok(())
@@ -331,7 +373,8 @@ mod tests {
         // 4.5 * unit((-30,50)).
         assert_eq!(w.sheep()[0], DVec2::new(-30.0, 35.0));
         let u = DVec2::new(-30.0, 50.0) / DVec2::new(-30.0, 50.0).length();
-        let expected = DVec2::new(-30.0, 50.0) + DVec2::new(0.0, -10.0) + DVec2::new(0.0, 10.0) + 4.5 * u;
+        let expected =
+            DVec2::new(-30.0, 50.0) + DVec2::new(0.0, -10.0) + DVec2::new(0.0, 10.0) + 4.5 * u;
         assert!((w.dog() - expected).length() < 1e-12);
         assert!((w.distance() - (expected - DVec2::new(-30.0, 50.0)).length()).abs() < 1e-12);
         assert_eq!(w.k(), 1);
@@ -339,12 +382,22 @@ mod tests {
 
     #[test]
     fn success_at_k0_and_censoring() {
-        let params = Params { max_steps: 3, ..Params::default() };
+        let params = Params {
+            max_steps: 3,
+            ..Params::default()
+        };
         let inside = Flock::at_rest(vec![DVec2::new(1.0, 1.0)]);
         let mut w = World::from_flock(params.clone(), inside, Guidance::Fat(Fat)).unwrap();
         assert_eq!(w.outcome(), Outcome::Success { k_end: 0 });
         assert!(!w.step());
-        assert_eq!(w.summary(), RunSummary { success: true, steps: 0, distance: 0.0 });
+        assert_eq!(
+            w.summary(),
+            RunSummary {
+                success: true,
+                steps: 0,
+                distance: 0.0
+            }
+        );
         let far = Flock::at_rest(vec![DVec2::new(5000.0, 0.0)]);
         let mut w = World::from_flock(params, far, Guidance::Fat(Fat)).unwrap();
         let s = w.run();
@@ -360,7 +413,10 @@ mod tests {
         assert!(World::from_flock(p.clone(), Flock::at_rest(vec![]), Guidance::Fat(Fat)).is_err());
         let nan = Flock::at_rest(vec![DVec2::new(f64::NAN, 0.0)]);
         assert!(World::from_flock(p.clone(), nan, Guidance::Fat(Fat)).is_err());
-        let mismatched = Flock { positions: vec![DVec2::ZERO], velocities: vec![] };
+        let mismatched = Flock {
+            positions: vec![DVec2::ZERO],
+            velocities: vec![],
+        };
         assert!(World::from_flock(p, mismatched, Guidance::Fat(Fat)).is_err());
     }
 }

@@ -29,7 +29,11 @@ fn rls(c: &mut Criterion) {
         for op in [Operator::Reverse, Operator::Jump, Operator::Exchange] {
             let start = Rls::new(p.clone(), op, 7);
             g.bench_with_input(BenchmarkId::new(op.name(), n), &start, |b, start| {
-                b.iter_batched(|| start.clone(), |mut r| r.step(10_000), BatchSize::SmallInput)
+                b.iter_batched(
+                    || start.clone(),
+                    |mut r| r.step(10_000),
+                    BatchSize::SmallInput,
+                )
             });
         }
     }
@@ -41,7 +45,9 @@ fn exact(c: &mut Criterion) {
     g.sample_size(10);
     for n in [12, 16, 20] {
         let p = instance(n, 0.001, 3);
-        g.bench_with_input(BenchmarkId::from_parameter(n), &p, |b, p| b.iter(|| held_karp(p).unwrap()));
+        g.bench_with_input(BenchmarkId::from_parameter(n), &p, |b, p| {
+            b.iter(|| held_karp(p).unwrap())
+        });
     }
     g.finish();
 }
@@ -51,12 +57,18 @@ fn local(c: &mut Criterion) {
     let p = instance(50, 0.001, 5);
     g.bench_function("descent", |b| {
         let order: Vec<usize> = (0..50).collect();
-        b.iter_batched(|| order.clone(), |mut o| improve(&p, &mut o).unwrap(), BatchSize::SmallInput)
+        b.iter_batched(
+            || order.clone(),
+            |mut o| improve(&p, &mut o).unwrap(),
+            BatchSize::SmallInput,
+        )
     });
     for restarts in [1000, 2000] {
-        g.bench_with_input(BenchmarkId::new("restarts", restarts), &restarts, |b, &restarts| {
-            b.iter(|| plan(&p, &Solver::TwoOpt { restarts }, 5).unwrap())
-        });
+        g.bench_with_input(
+            BenchmarkId::new("restarts", restarts),
+            &restarts,
+            |b, &restarts| b.iter(|| plan(&p, &Solver::TwoOpt { restarts }, 5).unwrap()),
+        );
     }
     g.finish();
 }

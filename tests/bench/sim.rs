@@ -9,7 +9,14 @@ use sheepdog::sim::World;
 fn one_step(c: &mut Criterion) {
     let mut g = c.benchmark_group("step");
     for n in [10usize, 50, 1_000, 10_000] {
-        let mut w = World::fat(Params { max_steps: 1_000_000, ..Params::with_flock(n, 0.001) }, 7).unwrap();
+        let mut w = World::fat(
+            Params {
+                max_steps: 1_000_000,
+                ..Params::with_flock(n, 0.001)
+            },
+            7,
+        )
+        .unwrap();
         w.advance(20);
         g.throughput(Throughput::Elements(n as u64));
         g.bench_with_input(BenchmarkId::from_parameter(n), &w, |b, w| {

@@ -44,8 +44,14 @@ pub fn main() -> i32 {
         Err(e) => {
             // One line: clap's first line ("error: …"), without the usage block.
             let text = e.render().to_string();
-            let first = text.lines().find(|l| !l.trim().is_empty()).unwrap_or("error: invalid arguments");
-            eprintln!("sheepdog: {} (see sheepdog --help)", first.trim_start_matches("error: ").trim());
+            let first = text
+                .lines()
+                .find(|l| !l.trim().is_empty())
+                .unwrap_or("error: invalid arguments");
+            eprintln!(
+                "sheepdog: {} (see sheepdog --help)",
+                first.trim_start_matches("error: ").trim()
+            );
             return 2;
         }
     };

@@ -14,7 +14,9 @@ pub fn read_input(path: Option<&Path>) -> Result<String, String> {
         }
         _ => {
             let mut s = String::new();
-            std::io::stdin().read_to_string(&mut s).map_err(|e| format!("cannot read stdin: {e}"))?;
+            std::io::stdin()
+                .read_to_string(&mut s)
+                .map_err(|e| format!("cannot read stdin: {e}"))?;
             Ok(s)
         }
     }
@@ -63,7 +65,9 @@ impl ParamArgs {
     /// The validated parameters these flags describe.
     pub fn params(&self) -> Result<Params, String> {
         let mut p = match &self.params {
-            Some(path) => parse_json::<Params>(&read_input(Some(path))?, &path.display().to_string())?,
+            Some(path) => {
+                parse_json::<Params>(&read_input(Some(path))?, &path.display().to_string())?
+            }
             None => Params::default(),
         };
         p.n = self.n;
@@ -72,13 +76,19 @@ impl ParamArgs {
             p.model = ModelOptions::preset(self.model);
         }
         if let Some(a) = &self.alignment {
-            p.model.alignment = if a == "raw" { Alignment::Raw } else { Alignment::Unit };
+            p.model.alignment = if a == "raw" {
+                Alignment::Raw
+            } else {
+                Alignment::Unit
+            };
         }
         if let Some(cap) = &self.step_cap {
             p.model.step_cap = if cap == "none" {
                 None
             } else {
-                Some(cap.parse::<f64>().map_err(|_| format!("invalid --step-cap {cap:?}: expected a number or none"))?)
+                Some(cap.parse::<f64>().map_err(|_| {
+                    format!("invalid --step-cap {cap:?}: expected a number or none")
+                })?)
             };
         }
         if let Some(b) = self.settle_with_dog {

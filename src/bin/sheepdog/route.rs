@@ -6,7 +6,9 @@ use std::path::PathBuf;
 use clap::{Args, ValueEnum};
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
-use sheepdog::route::{Operator, RouteProblem, RouteSearch, Solver, DEFAULT_ITERATIONS, DEFAULT_RESTARTS};
+use sheepdog::route::{
+    Operator, RouteProblem, RouteSearch, Solver, DEFAULT_ITERATIONS, DEFAULT_RESTARTS,
+};
 use sheepdog::sim::placement::place;
 
 use crate::io::{parse_json, read_input, write_file, ParamArgs};
@@ -107,9 +109,14 @@ struct RouteReport {
 impl RouteArgs {
     fn solver(&self) -> Solver {
         match self.solver {
-            SolverKind::Rls => Solver::Rls { operator: self.operator.into(), iterations: self.iterations },
+            SolverKind::Rls => Solver::Rls {
+                operator: self.operator.into(),
+                iterations: self.iterations,
+            },
             SolverKind::Exact => Solver::Exact,
-            SolverKind::TwoOpt => Solver::TwoOpt { restarts: self.restarts },
+            SolverKind::TwoOpt => Solver::TwoOpt {
+                restarts: self.restarts,
+            },
         }
     }
 
@@ -117,13 +124,23 @@ impl RouteArgs {
         if self.from_placement {
             let params = self.params.params()?;
             let flock = place(&params, self.seed).map_err(|e| e.to_string())?;
-            Ok((Instance { start: params.dog_start, goal: params.goal, sheep: flock.positions }, true))
+            Ok((
+                Instance {
+                    start: params.dog_start,
+                    goal: params.goal,
+                    sheep: flock.positions,
+                },
+                true,
+            ))
         } else {
             let source = match &self.input {
                 Some(p) if p.as_os_str() != "-" => p.display().to_string(),
                 _ => "stdin".to_string(),
             };
-            Ok((parse_json(&read_input(self.input.as_deref())?, &source)?, false))
+            Ok((
+                parse_json(&read_input(self.input.as_deref())?, &source)?,
+                false,
+            ))
         }
     }
 }
@@ -131,8 +148,10 @@ impl RouteArgs {
 /// Runs `route`: prints {"order", "cost", "initial_cost"} (plus the instance with --from-placement).
 pub fn run(args: RouteArgs) -> Result<(), String> {
     let (instance, generated) = args.instance()?;
-    let problem = RouteProblem::new(instance.start, &instance.sheep, instance.goal).map_err(|e| e.to_string())?;
-    let mut search = RouteSearch::new(problem, args.solver(), args.seed).map_err(|e| e.to_string())?;
+    let problem = RouteProblem::new(instance.start, &instance.sheep, instance.goal)
+        .map_err(|e| e.to_string())?;
+    let mut search =
+        RouteSearch::new(problem, args.solver(), args.seed).map_err(|e| e.to_string())?;
     search.record_trace(args.trace.is_some());
     search.finish();
     if let Some(path) = &args.trace {
@@ -150,6 +169,9 @@ pub fn run(args: RouteArgs) -> Result<(), String> {
         goal: generated.then_some(instance.goal),
         sheep: generated.then_some(instance.sheep),
     };
-    println!("{}", serde_json::to_string(&report).map_err(|e| e.to_string())?);
+    println!(
+        "{}",
+        serde_json::to_string(&report).map_err(|e| e.to_string())?
+    );
     Ok(())
 }

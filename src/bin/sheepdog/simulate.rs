@@ -43,8 +43,16 @@ impl MethodArgs {
     /// The proposed method's options.
     pub fn options(&self) -> ProposedOptions {
         ProposedOptions {
-            switch: if self.switch == "pseudocode" { SwitchRule::Pseudocode } else { SwitchRule::AllJoined },
-            nearest: if self.nearest == "all" { NearestScope::All } else { NearestScope::Gathered },
+            switch: if self.switch == "pseudocode" {
+                SwitchRule::Pseudocode
+            } else {
+                SwitchRule::AllJoined
+            },
+            nearest: if self.nearest == "all" {
+                NearestScope::All
+            } else {
+                NearestScope::Gathered
+            },
         }
     }
 
@@ -52,7 +60,10 @@ impl MethodArgs {
     pub fn method(&self) -> Result<Method, String> {
         Ok(match self.method.as_str() {
             "fat" => Method::Fat,
-            _ => Method::Proposed { solver: solver_from(&self.operator, self.iterations)?, options: self.options() },
+            _ => Method::Proposed {
+                solver: solver_from(&self.operator, self.iterations)?,
+                options: self.options(),
+            },
         })
     }
 }
@@ -119,7 +130,10 @@ pub fn report(world: &World, method: &Method, seed: u64) -> SimulateReport {
         seed,
         n: p.n,
         rho: p.density,
-        model: p.model.as_preset().map_or_else(|| "custom".to_string(), |m| m.name().to_string()),
+        model: p
+            .model
+            .as_preset()
+            .map_or_else(|| "custom".to_string(), |m| m.name().to_string()),
         success: s.success,
         steps: s.steps,
         distance: s.distance,
@@ -142,7 +156,11 @@ pub fn simulate(a: SimulateArgs) -> Result<(), String> {
     let params = a.params.params()?;
     let method = a.method.method()?;
     let mut world = World::new(params, &method, a.seed).map_err(|e| e.to_string())?;
-    let mut trace = a.trace.as_ref().map(|_| Trace { dog: vec![world.dog()], sheep: vec![world.sheep().to_vec()], phase: vec![world.phase().name()] });
+    let mut trace = a.trace.as_ref().map(|_| Trace {
+        dog: vec![world.dog()],
+        sheep: vec![world.sheep().to_vec()],
+        phase: vec![world.phase().name()],
+    });
     while world.step() {
         if let Some(t) = trace.as_mut() {
             t.dog.push(world.dog());
@@ -164,13 +182,30 @@ pub fn simulate(a: SimulateArgs) -> Result<(), String> {
         println!("{}", serde_json::to_string(&r).map_err(|e| e.to_string())?);
     } else {
         let mut out = String::new();
-        let _ = writeln!(out, "method     {}{}", r.method, r.operator.as_deref().map(|o| format!(" ({o})")).unwrap_or_default());
-        let _ = writeln!(out, "flock      N = {}, rho = {}, seed = {}, model = {}", r.n, r.rho, r.seed, r.model);
+        let _ = writeln!(
+            out,
+            "method     {}{}",
+            r.method,
+            r.operator
+                .as_deref()
+                .map(|o| format!(" ({o})"))
+                .unwrap_or_default()
+        );
+        let _ = writeln!(
+            out,
+            "flock      N = {}, rho = {}, seed = {}, model = {}",
+            r.n, r.rho, r.seed, r.model
+        );
         if let (Some(w0), Some(w)) = (r.initial_route_cost, r.route_cost) {
             let _ = writeln!(out, "route      W = {w:.4} (random initial route {w0:.4})");
         }
         let _ = writeln!(out, "success    {}", r.success);
-        let _ = writeln!(out, "steps      {}{}", r.steps, if r.success { "" } else { " (censored at T)" });
+        let _ = writeln!(
+            out,
+            "steps      {}{}",
+            r.steps,
+            if r.success { "" } else { " (censored at T)" }
+        );
         let _ = writeln!(out, "distance   J = {:.4}", r.distance);
         print!("{out}");
     }
@@ -178,7 +213,9 @@ pub fn simulate(a: SimulateArgs) -> Result<(), String> {
 }
 
 fn write_trace(path: &std::path::Path, t: &Trace) -> Result<(), String> {
-    let is_csv = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("csv"));
+    let is_csv = path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("csv"));
     let text = if is_csv {
         let mut s = String::from("k,agent,x,y,phase\n");
         for (k, (dog, sheep)) in t.dog.iter().zip(&t.sheep).enumerate() {
@@ -197,7 +234,11 @@ fn write_trace(path: &std::path::Path, t: &Trace) -> Result<(), String> {
         }
         let j = J {
             dog: t.dog.iter().map(|p| p.to_array()).collect(),
-            sheep: t.sheep.iter().map(|s| s.iter().map(|p| p.to_array()).collect()).collect(),
+            sheep: t
+                .sheep
+                .iter()
+                .map(|s| s.iter().map(|p| p.to_array()).collect())
+                .collect(),
             phase: &t.phase,
         };
         serde_json::to_string(&j).map_err(|e| e.to_string())?
@@ -276,26 +317,40 @@ pub fn step_state(input: StepInput) -> Result<StepOutput, String> {
     };
     params.dog_start = DVec2::from_array(input.dog);
     params.max_steps = params.max_steps.max(1);
-    let flock = Flock { positions, velocities };
-    let mut world = World::from_flock(params, flock, Guidance::Fat(Fat)).map_err(|e| e.to_string())?;
+    let flock = Flock {
+        positions,
+        velocities,
+    };
+    let mut world =
+        World::from_flock(params, flock, Guidance::Fat(Fat)).map_err(|e| e.to_string())?;
     // A state already in the goal is still advanced: `step` is the bare dynamics, not a run.
     world.force_step();
     Ok(StepOutput {
         sheep: world.sheep().iter().map(|p| p.to_array()).collect(),
-        velocity: world.flock().velocities.iter().map(|p| p.to_array()).collect(),
+        velocity: world
+            .flock()
+            .velocities
+            .iter()
+            .map(|p| p.to_array())
+            .collect(),
         dog: world.dog().to_array(),
     })
 }
 
 /// Runs `step`.
 pub fn step(a: StepArgs) -> Result<(), String> {
-    let source = a.input.as_ref().map_or_else(|| "stdin".to_string(), |p| p.display().to_string());
+    let source = a
+        .input
+        .as_ref()
+        .map_or_else(|| "stdin".to_string(), |p| p.display().to_string());
     let input: StepInput = parse_json(&read_input(a.input.as_deref())?, &source)?;
     let out = step_state(input)?;
-    println!("{}", serde_json::to_string(&out).map_err(|e| e.to_string())?);
+    println!(
+        "{}",
+        serde_json::to_string(&out).map_err(|e| e.to_string())?
+    );
     Ok(())
 }
-
 
 /// `sheepdog compare`.
 #[derive(Debug, Args)]
@@ -306,7 +361,11 @@ pub struct CompareArgs {
     #[arg(long, default_value_t = 1)]
     seed: u64,
     /// The route solvers of the proposed method to compare (comma-separated).
-    #[arg(long, value_delimiter = ',', default_value = "reverse,exchange,jump,two-opt")]
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "reverse,exchange,jump,two-opt"
+    )]
     operators: Vec<String>,
     /// RLS iterations.
     #[arg(long, default_value_t = 10_000)]
@@ -334,7 +393,10 @@ pub fn compare(a: CompareArgs) -> Result<(), String> {
     };
     let mut methods = vec![Method::Fat];
     for op in &a.operators {
-        methods.push(Method::Proposed { solver: solver_from(op, a.iterations)?, options: margs.options() });
+        methods.push(Method::Proposed {
+            solver: solver_from(op, a.iterations)?,
+            options: margs.options(),
+        });
     }
     let mut rows = Vec::new();
     for m in &methods {
@@ -365,10 +427,19 @@ pub fn compare(a: CompareArgs) -> Result<(), String> {
                 initial_route_cost: r.initial_route_cost,
             })
             .collect();
-        println!("{}", serde_json::to_string(&out).map_err(|e| e.to_string())?);
+        println!(
+            "{}",
+            serde_json::to_string(&out).map_err(|e| e.to_string())?
+        );
     } else {
-        println!("N = {}, rho = {}, seed = {}, model = {}", params.n, params.density, a.seed, rows[0].model);
-        println!("{:<10} {:<9} {:>7} {:>7} {:>12} {:>12}", "method", "operator", "success", "k_end", "J", "W");
+        println!(
+            "N = {}, rho = {}, seed = {}, model = {}",
+            params.n, params.density, a.seed, rows[0].model
+        );
+        println!(
+            "{:<10} {:<9} {:>7} {:>7} {:>12} {:>12}",
+            "method", "operator", "success", "k_end", "J", "W"
+        );
         for r in &rows {
             println!(
                 "{:<10} {:<9} {:>7} {:>7} {:>12.3} {:>12}",
@@ -377,7 +448,8 @@ pub fn compare(a: CompareArgs) -> Result<(), String> {
                 r.success,
                 r.steps,
                 r.distance,
-                r.route_cost.map_or_else(|| "-".to_string(), |w| format!("{w:.3}"))
+                r.route_cost
+                    .map_or_else(|| "-".to_string(), |w| format!("{w:.3}"))
             );
         }
     }
