@@ -9,43 +9,9 @@ use sheepdog::route::{Operator, Plan, RouteProblem, RouteSearch, Solver};
 use sheepdog::sim::place;
 use sheepdog::{Params, World};
 
-/// One pinned run: N = 20, ρ = 0.0012, seed 7, the rest Table 1.
-struct Pinned {
-    /// `fat`, or the proposed method's RLS operator.
-    operator: Option<&'static str>,
-    success: bool,
-    steps: u32,
-    /// J, compared bit for bit.
-    distance: f64,
-    /// W of the planned route, bit for bit (proposed only).
-    route_cost: Option<f64>,
-}
-
-/// Identical to `PINNED` in `tests/web.rs`.
-const PINNED: [Pinned; 3] = [
-    Pinned {
-        operator: Some("reverse"),
-        success: true,
-        steps: 534,
-        distance: 1886.063176405976,
-        route_cost: Some(473.27359483722626),
-    },
-    Pinned {
-        operator: Some("jump"),
-        success: true,
-        steps: 396,
-        distance: 1491.9020530693404,
-        route_cost: Some(486.34285213441365),
-    },
-    Pinned {
-        operator: None,
-        success: false,
-        steps: 10000,
-        distance: 81280.87781758231,
-        route_cost: None,
-    },
-];
-const SEED: u64 = 7;
+#[path = "common/pinned.rs"]
+mod pinned;
+use pinned::{Pinned, PINNED, SEED};
 
 fn method(operator: Option<&str>) -> Method {
     match operator {

@@ -295,6 +295,18 @@ impl Move {
     }
 }
 
+/// A random test instance: N sheep uniform on [−80, 80]², the dog at (−30, 50), the goal at the origin.
+#[cfg(test)]
+pub(crate) fn random_instance(n: usize, seed: u64) -> RouteProblem {
+    use crate::rng::{stream, Stream};
+    use rand::Rng as _;
+    let mut rng = stream(seed, Stream::Placement);
+    let sheep: Vec<DVec2> = (0..n)
+        .map(|_| DVec2::new(rng.random_range(-80.0..80.0), rng.random_range(-80.0..80.0)))
+        .collect();
+    RouteProblem::new(DVec2::new(-30.0, 50.0), &sheep, DVec2::ZERO).unwrap()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

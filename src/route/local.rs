@@ -503,14 +503,9 @@ mod tests {
     use super::*;
     use crate::rng::{stream, Stream};
     use crate::route::cost::Move;
-    use glam::DVec2;
 
     fn instance(n: usize, seed: u64) -> RouteProblem {
-        let mut rng = stream(seed, Stream::Placement);
-        let sheep: Vec<DVec2> = (0..n)
-            .map(|_| DVec2::new(rng.random_range(-80.0..80.0), rng.random_range(-80.0..80.0)))
-            .collect();
-        RouteProblem::new(DVec2::new(-30.0, 50.0), &sheep, DVec2::ZERO).unwrap()
+        crate::route::cost::random_instance(n, seed)
     }
 
     #[test]

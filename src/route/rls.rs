@@ -271,12 +271,7 @@ mod tests {
     use glam::DVec2;
 
     fn instance(n: usize, seed: u64) -> RouteProblem {
-        use rand::Rng as _;
-        let mut rng = stream(seed, Stream::Placement);
-        let sheep: Vec<DVec2> = (0..n)
-            .map(|_| DVec2::new(rng.random_range(-80.0..80.0), rng.random_range(-80.0..80.0)))
-            .collect();
-        RouteProblem::new(DVec2::new(-30.0, 50.0), &sheep, DVec2::ZERO).unwrap()
+        crate::route::cost::random_instance(n, seed)
     }
 
     #[test]

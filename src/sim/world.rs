@@ -214,7 +214,9 @@ impl World {
         if self.dog_trail.len() == self.dog_trail.capacity() {
             // Only after a clone (which keeps length, not capacity) or past T: reserve the rest of the run at once,
             // so stepping stays allocation-free.
-            let rest = (self.params.max_steps as usize + 1).saturating_sub(self.dog_trail.len()).max(1);
+            let rest = (self.params.max_steps as usize + 1)
+                .saturating_sub(self.dog_trail.len())
+                .max(1);
             self.dog_trail.reserve_exact(rest);
             self.distance_trail.reserve_exact(rest);
         }
