@@ -437,7 +437,6 @@ fn certificate_agrees_with_held_karp() {
 #[test]
 #[ignore]
 fn route_quality_study() {
-    use std::time::Instant;
     let placements: u64 = std::env::var("PLACEMENTS")
         .ok()
         .and_then(|s| s.parse().ok())
@@ -460,13 +459,12 @@ fn route_quality_study() {
     println!("W / W_ref after 10 000 RLS iterations, {placements} settled placements at rho = 0.001 (seeds {first}..)");
     println!(
         "| N | reference | Reverse mean / p95 | Jump mean / p95 | Exchange mean / p95 | two-opt at ref: {} |",
-        two_opt.map(|r| format!("{r} restarts (ms/run)")).join(", ")
+        two_opt.map(|r| format!("{r} restarts")).join(", ")
     );
     for &n in &sizes {
         let mut ratios = vec![Vec::new(); 3];
         let mut hits = [0usize; 3];
-        let mut ms = [0.0; 3];
-        let (mut certified, mut bnb_nodes, mut bnb_s) = (0, 0, 0.0);
+        let (mut certified, mut bnb_nodes) = (0, 0);
         for seed in first..first + placements {
             let params = sheepdog::Params::with_flock(n, 0.001);
             let flock = sheepdog::sim::placement::place(&params, seed).unwrap();
@@ -485,15 +483,10 @@ fn route_quality_study() {
                         .cost
                     })
                     .fold(f64::INFINITY, f64::min);
-                let t = Instant::now();
                 let (opt, nodes) = certify::optimum(&p, best, 100_000);
-                bnb_s += t.elapsed().as_secs_f64();
                 bnb_nodes += nodes;
                 if std::env::var("VERBOSE").is_ok() {
-                    println!(
-                        "seed {seed}: {nodes} B&B nodes, {:.2} s",
-                        t.elapsed().as_secs_f64()
-                    );
+                    println!("seed {seed}: {nodes} B&B nodes");
                 }
                 match opt {
                     Some(opt) if opt >= best * (1.0 - 1e-9) => certified += 1,
@@ -508,9 +501,7 @@ fn route_quality_study() {
                 ratios[k].push(plan(&p, &Solver::paper(op), seed).unwrap().cost / reference);
             }
             for (k, &restarts) in two_opt.iter().enumerate() {
-                let t = Instant::now();
                 let w = plan(&p, &Solver::TwoOpt { restarts }, seed).unwrap().cost;
-                ms[k] += t.elapsed().as_secs_f64() * 1e3 / placements as f64;
                 assert!(
                     w >= reference * (1.0 - 1e-9),
                     "N = {n}, seed {seed}: {w} below the reference {reference}"
@@ -523,7 +514,7 @@ fn route_quality_study() {
             "Held–Karp".to_string()
         } else {
             format!(
-                "best of 8 x two-opt(5000), {certified}/{placements} certified ({bnb_nodes} B&B nodes, {bnb_s:.1} s)"
+                "best of 8 x two-opt(5000), {certified}/{placements} certified ({bnb_nodes} B&B nodes)"
             )
         };
         println!(
@@ -535,7 +526,7 @@ fn route_quality_study() {
             s[2].0,
             s[2].1,
             (0..3)
-                .map(|k| format!("{}/{placements} ({:.2})", hits[k], ms[k]))
+                .map(|k| format!("{}/{placements}", hits[k]))
                 .collect::<Vec<_>>()
                 .join(", ")
         );

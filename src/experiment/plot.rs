@@ -125,6 +125,23 @@ impl Metric {
 }
 
 /// The axes of a summary: N ascending, ρ ascending, methods in canonical order.
+/// Draws a figure's title and subtitle, centred across `width`, in the top band `top`.
+fn draw_heading(top: &Area<'_>, width: u32, title: &str, subtitle: &str) -> Result<()> {
+    top.draw(&Text::new(
+        title.to_string(),
+        (width as i32 / 2, 18),
+        centered(20, BLACK),
+    ))
+    .map_err(pe)?;
+    top.draw(&Text::new(
+        subtitle.to_string(),
+        (width as i32 / 2, 42),
+        centered(13, RGBColor(90, 90, 90)),
+    ))
+    .map_err(pe)?;
+    Ok(())
+}
+
 fn axes(summaries: &[CellSummary]) -> (Vec<usize>, Vec<f64>, Vec<String>) {
     let mut ns: Vec<usize> = summaries.iter().map(|c| c.n).collect();
     ns.sort_unstable();
@@ -203,18 +220,7 @@ pub fn heatmaps(summaries: &[CellSummary], metric: Metric, subtitle: &str) -> Re
         let root = SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
         root.fill(&WHITE).map_err(pe)?;
         let (top, rest) = root.split_vertically(56);
-        top.draw(&Text::new(
-            metric.title().to_string(),
-            (w as i32 / 2, 18),
-            centered(20, BLACK),
-        ))
-        .map_err(pe)?;
-        top.draw(&Text::new(
-            subtitle.to_string(),
-            (w as i32 / 2, 42),
-            centered(13, RGBColor(90, 90, 90)),
-        ))
-        .map_err(pe)?;
+        draw_heading(&top, w, metric.title(), subtitle)?;
         let (panels_area, bar) = rest.split_vertically(ph * rows as u32);
         let panels = panels_area.split_evenly((rows, cols));
         for (m, area) in methods.iter().zip(&panels) {
@@ -393,18 +399,7 @@ pub fn paper_panels(summaries: &[CellSummary], metric: Metric, subtitle: &str) -
         let root = SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
         root.fill(&WHITE).map_err(pe)?;
         let (top, rest) = root.split_vertically(56);
-        top.draw(&Text::new(
-            metric.title().to_string(),
-            (w as i32 / 2, 18),
-            centered(20, BLACK),
-        ))
-        .map_err(pe)?;
-        top.draw(&Text::new(
-            subtitle.to_string(),
-            (w as i32 / 2, 42),
-            centered(13, RGBColor(90, 90, 90)),
-        ))
-        .map_err(pe)?;
+        draw_heading(&top, w, metric.title(), subtitle)?;
         let (rest, legend_area) = rest.split_vertically(ph * rows as u32);
         let row_areas = rest.split_evenly((rows, 1));
         let mut k = 0;
