@@ -4,7 +4,6 @@
 
 use glam::DVec2;
 use proptest::prelude::*;
-use rand::Rng as _;
 use sheepdog::rng::{derive_seed, stream, Stream};
 use sheepdog::route::{
     held_karp, improve, plan, Move, Operator, Progress, RouteProblem, RouteSearch, Solver,
@@ -13,19 +12,12 @@ use sheepdog::route::{
 
 const DOG: DVec2 = DVec2::new(-30.0, 50.0);
 
-/// N sheep uniform on the disk of radius √(N / (π ρ)) around the goal (rejection sampling: no transcendental
-/// functions), the dog at Table 1's x_d[0].
+/// N sheep uniform on the disk of eq. 20 at density ρ (the crate's own placement, without settling), the dog at
+/// Table 1's x_d[0].
 fn disk_instance(n: usize, rho: f64, seed: u64) -> RouteProblem {
-    let r = (n as f64 / (std::f64::consts::PI * rho)).sqrt();
-    let mut rng = stream(seed, Stream::Placement);
-    let mut sheep = Vec::with_capacity(n);
-    while sheep.len() < n {
-        let p = DVec2::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0));
-        if p.length_squared() <= 1.0 {
-            sheep.push(p * r);
-        }
-    }
-    RouteProblem::new(DOG, &sheep, DVec2::ZERO).unwrap()
+    let params = sheepdog::Params::with_flock(n, rho);
+    let sheep = sheepdog::sim::placement::scatter(&params, &mut stream(seed, Stream::Placement));
+    RouteProblem::new(params.dog_start, &sheep, params.goal).unwrap()
 }
 
 fn brute_force(p: &RouteProblem) -> f64 {

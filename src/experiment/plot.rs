@@ -525,6 +525,29 @@ struct Field<'a> {
     bounds: (f64, f64, f64, f64),
 }
 
+impl<'a> Field<'a> {
+    /// A field of the single case: `sheep` drawn solid, the dog at its start, an optional planned route.
+    fn of_case(
+        case: &SingleCase,
+        title: String,
+        sheep: &'a [DVec2],
+        route: Option<Vec<DVec2>>,
+    ) -> Self {
+        Field {
+            title,
+            sheep,
+            ghost_sheep: &[],
+            dog: case.params.dog_start,
+            start: case.params.dog_start,
+            goal: case.params.goal,
+            goal_radius: case.params.goal_radius,
+            route,
+            trail: None,
+            bounds: case_bounds(case),
+        }
+    }
+}
+
 fn draw_field(area: &Area<'_>, f: &Field<'_>) -> Result<()> {
     let (x0, x1, y0, y1) = f.bounds;
     let mut chart = ChartBuilder::on(area)
@@ -668,46 +691,22 @@ pub fn route_figure(case: &SingleCase, operator_index: usize) -> Result<String> 
         ))
         .map_err(pe)?;
         let areas = rest.split_evenly((rows, cols));
-        let bounds = case_bounds(case);
         let mut fields = vec![
-            Field {
-                title: "random placement".into(),
-                sheep: &case.raw,
-                ghost_sheep: &[],
-                dog: case.params.dog_start,
-                start: case.params.dog_start,
-                goal: case.params.goal,
-                goal_radius: case.params.goal_radius,
-                route: None,
-                trail: None,
-                bounds,
-            },
-            Field {
-                title: format!("after {} settling steps", case.params.settling_steps),
-                sheep: &case.settled,
-                ghost_sheep: &[],
-                dog: case.params.dog_start,
-                start: case.params.dog_start,
-                goal: case.params.goal,
-                goal_radius: case.params.goal_radius,
-                route: None,
-                trail: None,
-                bounds,
-            },
+            Field::of_case(case, "random placement".into(), &case.raw, None),
+            Field::of_case(
+                case,
+                format!("after {} settling steps", case.params.settling_steps),
+                &case.settled,
+                None,
+            ),
         ];
-        for s in &op.snapshots {
-            fields.push(Field {
-                title: format!("i = {}, W = {:.4}", s.iteration, s.cost),
-                sheep: &case.settled,
-                ghost_sheep: &[],
-                dog: case.params.dog_start,
-                start: case.params.dog_start,
-                goal: case.params.goal,
-                goal_radius: case.params.goal_radius,
-                route: Some(route_points(case, &s.order)),
-                trail: None,
-                bounds,
-            });
+        for snap in &op.snapshots {
+            fields.push(Field::of_case(
+                case,
+                format!("i = {}, W = {:.4}", snap.iteration, snap.cost),
+                &case.settled,
+                Some(route_points(case, &snap.order)),
+            ));
         }
         for (f, area) in fields.iter().zip(&areas) {
             draw_field(area, f)?;

@@ -3,23 +3,15 @@
 //! `cargo bench --bench route -- --warm-up-time 1 --measurement-time 3`
 
 use criterion::{criterion_group, criterion_main, BatchSize, BenchmarkId, Criterion};
-use glam::DVec2;
-use rand::Rng as _;
 use sheepdog::rng::{stream, Stream};
 use sheepdog::route::{held_karp, improve, plan, Operator, Rls, RouteProblem, Solver};
 
-/// N sheep uniform on the disk of eq. 20 at density ρ (rejection sampling), the dog at Table 1's x_d[0].
+/// N sheep uniform on the disk of eq. 20 at density ρ (the crate's own placement, without settling), the dog at
+/// Table 1's x_d[0].
 fn instance(n: usize, rho: f64, seed: u64) -> RouteProblem {
-    let r = (n as f64 / (std::f64::consts::PI * rho)).sqrt();
-    let mut rng = stream(seed, Stream::Placement);
-    let mut sheep = Vec::with_capacity(n);
-    while sheep.len() < n {
-        let p = DVec2::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0));
-        if p.length_squared() <= 1.0 {
-            sheep.push(p * r);
-        }
-    }
-    RouteProblem::new(DVec2::new(-30.0, 50.0), &sheep, DVec2::ZERO).unwrap()
+    let params = sheepdog::Params::with_flock(n, rho);
+    let sheep = sheepdog::sim::placement::scatter(&params, &mut stream(seed, Stream::Placement));
+    RouteProblem::new(params.dog_start, &sheep, params.goal).unwrap()
 }
 
 fn rls(c: &mut Criterion) {

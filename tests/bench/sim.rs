@@ -2,15 +2,12 @@
 //!
 //! `cargo bench --bench sim`
 
-use std::hint::black_box;
-use std::time::{Duration, Instant};
-
-use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use criterion::{criterion_group, criterion_main, BatchSize, BenchmarkId, Criterion, Throughput};
 use sheepdog::params::Params;
 use sheepdog::sim::World;
 
-/// Steps a real FAT trajectory (from k = 20 on, chunks of at most 200 steps, each chunk from a fresh clone whose
-/// first, untimed step reserves the trail), so a "step" is the mean over a run's early steps, with no allocation.
+/// One step of a real FAT run at k = 21 (seed 7, ρ = 0.001). Each timed step gets a fresh clone whose first,
+/// untimed step has reserved the trails, so the timed step allocates nothing, as in a run.
 fn one_step(c: &mut Criterion) {
     let mut g = c.benchmark_group("step");
     for n in [10usize, 50, 1_000, 10_000] {
@@ -18,22 +15,15 @@ fn one_step(c: &mut Criterion) {
         base.advance(20);
         g.throughput(Throughput::Elements(n as u64));
         g.bench_with_input(BenchmarkId::from_parameter(n), &base, |b, base| {
-            b.iter_custom(|iters| {
-                let mut total = Duration::ZERO;
-                let mut left = iters;
-                while left > 0 {
-                    let chunk = left.min(200);
+            b.iter_batched_ref(
+                || {
                     let mut w = base.clone();
                     w.force_step();
-                    let start = Instant::now();
-                    for _ in 0..chunk {
-                        black_box(w.force_step());
-                    }
-                    total += start.elapsed();
-                    left -= chunk;
-                }
-                total
-            })
+                    w
+                },
+                |w| w.force_step(),
+                BatchSize::SmallInput,
+            )
         });
     }
     g.finish();
