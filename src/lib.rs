@@ -1,17 +1,26 @@
 //! # sheepdog
 //!
 //! A faithful, deterministic reproduction of *Route Design in Sheepdog System — Traveling Salesman Problem
-//! Formulation and Evolutionary Computation Solution* (Imahayashi, Tsunoda, Ogura).
+//! Formulation and Evolutionary Computation Solution* (Imahayashi, Tsunoda, Ogura). Equation numbers are the
+//! paper's, as LaTeX numbers them.
 //!
-//! * [`params`]: the parameters, `Default` = Table 1, and the model readings ([`params::ModelOptions`]).
-//! * [`sim`]: the Boids flock (eqs. 1–7), the FAT dog (eqs. 10–16), placement and settling (eq. 20), the world.
-//! * [`guidance`]: the strategies — FAT, and the proposed route-based gathering (section 3.2).
-//! * [`route`]: the path-TSP of section 3.1 — W(π), steppable RLS (Exchange, Jump, Reverse), Held–Karp, 2-opt.
-//! * [`rng`]: seeds and independent named random streams (PCG-64).
+//! The layers, each using only those above it in this list:
+//! * [`params`], [`error`], [`rng`], [`choice`]: the parameters (`Default` = Table 1) and the model readings
+//!   ([`params::ModelOptions`]); the one error type, whose [`Error::field`] names the field at fault; seeds and
+//!   independent named random streams (PCG-64); one set of names per option ([`Choice`]).
+//! * [`sim`]: physics only — the flock and the sheep law (eqs. 1–7), the dog's control law (eqs. 10–14),
+//!   placement on the disk of eq. 27 and settling.
+//! * [`route`]: the path TSP of section 3.1 — W(π) (eqs. 17–18), steppable RLS (Exchange, Jump, Reverse),
+//!   Held–Karp, 2-opt + Or-opt, behind one [`route::RouteSearch`].
+//! * [`guidance`]: what the dog aims at — FAT (eqs. 15–16) and the proposed route-based gathering (eqs. 19–26).
+//! * [`world`]: one run — the state, the fixed step, success (eq. 8), J (eq. 9), censoring at T; and the
+//!   [`RouteDesign`] that precedes a run of the proposed method.
+//! * `experiment` (native only): sweeps, summaries and figures; `wasm` (wasm32 only): the browser bindings;
+//!   `src/bin/sheepdog`: the command line.
 //!
-//! The core is pure Rust and compiles natively and for `wasm32-unknown-unknown`; the browser bindings live in
-//! the `wasm` module (wasm32 only) and the command line in `src/bin/sheepdog`.
+//! The core is pure Rust and compiles natively and for `wasm32-unknown-unknown`.
 
+pub mod choice;
 pub mod error;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod experiment;
@@ -22,7 +31,10 @@ pub mod route;
 pub mod sim;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
+pub mod world;
 
+pub use choice::Choice;
 pub use error::{Error, Result};
 pub use params::{ModelOptions, ModelPreset, Params};
-pub use sim::{Flock, Outcome, RunSummary, World};
+pub use sim::Flock;
+pub use world::{Outcome, OutcomeKind, RouteDesign, RunSummary, World};

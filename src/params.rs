@@ -3,10 +3,10 @@
 //! | field | symbol | Table 1 | meaning |
 //! |---|---|---|---|
 //! | `n` | N | 10 … 50 (default 20) | number of sheep |
-//! | `density` | ρ | 6 … 14 × 10⁻⁴ (default 0.0012) | initial density; R_init = √(N / (π ρ)) (eq. 20) |
+//! | `density` | ρ | 6 … 14 × 10⁻⁴ (default 0.0012) | initial density; R_init = √(N / (π ρ)) (eq. 27) |
 //! | `goal` | x_g | [0, 0] | destination |
 //! | `goal_radius` | g_r | 20 | destination radius (eq. 8) |
-//! | `capture_radius` | r_d | 30 | radius of eq. 21 (the dog has reached π₁) |
+//! | `capture_radius` | r_d | 30 | radius of the capture test, eq. 19 (the dog has reached π₁) |
 //! | `max_steps` | T | 10 000 | censoring time |
 //! | `dog_start` | x_d[0] | [−30, 50] | the dog's initial position |
 //! | `interaction_radius` | r_s | 20 | sheep interact within this closed disk (eq. 1) |
@@ -16,38 +16,43 @@
 //! | `k_flight` | K_s4 | 500 | gain of v_i,4 |
 //! | `k_attraction` | K_d1 | 10 | gain of v_d1 |
 //! | `k_repulsion` | K_d2 | 1000 | gain of v_d2 |
-//! | `k_goal_repulsion` | K_d3 | 4.5 | gain of v_d3 |
+//! | `k_goal_repulsion` | K_d3 | 4.5 | gain of v_d3 (eq. 14; eq. 26 in Operation A) |
 //! | `settling_steps` | — | 50 | steps of the sheep law after random placement (section 4.1) |
 //!
 //! In JSON every field is optional (missing fields take the Table 1 value) and the paper's symbols are accepted
 //! as aliases (`"K_s1"`, `"r_s"`, `"x_g"`, …). Unknown fields are an error, so a typo never passes silently.
 //!
-//! [`ModelOptions`] selects the reading of the model: [`ModelOptions::paper`] (the default) is eqs. 1–15 taken
-//! literally; the other presets are documented variants (see the README's model section).
+//! [`ModelOptions`] selects the reading of the sheep law: [`ModelOptions::paper`] (the default) is eqs. 1–7 taken
+//! literally; the other presets ([`ModelPreset`]) are documented variants (see the README's model section).
+//!
+//! The limits every input is checked against are the `MAX_*` / `MIN_*` constants below (and, for the route
+//! planner, [`crate::route::MAX_ROUTE_N`] and its companions).
 
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
+use crate::choice::{impl_choice, Choice};
 use crate::error::{Error, Result};
 
-/// The largest flock the crate accepts.
-pub const N_MAX: usize = 20_000;
-/// The largest censoring time T the crate accepts.
-pub const MAX_STEPS_CAP: u32 = 1_000_000;
-/// The largest number of settling steps accepted.
-pub const SETTLING_STEPS_CAP: u32 = 100_000;
-/// The smallest and largest initial density accepted.
-pub const DENSITY_RANGE: (f64, f64) = (1e-8, 1.0);
+/// The largest flock N the crate accepts (`n`).
+pub const MAX_N: usize = 20_000;
+/// The largest censoring time T the crate accepts (`max_steps`).
+pub const MAX_T: u32 = 1_000_000;
+/// The largest number of settling steps accepted (`settling_steps`).
+pub const MAX_SETTLING_STEPS: u32 = 100_000;
+/// The smallest initial density ρ accepted (`density`).
+pub const MIN_DENSITY: f64 = 1e-8;
+/// The largest initial density ρ accepted (`density`).
+pub const MAX_DENSITY: f64 = 1.0;
+/// Coordinates (goal, dog start, sheep) must lie within ±this bound.
+pub const MAX_COORDINATE: f64 = 1e9;
+/// Gains and radii must not exceed this bound.
+pub const MAX_GAIN: f64 = 1e9;
 /// The step-length cap of the `capped` model variants (units per step).
 pub const DEFAULT_STEP_CAP: f64 = 10.0;
-/// Coordinates (goal, dog start) must lie within ±this bound.
-pub const COORDINATE_BOUND: f64 = 1e9;
-/// Gains and radii must not exceed this bound.
-pub const GAIN_BOUND: f64 = 1e9;
 
 /// How the alignment term v_i,2 (eq. 5) averages the neighbours' previous velocities.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum Alignment {
     /// Eq. 5 literally: the mean of the neighbours' previous *unit* velocities.
     #[default]
@@ -55,6 +60,20 @@ pub enum Alignment {
     /// Variant: the mean of the neighbours' previous raw velocities (a drifting cluster slows down).
     Raw,
 }
+
+impl Choice for Alignment {
+    const FIELD: &'static str = "alignment";
+    const ALL: &'static [Self] = &[Alignment::Unit, Alignment::Raw];
+
+    fn name(self) -> &'static str {
+        match self {
+            Alignment::Unit => "unit",
+            Alignment::Raw => "raw",
+        }
+    }
+}
+
+impl_choice!(serde: Alignment);
 
 /// Which reading of the model the simulation uses.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -77,6 +96,7 @@ impl Default for ModelOptions {
 
 impl ModelOptions {
     /// Eqs. 1–7 literally: unit alignment, no step cap, the stationary dog present while the flock settles.
+    #[must_use]
     pub const fn paper() -> Self {
         Self {
             alignment: Alignment::Unit,
@@ -85,7 +105,8 @@ impl ModelOptions {
         }
     }
 
-    /// The named preset `name` (see [`ModelPreset`]).
+    /// The options of `preset`.
+    #[must_use]
     pub fn preset(preset: ModelPreset) -> Self {
         let paper = Self::paper();
         match preset {
@@ -107,18 +128,20 @@ impl ModelOptions {
     }
 
     /// The preset this option set equals, if any.
+    #[must_use]
     pub fn as_preset(&self) -> Option<ModelPreset> {
         ModelPreset::ALL
-            .into_iter()
+            .iter()
+            .copied()
             .find(|&p| Self::preset(p) == *self)
     }
 }
 
 /// Named model readings, selectable in the CLI (`--model`), the page and the experiments.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum ModelPreset {
     /// The literal reading (default).
+    #[default]
     Paper,
     /// Raw-velocity alignment.
     Raw,
@@ -128,17 +151,16 @@ pub enum ModelPreset {
     RawCapped,
 }
 
-impl ModelPreset {
-    /// Every preset, in a fixed order.
-    pub const ALL: [ModelPreset; 4] = [
+impl Choice for ModelPreset {
+    const FIELD: &'static str = "model";
+    const ALL: &'static [Self] = &[
         ModelPreset::Paper,
         ModelPreset::Raw,
         ModelPreset::Capped,
         ModelPreset::RawCapped,
     ];
 
-    /// The preset's name as used on the command line and in files.
-    pub fn name(self) -> &'static str {
+    fn name(self) -> &'static str {
         match self {
             ModelPreset::Paper => "paper",
             ModelPreset::Raw => "raw",
@@ -148,21 +170,7 @@ impl ModelPreset {
     }
 }
 
-impl std::str::FromStr for ModelPreset {
-    type Err = Error;
-    fn from_str(s: &str) -> Result<Self> {
-        ModelPreset::ALL
-            .into_iter()
-            .find(|p| p.name() == s)
-            .ok_or_else(|| Error::out_of_range("model", s, "one of paper, raw, capped, raw-capped"))
-    }
-}
-
-impl std::fmt::Display for ModelPreset {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())
-    }
-}
+impl_choice!(serde: ModelPreset);
 
 /// Every parameter of a simulation except the seed and the guidance method.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -171,7 +179,7 @@ pub struct Params {
     /// N: the number of sheep.
     #[serde(alias = "N")]
     pub n: usize,
-    /// ρ: the initial density (sheep per unit area) of eq. 20.
+    /// ρ: the initial density (sheep per unit area) of eq. 27.
     #[serde(alias = "rho")]
     pub density: f64,
     /// x_g: the destination.
@@ -180,7 +188,7 @@ pub struct Params {
     /// g_r: the destination radius.
     #[serde(alias = "g_r")]
     pub goal_radius: f64,
-    /// r_d: the radius of eq. 21.
+    /// r_d: the radius of the capture test, eq. 19.
     #[serde(alias = "r_d")]
     pub capture_radius: f64,
     /// T: the censoring time.
@@ -210,7 +218,7 @@ pub struct Params {
     /// K_d2: the dog's repulsion from the nearest sheep.
     #[serde(alias = "K_d2")]
     pub k_repulsion: f64,
-    /// K_d3: the dog's repulsion from the point it pushes towards.
+    /// K_d3: the dog's repulsion from the point it pushes the flock towards (x_g, eq. 14; x_πν, eq. 26).
     #[serde(alias = "K_d3")]
     pub k_goal_repulsion: f64,
     /// Steps of the sheep law after the random placement (section 4.1: 50).
@@ -245,76 +253,76 @@ impl Default for Params {
 }
 
 fn check_nonneg(field: &'static str, v: f64) -> Result<()> {
-    if v.is_finite() && (0.0..=GAIN_BOUND).contains(&v) {
+    if v.is_finite() && (0.0..=MAX_GAIN).contains(&v) {
         Ok(())
     } else {
         Err(Error::out_of_range(
             field,
             v,
-            format!("a finite number in [0, {GAIN_BOUND:e}]"),
+            format!("a finite number in [0, {MAX_GAIN:e}]"),
         ))
     }
 }
 
 fn check_positive(field: &'static str, v: f64) -> Result<()> {
-    if v.is_finite() && v > 0.0 && v <= GAIN_BOUND {
+    if v.is_finite() && v > 0.0 && v <= MAX_GAIN {
         Ok(())
     } else {
         Err(Error::out_of_range(
             field,
             v,
-            format!("a finite number in (0, {GAIN_BOUND:e}]"),
+            format!("a finite number in (0, {MAX_GAIN:e}]"),
         ))
     }
 }
 
 fn check_point(field: &'static str, p: DVec2) -> Result<()> {
-    if p.is_finite() && p.abs().max_element() <= COORDINATE_BOUND {
+    if p.is_finite() && p.abs().max_element() <= MAX_COORDINATE {
         Ok(())
     } else {
         Err(Error::out_of_range(
             field,
             format!("[{}, {}]", p.x, p.y),
-            format!("finite coordinates within ±{COORDINATE_BOUND:e}"),
+            format!("finite coordinates within ±{MAX_COORDINATE:e}"),
         ))
     }
 }
 
-/// Checks a flock size against 1..=[`N_MAX`].
+/// Checks a flock size against 1..=[`MAX_N`].
 ///
 /// # Errors
 /// [`Error::OutOfRange`] naming `n`.
 pub fn validate_n(n: usize) -> Result<()> {
-    if (1..=N_MAX).contains(&n) {
+    if (1..=MAX_N).contains(&n) {
         Ok(())
     } else {
         Err(Error::out_of_range(
             "n",
             n,
-            format!("an integer in 1..={N_MAX}"),
+            format!("an integer in 1..={MAX_N}"),
         ))
     }
 }
 
-/// Checks an initial density against [`DENSITY_RANGE`].
+/// Checks an initial density against [`MIN_DENSITY`]..=[`MAX_DENSITY`].
 ///
 /// # Errors
 /// [`Error::OutOfRange`] naming `density`.
 pub fn validate_density(density: f64) -> Result<()> {
-    let (lo, hi) = DENSITY_RANGE;
-    if density.is_finite() && (lo..=hi).contains(&density) {
+    if density.is_finite() && (MIN_DENSITY..=MAX_DENSITY).contains(&density) {
         Ok(())
     } else {
         Err(Error::out_of_range(
             "density",
             density,
-            format!("a finite number in [{lo:e}, {hi}]"),
+            format!("a finite number in [{MIN_DENSITY:e}, {MAX_DENSITY}]"),
         ))
     }
 }
 
 impl Params {
     /// Table 1 with the given flock size and density.
+    #[must_use]
     pub fn with_flock(n: usize, density: f64) -> Self {
         Self {
             n,
@@ -323,7 +331,8 @@ impl Params {
         }
     }
 
-    /// R_init = √(N / (π ρ)) (eq. 20): the radius of the disk the sheep are placed on.
+    /// R_init = √(N / (π ρ)) (eq. 27): the radius of the disk the sheep are placed on.
+    #[must_use]
     pub fn initial_radius(&self) -> f64 {
         initial_radius(self.n, self.density)
     }
@@ -355,18 +364,18 @@ impl Params {
         check_nonneg("k_attraction", self.k_attraction)?;
         check_nonneg("k_repulsion", self.k_repulsion)?;
         check_nonneg("k_goal_repulsion", self.k_goal_repulsion)?;
-        if self.max_steps == 0 || self.max_steps > MAX_STEPS_CAP {
+        if self.max_steps == 0 || self.max_steps > MAX_T {
             return Err(Error::out_of_range(
                 "max_steps",
                 self.max_steps,
-                format!("an integer in 1..={MAX_STEPS_CAP}"),
+                format!("an integer in 1..={MAX_T}"),
             ));
         }
-        if self.settling_steps > SETTLING_STEPS_CAP {
+        if self.settling_steps > MAX_SETTLING_STEPS {
             return Err(Error::out_of_range(
                 "settling_steps",
                 self.settling_steps,
-                format!("an integer in 0..={SETTLING_STEPS_CAP}"),
+                format!("an integer in 0..={MAX_SETTLING_STEPS}"),
             ));
         }
         if let Some(cap) = self.model.step_cap {
@@ -376,7 +385,8 @@ impl Params {
     }
 }
 
-/// R_init = √(N / (π ρ)) (eq. 20).
+/// R_init = √(N / (π ρ)) (eq. 27).
+#[must_use]
 pub fn initial_radius(n: usize, density: f64) -> f64 {
     (n as f64 / (std::f64::consts::PI * density)).sqrt()
 }
@@ -421,7 +431,7 @@ mod tests {
             for (n, printed) in [10, 20, 30, 40, 50].into_iter().zip(row) {
                 let got = initial_radius(n, rho);
                 if (n, rho) == (40, 0.0014) {
-                    // The paper's one slip: eq. 20 gives 95.37, the table prints 95.47.
+                    // The paper's one slip: eq. 27 gives 95.37, the table prints 95.47.
                     assert!((got - 95.37).abs() < 0.005, "{got}");
                     continue;
                 }
@@ -444,7 +454,7 @@ mod tests {
             }
         };
         bad(|p| p.n = 0, "n");
-        bad(|p| p.n = N_MAX + 1, "n");
+        bad(|p| p.n = MAX_N + 1, "n");
         bad(|p| p.density = 0.0, "density");
         bad(|p| p.density = -1.0, "density");
         bad(|p| p.density = f64::NAN, "density");
@@ -457,7 +467,7 @@ mod tests {
         );
         bad(|p| p.goal_radius = -0.5, "goal_radius");
         bad(|p| p.max_steps = 0, "max_steps");
-        bad(|p| p.max_steps = MAX_STEPS_CAP + 1, "max_steps");
+        bad(|p| p.max_steps = MAX_T + 1, "max_steps");
         bad(|p| p.dog_start = DVec2::new(f64::NAN, 0.0), "dog_start");
         bad(|p| p.model.step_cap = Some(0.0), "step_cap");
     }
@@ -479,10 +489,15 @@ mod tests {
 
     #[test]
     fn presets_round_trip() {
-        for p in ModelPreset::ALL {
-            assert_eq!(p.name().parse::<ModelPreset>().unwrap(), p);
+        crate::choice::assert_serde_names::<ModelPreset>();
+        crate::choice::assert_serde_names::<Alignment>();
+        for &p in ModelPreset::ALL {
             assert_eq!(ModelOptions::preset(p).as_preset(), Some(p));
         }
-        assert!("literal".parse::<ModelPreset>().is_err());
+        let e = "literal".parse::<ModelPreset>().unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "invalid model = literal: must be one of paper, raw, capped, raw-capped"
+        );
     }
 }

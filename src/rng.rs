@@ -15,7 +15,7 @@ pub type Rng = Pcg64;
 /// The independent random streams a run draws from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Stream {
-    /// Initial placement of the sheep on the disk of eq. 20.
+    /// Initial placement of the sheep on the disk of eq. 27.
     Placement,
     /// The route search (random initial tour and the RLS moves of section 3.1).
     Route,
@@ -34,6 +34,7 @@ impl Stream {
 }
 
 /// One step of SplitMix64: a well-mixed 64-bit function of its input.
+#[must_use]
 pub fn splitmix64(mut z: u64) -> u64 {
     z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
     z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
@@ -42,6 +43,7 @@ pub fn splitmix64(mut z: u64) -> u64 {
 }
 
 /// The generator for `stream` of the run seeded with `seed`.
+#[must_use]
 pub fn stream(seed: u64, stream: Stream) -> Rng {
     let hi = splitmix64(seed ^ splitmix64(stream.id()));
     let lo = splitmix64(hi ^ seed);
@@ -53,6 +55,7 @@ pub fn stream(seed: u64, stream: Stream) -> Rng {
 }
 
 /// Derives a child seed from a parent seed and a list of words (used for per-trial seeds in sweeps).
+#[must_use]
 pub fn derive_seed(parent: u64, words: &[u64]) -> u64 {
     words.iter().fold(splitmix64(parent), |acc, &w| {
         splitmix64(acc ^ splitmix64(w))

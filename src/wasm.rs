@@ -30,11 +30,12 @@ use glam::DVec2;
 use serde::{Deserialize, Serialize};
 use wasm_bindgen::prelude::*;
 
+use crate::choice::Choice;
 use crate::error::Error;
-use crate::guidance::{Guidance, Method, Phase, ProposedOptions};
+use crate::guidance::{Method, Phase, ProposedOptions};
 use crate::params::{self, ModelOptions, ModelPreset, Params};
-use crate::route::{self, Plan, RouteProblem, RouteSearch, Solver};
-use crate::sim::{place, Flock, Outcome, World};
+use crate::route::{self, Solver};
+use crate::world::{self, OutcomeKind, World};
 
 /// Installs the panic hook (runs once when the module is instantiated).
 #[wasm_bindgen(start)]
@@ -82,15 +83,15 @@ pub fn check_seed(text: &str) -> Result<String, JsError> {
     Ok(parse_seed(text)?.to_string())
 }
 
-/// R_init = √(N / (π ρ)) (eq. 20), for the page's display next to ρ.
+/// R_init = √(N / (π ρ)) (eq. 27), for the page's display next to ρ.
 ///
 /// # Errors
-/// `invalid n …` / `invalid density …` when N is not an integer in 1..=N_MAX or ρ is out of range.
+/// `invalid n …` / `invalid density …` when N is not an integer in 1..=MAX_N or ρ is out of range.
 #[wasm_bindgen]
 pub fn initial_radius(n: f64, density: f64) -> Result<f64, JsError> {
-    if !(n.fract() == 0.0 && n >= 1.0 && n <= params::N_MAX as f64) {
+    if !(n.fract() == 0.0 && n >= 1.0 && n <= params::MAX_N as f64) {
         return Err(
-            Error::out_of_range("n", n, format!("an integer in 1..={}", params::N_MAX)).into(),
+            Error::out_of_range("n", n, format!("an integer in 1..={}", params::MAX_N)).into(),
         );
     }
     params::validate_density(density)?;
@@ -146,11 +147,11 @@ struct Limits {
 #[wasm_bindgen]
 pub fn limits() -> Result<JsValue, JsError> {
     to_js(&Limits {
-        n_max: params::N_MAX,
-        route_max_sheep: route::MAX_SHEEP,
-        exact_max_sheep: route::EXACT_MAX_SHEEP,
-        density_min: params::DENSITY_RANGE.0,
-        density_max: params::DENSITY_RANGE.1,
+        n_max: params::MAX_N,
+        route_max_sheep: route::MAX_ROUTE_N,
+        exact_max_sheep: route::MAX_EXACT_N,
+        density_min: params::MIN_DENSITY,
+        density_max: params::MAX_DENSITY,
         max_iterations: route::MAX_ITERATIONS,
         max_restarts: route::MAX_RESTARTS,
         default_iterations: route::DEFAULT_ITERATIONS,
@@ -161,19 +162,7 @@ pub fn limits() -> Result<JsValue, JsError> {
 /// The phase names, indexed by [`Simulation::phase_code`]: `["fat", "approach", "gather", "drive"]`.
 #[wasm_bindgen]
 pub fn phase_names() -> Vec<String> {
-    [Phase::Fat, Phase::Approach, Phase::Gather, Phase::Drive]
-        .iter()
-        .map(|p| p.name().to_string())
-        .collect()
-}
-
-fn phase_code(p: Phase) -> u8 {
-    match p {
-        Phase::Fat => 0,
-        Phase::Approach => 1,
-        Phase::Gather => 2,
-        Phase::Drive => 3,
-    }
+    Phase::names().map(str::to_string).collect()
 }
 
 fn from_js<T: for<'de> Deserialize<'de> + Default>(
@@ -347,15 +336,14 @@ fn f64s(points: &[DVec2]) -> *const f64 {
 
 /// Phase 1: the route design on the settled flock, steppable (section 3.1).
 ///
-/// Owns the settled flock of (params, seed) and a [`RouteSearch`] on it, started from the seed's random order,
-/// recording W after every iteration (RLS) or round (two-opt) for the live plot. Finishing it and handing it to
-/// [`Simulation::from_design`] gives exactly `World::new(params, Method::Proposed{solver, ..}, seed)`, i.e. the
-/// CLI's `sheepdog simulate --method proposed --seed …` run.
+/// Wraps the core [`world::RouteDesign`] (the settled flock of (params, seed) and a route search on it, started
+/// from the seed's random order), recording W after every iteration (RLS) or round (two-opt) for the live plot.
+/// Finishing it and handing it to [`Simulation::from_design`] gives exactly
+/// `World::new(params, Method::Proposed{solver, ..}, seed)`, i.e. the CLI's
+/// `sheepdog simulate --method proposed --seed …` run.
 #[wasm_bindgen]
 pub struct RouteDesign {
-    params: Params,
-    flock: Flock,
-    search: RouteSearch,
+    inner: world::RouteDesign,
 }
 
 #[wasm_bindgen]
@@ -370,108 +358,99 @@ impl RouteDesign {
         let solver: Solver = from_js(solver, "solver")?;
         solver.validate()?;
         let seed = parse_seed(seed)?;
-        let flock = place(&params, seed)?;
-        let problem = RouteProblem::new(params.dog_start, &flock.positions, params.goal)?;
-        let mut search = RouteSearch::new(problem, solver, seed)?;
-        search.record_trace(true);
-        Ok(RouteDesign {
-            params,
-            flock,
-            search,
-        })
+        let mut inner = world::RouteDesign::new(params, solver, seed)?;
+        inner.record_trace(true);
+        Ok(RouteDesign { inner })
     }
 
     /// Runs up to `count` more iterations (RLS), rounds (two-opt) or the whole solve (exact); returns whether
     /// the search is still going.
     pub fn step(&mut self, count: u32) -> bool {
-        !self.search.step(u64::from(count)).done
+        !self.inner.step(u64::from(count)).done
     }
 
     /// Runs the search to the end of its budget.
     pub fn finish(&mut self) {
-        self.search.finish();
+        self.inner.finish();
     }
 
     /// Whether the budget is spent.
     pub fn done(&self) -> bool {
-        self.search.progress().done
+        self.inner.is_done()
     }
 
     /// Iterations (RLS) or rounds (two-opt) run; 1 once exact has solved.
     pub fn iteration(&self) -> f64 {
-        self.search.progress().iteration as f64
+        self.inner.search().progress().iteration as f64
     }
 
     /// The total budget in the same unit as [`RouteDesign::iteration`].
     pub fn budget(&self) -> f64 {
-        match self.search.solver() {
-            Solver::Rls { iterations, .. } => f64::from(iterations),
-            Solver::TwoOpt { restarts } => f64::from(restarts) + 1.0,
-            Solver::Exact => 1.0,
-        }
+        self.inner.search().budget() as f64
     }
 
     /// Accepted moves (RLS) or rounds (two-opt).
     pub fn accepted(&self) -> f64 {
-        self.search.progress().accepted as f64
+        self.inner.search().progress().accepted as f64
     }
 
     /// W of the current order (the best so far: no solver here accepts a worse one), fully recomputed in
     /// O(N) — the CLI's `route_cost` once done. (The trace holds the search's running values, which may differ
     /// from it in the last bits.)
     pub fn cost(&self) -> f64 {
-        self.search.problem().cost(self.search.order())
+        let search = self.inner.search();
+        search.problem().cost(search.order())
     }
 
     /// W of the random initial order.
     pub fn initial_cost(&self) -> f64 {
-        self.search.initial_cost()
+        self.inner.search().initial_cost()
     }
 
     /// The solver's name: `exchange`, `jump`, `reverse`, `two-opt` or `exact`.
     pub fn solver_name(&self) -> String {
-        self.search.solver().name().to_string()
+        self.inner.search().solver().name().to_string()
     }
 
     /// N.
     pub fn n(&self) -> usize {
-        self.flock.len()
+        self.inner.flock().len()
     }
 
     /// The settled sheep positions x_i[0] (`Float64Array`, 2N values).
     pub fn sheep_ptr(&self) -> *const f64 {
-        f64s(&self.flock.positions)
+        f64s(&self.inner.flock().positions)
     }
 
     /// 2N.
     pub fn sheep_len(&self) -> usize {
-        2 * self.flock.len()
+        2 * self.inner.flock().len()
     }
 
     /// The current order π (`Uint32Array` of 0-based sheep indices).
     pub fn order_ptr(&self) -> *const usize {
-        self.search.order().as_ptr()
+        self.inner.search().order().as_ptr()
     }
 
     /// N.
     pub fn order_len(&self) -> usize {
-        self.search.order().len()
+        self.inner.search().order().len()
     }
 
     /// W after each iteration/round so far (`Float64Array`; entry 0 is the initial W). May move when it grows
     /// past its reservation (more than 2²⁴ iterations): re-read the pointer every frame.
     pub fn trace_ptr(&self) -> *const f64 {
-        self.search.trace().as_ptr()
+        self.inner.search().trace().as_ptr()
     }
 
     /// The number of trace entries.
     pub fn trace_len(&self) -> usize {
-        self.search.trace().len()
+        self.inner.search().trace().len()
     }
 
     /// The parameters in use (Table 1 defaults filled in), as a plain object.
     pub fn params(&self) -> Result<JsValue, JsError> {
-        to_js(&self.params)
+        to_js(self.inner.params())
     }
 }
 
@@ -537,21 +516,9 @@ impl Simulation {
     /// If the design has not finished (the route would not be the one the CLI plans), or bad options.
     pub fn from_design(design: &RouteDesign, options: JsValue) -> Result<Simulation, JsError> {
         let options: ProposedOptions = from_js(options, "options")?;
-        if !design.done() {
-            return Err(JsError::new(
-                "the route design has not finished: step or finish it first",
-            ));
-        }
-        let search = &design.search;
-        let order = search.order().to_vec();
-        let plan = Plan {
-            cost: search.problem().cost(&order),
-            order,
-            initial_cost: search.initial_cost(),
-            initial_order: search.initial_order().to_vec(),
-        };
-        let world = World::with_plan(design.params.clone(), design.flock.clone(), plan, options)?;
-        Ok(Simulation { inner: world })
+        Ok(Simulation {
+            inner: design.inner.to_world(options)?,
+        })
     }
 
     /// One step k → k + 1; returns whether the run is still going.
@@ -571,16 +538,12 @@ impl Simulation {
 
     /// Whether the run is still going.
     pub fn running(&self) -> bool {
-        self.inner.outcome() == Outcome::Running
+        self.inner.outcome().kind() == OutcomeKind::Running
     }
 
     /// 0 running, 1 success, 2 censored.
     pub fn outcome_code(&self) -> u8 {
-        match self.inner.outcome() {
-            Outcome::Running => 0,
-            Outcome::Success { .. } => 1,
-            Outcome::Censored => 2,
-        }
+        self.inner.outcome().kind().index() as u8
     }
 
     /// The step k.
@@ -610,16 +573,12 @@ impl Simulation {
 
     /// Index into [`phase_names`]: 0 fat, 1 approach, 2 gather, 3 drive.
     pub fn phase_code(&self) -> u8 {
-        phase_code(self.inner.phase())
+        self.inner.phase().index() as u8
     }
 
     /// `"fat"` or `"proposed"`.
     pub fn method(&self) -> String {
-        match self.inner.guidance() {
-            Guidance::Fat(_) => "fat",
-            Guidance::Proposed(_) => "proposed",
-        }
-        .to_string()
+        self.inner.guidance().kind().name().to_string()
     }
 
     /// x_d[k].x
@@ -775,26 +734,18 @@ impl Simulation {
     /// joins}` (`steps`/`success`/`distance` as the CLI's `--json`).
     pub fn summary(&self) -> Result<JsValue, JsError> {
         let s = self.inner.summary();
-        let (outcome, k_end) = match self.inner.outcome() {
-            Outcome::Running => ("running", None),
-            Outcome::Success { k_end } => ("success", Some(k_end)),
-            Outcome::Censored => ("censored", None),
-        };
+        let outcome = self.inner.outcome();
         let proposed = self.inner.guidance().proposed();
         to_js(&SimulationSummary {
             success: s.success,
             steps: s.steps,
             distance: s.distance,
-            outcome,
-            k_end,
+            outcome: outcome.kind().name(),
+            k_end: outcome.k_end(),
             phase: self.inner.phase().name(),
             in_goal: self.inner.in_goal(),
             n: self.n(),
-            method: if proposed.is_some() {
-                "proposed"
-            } else {
-                "fat"
-            },
+            method: self.inner.guidance().kind().name(),
             route_cost: self.inner.plan().map(|p| p.cost),
             route_initial_cost: self.inner.plan().map(|p| p.initial_cost),
             joins: proposed.map_or(0, |p| p.joins().len()),

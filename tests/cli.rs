@@ -221,7 +221,7 @@ fn bad_input_is_one_line_and_exit_2() {
             ],
             None,
         ),
-        "route solver",
+        "Held–Karp",
     );
     assert_clean_error(
         &sheepdog(&["simulate", "--step-cap", "-3"], None),

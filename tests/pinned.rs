@@ -8,7 +8,7 @@
 use sheepdog::guidance::{Method, ProposedOptions};
 use sheepdog::params::Params;
 use sheepdog::route::{Operator, Solver};
-use sheepdog::sim::{Outcome, World};
+use sheepdog::{Outcome, World};
 
 fn assert_close(got: f64, want: f64) {
     assert!((got - want).abs() <= 1e-9 * want, "{got} vs pinned {want}");

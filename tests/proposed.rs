@@ -4,7 +4,7 @@
 use sheepdog::guidance::{Method, NearestScope, Phase, ProposedOptions, SwitchRule};
 use sheepdog::params::Params;
 use sheepdog::route::{Operator, Solver};
-use sheepdog::sim::{Outcome, World};
+use sheepdog::{Outcome, World};
 
 fn proposed(operator: Operator, options: ProposedOptions) -> Method {
     Method::Proposed {

@@ -1,6 +1,6 @@
 #![cfg(not(target_arch = "wasm32"))]
 //! Route design (section 3.1): W(π), the O(1) deltas, RLS, Held–Karp, 2-opt + Or-opt, determinism, the CLI,
-//! and (ignored by default) the route-quality study of the issue note.
+//! and (ignored by default) the route-quality study: how often each solver reaches the optimum on settled flocks.
 
 use glam::DVec2;
 use proptest::prelude::*;
@@ -9,10 +9,11 @@ use sheepdog::route::{
     held_karp, improve, plan, Move, Operator, Progress, RouteProblem, RouteSearch, Solver,
     DEFAULT_RESTARTS,
 };
+use sheepdog::Choice;
 
 const DOG: DVec2 = DVec2::new(-30.0, 50.0);
 
-/// N sheep uniform on the disk of eq. 20 at density ρ (the crate's own placement, without settling), the dog at
+/// N sheep uniform on the disk of eq. 27 at density ρ (the crate's own placement, without settling), the dog at
 /// Table 1's x_d[0].
 fn disk_instance(n: usize, rho: f64, seed: u64) -> RouteProblem {
     let params = sheepdog::Params::with_flock(n, rho);
@@ -102,7 +103,7 @@ proptest! {
 
 #[test]
 fn rls_never_increases_w_and_its_running_w_is_exact() {
-    for op in Operator::ALL {
+    for &op in Operator::ALL {
         for seed in 0..5 {
             let p = disk_instance(30, 0.001, seed);
             let mut s = RouteSearch::new(p, Solver::paper(op), seed).unwrap();
@@ -150,7 +151,7 @@ fn rls_accepts_equal_cost_moves() {
     );
     // All sheep on one spot: every single move is a tie, and every one is accepted.
     let p = RouteProblem::new(DOG, &[DVec2::new(7.0, 7.0); 9], DVec2::ZERO).unwrap();
-    for op in Operator::ALL {
+    for &op in Operator::ALL {
         let pr = RouteSearch::new(
             p.clone(),
             Solver::Rls {
@@ -186,7 +187,7 @@ fn held_karp_equals_brute_force() {
 fn exact_beyond_its_limit_is_a_clear_error() {
     let p = disk_instance(21, 0.001, 1);
     let e = plan(&p, &Solver::Exact, 1).unwrap_err();
-    assert!(matches!(e, sheepdog::Error::Solver(_)));
+    assert_eq!(e.field(), Some("solver"));
     assert!(e.to_string().contains("N ≤ 20"), "{e}");
 }
 
@@ -420,7 +421,7 @@ fn certificate_agrees_with_held_karp() {
     }
 }
 
-/// The route-quality study of the issue note: `cargo test --release --test route -- --ignored --nocapture`.
+/// The route-quality study (how often each solver reaches the optimal W): `cargo test --release --test route -- --ignored --nocapture`.
 ///
 /// For each N: settled placements (`sim::placement::place`) at ρ = 0.001, seeds 0..; the reference is Held–Karp
 /// for N ≤ 20, and for N = 50 the best of 8 two-opt runs of 5000 restarts, certified optimal by the branch and
@@ -893,7 +894,9 @@ mod certify {
     /// Also returns the number of nodes.
     pub fn optimum(p: &RouteProblem, ub: f64, limit: usize) -> (Option<f64>, usize) {
         let m = p.n_nodes();
-        let mut c: Vec<f64> = (0..m * m).map(|x| p.dist(x / m, x % m)).collect();
+        let mut c: Vec<f64> = (0..m * m)
+            .map(|x| p.dist((x / m) as u32, (x % m) as u32))
+            .collect();
         c[m - 1] = 0.0;
         c[(m - 1) * m] = 0.0;
         let mut b = Bnb {

@@ -1,5 +1,6 @@
-//! Integration and property tests of the model (section 2): determinism, neighbour search, finiteness,
-//! and pinned FAT runs that show any change in the dynamics.
+//! Integration and property tests of the model (section 2): determinism, neighbour search, finiteness, J and
+//! censoring. (The pinned runs that show any change in the dynamics are in `tests/pinned.rs` and, shared with the
+//! browser tests, `tests/common/pinned.rs`.)
 #![cfg(not(target_arch = "wasm32"))]
 
 use glam::DVec2;
@@ -8,8 +9,8 @@ use sheepdog::guidance::{Fat, Guidance};
 use sheepdog::params::{Alignment, ModelOptions, Params};
 use sheepdog::sim::flock::SheepLaw;
 use sheepdog::sim::grid::{NeighbourGrid, SearchMode};
-use sheepdog::sim::placement::{Flock, FlockDynamics};
-use sheepdog::sim::{Outcome, World};
+use sheepdog::sim::{Flock, FlockDynamics};
+use sheepdog::{Outcome, World};
 
 /// FNV-1a over the bit patterns of every sheep and dog coordinate after every step.
 fn trajectory_hash(params: &Params, seed: u64, steps: u32) -> u64 {

@@ -5,9 +5,8 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use sheepdog::guidance::{Method, ProposedOptions};
-use sheepdog::route::{Operator, Plan, RouteProblem, RouteSearch, Solver};
-use sheepdog::sim::place;
-use sheepdog::{Params, World};
+use sheepdog::route::{Operator, Solver};
+use sheepdog::{Choice, Params, RouteDesign, World};
 
 #[path = "common/pinned.rs"]
 mod pinned;
@@ -49,26 +48,16 @@ fn native_results_equal_the_constants_pinned_for_wasm() {
     }
 }
 
-/// The page's path — the route search stepped in frame-sized batches, then `World::with_plan` — is the same
+/// The page's path — the route design stepped in frame-sized batches, then turned into the world — is the same
 /// run as `World::new` (what the CLI does).
 #[test]
 fn stepped_design_then_herding_equals_one_call() {
     let params = Params::default();
-    for op in Operator::ALL {
-        let flock = place(&params, SEED).unwrap();
-        let problem = RouteProblem::new(params.dog_start, &flock.positions, params.goal).unwrap();
-        let mut search = RouteSearch::new(problem.clone(), Solver::paper(op), SEED).unwrap();
-        search.record_trace(true);
-        while !search.step(97).done {}
-        let order = search.order().to_vec();
-        let plan = Plan {
-            cost: problem.cost(&order),
-            order,
-            initial_cost: search.initial_cost(),
-            initial_order: search.initial_order().to_vec(),
-        };
-        let mut paged =
-            World::with_plan(params.clone(), flock, plan, ProposedOptions::default()).unwrap();
+    for &op in Operator::ALL {
+        let mut design = RouteDesign::new(params.clone(), Solver::paper(op), SEED).unwrap();
+        design.record_trace(true);
+        while !design.step(97).done {}
+        let mut paged = design.to_world(ProposedOptions::default()).unwrap();
         let mut direct = World::new(params.clone(), &method(Some(op.name())), SEED).unwrap();
         let (a, b) = (paged.run(), direct.run());
         assert_eq!(

@@ -299,7 +299,8 @@ fn bad_inputs_are_errors_not_panics() {
         obj(&[("solver", "exact".into())]),
         SEED,
     ));
-    assert!(m.starts_with("route solver:"), "{m}");
+    assert!(m.starts_with("invalid solver = exact"), "{m}");
+    assert!(m.contains("Held–Karp"), "{m}");
     let m = message(RouteDesign::new(
         paper_params(),
         rls("reverse", 2_000_000_000),
@@ -313,7 +314,8 @@ fn bad_inputs_are_errors_not_panics() {
         rls("reverse", 10),
         SEED,
     ));
-    assert!(m.contains("route planner accepts at most"), "{m}");
+    assert!(m.starts_with("invalid n = 5000"), "{m}");
+    assert!(m.contains("1..=4000 for the route planner"), "{m}");
     let m = message(Simulation::new(paper_params(), JsValue::UNDEFINED, SEED));
     assert!(m.starts_with("invalid method"), "{m}");
     let m = message(Simulation::new(

@@ -30,8 +30,6 @@ const FIELD_OF = {
 export function fieldOfError(message) {
   const m = /^invalid ([A-Za-z_]+)\b/.exec(message);
   if (m && FIELD_OF[m[1]]) return FIELD_OF[m[1]];
-  if (/^route solver:/.test(message)) return 'operator';
-  if (/route planner accepts at most/.test(message)) return 'n';
   return null;
 }
 

@@ -1,9 +1,10 @@
 //! What a sweep is: its configuration, its grid of cells, its jobs and their seeds, and the shards.
 
-use crate::guidance::{Method, NearestScope, ProposedOptions, SwitchRule};
+use crate::choice::Choice;
+use crate::guidance::{Method, ProposedOptions};
 use crate::params::{self, ModelOptions, ModelPreset, Params};
 use crate::rng::derive_seed;
-use crate::route::{Solver, DEFAULT_ITERATIONS, EXACT_MAX_SHEEP};
+use crate::route::{Solver, DEFAULT_ITERATIONS, MAX_EXACT_N};
 
 use super::{ExperimentError, Result};
 
@@ -26,50 +27,6 @@ pub fn method_rank(name: &str) -> usize {
         .iter()
         .position(|m| *m == name)
         .unwrap_or(METHOD_ORDER.len())
-}
-
-/// The name of a switch rule as used on the command line and in files (`all-joined`, `pseudocode`).
-pub fn switch_name(s: SwitchRule) -> &'static str {
-    match s {
-        SwitchRule::AllJoined => "all-joined",
-        SwitchRule::Pseudocode => "pseudocode",
-    }
-}
-
-/// The name of a nearest-sheep scope as used on the command line and in files (`gathered`, `all`).
-pub fn nearest_name(s: NearestScope) -> &'static str {
-    match s {
-        NearestScope::Gathered => "gathered",
-        NearestScope::All => "all",
-    }
-}
-
-/// Parses a switch rule name.
-///
-/// # Errors
-/// [`ExperimentError::Input`] for an unknown name.
-pub fn parse_switch(s: &str) -> Result<SwitchRule> {
-    match s {
-        "all-joined" => Ok(SwitchRule::AllJoined),
-        "pseudocode" => Ok(SwitchRule::Pseudocode),
-        _ => Err(ExperimentError::Input(format!(
-            "invalid switch {s:?}: must be all-joined or pseudocode"
-        ))),
-    }
-}
-
-/// Parses a nearest-sheep scope name.
-///
-/// # Errors
-/// [`ExperimentError::Input`] for an unknown name.
-pub fn parse_nearest(s: &str) -> Result<NearestScope> {
-    match s {
-        "gathered" => Ok(NearestScope::Gathered),
-        "all" => Ok(NearestScope::All),
-        _ => Err(ExperimentError::Input(format!(
-            "invalid nearest {s:?}: must be gathered or all"
-        ))),
-    }
 }
 
 /// One method of a sweep: FAT, or the proposed method with a route solver.
@@ -107,9 +64,9 @@ impl SweepMethod {
         }
     }
 
-    /// Whether the method can run on a flock of `n` sheep (Held–Karp is limited to [`EXACT_MAX_SHEEP`]).
+    /// Whether the method can run on a flock of `n` sheep (Held–Karp is limited to [`MAX_EXACT_N`]).
     pub fn supports(&self, n: usize) -> bool {
-        !matches!(self, SweepMethod::Proposed(Solver::Exact) if n > EXACT_MAX_SHEEP)
+        !matches!(self, SweepMethod::Proposed(Solver::Exact) if n > MAX_EXACT_N)
     }
 }
 

@@ -29,10 +29,11 @@ use std::fs::{File, OpenOptions};
 use std::io::{Read, Seek, SeekFrom, Write};
 use std::path::Path;
 
-use super::grid::{method_rank, nearest_name, switch_name, Config, Job};
+use super::grid::{method_rank, Config, Job};
 use super::{ExperimentError, Result};
+use crate::choice::Choice;
 use crate::route::Plan;
-use crate::sim::RunSummary;
+use crate::world::RunSummary;
 
 /// The column names of the runs CSV, in order.
 pub const HEADER: [&str; 16] = [
@@ -76,8 +77,8 @@ impl ConfigKey {
     pub fn of(config: &Config) -> Self {
         Self {
             model: config.model.name().to_string(),
-            switch: switch_name(config.options.switch).to_string(),
-            nearest: nearest_name(config.options.nearest).to_string(),
+            switch: config.options.switch.name().to_string(),
+            nearest: config.options.nearest.name().to_string(),
             max_steps: config.max_steps,
             iterations: config.iterations,
             base_seed: config.base_seed,

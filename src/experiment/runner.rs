@@ -11,7 +11,7 @@ use rayon::iter::{ParallelBridge, ParallelIterator};
 use super::grid::{Cell, Config, Job, Shard, Sweep};
 use super::record::{write_rows, RunKey, RunRow};
 use super::{ExperimentError, Result};
-use crate::sim::World;
+use crate::world::World;
 
 /// Runs one job: builds the world of (N, ρ, method, seed) under `config` and runs it to success or T.
 ///

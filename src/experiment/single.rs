@@ -6,12 +6,13 @@ use std::fmt::Write as _;
 use glam::DVec2;
 
 use super::Result;
+use crate::choice::Choice;
 use crate::guidance::{Method, ProposedOptions};
 use crate::params::Params;
 use crate::rng::{self, Stream};
 use crate::route::{Operator, Plan, RouteProblem, RouteSearch, Solver};
 use crate::sim::placement::{place, scatter};
-use crate::sim::{RunSummary, World};
+use crate::world::{RunSummary, World};
 
 /// The paper's reported values for its own single case (section 4.2), for comparison.
 pub mod paper {
@@ -123,7 +124,7 @@ impl SingleCase {
     ) -> Result<Self> {
         let flock = place(&params, seed)?;
         let raw = scatter(&params, &mut rng::stream(seed, Stream::Placement));
-        let problem = RouteProblem::new(params.dog_start, &flock.positions, params.goal)?;
+        let problem = RouteProblem::for_flock(&params, &flock)?;
         let order = [Operator::Reverse, Operator::Exchange, Operator::Jump];
         let mut operators = Vec::new();
         let (mut initial_order, mut initial_cost) = (Vec::new(), f64::NAN);

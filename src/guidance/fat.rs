@@ -1,10 +1,10 @@
-//! Farthest Agent Targeting (section 2.3): target the sheep farthest from the goal (eq. 15), be repelled by the
-//! sheep nearest to the dog (eq. 16), push towards the goal. Ties go to the lowest index.
+//! Farthest Agent Targeting (section 2.3): target t[k], the sheep farthest from the goal (eq. 15), be repelled
+//! by n[k], the sheep nearest to the dog (eq. 16), push towards the goal (v_d3 of eq. 14). Ties go to the lowest
+//! index.
 
 use glam::DVec2;
 
-use super::DogCommand;
-use crate::sim::dog::{farthest_from, nearest_to};
+use super::{farthest_from, nearest_to, DogCommand};
 
 /// The FAT strategy (stateless).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -15,15 +15,18 @@ impl Fat {
     ///
     /// # Panics
     /// If `sheep` is empty.
+    #[must_use]
     pub fn command(&self, sheep: &[DVec2], dog: DVec2, goal: DVec2) -> DogCommand {
         fat_command(sheep, 0..sheep.len(), dog, goal)
     }
 }
 
-/// The FAT command restricted to the sheep `ids`, pushing towards `push_point`.
+/// The FAT command restricted to the sheep `ids`, pushing towards `push_point`: the target is the sheep of `ids`
+/// farthest from `push_point` (eq. 15), the nearest the sheep of `ids` nearest to the dog (eq. 16).
 ///
 /// # Panics
 /// If `ids` is empty.
+#[must_use]
 pub fn fat_command(
     sheep: &[DVec2],
     ids: impl Iterator<Item = usize> + Clone,

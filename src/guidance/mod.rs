@@ -5,6 +5,13 @@
 //! world then applies the one control law of eq. 11 ([`crate::sim::dog::control_velocity`]) to it. So FAT and the
 //! proposed method differ only in the command, never in the physics, and the page, the CLI and the experiments
 //! treat them alike through [`Guidance`].
+//!
+//! * [`fat`]: Farthest Agent Targeting, the selection rules t[k] (eq. 15) and n[k] (eq. 16).
+//! * [`proposed`]: the route-based gathering of section 3.2 (eqs. 19–26): the capture test (eq. 19), the
+//!   I-updates (eqs. 20, 22), the gather test (eq. 21), the end of Operation A (eq. 23), t̃[k] and ñ[k]
+//!   (eqs. 24–25) and the push point x_πν of v_d3 (eq. 26).
+//! * [`farthest_from`] and [`nearest_to`] here: the arg max / arg min behind eqs. 15–16 and 24–25, over any
+//!   index set. **Ties** go to the **lowest sheep index**.
 
 pub mod fat;
 pub mod proposed;
@@ -12,6 +19,7 @@ pub mod proposed;
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
+use crate::choice::{impl_choice, Choice};
 use crate::route::Solver;
 
 pub use fat::Fat;
@@ -28,9 +36,48 @@ pub struct DogCommand {
     pub push_point: DVec2,
 }
 
+/// The index in `ids` of the sheep farthest from `point` (the arg max of eqs. 15 and 24); ties to the lowest
+/// index; `None` if `ids` is empty.
+#[must_use]
+pub fn farthest_from(
+    positions: &[DVec2],
+    ids: impl IntoIterator<Item = usize>,
+    point: DVec2,
+) -> Option<usize> {
+    extremum(positions, ids, point, |d, best| d > best)
+}
+
+/// The index in `ids` of the sheep nearest to `point` (the arg min of eqs. 16 and 25); ties to the lowest
+/// index; `None` if `ids` is empty.
+#[must_use]
+pub fn nearest_to(
+    positions: &[DVec2],
+    ids: impl IntoIterator<Item = usize>,
+    point: DVec2,
+) -> Option<usize> {
+    extremum(positions, ids, point, |d, best| d < best)
+}
+
+#[inline]
+fn extremum(
+    positions: &[DVec2],
+    ids: impl IntoIterator<Item = usize>,
+    point: DVec2,
+    better: impl Fn(f64, f64) -> bool,
+) -> Option<usize> {
+    let mut best: Option<(usize, f64)> = None;
+    for i in ids {
+        let d = positions[i].distance_squared(point);
+        best = match best {
+            Some((bi, bd)) if !(better(d, bd) || (d == bd && i < bi)) => Some((bi, bd)),
+            _ => Some((i, d)),
+        };
+    }
+    best.map(|(i, _)| i)
+}
+
 /// What the dog is doing, as shown on the page and printed by the CLI.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Phase {
     /// Plain FAT towards the goal (the baseline method).
     Fat,
@@ -42,9 +89,12 @@ pub enum Phase {
     Drive,
 }
 
-impl Phase {
-    /// The phase's name (one word, as in `data-metric="phase"` on the page).
-    pub fn name(self) -> &'static str {
+impl Choice for Phase {
+    const FIELD: &'static str = "phase";
+    const ALL: &'static [Self] = &[Phase::Fat, Phase::Approach, Phase::Gather, Phase::Drive];
+
+    /// One word, as in `data-metric="phase"` on the page.
+    fn name(self) -> &'static str {
         match self {
             Phase::Fat => "fat",
             Phase::Approach => "approach",
@@ -54,7 +104,34 @@ impl Phase {
     }
 }
 
-/// The guidance method of a run, as chosen by a user: what [`crate::sim::World::new`] builds its strategy from.
+/// The kind of a [`Method`], without its settings.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum MethodKind {
+    /// Farthest Agent Targeting, the baseline.
+    #[default]
+    Fat,
+    /// The proposed route-based method.
+    Proposed,
+}
+
+impl Choice for MethodKind {
+    const FIELD: &'static str = "method";
+    const ALL: &'static [Self] = &[MethodKind::Fat, MethodKind::Proposed];
+
+    fn name(self) -> &'static str {
+        match self {
+            MethodKind::Fat => "fat",
+            MethodKind::Proposed => "proposed",
+        }
+    }
+}
+
+impl_choice!(serde: Phase, MethodKind);
+
+/// The guidance method of a run, as chosen by a user: what [`crate::World::new`] builds its strategy from.
+///
+/// In JSON, tagged by its [`MethodKind`] name: `{"method": "fat"}`,
+/// `{"method": "proposed", "solver": {…}, "options": {…}}`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case", tag = "method")]
 pub enum Method {
@@ -71,15 +148,17 @@ pub enum Method {
 }
 
 impl Method {
-    /// "fat" or "proposed".
-    pub fn name(&self) -> &'static str {
+    /// The method's kind (its name is the JSON tag).
+    #[must_use]
+    pub fn kind(&self) -> MethodKind {
         match self {
-            Method::Fat => "fat",
-            Method::Proposed { .. } => "proposed",
+            Method::Fat => MethodKind::Fat,
+            Method::Proposed { .. } => MethodKind::Proposed,
         }
     }
 
     /// The route solver, for the proposed method.
+    #[must_use]
     pub fn solver(&self) -> Option<&Solver> {
         match self {
             Method::Fat => None,
@@ -109,7 +188,17 @@ impl Guidance {
         }
     }
 
+    /// The strategy's kind.
+    #[must_use]
+    pub fn kind(&self) -> MethodKind {
+        match self {
+            Guidance::Fat(_) => MethodKind::Fat,
+            Guidance::Proposed(_) => MethodKind::Proposed,
+        }
+    }
+
     /// The current phase.
+    #[must_use]
     pub fn phase(&self) -> Phase {
         match self {
             Guidance::Fat(_) => Phase::Fat,
@@ -118,10 +207,48 @@ impl Guidance {
     }
 
     /// The proposed strategy's state, if this is the proposed method.
+    #[must_use]
     pub fn proposed(&self) -> Option<&Proposed> {
         match self {
             Guidance::Proposed(p) => Some(p),
             Guidance::Fat(_) => None,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn farthest_and_nearest_with_ties_to_lowest_index() {
+        let pos = [
+            DVec2::new(1.0, 0.0),
+            DVec2::new(0.0, 5.0),
+            DVec2::new(-5.0, 0.0),
+            DVec2::new(0.0, 1.0),
+        ];
+        assert_eq!(farthest_from(&pos, 0..4, DVec2::ZERO), Some(1));
+        assert_eq!(farthest_from(&pos, [2, 1], DVec2::ZERO), Some(1));
+        assert_eq!(nearest_to(&pos, 0..4, DVec2::ZERO), Some(0));
+        assert_eq!(nearest_to(&pos, [3, 0], DVec2::ZERO), Some(0));
+        assert_eq!(nearest_to(&pos, [2], DVec2::ZERO), Some(2));
+        assert_eq!(nearest_to(&pos, [], DVec2::ZERO), None);
+    }
+
+    #[test]
+    fn names_are_one_set() {
+        crate::choice::assert_serde_names::<Phase>();
+        crate::choice::assert_serde_names::<MethodKind>();
+        for m in [
+            Method::Fat,
+            Method::Proposed {
+                solver: Solver::default(),
+                options: ProposedOptions::default(),
+            },
+        ] {
+            let json = serde_json::to_value(m).unwrap();
+            assert_eq!(json["method"], m.kind().name(), "{json}");
         }
     }
 }

@@ -4,21 +4,22 @@
 //! With the planned order π (from [`crate::route`]) and the set I of provisionally guided sheep (I[0] = ∅):
 //! * **ν = 1 — approach.** The dog closes on π₁ with the FAT law *targeting π₁*: target π₁, push point x_g
 //!   (the text says "the sheepdog moves to the location of the sheep using FAT"; FAT's push point is the goal).
-//!   When ‖x_π₁ − x_d‖ ≤ r_d (eq. 21), π₁ joins I and ν = 2.
+//!   When ‖x_π₁ − x_d‖ ≤ r_d (the capture test, eq. 19), π₁ joins I (eq. 20) and ν = 2.
 //! * **ν ≥ 2 — gather.** The current position x_πν[k] is the provisional destination. The dog runs the FAT law
-//!   restricted to I: target t̃ = arg max_{i∈I} ‖x_πν − x_i‖ (eq. 24), push point x_πν (eq. 26). When every sheep
-//!   of I is within g_r of x_πν (eq. 25), π_ν joins I and ν increases.
-//! * **Operation B — drive.** Plain FAT over all sheep towards x_g.
+//!   restricted to I: target t̃ = arg max_{i∈I} ‖x_πν − x_i‖ (eq. 24), nearest ñ = arg min_{i∈I} ‖x_d − x_i‖
+//!   (eq. 25), push point x_πν (v_d3 of eq. 26). When every sheep of I is within g_r of x_πν (the gather test,
+//!   eq. 21), π_ν joins I (eq. 22) and ν increases.
+//! * **Operation B — drive.** Once U = I (eq. 23): plain FAT over all sheep towards x_g.
 //!
 //! The join test is evaluated once per step on the state at k, before the dog moves (as in Algorithm 1), so at
 //! most one sheep joins per step, and the dog's command at step k already uses the updated ν.
 //!
 //! # Readings the paper leaves open (named options)
-//! * **When Operation B starts** ([`SwitchRule`]). The text says when I = U (every sheep joined):
+//! * **When Operation B starts** ([`SwitchRule`]). The text says when U = I (eq. 23, every sheep joined):
 //!   [`SwitchRule::AllJoined`], the default. Algorithm 1 literally drives once `ν < N` fails, i.e. as soon as
 //!   π_{N−1} has joined, *before* π_N does: [`SwitchRule::Pseudocode`]. (Under it the join test keeps running
 //!   for π_N, so the join record stays complete, but the dog already drives.)
-//! * **Which sheep is "nearest"** in v_d2 ([`NearestScope`]). Eq. 24 takes ñ over I: [`NearestScope::Gathered`],
+//! * **Which sheep is "nearest"** in v_d2 ([`NearestScope`]). Eq. 25 takes ñ over I: [`NearestScope::Gathered`],
 //!   the default. Algorithm 1's "sheep which is the closest from sheepdog" ranges over all sheep:
 //!   [`NearestScope::All`]. During the approach (I = ∅) the gathered reading uses {π₁}.
 //! * Ties in arg max / arg min go to the lowest sheep index, as in FAT.
@@ -30,31 +31,55 @@ use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
 use super::fat::fat_command;
-use super::{DogCommand, Phase};
+use super::{farthest_from, nearest_to, DogCommand, Phase};
+use crate::choice::{impl_choice, Choice};
 use crate::error::{Error, Result};
-use crate::sim::dog::{farthest_from, nearest_to};
 
 /// When Operation B (drive to the goal) begins.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum SwitchRule {
-    /// When every sheep has joined I (the text, "U = I[k]"). Default.
+    /// When every sheep has joined I (the text, "U = I[k]", eq. 23). Default.
     #[default]
     AllJoined,
     /// Algorithm 1's `ν < N` read literally: as soon as N − 1 sheep have joined.
     Pseudocode,
 }
 
+impl Choice for SwitchRule {
+    const FIELD: &'static str = "switch";
+    const ALL: &'static [Self] = &[SwitchRule::AllJoined, SwitchRule::Pseudocode];
+
+    fn name(self) -> &'static str {
+        match self {
+            SwitchRule::AllJoined => "all-joined",
+            SwitchRule::Pseudocode => "pseudocode",
+        }
+    }
+}
+
 /// Over which sheep the "nearest sheep" of v_d2 ranges in Operation A.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum NearestScope {
-    /// Over I, the gathered sheep (eq. 24). Default.
+    /// Over I, the gathered sheep (ñ of eq. 25). Default.
     #[default]
     Gathered,
     /// Over all sheep (Algorithm 1's wording).
     All,
 }
+
+impl Choice for NearestScope {
+    const FIELD: &'static str = "nearest";
+    const ALL: &'static [Self] = &[NearestScope::Gathered, NearestScope::All];
+
+    fn name(self) -> &'static str {
+        match self {
+            NearestScope::Gathered => "gathered",
+            NearestScope::All => "all",
+        }
+    }
+}
+
+impl_choice!(serde: SwitchRule, NearestScope);
 
 /// The proposed method's named options.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
@@ -125,37 +150,44 @@ impl Proposed {
     }
 
     /// The planned order π (0-based sheep indices).
+    #[must_use]
     pub fn order(&self) -> &[usize] {
         &self.order
     }
 
     /// The options in use.
+    #[must_use]
     pub fn options(&self) -> ProposedOptions {
         self.options
     }
 
     /// ν (1-based, as in the paper): the position in π of the current provisional destination; N + 1 once every
     /// sheep has joined.
+    #[must_use]
     pub fn nu(&self) -> usize {
         self.next + 1
     }
 
     /// The sheep of I, in the order they joined.
+    #[must_use]
     pub fn gathered(&self) -> &[usize] {
         &self.gathered
     }
 
     /// Whether sheep `i` is in I.
+    #[must_use]
     pub fn is_gathered(&self, i: usize) -> bool {
         self.in_set.get(i).copied().unwrap_or(false)
     }
 
     /// Every join so far, in order, with its step.
+    #[must_use]
     pub fn joins(&self) -> &[Join] {
         &self.joined
     }
 
     /// The sheep whose position is the current provisional destination (π_ν), if Operation A is still on.
+    #[must_use]
     pub fn destination_sheep(&self) -> Option<usize> {
         if self.phase() == Phase::Gather {
             self.order.get(self.next).copied()
@@ -165,6 +197,7 @@ impl Proposed {
     }
 
     /// The current phase.
+    #[must_use]
     pub fn phase(&self) -> Phase {
         let n = self.order.len();
         let driving = match self.options.switch {
@@ -180,6 +213,7 @@ impl Proposed {
         }
     }
 
+    /// π_ν joins I: I[k + 1] = I[k] ∪ {π_ν} (eq. 20 for ν = 1, eq. 22 after).
     fn join(&mut self, k: u32) {
         let s = self.order[self.next];
         self.in_set[s] = true;
@@ -192,12 +226,14 @@ impl Proposed {
     pub fn command(&mut self, k: u32, sheep: &[DVec2], dog: DVec2, goal: DVec2) -> DogCommand {
         let n = self.order.len();
         if self.next == 0 {
+            // The capture test, eq. 19.
             if sheep[self.order[0]].distance_squared(dog)
                 <= self.capture_radius * self.capture_radius
             {
                 self.join(k);
             }
         } else if self.next < n {
+            // The gather test, eq. 21.
             let dest = sheep[self.order[self.next]];
             let r2 = self.goal_radius * self.goal_radius;
             if self
@@ -225,6 +261,7 @@ impl Proposed {
                 }
             }
             Phase::Gather => {
+                // t̃[k] (eq. 24), ñ[k] (eq. 25) and the push point x_πν of v_d3 (eq. 26).
                 let dest = sheep[self.order[self.next]];
                 let target = farthest_from(sheep, self.gathered.iter().copied(), dest)
                     .expect("I is non-empty");
@@ -258,6 +295,21 @@ mod tests {
             20.0,
         )
         .unwrap()
+    }
+
+    #[test]
+    fn option_names() {
+        crate::choice::assert_serde_names::<SwitchRule>();
+        crate::choice::assert_serde_names::<NearestScope>();
+        let o: ProposedOptions =
+            serde_json::from_str(r#"{"switch": "pseudocode", "nearest": "all"}"#).unwrap();
+        assert_eq!(
+            o,
+            ProposedOptions {
+                switch: SwitchRule::Pseudocode,
+                nearest: NearestScope::All
+            }
+        );
     }
 
     #[test]

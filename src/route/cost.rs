@@ -1,21 +1,23 @@
 //! The guidance cost W(π) of section 3.1 and the O(1) change in W of each RLS mutation.
 //!
-//! A [`RouteProblem`] numbers its points as *nodes*: node 0 is the dog's start x_d\[0\], nodes 1..=N are the sheep
-//! (sheep `s`, 0-based, is node `s + 1`) and node N + 1 is the goal x_g. It stores the (N + 2)² Euclidean
-//! distances once, in one flat row-major matrix, so that every cost evaluation afterwards is table look-ups and
-//! additions.
+//! A [`RouteProblem`] numbers its points as *nodes* (`u32`): node 0 is the dog's start x_d\[0\], nodes 1..=N are
+//! the sheep (sheep `s`, 0-based, is node `s + 1`) and node N + 1 is the goal x_g. It stores the (N + 2)²
+//! Euclidean distances once, in one flat row-major matrix, so that every cost evaluation afterwards is table
+//! look-ups and additions.
 //!
 //! An *order* π is a permutation of the 0-based sheep indices `0..N`. Its *tour* is the node sequence
 //! `[0, π₁ + 1, …, π_N + 1, N + 1]`: the order with the two fixed endpoints as sentinels, which lets every
-//! [`Move`] be scored from the few edges it touches without special cases at the ends.
+//! [`Move`] be scored from the few edges it touches without special cases at the ends. [`RouteProblem::tour`]
+//! and [`tour_to_order`] convert between the two.
 
 use glam::DVec2;
 
 use crate::error::{Error, Result};
-use crate::params::COORDINATE_BOUND;
+use crate::params::{Params, MAX_COORDINATE};
+use crate::sim::Flock;
 
-/// The largest number of sheep a [`RouteProblem`] accepts (its distance matrix then takes about 128 MB).
-pub const MAX_SHEEP: usize = 4000;
+/// The largest number of sheep N a [`RouteProblem`] accepts (its distance matrix then takes about 128 MB).
+pub const MAX_ROUTE_N: usize = 4000;
 
 /// One instance of the path TSP of section 3.1: start, sheep and goal, with all pairwise distances.
 #[derive(Debug, Clone, PartialEq)]
@@ -28,37 +30,39 @@ pub struct RouteProblem {
     dist: Vec<f64>,
 }
 
-fn check_point(what: &str, p: DVec2) -> Result<()> {
-    if p.is_finite() && p.abs().max_element() <= COORDINATE_BOUND {
-        Ok(())
-    } else {
-        Err(Error::Input(format!(
-            "{what} = [{}, {}]: coordinates must be finite numbers within ±{COORDINATE_BOUND:e}",
-            p.x, p.y
-        )))
+/// Checks one node position; `index` names the sheep (`None` for the start and the goal).
+fn check_point(field: &'static str, index: Option<usize>, p: DVec2) -> Result<()> {
+    if p.is_finite() && p.abs().max_element() <= MAX_COORDINATE {
+        return Ok(());
     }
+    let at = index.map_or_else(String::new, |i| format!(" (sheep {i})"));
+    Err(Error::out_of_range(
+        field,
+        format!("[{}, {}]{at}", p.x, p.y),
+        format!("finite coordinates within ±{MAX_COORDINATE:e}"),
+    ))
 }
 
 impl RouteProblem {
     /// The instance with the dog at `start`, the given `sheep` and the `goal`, distances precomputed.
     ///
     /// # Errors
-    /// [`Error::Input`] if there are no sheep, more than [`MAX_SHEEP`], or a coordinate that is not finite or
-    /// lies outside ±[`COORDINATE_BOUND`].
+    /// [`Error::OutOfRange`] naming `n` if there are no sheep or more than [`MAX_ROUTE_N`]; naming `start`,
+    /// `goal` or `sheep` for a coordinate that is not finite or lies outside ±[`MAX_COORDINATE`].
     pub fn new(start: DVec2, sheep: &[DVec2], goal: DVec2) -> Result<Self> {
-        if sheep.is_empty() {
-            return Err(Error::Input("the route needs at least one sheep".into()));
+        if !(1..=MAX_ROUTE_N).contains(&sheep.len()) {
+            return Err(Error::out_of_range(
+                "n",
+                sheep.len(),
+                format!(
+                    "an integer in 1..={MAX_ROUTE_N} for the route planner (the proposed method)"
+                ),
+            ));
         }
-        if sheep.len() > MAX_SHEEP {
-            return Err(Error::Input(format!(
-                "{} sheep: the route planner accepts at most {MAX_SHEEP}",
-                sheep.len()
-            )));
-        }
-        check_point("start", start)?;
-        check_point("goal", goal)?;
+        check_point("start", None, start)?;
+        check_point("goal", None, goal)?;
         for (i, &p) in sheep.iter().enumerate() {
-            check_point(&format!("sheep[{i}]"), p)?;
+            check_point("sheep", Some(i), p)?;
         }
         let n = sheep.len();
         let m = n + 2;
@@ -77,44 +81,53 @@ impl RouteProblem {
         Ok(Self { n, points, dist })
     }
 
+    /// The instance of a settled flock: the dog at x_d\[0\], the flock's positions, the goal x_g of `params`.
+    /// The one way the world, the experiments and the bindings build the route problem of a run.
+    ///
+    /// # Errors
+    /// As [`RouteProblem::new`].
+    pub fn for_flock(params: &Params, flock: &Flock) -> Result<Self> {
+        Self::new(params.dog_start, &flock.positions, params.goal)
+    }
+
     /// N, the number of sheep.
     #[inline]
+    #[must_use]
     pub fn n_sheep(&self) -> usize {
         self.n
     }
 
     /// N + 2, the number of nodes (start, sheep, goal).
     #[inline]
+    #[must_use]
     pub fn n_nodes(&self) -> usize {
         self.n + 2
     }
 
     /// The goal's node number, N + 1 (the start is node 0).
     #[inline]
-    pub fn goal_node(&self) -> usize {
-        self.n + 1
+    #[must_use]
+    pub fn goal_node(&self) -> u32 {
+        (self.n + 1) as u32
     }
 
     /// The position of node `node` (0 = start, 1..=N sheep, N + 1 = goal).
     ///
     /// # Panics
     /// If `node > N + 1`.
-    pub fn point(&self, node: usize) -> DVec2 {
-        self.points[node]
+    #[must_use]
+    pub fn point(&self, node: u32) -> DVec2 {
+        self.points[node as usize]
     }
 
-    /// The distance between nodes `a` and `b`.
+    /// The distance between nodes `a` and `b` (a table look-up).
     ///
     /// # Panics
     /// If either node is greater than N + 1.
-    #[inline]
-    pub fn dist(&self, a: usize, b: usize) -> f64 {
-        self.dist[a * (self.n + 2) + b]
-    }
-
-    /// The flat row-major (N + 2)² distance matrix.
-    pub fn distances(&self) -> &[f64] {
-        &self.dist
+    #[inline(always)]
+    #[must_use]
+    pub fn dist(&self, a: u32, b: u32) -> f64 {
+        self.dist[a as usize * (self.n + 2) + b as usize]
     }
 
     /// W(π) for the order `order` (0-based sheep indices):
@@ -125,14 +138,16 @@ impl RouteProblem {
     ///
     /// # Panics
     /// If an index is N or more.
+    #[must_use]
     pub fn cost(&self, order: &[usize]) -> f64 {
         let mut prev = 0;
         let mut w = 0.0;
         for &s in order {
-            w += self.dist(prev, s + 1);
-            prev = s + 1;
+            let node = (s + 1) as u32;
+            w += self.dist(prev, node);
+            prev = node;
         }
-        w + self.dist(prev, self.n + 1)
+        w + self.dist(prev, self.goal_node())
     }
 
     /// Checks that `order` is a permutation of `0..N`.
@@ -169,6 +184,7 @@ impl RouteProblem {
     ///
     /// # Panics
     /// In debug builds, if `order` has the wrong length.
+    #[must_use]
     pub fn tour(&self, order: &[usize]) -> Vec<u32> {
         debug_assert_eq!(order.len(), self.n);
         let mut t = Vec::with_capacity(self.n + 2);
@@ -182,13 +198,9 @@ impl RouteProblem {
     ///
     /// # Panics
     /// If a node is greater than N + 1.
+    #[must_use]
     pub fn tour_cost(&self, tour: &[u32]) -> f64 {
-        tour.windows(2).map(|e| self.d(e[0], e[1])).sum()
-    }
-
-    #[inline(always)]
-    pub(crate) fn d(&self, a: u32, b: u32) -> f64 {
-        self.dist[a as usize * (self.n + 2) + b as usize]
+        tour.windows(2).map(|e| self.dist(e[0], e[1])).sum()
     }
 
     /// W(π′) − W(π), where π′ is `mv` applied to the order whose tour is `tour`, from the touched edges only.
@@ -199,6 +211,7 @@ impl RouteProblem {
     /// # Panics
     /// If a position of `mv` is N or more or `tour` is shorter than N + 2.
     #[inline]
+    #[must_use]
     pub fn delta(&self, tour: &[u32], mv: Move) -> f64 {
         match mv {
             Move::Exchange(i, j) => self.exchange_delta(tour, i, j),
@@ -218,11 +231,11 @@ impl RouteProblem {
         let (a, b, c, d) = (t[i - 1], t[i], t[j], t[j + 1]);
         if j == i + 1 {
             // … a b c d … → … a c b d …; the edge b–c stays.
-            (self.d(a, c) + self.d(b, d)) - (self.d(a, b) + self.d(c, d))
+            (self.dist(a, c) + self.dist(b, d)) - (self.dist(a, b) + self.dist(c, d))
         } else {
             let (b1, c0) = (t[i + 1], t[j - 1]);
-            (self.d(a, c) + self.d(c, b1) + self.d(c0, b) + self.d(b, d))
-                - (self.d(a, b) + self.d(b, b1) + self.d(c0, c) + self.d(c, d))
+            (self.dist(a, c) + self.dist(c, b1) + self.dist(c0, b) + self.dist(b, d))
+                - (self.dist(a, b) + self.dist(b, b1) + self.dist(c0, c) + self.dist(c, d))
         }
     }
 
@@ -234,13 +247,13 @@ impl RouteProblem {
         if i < j {
             // … p x q … t[j] r … → … p q … t[j] x r …
             let (y, r) = (t[j], t[j + 1]);
-            (self.d(p, q) + self.d(y, x) + self.d(x, r))
-                - (self.d(p, x) + self.d(x, q) + self.d(y, r))
+            (self.dist(p, q) + self.dist(y, x) + self.dist(x, r))
+                - (self.dist(p, x) + self.dist(x, q) + self.dist(y, r))
         } else {
             // … l t[j] … p x q … → … l x t[j] … p q …
             let (l, y) = (t[j - 1], t[j]);
-            (self.d(l, x) + self.d(x, y) + self.d(p, q))
-                - (self.d(l, y) + self.d(p, x) + self.d(x, q))
+            (self.dist(l, x) + self.dist(x, y) + self.dist(p, q))
+                - (self.dist(l, y) + self.dist(p, x) + self.dist(x, q))
         }
     }
 
@@ -253,7 +266,7 @@ impl RouteProblem {
             (j + 1, i + 1)
         };
         let (a, b, c, d) = (t[i - 1], t[i], t[j], t[j + 1]);
-        (self.d(a, c) + self.d(b, d)) - (self.d(a, b) + self.d(c, d))
+        (self.dist(a, c) + self.dist(b, d)) - (self.dist(a, b) + self.dist(c, d))
     }
 }
 
@@ -295,6 +308,19 @@ impl Move {
     }
 }
 
+/// Writes the order of `tour` (`[0, π₁ + 1, …, π_N + 1, N + 1]`) into `order` (N entries): the inverse of
+/// [`RouteProblem::tour`].
+///
+/// # Panics
+/// In debug builds, if the lengths disagree; if an interior node is 0.
+#[inline]
+pub fn tour_to_order(tour: &[u32], order: &mut [usize]) {
+    debug_assert_eq!(tour.len(), order.len() + 2);
+    for (o, &node) in order.iter_mut().zip(&tour[1..]) {
+        *o = node as usize - 1;
+    }
+}
+
 /// A random test instance: N sheep uniform on [−80, 80]², the dog at (−30, 50), the goal at the origin.
 #[cfg(test)]
 pub(crate) fn random_instance(n: usize, seed: u64) -> RouteProblem {
@@ -333,6 +359,9 @@ mod tests {
         assert!((p.cost(&[2, 1, 0]) - (1.0 + 1.0 + 1.0 + 5f64.sqrt())).abs() < 1e-12);
         assert!((p.cost(&[1, 0, 2]) - (diag + 1.0 + diag + 1.0)).abs() < 1e-12);
         assert_eq!(p.tour_cost(&p.tour(&[0, 1, 2])), 4.0);
+        let mut back = [9; 3];
+        tour_to_order(&p.tour(&[2, 0, 1]), &mut back);
+        assert_eq!(back, [2, 0, 1]);
         // One sheep: start → sheep → goal.
         let one =
             RouteProblem::new(DVec2::ZERO, &[DVec2::new(3.0, 4.0)], DVec2::new(3.0, 0.0)).unwrap();
@@ -342,9 +371,9 @@ mod tests {
     #[test]
     fn matrix_is_symmetric_with_zero_diagonal() {
         let p = square();
-        for a in 0..p.n_nodes() {
+        for a in 0..p.n_nodes() as u32 {
             assert_eq!(p.dist(a, a), 0.0);
-            for b in 0..p.n_nodes() {
+            for b in 0..p.n_nodes() as u32 {
                 assert_eq!(p.dist(a, b).to_bits(), p.dist(b, a).to_bits());
             }
         }
@@ -415,7 +444,21 @@ mod tests {
             DVec2::ZERO,
         )
         .unwrap_err();
-        assert!(e.to_string().contains("sheep[1]"), "{e}");
+        assert_eq!(e.field(), Some("sheep"));
+        assert!(e.to_string().contains("(sheep 1)"), "{e}");
+        let e = RouteProblem::new(DVec2::ZERO, &[], DVec2::ZERO).unwrap_err();
+        assert_eq!(e.field(), Some("n"));
+        let e = RouteProblem::new(
+            DVec2::ZERO,
+            &vec![DVec2::ZERO; MAX_ROUTE_N + 1],
+            DVec2::ZERO,
+        )
+        .unwrap_err();
+        assert_eq!(e.field(), Some("n"));
+        assert_eq!(
+            e.to_string(),
+            "invalid n = 4001: must be an integer in 1..=4000 for the route planner (the proposed method)"
+        );
         let p = square();
         assert!(p.check_order(&[0, 1, 2]).is_ok());
         assert!(p.check_order(&[0, 1]).is_err());

@@ -22,8 +22,9 @@ use std::collections::VecDeque;
 
 use rand::Rng as _;
 
-use super::cost::RouteProblem;
-use super::{Progress, TRACE_CAP};
+use super::cost::{tour_to_order, RouteProblem};
+use super::state::{shuffle, SearchState};
+use super::Progress;
 use crate::error::Result;
 use crate::rng::Rng;
 
@@ -52,7 +53,7 @@ impl Opt {
         for a in 0..m as u32 {
             others.clear();
             others.extend((0..m as u32).filter(|&b| b != a));
-            let key = |&b: &u32| (p.d(a, b), b);
+            let key = |&b: &u32| (p.dist(a, b), b);
             let cmp = |x: &u32, y: &u32| key(x).partial_cmp(&key(y)).expect("finite distances");
             if others.len() > k {
                 others.select_nth_unstable_by(k, cmp);
@@ -60,7 +61,7 @@ impl Opt {
             }
             others.sort_unstable_by(cmp);
             neigh.extend_from_slice(&others);
-            max_d = others.iter().fold(max_d, |acc, &b| acc.max(p.d(a, b)));
+            max_d = others.iter().fold(max_d, |acc, &b| acc.max(p.dist(a, b)));
         }
         // The largest nearest-neighbour distance sets the scale; improvements below 1e-12 of it are noise.
         let eps = max_d * 1e-12;
@@ -118,10 +119,10 @@ impl Opt {
         // Successor side: edges (a, b = succ a) and (c, succ c) become (a, c) and (b, succ c).
         if pa < last {
             let b = t[pa + 1];
-            let dab = p.d(a, b);
+            let dab = p.dist(a, b);
             for x in self.neighbours(a) {
                 let c = self.neigh[x];
-                let dac = p.d(a, c);
+                let dac = p.dist(a, c);
                 if dac >= dab - self.eps {
                     break;
                 }
@@ -133,7 +134,7 @@ impl Opt {
                 if e == a {
                     continue;
                 }
-                let delta = (dac + p.d(b, e)) - (dab + p.d(c, e));
+                let delta = (dac + p.dist(b, e)) - (dab + p.dist(c, e));
                 if delta < -self.eps {
                     if pa < pc {
                         self.reverse(t, pa + 1, pc);
@@ -150,10 +151,10 @@ impl Opt {
         // Predecessor side: edges (b = pred a, a) and (pred c, c) become (c, a) and (pred c, b).
         if pa > 0 {
             let b = t[pa - 1];
-            let dab = p.d(a, b);
+            let dab = p.dist(a, b);
             for x in self.neighbours(a) {
                 let c = self.neigh[x];
-                let dac = p.d(a, c);
+                let dac = p.dist(a, c);
                 if dac >= dab - self.eps {
                     break;
                 }
@@ -165,7 +166,7 @@ impl Opt {
                 if e == a {
                     continue;
                 }
-                let delta = (dac + p.d(b, e)) - (dab + p.d(c, e));
+                let delta = (dac + p.dist(b, e)) - (dab + p.dist(c, e));
                 if delta < -self.eps {
                     if pa < pc {
                         self.reverse(t, pa, pc - 1);
@@ -203,7 +204,7 @@ impl Opt {
                     continue;
                 }
                 let (s1, s2, prev, next) = (t[i], t[j], t[i - 1], t[j + 1]);
-                let removal = (p.d(prev, s1) + p.d(s2, next)) - p.d(prev, next);
+                let removal = (p.dist(prev, s1) + p.dist(s2, next)) - p.dist(prev, next);
                 if removal <= self.eps {
                     continue;
                 }
@@ -212,7 +213,7 @@ impl Opt {
                     let other = if end == s1 { s2 } else { s1 };
                     for x in self.neighbours(end) {
                         let c = self.neigh[x];
-                        let dec = p.d(end, c);
+                        let dec = p.dist(end, c);
                         if dec >= removal - self.eps {
                             break;
                         }
@@ -223,7 +224,7 @@ impl Opt {
                         // Between c and its successor, `end` next to c.
                         if pc < last && c != prev {
                             let c2 = t[pc + 1];
-                            let delta = (dec + p.d(other, c2) - p.d(c, c2)) - removal;
+                            let delta = (dec + p.dist(other, c2) - p.dist(c, c2)) - removal;
                             if delta < -self.eps {
                                 self.move_segment(t, i, j, pc, end != s1);
                                 for node in [prev, next, s1, s2, c, c2] {
@@ -235,7 +236,7 @@ impl Opt {
                         // Between c's predecessor and c, `end` next to c.
                         if pc > 0 && c != next {
                             let c0 = t[pc - 1];
-                            let delta = (dec + p.d(other, c0) - p.d(c0, c)) - removal;
+                            let delta = (dec + p.dist(other, c0) - p.dist(c0, c)) - removal;
                             if delta < -self.eps {
                                 self.move_segment(t, i, j, pc - 1, end == s1);
                                 for node in [prev, next, s1, s2, c0, c] {
@@ -287,9 +288,7 @@ pub fn improve(problem: &RouteProblem, order: &mut [usize]) -> Result<f64> {
     problem.check_order(order)?;
     let mut t = problem.tour(order);
     Opt::new(problem).optimise(problem, &mut t);
-    for (o, &node) in order.iter_mut().zip(&t[1..]) {
-        *o = node as usize - 1;
-    }
+    tour_to_order(&t, order);
     Ok(problem.cost(order))
 }
 
@@ -313,11 +312,13 @@ fn double_bridge(t: &mut [u32], rng: &mut Rng) -> [usize; 3] {
 }
 
 /// Rounds without an improvement after which [`LocalSearch`] restarts from a fresh random order.
+#[must_use]
 pub fn stagnation_limit(n_sheep: usize) -> u64 {
-    STAGNATION.max(2 * n_sheep as u64)
+    MIN_STAGNATION_ROUNDS.max(2 * n_sheep as u64)
 }
 
-const STAGNATION: u64 = 100;
+/// The smallest [`stagnation_limit`].
+const MIN_STAGNATION_ROUNDS: u64 = 100;
 
 /// Iterated 2-opt + Or-opt with restarts on stagnation, steppable: one round per iteration (see the module
 /// docs).
@@ -326,23 +327,14 @@ pub struct LocalSearch {
     problem: RouteProblem,
     opt: Opt,
     rng: Rng,
-    /// The walk's current tour and its W.
+    /// The walk's current tour (its W is `state.current_cost`).
     tour: Vec<u32>,
-    walk_cost: f64,
     /// Scratch for the kicked tour.
     candidate: Vec<u32>,
-    /// The best tour found and its W.
+    /// The best tour found (its W is `state.best_cost`, its order `state.order`).
     best: Vec<u32>,
-    best_cost: f64,
-    order: Vec<usize>,
-    initial_order: Vec<usize>,
-    initial_cost: f64,
-    rounds: u64,
-    restarts: u32,
     since_improvement: u64,
-    accepted: u64,
-    recording: bool,
-    trace: Vec<f64>,
+    state: SearchState,
 }
 
 impl LocalSearch {
@@ -354,67 +346,47 @@ impl LocalSearch {
     pub fn new(problem: RouteProblem, order: &[usize], restarts: u32, rng: Rng) -> Result<Self> {
         problem.check_order(order)?;
         let tour = problem.tour(order);
-        let cost = problem.cost(order);
+        let state = SearchState::new(order, problem.cost(order), u64::from(restarts) + 1);
         Ok(Self {
             opt: Opt::new(&problem),
             rng,
             candidate: tour.clone(),
             best: tour.clone(),
             tour,
-            walk_cost: cost,
-            best_cost: cost,
-            order: order.to_vec(),
-            initial_order: order.to_vec(),
-            initial_cost: cost,
-            rounds: 0,
-            restarts,
             since_improvement: 0,
-            accepted: 0,
-            recording: false,
-            trace: Vec::new(),
+            state,
             problem,
         })
     }
 
-    /// The number of rounds in all: the first descent plus the restarts.
-    pub fn total_rounds(&self) -> u64 {
-        u64::from(self.restarts) + 1
-    }
-
-    /// Runs up to `k` more rounds (stopping at [`LocalSearch::total_rounds`]) and reports where it stands.
+    /// Runs up to `k` more rounds (never past the budget of restarts + 1) and reports where it stands.
     pub fn step(&mut self, k: u64) -> Progress {
-        let todo = k.min(self.total_rounds() - self.rounds);
+        let todo = k.min(self.state.remaining());
         for _ in 0..todo {
             self.round();
-            if self.recording && self.trace.len() < TRACE_CAP {
-                self.trace.push(self.best_cost);
-            }
+            self.state.record(self.state.best_cost);
         }
         if todo > 0 {
-            for (o, &node) in self.order.iter_mut().zip(&self.best[1..]) {
-                *o = node as usize - 1;
-            }
+            self.state.set_order_from_tour(&self.best);
         }
-        self.progress()
+        self.state.progress()
     }
 
     fn round(&mut self) {
         let p = &self.problem;
         let n = p.n_sheep();
-        if self.rounds == 0 {
+        let st = &mut self.state;
+        if st.iteration == 0 {
             self.opt.optimise(p, &mut self.tour);
-            self.walk_cost = p.tour_cost(&self.tour);
-            self.accepted += 1;
+            st.current_cost = p.tour_cost(&self.tour);
+            st.accepted += 1;
         } else if n >= 2 && self.since_improvement >= stagnation_limit(n) {
             // Restart the walk from a fresh uniformly random order.
-            let sheep = &mut self.tour[1..=n];
-            for i in (1..n).rev() {
-                sheep.swap(i, self.rng.random_range(0..=i as u32) as usize);
-            }
+            shuffle(&mut self.tour[1..=n], &mut self.rng);
             self.opt.optimise(p, &mut self.tour);
-            self.walk_cost = p.tour_cost(&self.tour);
+            st.current_cost = p.tour_cost(&self.tour);
             self.since_improvement = 0;
-            self.accepted += 1;
+            st.accepted += 1;
         } else if n >= 2 {
             self.candidate.copy_from_slice(&self.tour);
             let cuts = double_bridge(&mut self.candidate, &mut self.rng);
@@ -425,74 +397,56 @@ impl LocalSearch {
             }
             self.opt.run(p, &mut self.candidate);
             let w = p.tour_cost(&self.candidate);
-            self.since_improvement = if w < self.walk_cost {
+            self.since_improvement = if w < st.current_cost {
                 0
             } else {
                 self.since_improvement + 1
             };
-            if w <= self.walk_cost {
+            if w <= st.current_cost {
                 std::mem::swap(&mut self.tour, &mut self.candidate);
-                self.walk_cost = w;
-                self.accepted += 1;
+                st.current_cost = w;
+                st.accepted += 1;
             }
         }
-        if self.walk_cost < self.best_cost || self.rounds == 0 {
+        if st.current_cost < st.best_cost || st.iteration == 0 {
             self.best.copy_from_slice(&self.tour);
-            self.best_cost = self.walk_cost;
+            st.best_cost = st.current_cost;
         }
-        self.rounds += 1;
+        st.iteration += 1;
     }
 
     /// Where the search stands: `current_cost` is the walk's W, `best_cost` the best W found.
+    #[must_use]
     pub fn progress(&self) -> Progress {
-        Progress {
-            iteration: self.rounds,
-            current_cost: self.walk_cost,
-            best_cost: self.best_cost,
-            accepted: self.accepted,
-            done: self.rounds >= self.total_rounds(),
-        }
+        self.state.progress()
     }
 
-    /// Starts (clearing any previous trace) or stops recording the best W after every round; when switched
-    /// on, the trace starts with the current best W. It keeps at most [`TRACE_CAP`] values.
+    /// The orders (the reported one is the best found), costs, counters and trace.
+    #[must_use]
+    pub fn state(&self) -> &SearchState {
+        &self.state
+    }
+
+    /// Starts (clearing any previous trace) or stops recording the best W after every round (see
+    /// [`SearchState::record_trace`]).
     pub fn record_trace(&mut self, on: bool) {
-        self.recording = on;
-        self.trace.clear();
-        if on {
-            let remaining =
-                usize::try_from(self.total_rounds() - self.rounds + 1).unwrap_or(usize::MAX);
-            self.trace.reserve(remaining.min(TRACE_CAP));
-            self.trace.push(self.best_cost);
-        }
-    }
-
-    /// The recorded best W per round.
-    pub fn trace(&self) -> &[f64] {
-        &self.trace
+        self.state.record_trace(on);
     }
 
     /// The best order found.
+    #[must_use]
     pub fn order(&self) -> &[usize] {
-        &self.order
+        self.state.order()
     }
 
     /// W of the best order found.
+    #[must_use]
     pub fn cost(&self) -> f64 {
-        self.best_cost
-    }
-
-    /// The initial order.
-    pub fn initial_order(&self) -> &[usize] {
-        &self.initial_order
-    }
-
-    /// W of the initial order.
-    pub fn initial_cost(&self) -> f64 {
-        self.initial_cost
+        self.state.best_cost
     }
 
     /// The instance.
+    #[must_use]
     pub fn problem(&self) -> &RouteProblem {
         &self.problem
     }
@@ -558,8 +512,8 @@ mod tests {
         let pr = ls.step(1000);
         assert!(pr.done);
         assert_eq!(pr.iteration, 101);
-        assert_eq!(ls.trace().len(), 102);
-        assert!(ls.trace().windows(2).all(|w| w[1] <= w[0]));
+        assert_eq!(ls.state().trace().len(), 102);
+        assert!(ls.state().trace().windows(2).all(|w| w[1] <= w[0]));
         assert!((ls.problem().cost(ls.order()) - ls.cost()).abs() < 1e-9);
         ls.problem().check_order(ls.order()).unwrap();
     }

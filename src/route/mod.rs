@@ -2,13 +2,19 @@
 //!
 //! # The cost
 //! The dog starts at x_d\[0\], visits every sheep once in the order π (a permutation of the sheep) and ends at
-//! the goal x_g. The guidance cost is
+//! the goal x_g. The guidance cost W(π) = Σ_{i=1}^{N} r_πᵢ (eq. 17) is computed here as
 //!
 //! W(π) = ‖x_d\[0\] − x_π₁‖ + Σ_{i=1}^{N−1} ‖x_πᵢ − x_πᵢ₊₁‖ + ‖x_π_N − x_g‖,
 //!
-//! on the positions at the moment of planning. (The paper's case formula for r_πᵢ has an index slip: read
-//! literally it drops the edge π_{N−1} → π_N and charges the first sheep twice; the formula above is the reading
-//! that matches its text, "a path passing through each of the N + 1 locations only once", and Figure 2.)
+//! on the positions at the moment of planning: the length of the path start → π₁ → … → π_N → goal.
+//!
+//! **A reading of eq. 18.** Its cases give r_π₁ = ‖x_d\[0\] − x_π₁‖ (i = 1), r_πᵢ = ‖x_πᵢ − x_πᵢ₊₁‖ for
+//! i ≠ 1, N, and r_π_N = ‖x_π_N − x_g‖ (otherwise, i = N). Read literally, the sum therefore has **no
+//! π₁ → π₂ term**: the i = 1 case is spent on the start edge, and the edges π₂ → π₃, …, π_{N−1} → π_N and
+//! π_N → goal are all there (for N = 1 both end cases apply to the single sheep and the first one wins, so the
+//! literal W would not even reach the goal). The formula above adds the missing edge π₁ → π₂, which is the
+//! reading that matches the text ("a path passing through each of the N + 1 locations only once") and
+//! Figure 2; the literal one would let the route jump from π₁ to π₂ for free.
 //! [`RouteProblem`] precomputes the (N + 2)² distances once per instance; orders are 0-based sheep indices.
 //!
 //! # Randomized Local Search, as the paper runs it
@@ -29,34 +35,38 @@
 //! ([`DEFAULT_ITERATIONS`]).
 //!
 //! # Better than the paper, to measure it against
-//! * [`Solver::Exact`]: Held–Karp over subsets ([`held_karp`]), for N ≤ [`EXACT_MAX_SHEEP`] (= 20); larger
-//!   instances are an [`Error::Solver`].
+//! * [`Solver::Exact`]: Held–Karp over subsets ([`held_karp`]), for N ≤ [`MAX_EXACT_N`] (= 20); larger
+//!   instances are an [`Error::OutOfRange`] on the field `solver`.
 //! * [`Solver::TwoOpt`]: 2-opt + Or-opt to a local optimum, then `restarts` further rounds of iterated local
 //!   search (double-bridge kicks, and a fresh random order after a stagnation limit; [`LocalSearch`]); any N.
 //!
 //! # Stepping, randomness, determinism
 //! [`RouteSearch`] is the single steppable front door over all three (the page runs a batch of
-//! [`RouteSearch::step`] per frame); [`plan`] runs one to the end. A search with seed `s` draws its initial π
-//! and its RLS moves only from `rng::stream(s, Stream::Route)` and the local search's kicks only from
-//! `rng::stream(s, Stream::Restarts)`, so changing the operator never changes the flock, and all solvers start
-//! from the same initial π for the same seed (their `initial_cost` means the same thing). Only `+ − × ÷` and
-//! `sqrt` are used on floating-point numbers, and integer draws are 32-bit, so a seed gives bit-identical
-//! routes natively and in `wasm32`.
+//! [`RouteSearch::step`] per frame); it reports its own [`RouteSearch::budget`] and [`RouteSearch::plan`], and
+//! its bookkeeping lives once in a [`SearchState`] whichever solver runs. [`plan`] runs one to the end. A
+//! search with seed `s` draws its initial π and its RLS moves only from `rng::stream(s, Stream::Route)` and the
+//! local search's kicks only from `rng::stream(s, Stream::Restarts)`, so changing the operator never changes
+//! the flock, and all solvers start from the same initial π for the same seed (their `initial_cost` means the
+//! same thing). Only `+ − × ÷` and `sqrt` are used on floating-point numbers, and integer draws are 32-bit, so a
+//! seed gives bit-identical routes natively and in `wasm32`.
 
 use serde::{Deserialize, Serialize};
 
+use crate::choice::{impl_choice, Choice};
 use crate::error::{Error, Result};
-use crate::rng::{stream, Rng, Stream};
+use crate::rng::{stream, Stream};
 
 pub mod cost;
 pub mod exact;
 pub mod local;
 pub mod rls;
+pub mod state;
 
-pub use cost::{Move, RouteProblem, MAX_SHEEP};
-pub use exact::{held_karp, EXACT_MAX_SHEEP};
+pub use cost::{tour_to_order, Move, RouteProblem, MAX_ROUTE_N};
+pub use exact::{held_karp, ExactSearch, MAX_EXACT_N};
 pub use local::{improve, LocalSearch};
 pub use rls::Rls;
+pub use state::SearchState;
 
 /// The paper's number of RLS iterations (section 4.1).
 pub const DEFAULT_ITERATIONS: u32 = 10_000;
@@ -64,14 +74,13 @@ pub const DEFAULT_ITERATIONS: u32 = 10_000;
 pub const DEFAULT_RESTARTS: u32 = 2000;
 /// The largest number of RLS iterations a [`RouteSearch`] accepts.
 pub const MAX_ITERATIONS: u32 = 100_000_000;
-/// The most values a trace keeps (the first ones; 128 MB of `f64`): recording stops there.
-pub const TRACE_CAP: usize = 1 << 24;
 /// The largest number of restarts a [`RouteSearch`] accepts.
 pub const MAX_RESTARTS: u32 = 10_000_000;
+/// The most values a trace keeps (the first ones; 128 MB of `f64`): recording stops there.
+pub const MAX_TRACE_LEN: usize = 1 << 24;
 
 /// One of the paper's three RLS mutation operators.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum Operator {
     /// Swap two elements.
     Exchange,
@@ -82,42 +91,31 @@ pub enum Operator {
     Reverse,
 }
 
-impl Operator {
-    /// The three operators, in the paper's order of description.
-    pub const ALL: [Operator; 3] = [Operator::Exchange, Operator::Jump, Operator::Reverse];
+impl Choice for Operator {
+    const FIELD: &'static str = "operator";
+    /// In the paper's order of description.
+    const ALL: &'static [Self] = &[Operator::Exchange, Operator::Jump, Operator::Reverse];
 
-    /// The operator's name: `exchange`, `jump` or `reverse`.
-    pub fn name(self) -> &'static str {
+    fn name(self) -> &'static str {
         match self {
             Operator::Exchange => "exchange",
             Operator::Jump => "jump",
             Operator::Reverse => "reverse",
         }
     }
+}
 
+impl_choice!(serde: Operator);
+
+impl Operator {
     /// The move this operator makes with positions `i` and `j`.
+    #[must_use]
     pub fn mutation(self, i: usize, j: usize) -> Move {
         match self {
             Operator::Exchange => Move::Exchange(i, j),
             Operator::Jump => Move::Jump(i, j),
             Operator::Reverse => Move::Reverse(i, j),
         }
-    }
-}
-
-impl std::str::FromStr for Operator {
-    type Err = Error;
-    fn from_str(s: &str) -> Result<Self> {
-        Operator::ALL
-            .into_iter()
-            .find(|o| o.name() == s)
-            .ok_or_else(|| Error::out_of_range("operator", s, "one of exchange, jump, reverse"))
-    }
-}
-
-impl std::fmt::Display for Operator {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())
     }
 }
 
@@ -131,8 +129,9 @@ fn default_restarts() -> u32 {
 
 /// How to plan a route: the paper's RLS with one operator, the exact optimum, or the strong heuristic.
 ///
-/// By name ([`FromStr`](std::str::FromStr) / [`Display`](std::fmt::Display)): `exchange`, `jump`, `reverse`
-/// (RLS with [`DEFAULT_ITERATIONS`]), `exact`, `two-opt` (with [`DEFAULT_RESTARTS`]). In JSON:
+/// By name ([`Choice`], [`FromStr`](std::str::FromStr), [`Display`](std::fmt::Display)): `exchange`, `jump`,
+/// `reverse` (RLS with [`DEFAULT_ITERATIONS`]), `exact`, `two-opt` (with [`DEFAULT_RESTARTS`]); a name stands
+/// for that solver with its default budget, and [`Solver::parse_with_iterations`] sets the RLS budget. In JSON:
 /// `{"solver": "rls", "operator": "reverse", "iterations": 10000}`, `{"solver": "exact"}`,
 /// `{"solver": "two-opt", "restarts": 2000}` (omitted fields take their defaults).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -147,7 +146,7 @@ pub enum Solver {
         #[serde(default = "default_iterations")]
         iterations: u32,
     },
-    /// Held–Karp: the proven optimum, N ≤ [`EXACT_MAX_SHEEP`].
+    /// Held–Karp: the proven optimum, N ≤ [`MAX_EXACT_N`].
     Exact,
     /// 2-opt + Or-opt to a local optimum, then `restarts` kicked restarts (iterated local search).
     TwoOpt {
@@ -164,11 +163,42 @@ impl Default for Solver {
     }
 }
 
-impl Solver {
-    /// Every solver name accepted by [`FromStr`](std::str::FromStr).
-    pub const NAMES: [&'static str; 5] = ["exchange", "jump", "reverse", "exact", "two-opt"];
+impl Choice for Solver {
+    const FIELD: &'static str = "solver";
+    /// The RLS operators in the paper's order, then `exact` and `two-opt`, each with its default budget.
+    const ALL: &'static [Self] = &[
+        Solver::paper(Operator::Exchange),
+        Solver::paper(Operator::Jump),
+        Solver::paper(Operator::Reverse),
+        Solver::Exact,
+        Solver::TwoOpt {
+            restarts: DEFAULT_RESTARTS,
+        },
+    ];
 
+    /// An RLS solver is named by its operator (whatever its budget).
+    fn name(self) -> &'static str {
+        match self {
+            Solver::Rls { operator, .. } => operator.name(),
+            Solver::Exact => "exact",
+            Solver::TwoOpt { .. } => "two-opt",
+        }
+    }
+
+    /// The position of the named default in [`Choice::ALL`] (the budget does not count).
+    fn index(self) -> usize {
+        Self::ALL
+            .iter()
+            .position(|c| c.name() == self.name())
+            .expect("ALL names every solver")
+    }
+}
+
+impl_choice!(Solver);
+
+impl Solver {
     /// RLS with `operator` and the paper's 10 000 iterations.
+    #[must_use]
     pub const fn paper(operator: Operator) -> Self {
         Solver::Rls {
             operator,
@@ -176,7 +206,7 @@ impl Solver {
         }
     }
 
-    /// The solver named `name` (see [`Solver::NAMES`]), with `iterations` RLS iterations if it is an RLS
+    /// The solver named `name` (see [`Choice::ALL`]), with `iterations` RLS iterations if it is an RLS
     /// operator (ignored for `exact` and `two-opt`).
     ///
     /// # Errors
@@ -204,12 +234,14 @@ impl Solver {
         Ok(solver)
     }
 
-    /// The solver's name (an RLS solver is named by its operator).
-    pub fn name(&self) -> &'static str {
-        match self {
-            Solver::Rls { operator, .. } => operator.name(),
-            Solver::Exact => "exact",
-            Solver::TwoOpt { .. } => "two-opt",
+    /// The whole budget in iterations, the unit of [`Progress::iteration`]: RLS's iterations, two-opt's
+    /// restarts + 1 (the first descent), exact's one solve.
+    #[must_use]
+    pub fn budget(&self) -> u64 {
+        match *self {
+            Solver::Rls { iterations, .. } => u64::from(iterations),
+            Solver::TwoOpt { restarts } => u64::from(restarts) + 1,
+            Solver::Exact => 1,
         }
     }
 
@@ -236,31 +268,6 @@ impl Solver {
     }
 }
 
-impl std::str::FromStr for Solver {
-    type Err = Error;
-    fn from_str(s: &str) -> Result<Self> {
-        match s {
-            "exact" => Ok(Solver::Exact),
-            "two-opt" => Ok(Solver::TwoOpt {
-                restarts: DEFAULT_RESTARTS,
-            }),
-            _ => s.parse::<Operator>().map(Solver::paper).map_err(|_| {
-                Error::out_of_range(
-                    "solver",
-                    s,
-                    "one of exchange, jump, reverse, exact, two-opt",
-                )
-            }),
-        }
-    }
-}
-
-impl std::fmt::Display for Solver {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
 /// Where a search stands after a [`RouteSearch::step`].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Progress {
@@ -277,35 +284,11 @@ pub struct Progress {
     pub done: bool,
 }
 
-/// A uniformly random order of `n` sheep: Fisher–Yates with 32-bit draws (portable across targets).
-pub(crate) fn random_order(n: usize, rng: &mut Rng) -> Vec<usize> {
-    use rand::Rng as _;
-    let mut order: Vec<usize> = (0..n).collect();
-    for i in (1..n).rev() {
-        let j = rng.random_range(0..=i as u32) as usize;
-        order.swap(i, j);
-    }
-    order
-}
-
-/// The exact solver as a one-step search.
-#[derive(Debug, Clone)]
-struct ExactRun {
-    problem: RouteProblem,
-    initial_order: Vec<usize>,
-    initial_cost: f64,
-    order: Vec<usize>,
-    cost: f64,
-    solved: bool,
-    recording: bool,
-    trace: Vec<f64>,
-}
-
 #[derive(Debug, Clone)]
 enum Engine {
-    Rls { rls: Rls, budget: u64 },
+    Rls(Rls),
     Local(LocalSearch),
-    Exact(ExactRun),
+    Exact(ExactSearch),
 }
 
 /// A steppable route search with any [`Solver`]: the page's and the experiments' single entry point.
@@ -319,46 +302,29 @@ impl RouteSearch {
     /// A search on `problem` with `solver`, from the random initial order of `seed` (nothing is run yet).
     ///
     /// # Errors
-    /// [`Error::OutOfRange`] for an iteration or restart count beyond [`MAX_ITERATIONS`] / [`MAX_RESTARTS`];
-    /// [`Error::Solver`] for [`Solver::Exact`] on more than [`EXACT_MAX_SHEEP`] sheep.
+    /// [`Error::OutOfRange`] for an iteration or restart count beyond [`MAX_ITERATIONS`] / [`MAX_RESTARTS`],
+    /// and on `solver` for [`Solver::Exact`] on more than [`MAX_EXACT_N`] sheep.
     pub fn new(problem: RouteProblem, solver: Solver, seed: u64) -> Result<Self> {
         solver.validate()?;
-        let n = problem.n_sheep();
-        if solver == Solver::Exact && n > EXACT_MAX_SHEEP {
-            return Err(Error::Solver(format!(
-                "the exact (Held–Karp) solver is limited to N ≤ {EXACT_MAX_SHEEP} sheep, but this instance has \
-                 N = {n}; use the two-opt solver instead"
-            )));
+        if solver == Solver::Exact {
+            exact::check_exact_n(problem.n_sheep())?;
         }
         let mut rng = stream(seed, Stream::Route);
-        let initial = random_order(n, &mut rng);
+        let initial = state::random_order(problem.n_sheep(), &mut rng);
         let engine = match solver {
             Solver::Rls {
                 operator,
                 iterations,
-            } => Engine::Rls {
-                rls: Rls::from_order(problem, operator, &initial, rng)?,
-                budget: u64::from(iterations),
-            },
+            } => Engine::Rls(Rls::from_order(
+                problem, operator, iterations, &initial, rng,
+            )?),
             Solver::TwoOpt { restarts } => Engine::Local(LocalSearch::new(
                 problem,
                 &initial,
                 restarts,
                 stream(seed, Stream::Restarts),
             )?),
-            Solver::Exact => {
-                let cost = problem.cost(&initial);
-                Engine::Exact(ExactRun {
-                    problem,
-                    order: initial.clone(),
-                    initial_order: initial,
-                    initial_cost: cost,
-                    cost,
-                    solved: false,
-                    recording: false,
-                    trace: Vec::new(),
-                })
-            }
+            Solver::Exact => Engine::Exact(ExactSearch::new(problem, &initial)?),
         };
         Ok(Self { solver, engine })
     }
@@ -367,28 +333,10 @@ impl RouteSearch {
     /// never past the solver's budget, and reports where the search stands.
     pub fn step(&mut self, k: u64) -> Progress {
         match &mut self.engine {
-            Engine::Rls { rls, budget } => {
-                let todo = k.min(*budget - rls.iteration());
-                rls.step(todo);
-            }
-            Engine::Local(ls) => {
-                ls.step(k);
-            }
-            Engine::Exact(run) => {
-                if !run.solved && k > 0 {
-                    // The size limit was checked in `new`, so this cannot fail.
-                    if let Ok((order, cost)) = held_karp(&run.problem) {
-                        run.order = order;
-                        run.cost = cost;
-                        run.solved = true;
-                        if run.recording {
-                            run.trace.push(cost);
-                        }
-                    }
-                }
-            }
+            Engine::Rls(e) => e.step(k),
+            Engine::Local(e) => e.step(k),
+            Engine::Exact(e) => e.step(k),
         }
-        self.progress()
     }
 
     /// Steps until the budget is spent.
@@ -401,102 +349,90 @@ impl RouteSearch {
         }
     }
 
-    /// Where the search stands, without stepping.
-    pub fn progress(&self) -> Progress {
+    /// The orders, costs, counters, budget and trace, whichever solver runs.
+    #[must_use]
+    pub fn state(&self) -> &SearchState {
         match &self.engine {
-            Engine::Rls { rls, budget } => Progress {
-                done: rls.iteration() >= *budget,
-                ..rls.progress()
-            },
-            Engine::Local(ls) => ls.progress(),
-            Engine::Exact(run) => Progress {
-                iteration: u64::from(run.solved),
-                current_cost: run.cost,
-                best_cost: run.cost,
-                accepted: u64::from(run.solved),
-                done: run.solved,
-            },
+            Engine::Rls(e) => e.state(),
+            Engine::Local(e) => e.state(),
+            Engine::Exact(e) => e.state(),
         }
     }
 
-    /// Starts (clearing any previous trace) or stops recording W after every iteration (RLS) or round
-    /// (two-opt; exact records its one solve). When switched on, the trace starts with the current W, so
-    /// `trace()[t]` is W after `t` further iterations, up to [`TRACE_CAP`] values. The trace is reserved up front, so
-    /// recording allocates nothing inside `step`.
+    /// Where the search stands, without stepping.
+    #[must_use]
+    pub fn progress(&self) -> Progress {
+        self.state().progress()
+    }
+
+    /// The whole budget in the unit of [`Progress::iteration`] ([`Solver::budget`]).
+    #[must_use]
+    pub fn budget(&self) -> u64 {
+        self.state().budget()
+    }
+
+    /// The reported order as a [`Plan`], with its W fully recomputed: what the proposed method follows.
+    #[must_use]
+    pub fn plan(&self) -> Plan {
+        self.state().plan(self.problem())
+    }
+
+    /// Starts (clearing any previous trace) or stops recording W after every iteration (RLS) or the best W
+    /// after every round (two-opt; exact records its one solve). When switched on, the trace starts with the
+    /// current W, so `trace()[t]` is W after `t` further iterations, up to [`MAX_TRACE_LEN`] values. The trace
+    /// is reserved up front, so recording allocates nothing inside `step`.
     pub fn record_trace(&mut self, on: bool) {
         match &mut self.engine {
-            Engine::Rls { rls, budget } => {
-                rls.record_trace(on);
-                if on {
-                    let remaining =
-                        usize::try_from(*budget - rls.iteration()).unwrap_or(usize::MAX);
-                    rls.reserve_trace(remaining);
-                }
-            }
-            Engine::Local(ls) => ls.record_trace(on),
-            Engine::Exact(run) => {
-                run.recording = on;
-                run.trace.clear();
-                if on {
-                    run.trace.reserve(2);
-                    run.trace.push(run.cost);
-                }
-            }
+            Engine::Rls(e) => e.record_trace(on),
+            Engine::Local(e) => e.record_trace(on),
+            Engine::Exact(e) => e.record_trace(on),
         }
     }
 
     /// The recorded W per iteration (see [`RouteSearch::record_trace`]).
+    #[must_use]
     pub fn trace(&self) -> &[f64] {
-        match &self.engine {
-            Engine::Rls { rls, .. } => rls.trace(),
-            Engine::Local(ls) => ls.trace(),
-            Engine::Exact(run) => &run.trace,
-        }
+        self.state().trace()
     }
 
     /// The current order (0-based sheep indices); for two-opt, the best found so far.
+    #[must_use]
     pub fn order(&self) -> &[usize] {
-        match &self.engine {
-            Engine::Rls { rls, .. } => rls.order(),
-            Engine::Local(ls) => ls.order(),
-            Engine::Exact(run) => &run.order,
-        }
+        self.state().order()
     }
 
-    /// W of [`RouteSearch::order`] (for RLS, the running value maintained by O(1) deltas).
+    /// The running W of [`RouteSearch::order`] (for RLS, maintained by O(1) deltas; [`RouteSearch::plan`]
+    /// recomputes it).
+    #[must_use]
     pub fn cost(&self) -> f64 {
         self.progress().best_cost
     }
 
     /// The random initial order the search started from.
+    #[must_use]
     pub fn initial_order(&self) -> &[usize] {
-        match &self.engine {
-            Engine::Rls { rls, .. } => rls.initial_order(),
-            Engine::Local(ls) => ls.initial_order(),
-            Engine::Exact(run) => &run.initial_order,
-        }
+        self.state().initial_order()
     }
 
     /// W of the initial order.
+    #[must_use]
     pub fn initial_cost(&self) -> f64 {
-        match &self.engine {
-            Engine::Rls { rls, .. } => rls.initial_cost(),
-            Engine::Local(ls) => ls.initial_cost(),
-            Engine::Exact(run) => run.initial_cost,
-        }
+        self.state().initial_cost()
     }
 
     /// The solver.
+    #[must_use]
     pub fn solver(&self) -> Solver {
         self.solver
     }
 
     /// The instance.
+    #[must_use]
     pub fn problem(&self) -> &RouteProblem {
         match &self.engine {
-            Engine::Rls { rls, .. } => rls.problem(),
-            Engine::Local(ls) => ls.problem(),
-            Engine::Exact(run) => &run.problem,
+            Engine::Rls(e) => e.problem(),
+            Engine::Local(e) => e.problem(),
+            Engine::Exact(e) => e.problem(),
         }
     }
 }
@@ -514,19 +450,14 @@ pub struct Plan {
     pub initial_order: Vec<usize>,
 }
 
-/// Runs `solver` on `problem` with `seed` to the end (the guidance's entry point).
+/// Runs `solver` on `problem` with `seed` to the end and returns its [`RouteSearch::plan`].
 ///
 /// # Errors
 /// As [`RouteSearch::new`].
 pub fn plan(problem: &RouteProblem, solver: &Solver, seed: u64) -> Result<Plan> {
     let mut search = RouteSearch::new(problem.clone(), *solver, seed)?;
     search.finish();
-    Ok(Plan {
-        order: search.order().to_vec(),
-        cost: problem.cost(search.order()),
-        initial_cost: search.initial_cost(),
-        initial_order: search.initial_order().to_vec(),
-    })
+    Ok(search.plan())
 }
 
 #[cfg(test)]
@@ -548,15 +479,26 @@ mod tests {
 
     #[test]
     fn names_round_trip() {
-        for name in Solver::NAMES {
-            let s: Solver = name.parse().unwrap();
-            assert_eq!(s.to_string(), name);
+        crate::choice::assert_round_trip::<Solver>();
+        crate::choice::assert_serde_names::<Operator>();
+        let names: Vec<_> = Solver::names().collect();
+        assert_eq!(names, ["exchange", "jump", "reverse", "exact", "two-opt"]);
+        let e = "2opt".parse::<Solver>().unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "invalid solver = 2opt: must be one of exchange, jump, reverse, exact, two-opt"
+        );
+        let rls = Solver::Rls {
+            operator: Operator::Jump,
+            iterations: 5,
+        };
+        assert_eq!((rls.name(), rls.index()), ("jump", 1));
+        for &s in Solver::ALL {
+            assert_eq!(
+                s.budget(),
+                RouteSearch::new(instance(3), s, 0).unwrap().budget()
+            );
         }
-        for op in Operator::ALL {
-            assert_eq!(op.name().parse::<Operator>().unwrap(), op);
-        }
-        assert!("2opt".parse::<Solver>().is_err());
-        assert!("swap".parse::<Operator>().is_err());
     }
 
     #[test]
@@ -637,20 +579,27 @@ mod tests {
         assert_eq!((p.iteration, p.done), (250, true));
         assert_eq!(s.trace().len(), 251);
         assert_eq!(s.step(5).iteration, 250);
+        assert_eq!(s.budget(), 250);
+        let plan = s.plan();
+        assert_eq!(plan.order, s.order());
+        assert_eq!(plan.cost, s.problem().cost(s.order()));
+        assert_eq!(plan.initial_order, s.initial_order());
 
         let mut e = RouteSearch::new(instance(10), Solver::Exact, 1).unwrap();
         assert_eq!(e.progress().iteration, 0);
         assert_eq!(e.order(), e.initial_order());
         let p = e.step(1);
         assert!(p.done && p.iteration == 1 && p.current_cost <= e.initial_cost());
+        assert_eq!(e.budget(), 1);
+        let mut t = RouteSearch::new(instance(10), Solver::TwoOpt { restarts: 4 }, 1).unwrap();
+        assert_eq!(t.budget(), 5);
+        assert_eq!(t.finish().iteration, 5);
     }
 
     #[test]
     fn limits_are_errors() {
-        assert!(matches!(
-            RouteSearch::new(instance(21), Solver::Exact, 0),
-            Err(Error::Solver(_))
-        ));
+        let e = RouteSearch::new(instance(21), Solver::Exact, 0).unwrap_err();
+        assert_eq!(e.field(), Some("solver"));
         let big = Solver::Rls {
             operator: Operator::Jump,
             iterations: MAX_ITERATIONS + 1,

@@ -9,27 +9,21 @@
 use rand::RngCore;
 
 use super::cost::{Move, RouteProblem};
-use super::{random_order, Operator, Progress, TRACE_CAP};
+use super::state::{random_order, SearchState};
+use super::{Operator, Progress};
 use crate::error::Result;
 use crate::rng::{stream, Rng, Stream};
 
-/// A steppable RLS run on one instance.
+/// A steppable RLS run on one instance, with a budget of iterations.
 #[derive(Debug, Clone)]
 pub struct Rls {
     problem: RouteProblem,
     operator: Operator,
     rng: Rng,
-    /// The current order as a tour (with the start and goal sentinels).
+    /// The current order as a tour (with the start and goal sentinels); `state.order` is kept in sync with it
+    /// at the end of every step.
     tour: Vec<u32>,
-    /// The current order (0-based sheep indices), kept in sync with `tour` at the end of every step.
-    order: Vec<usize>,
-    initial_order: Vec<usize>,
-    cost: f64,
-    initial_cost: f64,
-    iteration: u64,
-    accepted: u64,
-    recording: bool,
-    trace: Vec<f64>,
+    state: SearchState,
 }
 
 /// Two distinct positions in `0..n` (`n ≥ 2`), uniform over the n (n − 1) ordered pairs, from one 64-bit draw
@@ -57,70 +51,66 @@ const JUMP: u8 = 1;
 const REVERSE: u8 = 2;
 
 impl Rls {
-    /// RLS with `operator` from a uniformly random initial order drawn from `rng::stream(seed, Stream::Route)`;
-    /// the moves continue on the same stream.
-    pub fn new(problem: RouteProblem, operator: Operator, seed: u64) -> Self {
+    /// RLS with `operator` for `iterations` iterations, from a uniformly random initial order drawn from
+    /// `rng::stream(seed, Stream::Route)`; the moves continue on the same stream.
+    #[must_use]
+    pub fn new(problem: RouteProblem, operator: Operator, iterations: u32, seed: u64) -> Self {
         let mut rng = stream(seed, Stream::Route);
         let order = random_order(problem.n_sheep(), &mut rng);
-        Self::build(problem, operator, order, rng)
+        Self::build(problem, operator, iterations, &order, rng)
     }
 
-    /// RLS with `operator` from the given initial `order`, drawing its moves from `rng`.
+    /// RLS with `operator` for `iterations` iterations from the given initial `order`, drawing its moves from
+    /// `rng`.
     ///
     /// # Errors
     /// [`crate::Error::Input`] if `order` is not a permutation of the sheep.
     pub fn from_order(
         problem: RouteProblem,
         operator: Operator,
+        iterations: u32,
         order: &[usize],
         rng: Rng,
     ) -> Result<Self> {
         problem.check_order(order)?;
-        Ok(Self::build(problem, operator, order.to_vec(), rng))
+        Ok(Self::build(problem, operator, iterations, order, rng))
     }
 
-    fn build(problem: RouteProblem, operator: Operator, order: Vec<usize>, rng: Rng) -> Self {
-        let tour = problem.tour(&order);
-        let cost = problem.cost(&order);
+    fn build(
+        problem: RouteProblem,
+        operator: Operator,
+        iterations: u32,
+        order: &[usize],
+        rng: Rng,
+    ) -> Self {
+        let tour = problem.tour(order);
+        let state = SearchState::new(order, problem.cost(order), u64::from(iterations));
         Self {
             problem,
             operator,
             rng,
             tour,
-            initial_order: order.clone(),
-            order,
-            cost,
-            initial_cost: cost,
-            iteration: 0,
-            accepted: 0,
-            recording: false,
-            trace: Vec::new(),
+            state,
         }
     }
 
-    /// Runs `k` more iterations and reports where the search stands.
+    /// Runs up to `k` more iterations (never past the budget) and reports where the search stands.
     pub fn step(&mut self, k: u64) -> Progress {
-        let accepted_before = self.accepted;
-        // The first `recorded` iterations go to the trace (which keeps at most TRACE_CAP values), the rest not.
-        let room = if self.recording {
-            TRACE_CAP.saturating_sub(self.trace.len())
-        } else {
-            0
-        };
-        let recorded = k.min(room as u64);
+        let k = k.min(self.state.remaining());
+        let accepted_before = self.state.accepted;
+        // The first `recorded` iterations go to the trace (which keeps at most MAX_TRACE_LEN values), the rest
+        // not.
+        let recorded = k.min(self.state.trace_room());
         if recorded > 0 {
-            self.trace.reserve(recorded as usize);
             self.run_with(true, recorded);
         }
         if k > recorded {
             self.run_with(false, k - recorded);
         }
-        if self.accepted != accepted_before {
-            for (o, &node) in self.order.iter_mut().zip(&self.tour[1..]) {
-                *o = node as usize - 1;
-            }
+        if self.state.accepted != accepted_before {
+            self.state.set_order_from_tour(&self.tour);
         }
-        self.progress()
+        self.state.progress()
     }
 
     fn run_with(&mut self, trace: bool, k: u64) {
@@ -140,23 +130,21 @@ impl Rls {
             problem,
             rng,
             tour,
-            cost,
-            iteration,
-            accepted,
-            trace,
+            state,
             ..
         } = self;
         let n = problem.n_sheep();
-        *iteration += k;
+        state.iteration += k;
+        let trace = &mut state.trace;
         if n < 2 {
             // No two distinct positions: every iteration is a no-op.
             if TRACE {
-                trace.resize(trace.len() + k as usize, *cost);
+                trace.resize(trace.len() + k as usize, state.current_cost);
             }
             return;
         }
         let n32 = n as u32;
-        let mut w = *cost;
+        let mut w = state.current_cost;
         let mut acc = 0u64;
         for _ in 0..k {
             let (i, j) = distinct_pair(rng, n32);
@@ -185,81 +173,50 @@ impl Rls {
                 trace.push(w);
             }
         }
-        *cost = w;
-        *accepted += acc;
+        // RLS never accepts a worse order: the current W is the best.
+        state.current_cost = w;
+        state.best_cost = w;
+        state.accepted += acc;
     }
 
-    /// Where the search stands (`done` is always `false`: a bare RLS has no budget).
+    /// Where the search stands.
+    #[must_use]
     pub fn progress(&self) -> Progress {
-        Progress {
-            iteration: self.iteration,
-            current_cost: self.cost,
-            best_cost: self.cost,
-            accepted: self.accepted,
-            done: false,
-        }
+        self.state.progress()
     }
 
-    /// Starts (clearing any previous trace) or stops recording W after every iteration.
-    ///
-    /// When switched on, the trace starts with the current W, so after `k` further iterations it holds k + 1
-    /// values: `trace()[t]` is W after `t` of them. It keeps at most [`TRACE_CAP`] values (the first ones).
+    /// The orders, costs, counters and trace.
+    #[must_use]
+    pub fn state(&self) -> &SearchState {
+        &self.state
+    }
+
+    /// Starts (clearing any previous trace) or stops recording W after every iteration (see
+    /// [`SearchState::record_trace`]).
     pub fn record_trace(&mut self, on: bool) {
-        self.recording = on;
-        self.trace.clear();
-        if on {
-            self.trace.push(self.cost);
-        }
-    }
-
-    /// Reserves room for `additional` more trace values (at most up to [`TRACE_CAP`]), so that recording
-    /// never allocates inside `step`.
-    pub fn reserve_trace(&mut self, additional: usize) {
-        self.trace
-            .reserve(additional.min(TRACE_CAP.saturating_sub(self.trace.len())));
-    }
-
-    /// The recorded W per iteration (see [`Rls::record_trace`]).
-    pub fn trace(&self) -> &[f64] {
-        &self.trace
+        self.state.record_trace(on);
     }
 
     /// The current order (0-based sheep indices).
+    #[must_use]
     pub fn order(&self) -> &[usize] {
-        &self.order
+        self.state.order()
     }
 
     /// The current W, maintained by O(1) deltas.
+    #[must_use]
     pub fn cost(&self) -> f64 {
-        self.cost
-    }
-
-    /// The initial order.
-    pub fn initial_order(&self) -> &[usize] {
-        &self.initial_order
-    }
-
-    /// W of the initial order.
-    pub fn initial_cost(&self) -> f64 {
-        self.initial_cost
-    }
-
-    /// The number of iterations run.
-    pub fn iteration(&self) -> u64 {
-        self.iteration
-    }
-
-    /// The number of accepted moves.
-    pub fn accepted(&self) -> u64 {
-        self.accepted
+        self.state.current_cost
     }
 
     /// The mutation operator.
+    #[must_use]
     pub fn operator(&self) -> Operator {
         self.operator
     }
 
     /// The instance.
+    #[must_use]
     pub fn problem(&self) -> &RouteProblem {
         &self.problem
     }
@@ -268,6 +225,7 @@ impl Rls {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::choice::Choice;
     use glam::DVec2;
 
     fn instance(n: usize, seed: u64) -> RouteProblem {
@@ -300,8 +258,8 @@ mod tests {
 
     #[test]
     fn never_increases_and_tracks_full_recomputation() {
-        for op in Operator::ALL {
-            let mut rls = Rls::new(instance(30, 1), op, 9);
+        for &op in Operator::ALL {
+            let mut rls = Rls::new(instance(30, 1), op, 5000, 9);
             rls.record_trace(true);
             let mut last = rls.cost();
             for _ in 0..50 {
@@ -311,15 +269,18 @@ mod tests {
                 let full = rls.problem().cost(rls.order());
                 assert!((full - p.current_cost).abs() <= 1e-9 * full);
             }
-            assert_eq!(rls.trace().len(), 5001);
-            assert!(rls.trace().windows(2).all(|w| w[1] <= w[0]));
-            assert!(rls.cost() < rls.initial_cost());
+            let trace = rls.state().trace();
+            assert_eq!(trace.len(), 5001);
+            assert!(trace.windows(2).all(|w| w[1] <= w[0]));
+            assert!(rls.cost() < rls.state().initial_cost());
+            assert!(rls.progress().done);
+            assert_eq!(rls.step(10).iteration, 5000, "never past the budget");
         }
     }
 
     #[test]
     fn batching_does_not_change_the_run() {
-        let mut a = Rls::new(instance(20, 2), Operator::Jump, 5);
+        let mut a = Rls::new(instance(20, 2), Operator::Jump, 1000, 5);
         let mut b = a.clone();
         a.step(1000);
         for _ in 0..10 {
@@ -328,7 +289,7 @@ mod tests {
         b.step(270);
         assert_eq!(a.order(), b.order());
         assert_eq!(a.cost().to_bits(), b.cost().to_bits());
-        assert_eq!(a.accepted(), b.accepted());
+        assert_eq!(a.state(), b.state());
     }
 
     #[test]
@@ -340,8 +301,8 @@ mod tests {
             DVec2::ZERO,
         )
         .unwrap();
-        for op in Operator::ALL {
-            let mut rls = Rls::new(p.clone(), op, 1);
+        for &op in Operator::ALL {
+            let mut rls = Rls::new(p.clone(), op, 500, 1);
             let pr = rls.step(500);
             assert_eq!(pr.accepted, 500);
             assert_eq!(pr.iteration, 500);
@@ -352,10 +313,10 @@ mod tests {
     fn one_sheep_is_a_no_op() {
         let p =
             RouteProblem::new(DVec2::ZERO, &[DVec2::new(1.0, 0.0)], DVec2::new(2.0, 0.0)).unwrap();
-        let mut rls = Rls::new(p, Operator::Reverse, 0);
+        let mut rls = Rls::new(p, Operator::Reverse, 10, 0);
         rls.record_trace(true);
         let pr = rls.step(10);
         assert_eq!((pr.iteration, pr.accepted, pr.current_cost), (10, 0, 2.0));
-        assert_eq!(rls.trace(), &[2.0; 11]);
+        assert_eq!(rls.state().trace(), &[2.0; 11]);
     }
 }

@@ -1,67 +1,72 @@
-//! The dog's control law, eqs. 10–15 (Farthest Agent Targeting, FAT).
+//! The dog's control law, eqs. 10–14: physics only, as a function of (target, nearest, push point).
 //!
-//! v_d = K_d1 v_d1 + K_d2 v_d2 + K_d3 v_d3 (eq. 11) with
+//! x_d[k+1] = x_d[k] + v_d[k] (eq. 10) and v_d = K_d1 v_d1 + K_d2 v_d2 + K_d3 v_d3 (eq. 11) with
 //! * v_d1 = −(x_d − x_t) / ‖x_d − x_t‖ — attraction to the target sheep t (eq. 12);
 //! * v_d2 = (x_d − x_n) / ‖x_d − x_n‖³ — repulsion from the nearest sheep n (eq. 13);
-//! * v_d3 = (x_d − p) / ‖x_d − p‖ — repulsion from the point p the flock is pushed towards (eq. 14; p = x_g
-//!   for FAT, the provisional destination x_πν in the proposed method's Operation A, eq. 23).
+//! * v_d3 = (x_d − p) / ‖x_d − p‖ — repulsion from the point p the flock is pushed towards (eq. 14 with p = x_g;
+//!   eq. 26 with p = x_πν, the provisional destination of the proposed method's Operation A).
 //!
-//! [`control_velocity`] is that law as a function of (target, nearest, push point), reused by every guidance
-//! strategy. [`farthest_from`] and [`nearest_to`] are the arg max / arg min of eqs. 15–16 over any index set.
+//! [`control_velocity`] is that law, reused by every guidance strategy. *Which* sheep are t and n and which
+//! point is p is the strategy's choice (FAT's eqs. 15–16, the proposed method's eqs. 24–25), made in
+//! [`crate::guidance`].
 //!
-//! # Conventions
-//! * Each unit vector (or inverse-square vector) whose base and tip coincide is **0**: a dog exactly on its
-//!   target, on its nearest sheep, or on the push point gets no contribution from that term.
-//! * **Ties** in the arg max / arg min go to the **lowest sheep index**.
+//! # Convention
+//! Each unit vector (or inverse-square vector) whose base and tip coincide is **0**: a dog exactly on its
+//! target, on its nearest sheep, or on the push point gets no contribution from that term.
 
 use glam::DVec2;
 
 use super::flock::{separation_summand, unit_or_zero};
 use crate::params::Params;
 
-/// The dog's gains K_d1..K_d3.
+/// The dog's gains K_d1..K_d3, named as in [`Params`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DogGains {
     /// K_d1: attraction to the target.
-    pub attraction: f64,
+    pub k_attraction: f64,
     /// K_d2: repulsion from the nearest sheep.
-    pub repulsion: f64,
-    /// K_d3: repulsion from the push point.
-    pub push_repulsion: f64,
+    pub k_repulsion: f64,
+    /// K_d3: repulsion from the push point (the goal, or x_πν in Operation A).
+    pub k_goal_repulsion: f64,
 }
 
 impl DogGains {
     /// The gains of `params`.
+    #[must_use]
     pub fn from_params(params: &Params) -> Self {
         Self {
-            attraction: params.k_attraction,
-            repulsion: params.k_repulsion,
-            push_repulsion: params.k_goal_repulsion,
+            k_attraction: params.k_attraction,
+            k_repulsion: params.k_repulsion,
+            k_goal_repulsion: params.k_goal_repulsion,
         }
     }
 }
 
 /// v_d1 (eq. 12): the unit vector from the dog towards its target.
 #[inline]
+#[must_use]
 pub fn attraction(dog: DVec2, target: DVec2) -> DVec2 {
     -unit_or_zero(dog - target)
 }
 
 /// v_d2 (eq. 13): the inverse-square repulsion from the nearest sheep.
 #[inline]
+#[must_use]
 pub fn repulsion(dog: DVec2, nearest: DVec2) -> DVec2 {
     // (x_d − x_n) / ‖x_d − x_n‖³ is the separation summand of the offset x_d − x_n.
     separation_summand(dog - nearest)
 }
 
-/// v_d3 (eq. 14 / eq. 23): the unit vector from the push point to the dog.
+/// v_d3: the unit vector from the push point to the dog (eq. 14 with the goal; eq. 26 with x_πν).
 #[inline]
-pub fn push_repulsion(dog: DVec2, push_point: DVec2) -> DVec2 {
+#[must_use]
+pub fn goal_repulsion(dog: DVec2, push_point: DVec2) -> DVec2 {
     unit_or_zero(dog - push_point)
 }
 
-/// The FAT control law (eq. 11) for a given target sheep position, nearest sheep position and push point.
+/// The dog's velocity v_d (eq. 11) for a given target sheep position, nearest sheep position and push point.
 #[inline]
+#[must_use]
 pub fn control_velocity(
     gains: &DogGains,
     dog: DVec2,
@@ -69,45 +74,9 @@ pub fn control_velocity(
     nearest: DVec2,
     push_point: DVec2,
 ) -> DVec2 {
-    gains.attraction * attraction(dog, target)
-        + gains.repulsion * repulsion(dog, nearest)
-        + gains.push_repulsion * push_repulsion(dog, push_point)
-}
-
-/// The index in `ids` of the sheep farthest from `point` (eq. 15); ties to the lowest index; `None` if empty.
-pub fn farthest_from(
-    positions: &[DVec2],
-    ids: impl IntoIterator<Item = usize>,
-    point: DVec2,
-) -> Option<usize> {
-    extremum(positions, ids, point, |d, best| d > best)
-}
-
-/// The index in `ids` of the sheep nearest to `point` (eq. 16); ties to the lowest index; `None` if empty.
-pub fn nearest_to(
-    positions: &[DVec2],
-    ids: impl IntoIterator<Item = usize>,
-    point: DVec2,
-) -> Option<usize> {
-    extremum(positions, ids, point, |d, best| d < best)
-}
-
-#[inline]
-fn extremum(
-    positions: &[DVec2],
-    ids: impl IntoIterator<Item = usize>,
-    point: DVec2,
-    better: impl Fn(f64, f64) -> bool,
-) -> Option<usize> {
-    let mut best: Option<(usize, f64)> = None;
-    for i in ids {
-        let d = positions[i].distance_squared(point);
-        best = match best {
-            Some((bi, bd)) if !(better(d, bd) || (d == bd && i < bi)) => Some((bi, bd)),
-            _ => Some((i, d)),
-        };
-    }
-    best.map(|(i, _)| i)
+    gains.k_attraction * attraction(dog, target)
+        + gains.k_repulsion * repulsion(dog, nearest)
+        + gains.k_goal_repulsion * goal_repulsion(dog, push_point)
 }
 
 #[cfg(test)]
@@ -131,7 +100,7 @@ mod tests {
             DVec2::new(0.0, -0.25)
         ));
         assert!(close(
-            push_repulsion(dog, DVec2::new(-5.0, 0.0)),
+            goal_repulsion(dog, DVec2::new(-5.0, 0.0)),
             DVec2::new(1.0, 0.0)
         ));
     }
@@ -155,21 +124,5 @@ mod tests {
         let g = DogGains::from_params(&Params::default());
         let p = DVec2::new(1.0, 2.0);
         assert_eq!(control_velocity(&g, p, p, p, p), DVec2::ZERO);
-    }
-
-    #[test]
-    fn farthest_and_nearest_with_ties_to_lowest_index() {
-        let pos = [
-            DVec2::new(1.0, 0.0),
-            DVec2::new(0.0, 5.0),
-            DVec2::new(-5.0, 0.0),
-            DVec2::new(0.0, 1.0),
-        ];
-        assert_eq!(farthest_from(&pos, 0..4, DVec2::ZERO), Some(1));
-        assert_eq!(farthest_from(&pos, [2, 1], DVec2::ZERO), Some(1));
-        assert_eq!(nearest_to(&pos, 0..4, DVec2::ZERO), Some(0));
-        assert_eq!(nearest_to(&pos, [3, 0], DVec2::ZERO), Some(0));
-        assert_eq!(nearest_to(&pos, [2], DVec2::ZERO), Some(2));
-        assert_eq!(nearest_to(&pos, [], DVec2::ZERO), None);
     }
 }

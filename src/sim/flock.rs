@@ -1,7 +1,10 @@
-//! The sheep law, eqs. 1–7: separation, alignment, cohesion and flight from the dog.
+//! The flock and the sheep law, eqs. 1–7: separation, alignment, cohesion and flight from the dog.
 //!
 //! v_i[k] = K_s1 v_i,1 + K_s2 v_i,2 + K_s3 v_i,3 + K_s4 v_i,4 (eq. 3) and x_i[k+1] = x_i[k] + v_i[k] (eq. 2), with
 //! the neighbour set S_i[k] = { η ≠ i : ‖x_i − x_η‖ ≤ r_s } (eq. 1, a *closed* disk, i excluded).
+//!
+//! [`Flock`] is the state (x[k] and v[k − 1]); [`FlockDynamics`] advances it by the sheep law with reused
+//! buffers; the functions below are the law's terms, one per equation.
 //!
 //! # Conventions for the cases the paper leaves open
 //! * **No neighbour** (S_i empty): v_i,1 = v_i,2 = v_i,3 = 0 (the means of eqs. 4–6 over an empty set).
@@ -20,8 +23,150 @@
 //! K_s1 / 0.01 = 10⁴. The model option `step_cap` bounds ‖v_i[k]‖ (a documented variant, not the paper's).
 
 use glam::DVec2;
+use serde::{Deserialize, Serialize};
 
-use crate::params::{Alignment, Params};
+use super::grid::{NeighbourGrid, SearchMode};
+use crate::error::{Error, Result};
+use crate::params::{Alignment, Params, MAX_COORDINATE, MAX_N};
+
+/// Sheep positions and their previous velocities.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Flock {
+    /// x_i[k].
+    pub positions: Vec<DVec2>,
+    /// v_i[k − 1] (zeros when there is no previous step).
+    pub velocities: Vec<DVec2>,
+}
+
+impl Flock {
+    /// A flock at rest at the given positions.
+    #[must_use]
+    pub fn at_rest(positions: Vec<DVec2>) -> Self {
+        let velocities = vec![DVec2::ZERO; positions.len()];
+        Self {
+            positions,
+            velocities,
+        }
+    }
+
+    /// The number of sheep.
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.positions.len()
+    }
+
+    /// Whether the flock is empty.
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.positions.is_empty()
+    }
+
+    /// Checks that the flock is non-empty, holds at most [`MAX_N`] sheep, its arrays agree in length and every
+    /// coordinate is finite and within ±[`MAX_COORDINATE`].
+    ///
+    /// # Errors
+    /// [`Error::OutOfRange`] naming `n` for too many sheep; [`Error::Input`] naming any other problem.
+    pub fn validate(&self) -> Result<()> {
+        if self.positions.is_empty() {
+            return Err(Error::Input(
+                "the flock is empty: at least one sheep is needed".into(),
+            ));
+        }
+        if self.positions.len() > MAX_N {
+            return Err(Error::out_of_range(
+                "n",
+                self.positions.len(),
+                format!("at most {MAX_N}"),
+            ));
+        }
+        if self.velocities.len() != self.positions.len() {
+            return Err(Error::Input(format!(
+                "{} positions but {} velocities",
+                self.positions.len(),
+                self.velocities.len()
+            )));
+        }
+        for (i, (p, v)) in self.positions.iter().zip(&self.velocities).enumerate() {
+            if !(p.is_finite()
+                && v.is_finite()
+                && p.abs().max_element() <= MAX_COORDINATE
+                && v.abs().max_element() <= MAX_COORDINATE)
+            {
+                return Err(Error::Input(format!(
+                    "sheep {i}: coordinates must be finite and within ±{MAX_COORDINATE:e}"
+                )));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Advances a flock by the sheep law (eqs. 1–7), reusing its buffers (allocation-free once warm).
+#[derive(Debug, Clone)]
+pub struct FlockDynamics {
+    law: SheepLaw,
+    grid: NeighbourGrid,
+    terms: Vec<BoidsTerms>,
+    next: Vec<DVec2>,
+}
+
+impl FlockDynamics {
+    /// The sheep law of `params` with the default neighbour search.
+    #[must_use]
+    pub fn new(params: &Params) -> Self {
+        Self::with_search(params, SearchMode::Auto)
+    }
+
+    /// The sheep law of `params` with an explicit neighbour search.
+    #[must_use]
+    pub fn with_search(params: &Params, mode: SearchMode) -> Self {
+        Self {
+            law: SheepLaw::from_params(params),
+            grid: NeighbourGrid::new(mode),
+            terms: Vec::new(),
+            next: Vec::new(),
+        }
+    }
+
+    /// The sheep law in use.
+    #[must_use]
+    pub fn law(&self) -> &SheepLaw {
+        &self.law
+    }
+
+    /// Computes v_i[k] for every sheep (eq. 3) from the state at k; `dog` is `None` when it does not act.
+    pub fn velocities(&mut self, flock: &Flock, dog: Option<DVec2>) -> &[DVec2] {
+        self.grid.boids_terms(
+            &self.law,
+            &flock.positions,
+            &flock.velocities,
+            &mut self.terms,
+        );
+        self.next.clear();
+        let law = &self.law;
+        self.next
+            .extend(flock.positions.iter().zip(&self.terms).map(|(&x, t)| {
+                let f = dog.map_or(DVec2::ZERO, |d| flight(x, d));
+                sheep_velocity(law, t, f)
+            }));
+        &self.next
+    }
+
+    /// Moves every sheep by the velocities last computed by [`Self::velocities`] (eq. 2) and stores them as the
+    /// flock's previous velocities.
+    pub fn apply(&mut self, flock: &mut Flock) {
+        for (x, v) in flock.positions.iter_mut().zip(&self.next) {
+            *x += *v;
+        }
+        std::mem::swap(&mut flock.velocities, &mut self.next);
+    }
+
+    /// One step of the sheep law alone (eqs. 2–7): computes and applies.
+    pub fn step(&mut self, flock: &mut Flock, dog: Option<DVec2>) {
+        self.velocities(flock, dog);
+        self.apply(flock);
+    }
+}
 
 /// The gains and options of the sheep law, copied out of [`Params`] for the hot loop.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -44,6 +189,7 @@ pub struct SheepLaw {
 
 impl SheepLaw {
     /// The sheep law of `params`.
+    #[must_use]
     pub fn from_params(params: &Params) -> Self {
         Self {
             radius: params.interaction_radius,
@@ -58,6 +204,7 @@ impl SheepLaw {
 
     /// Whether η at offset `offset = x_η − x_i` is in S_i (eq. 1, closed disk).
     #[inline]
+    #[must_use]
     pub fn is_neighbour(&self, offset: DVec2) -> bool {
         offset.length_squared() <= self.radius * self.radius
     }
@@ -65,6 +212,7 @@ impl SheepLaw {
 
 /// One neighbour's separation summand of eq. 4, (x_η − x_i) / ‖x_η − x_i‖³ (0 for coincident sheep).
 #[inline]
+#[must_use]
 pub fn separation_summand(offset: DVec2) -> DVec2 {
     let d2 = offset.length_squared();
     if d2 > 0.0 {
@@ -77,6 +225,7 @@ pub fn separation_summand(offset: DVec2) -> DVec2 {
 /// One neighbour's alignment summand of eq. 5: v_η[k−1] / ‖v_η[k−1]‖ (0 for a zero velocity), or the raw
 /// velocity under [`Alignment::Raw`].
 #[inline]
+#[must_use]
 pub fn alignment_summand(previous_velocity: DVec2, alignment: Alignment) -> DVec2 {
     match alignment {
         Alignment::Unit => unit_or_zero(previous_velocity),
@@ -86,18 +235,21 @@ pub fn alignment_summand(previous_velocity: DVec2, alignment: Alignment) -> DVec
 
 /// One neighbour's cohesion summand of eq. 6, (x_η − x_i) / ‖x_η − x_i‖ (0 for coincident sheep).
 #[inline]
+#[must_use]
 pub fn cohesion_summand(offset: DVec2) -> DVec2 {
     unit_or_zero(offset)
 }
 
 /// Flight from the dog, eq. 7: v_i,4 = −(x_d − x_i) / ‖x_d − x_i‖³ (0 when the dog is on the sheep).
 #[inline]
+#[must_use]
 pub fn flight(sheep: DVec2, dog: DVec2) -> DVec2 {
     -separation_summand(dog - sheep)
 }
 
 /// v / ‖v‖, or 0 for the zero vector.
 #[inline]
+#[must_use]
 pub fn unit_or_zero(v: DVec2) -> DVec2 {
     let d2 = v.length_squared();
     if d2 > 0.0 {
@@ -142,6 +294,7 @@ impl BoidsTerms {
 
     /// Divides the sums by |S_i| (eqs. 4–6); all three stay 0 when S_i is empty.
     #[inline]
+    #[must_use]
     pub fn finish(mut self) -> Self {
         if self.neighbours > 0 {
             let inv = 1.0 / self.neighbours as f64;
@@ -157,6 +310,7 @@ impl BoidsTerms {
 ///
 /// `flight` is v_i,4, or 0 when the dog is absent (settling without a dog).
 #[inline]
+#[must_use]
 pub fn sheep_velocity(law: &SheepLaw, terms: &BoidsTerms, flight: DVec2) -> DVec2 {
     let v = law.k_separation * terms.separation
         + law.k_alignment * terms.alignment
@@ -167,6 +321,7 @@ pub fn sheep_velocity(law: &SheepLaw, terms: &BoidsTerms, flight: DVec2) -> DVec
 
 /// Scales `v` down to length `cap` when it is longer (the `step_cap` model option).
 #[inline]
+#[must_use]
 pub fn cap_length(v: DVec2, cap: Option<f64>) -> DVec2 {
     match cap {
         Some(cap) => {
@@ -182,6 +337,7 @@ pub fn cap_length(v: DVec2, cap: Option<f64>) -> DVec2 {
 }
 
 /// The Boids means of sheep `i`, summing over every other sheep (the reference all-pairs search).
+#[must_use]
 pub fn boids_terms_all_pairs(
     law: &SheepLaw,
     positions: &[DVec2],
@@ -324,5 +480,26 @@ mod tests {
         let v = sheep_velocity(&l, &t, DVec2::new(-1.0, 0.0));
         // 100*(1,0) + 0.5*(0,1) + 2*(1,1) + 500*(-1,0) = (-398, 2.5)
         assert!(close(v, DVec2::new(-398.0, 2.5)));
+    }
+
+    #[test]
+    fn bad_flocks_are_refused() {
+        assert!(Flock::at_rest(vec![]).validate().is_err());
+        assert!(Flock::at_rest(vec![DVec2::new(f64::NAN, 0.0)])
+            .validate()
+            .is_err());
+        assert!(Flock::at_rest(vec![DVec2::new(2e9, 0.0)])
+            .validate()
+            .is_err());
+        let mismatched = Flock {
+            positions: vec![DVec2::ZERO],
+            velocities: vec![],
+        };
+        assert!(mismatched.validate().is_err());
+        let e = Flock::at_rest(vec![DVec2::ZERO; MAX_N + 1])
+            .validate()
+            .unwrap_err();
+        assert_eq!(e.field(), Some("n"));
+        assert!(Flock::at_rest(vec![DVec2::ZERO]).validate().is_ok());
     }
 }

@@ -8,7 +8,7 @@
 //! **Bit-identical to all-pairs.** The candidates of a query are sorted by index and de-duplicated (two of the
 //! nine cells may share a bucket), then summed in increasing index order — exactly the order of the all-pairs
 //! loop — so both searches produce the *same* floating-point sums, not merely close ones. The grid is a pure
-//! acceleration: it cannot change a trajectory. Small flocks (N ≤ [`ALL_PAIRS_MAX`]) and r_s = 0 use the
+//! acceleration: it cannot change a trajectory. Small flocks (N ≤ [`MAX_ALL_PAIRS_N`]) and r_s = 0 use the
 //! all-pairs loop directly, which is faster there.
 
 use glam::DVec2;
@@ -16,7 +16,7 @@ use glam::DVec2;
 use super::flock::{alignment_summand, cohesion_summand, separation_summand, BoidsTerms, SheepLaw};
 
 /// Flocks up to this size use the all-pairs loop (faster than binning for small N).
-pub const ALL_PAIRS_MAX: usize = 64;
+pub const MAX_ALL_PAIRS_N: usize = 64;
 
 /// Which neighbour search to use.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -53,6 +53,7 @@ fn hash_cell(cx: i64, cy: i64, mask: u64) -> usize {
 
 impl NeighbourGrid {
     /// An empty search in the given mode.
+    #[must_use]
     pub fn new(mode: SearchMode) -> Self {
         Self {
             mode,
@@ -61,6 +62,7 @@ impl NeighbourGrid {
     }
 
     /// The search mode.
+    #[must_use]
     pub fn mode(&self) -> SearchMode {
         self.mode
     }
@@ -68,7 +70,7 @@ impl NeighbourGrid {
     fn use_grid(&self, law: &SheepLaw, n: usize) -> bool {
         law.radius > 0.0
             && match self.mode {
-                SearchMode::Auto => n > ALL_PAIRS_MAX,
+                SearchMode::Auto => n > MAX_ALL_PAIRS_N,
                 SearchMode::AllPairs => false,
                 SearchMode::Grid => true,
             }

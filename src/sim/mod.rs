@@ -1,16 +1,18 @@
-//! The flock and the dog: the model of section 2 — pure, deterministic, no I/O.
+//! The flock and the dog: the physics of section 2 — pure, deterministic, no I/O, no strategy.
 //!
-//! * [`flock`]: the sheep law (eqs. 1–7) and its conventions for degenerate cases.
-//! * [`grid`]: the neighbour search (uniform hashed grid, bit-identical to all-pairs).
-//! * [`dog`]: the FAT control law (eqs. 10–16) as a function of (target, nearest, push point).
-//! * [`placement`]: the initial flock (eq. 20) and the 50 settling steps.
-//! * [`world`]: the state, the fixed step, success (eq. 8), k_end, J (eq. 9) and censoring at T.
+//! * [`flock`]: the flock state ([`Flock`]), the sheep law (eqs. 1–7) with its conventions for degenerate
+//!   cases, and its stepping ([`FlockDynamics`]).
+//! * [`grid`]: the neighbour search of eq. 1 (uniform hashed grid, bit-identical to all-pairs).
+//! * [`dog`]: the dog's control law (eqs. 10–14) as a function of (target, nearest, push point).
+//! * [`placement`]: the initial flock on the disk of eq. 27 and the 50 settling steps.
+//!
+//! Which sheep the dog targets is not physics: that is [`crate::guidance`]. A whole run (state, step,
+//! metrics) is [`crate::world`].
 
 pub mod dog;
 pub mod flock;
 pub mod grid;
 pub mod placement;
-pub mod world;
 
-pub use placement::{place, Flock, FlockDynamics};
-pub use world::{Outcome, RunSummary, World};
+pub use flock::{Flock, FlockDynamics};
+pub use placement::place;

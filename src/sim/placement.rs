@@ -1,6 +1,6 @@
-//! The initial flock: uniform on the disk of eq. 20, then the settling steps of section 4.1.
+//! The initial flock: uniform on the disk of eq. 27, then the settling steps of section 4.1.
 //!
-//! 1. **Placement.** N sheep uniform on the closed disk of radius R_init = √(N / (π ρ)) centred at x_g (eq. 20),
+//! 1. **Placement.** N sheep uniform on the closed disk of radius R_init = √(N / (π ρ)) centred at x_g (eq. 27),
 //!    drawn by rejection from the bounding square (two uniforms per try, kept when inside the disk). Rejection
 //!    uses only `+ − × ≤`, so the placement is bit-identical natively and in wasm (a polar draw would need
 //!    `sin`/`cos`, whose last bit differs between platform math libraries).
@@ -14,109 +14,14 @@
 
 use glam::DVec2;
 use rand::Rng as _;
-use serde::{Deserialize, Serialize};
 
-use super::flock::{flight, sheep_velocity, BoidsTerms, SheepLaw};
-use super::grid::{NeighbourGrid, SearchMode};
+use super::flock::{Flock, FlockDynamics};
 use crate::error::Result;
 use crate::params::Params;
 use crate::rng::{self, Stream};
 
-/// Sheep positions and their previous velocities.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Flock {
-    /// x_i[k].
-    pub positions: Vec<DVec2>,
-    /// v_i[k − 1] (zeros when there is no previous step).
-    pub velocities: Vec<DVec2>,
-}
-
-impl Flock {
-    /// A flock at rest at the given positions.
-    pub fn at_rest(positions: Vec<DVec2>) -> Self {
-        let velocities = vec![DVec2::ZERO; positions.len()];
-        Self {
-            positions,
-            velocities,
-        }
-    }
-
-    /// The number of sheep.
-    pub fn len(&self) -> usize {
-        self.positions.len()
-    }
-
-    /// Whether the flock is empty.
-    pub fn is_empty(&self) -> bool {
-        self.positions.is_empty()
-    }
-}
-
-/// Advances a flock by the sheep law, reusing its buffers (allocation-free once warm).
-#[derive(Debug, Clone)]
-pub struct FlockDynamics {
-    law: SheepLaw,
-    grid: NeighbourGrid,
-    terms: Vec<BoidsTerms>,
-    next: Vec<DVec2>,
-}
-
-impl FlockDynamics {
-    /// The sheep law of `params` with the default neighbour search.
-    pub fn new(params: &Params) -> Self {
-        Self::with_search(params, SearchMode::Auto)
-    }
-
-    /// The sheep law of `params` with an explicit neighbour search.
-    pub fn with_search(params: &Params, mode: SearchMode) -> Self {
-        Self {
-            law: SheepLaw::from_params(params),
-            grid: NeighbourGrid::new(mode),
-            terms: Vec::new(),
-            next: Vec::new(),
-        }
-    }
-
-    /// The sheep law in use.
-    pub fn law(&self) -> &SheepLaw {
-        &self.law
-    }
-
-    /// Computes v_i[k] for every sheep (eq. 3) from the state at k; `dog` is `None` when it does not act.
-    pub fn velocities(&mut self, flock: &Flock, dog: Option<DVec2>) -> &[DVec2] {
-        self.grid.boids_terms(
-            &self.law,
-            &flock.positions,
-            &flock.velocities,
-            &mut self.terms,
-        );
-        self.next.clear();
-        let law = &self.law;
-        self.next
-            .extend(flock.positions.iter().zip(&self.terms).map(|(&x, t)| {
-                let f = dog.map_or(DVec2::ZERO, |d| flight(x, d));
-                sheep_velocity(law, t, f)
-            }));
-        &self.next
-    }
-
-    /// Moves every sheep by the velocities last computed by [`Self::velocities`] (eq. 2) and stores them as the
-    /// flock's previous velocities.
-    pub fn apply(&mut self, flock: &mut Flock) {
-        for (x, v) in flock.positions.iter_mut().zip(&self.next) {
-            *x += *v;
-        }
-        std::mem::swap(&mut flock.velocities, &mut self.next);
-    }
-
-    /// One step of the sheep law alone (eqs. 2–7): computes and applies.
-    pub fn step(&mut self, flock: &mut Flock, dog: Option<DVec2>) {
-        self.velocities(flock, dog);
-        self.apply(flock);
-    }
-}
-
-/// Draws N positions uniformly on the disk of radius R_init around x_g (eq. 20), by rejection.
+/// Draws N positions uniformly on the disk of radius R_init around x_g (eq. 27), by rejection.
+#[must_use = "the positions are the only result (the generator has advanced)"]
 pub fn scatter(params: &Params, rng: &mut rng::Rng) -> Vec<DVec2> {
     let r = params.initial_radius();
     let mut out = Vec::with_capacity(params.n);
@@ -132,7 +37,8 @@ pub fn scatter(params: &Params, rng: &mut rng::Rng) -> Vec<DVec2> {
     out
 }
 
-/// Runs the settling steps of section 4.1 on a flock.
+/// Runs the settling steps of section 4.1 on a flock (the dog standing at x_d[0] repels it when
+/// `settle_with_dog`).
 pub fn settle(params: &Params, flock: &mut Flock) {
     let mut dynamics = FlockDynamics::new(params);
     let dog = params.model.settle_with_dog.then_some(params.dog_start);

@@ -5,8 +5,9 @@
 use criterion::{criterion_group, criterion_main, BatchSize, BenchmarkId, Criterion};
 use sheepdog::rng::{stream, Stream};
 use sheepdog::route::{held_karp, improve, plan, Operator, Rls, RouteProblem, Solver};
+use sheepdog::Choice;
 
-/// N sheep uniform on the disk of eq. 20 at density ρ (the crate's own placement, without settling), the dog at
+/// N sheep uniform on the disk of eq. 27 at density ρ (the crate's own placement, without settling), the dog at
 /// Table 1's x_d[0].
 fn instance(n: usize, rho: f64, seed: u64) -> RouteProblem {
     let params = sheepdog::Params::with_flock(n, rho);
@@ -19,7 +20,7 @@ fn rls(c: &mut Criterion) {
     for n in [20, 50] {
         let p = instance(n, 0.001, 7);
         for op in [Operator::Reverse, Operator::Jump, Operator::Exchange] {
-            let start = Rls::new(p.clone(), op, 7);
+            let start = Rls::new(p.clone(), op, 10_000, 7);
             g.bench_with_input(BenchmarkId::new(op.name(), n), &start, |b, start| {
                 b.iter_batched(
                     || start.clone(),

@@ -4,7 +4,7 @@
 
 use criterion::{criterion_group, criterion_main, BatchSize, BenchmarkId, Criterion, Throughput};
 use sheepdog::params::Params;
-use sheepdog::sim::World;
+use sheepdog::World;
 
 /// One step of a real FAT run at k = 21 (seed 7, ρ = 0.001). Each timed step gets a fresh clone whose first,
 /// untimed step has reserved the trails, so the timed step allocates nothing, as in a run.

@@ -187,7 +187,7 @@ test('invalid inputs are refused with an inline message and nothing breaks', asy
   assert.match(await page.textContent('#operator-msg'), /Held–Karp/);
   await page.selectOption('#operator', 'reverse');
   await setField(page, 'n', 5000);
-  assert.match(await page.textContent('#n-msg'), /route planner accepts at most 4000/);
+  assert.match(await page.textContent('#n-msg'), /1\.\.=4000 for the route planner/);
   await setField(page, 'n', '1e3x');
   assert.match(await page.textContent('#n-msg'), /whole number/);
   await setField(page, 'n', 20);

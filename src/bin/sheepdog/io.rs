@@ -3,8 +3,16 @@
 use std::io::Read;
 use std::path::{Path, PathBuf};
 
+use clap::builder::{PossibleValuesParser, TypedValueParser};
 use clap::Args;
 use sheepdog::params::{Alignment, ModelOptions, ModelPreset, Params};
+use sheepdog::Choice;
+
+/// The value parser of a core [`Choice`]: exactly its names, listed in `--help` and in the error for any other
+/// value.
+pub fn choice<T: Choice + Clone + Send + Sync>() -> impl TypedValueParser<Value = T> {
+    PossibleValuesParser::new(T::names()).try_map(|name| sheepdog::choice::parse::<T>(&name))
+}
 
 /// Reads a whole file, or stdin when `path` is `None` or `-`.
 pub fn read_input(path: Option<&Path>) -> Result<String, String> {
@@ -45,11 +53,11 @@ pub struct ParamArgs {
     #[arg(long, value_name = "FILE")]
     pub params: Option<PathBuf>,
     /// The model reading: paper (literal), raw (raw-velocity alignment), capped (step cap 10), raw-capped.
-    #[arg(long, default_value = "paper")]
+    #[arg(long, default_value_t = ModelPreset::Paper, value_parser = choice::<ModelPreset>())]
     pub model: ModelPreset,
     /// Override the alignment reading of the preset.
-    #[arg(long, value_parser = ["unit", "raw"])]
-    pub alignment: Option<String>,
+    #[arg(long, value_parser = choice::<Alignment>())]
+    pub alignment: Option<Alignment>,
     /// Override the step cap of the preset (a positive length; `none` removes it).
     #[arg(long, value_name = "LEN|none", allow_negative_numbers = true)]
     pub step_cap: Option<String>,
@@ -75,12 +83,8 @@ impl ParamArgs {
         if self.params.is_none() || self.model != ModelPreset::Paper {
             p.model = ModelOptions::preset(self.model);
         }
-        if let Some(a) = &self.alignment {
-            p.model.alignment = if a == "raw" {
-                Alignment::Raw
-            } else {
-                Alignment::Unit
-            };
+        if let Some(a) = self.alignment {
+            p.model.alignment = a;
         }
         if let Some(cap) = &self.step_cap {
             p.model.step_cap = if cap == "none" {

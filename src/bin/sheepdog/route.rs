@@ -9,9 +9,9 @@ use serde::{Deserialize, Serialize};
 use sheepdog::route::{
     Operator, RouteProblem, RouteSearch, Solver, DEFAULT_ITERATIONS, DEFAULT_RESTARTS,
 };
-use sheepdog::sim::placement::place;
+use sheepdog::sim::place;
 
-use crate::io::{parse_json, read_input, write_file, ParamArgs};
+use crate::io::{choice, parse_json, read_input, write_file, ParamArgs};
 
 /// The solver families of `--solver`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -22,27 +22,6 @@ pub enum SolverKind {
     Exact,
     /// 2-opt + Or-opt with `--restarts` kicked restarts (any N).
     TwoOpt,
-}
-
-/// The RLS mutation operators of `--operator`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum OperatorArg {
-    /// Reverse a segment.
-    Reverse,
-    /// Swap two sheep.
-    Exchange,
-    /// Move one sheep elsewhere.
-    Jump,
-}
-
-impl From<OperatorArg> for Operator {
-    fn from(o: OperatorArg) -> Self {
-        match o {
-            OperatorArg::Reverse => Operator::Reverse,
-            OperatorArg::Exchange => Operator::Exchange,
-            OperatorArg::Jump => Operator::Jump,
-        }
-    }
 }
 
 /// `sheepdog route`.
@@ -61,9 +40,9 @@ pub struct RouteArgs {
     /// The solver.
     #[arg(long, value_enum, default_value_t = SolverKind::Rls)]
     solver: SolverKind,
-    /// The RLS mutation operator.
-    #[arg(long, value_enum, default_value_t = OperatorArg::Reverse)]
-    operator: OperatorArg,
+    /// The RLS mutation operator: reverse a segment, exchange two sheep, or jump one sheep elsewhere.
+    #[arg(long, default_value_t = Operator::Reverse, value_parser = choice::<Operator>())]
+    operator: Operator,
     /// RLS iterations.
     #[arg(long, default_value_t = DEFAULT_ITERATIONS)]
     iterations: u32,
@@ -110,7 +89,7 @@ impl RouteArgs {
     fn solver(&self) -> Solver {
         match self.solver {
             SolverKind::Rls => Solver::Rls {
-                operator: self.operator.into(),
+                operator: self.operator,
                 iterations: self.iterations,
             },
             SolverKind::Exact => Solver::Exact,
@@ -161,10 +140,11 @@ pub fn run(args: RouteArgs) -> Result<(), String> {
         }
         write_file(path, &csv)?;
     }
+    let plan = search.plan();
     let report = RouteReport {
-        order: search.order().to_vec(),
-        cost: search.problem().cost(search.order()),
-        initial_cost: search.initial_cost(),
+        order: plan.order,
+        cost: plan.cost,
+        initial_cost: plan.initial_cost,
         start: generated.then_some(instance.start),
         goal: generated.then_some(instance.goal),
         sheep: generated.then_some(instance.sheep),

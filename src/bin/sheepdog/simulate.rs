@@ -6,32 +6,34 @@ use std::path::PathBuf;
 use clap::Args;
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
-use sheepdog::guidance::{Fat, Guidance, Method, NearestScope, ProposedOptions, SwitchRule};
+use sheepdog::guidance::{
+    Fat, Guidance, Method, MethodKind, NearestScope, ProposedOptions, SwitchRule,
+};
 use sheepdog::params::Params;
 use sheepdog::route::Solver;
-use sheepdog::sim::placement::{place, Flock};
-use sheepdog::sim::World;
+use sheepdog::sim::{place, Flock};
+use sheepdog::{Choice, World};
 
-use crate::io::{parse_json, read_input, write_file, ParamArgs};
+use crate::io::{choice, parse_json, read_input, write_file, ParamArgs};
 
 /// The flags that choose the guidance method.
 #[derive(Debug, Clone, Args)]
 pub struct MethodArgs {
     /// The guidance method.
-    #[arg(long, default_value = "fat", value_parser = ["fat", "proposed"])]
-    pub method: String,
+    #[arg(long, default_value_t = MethodKind::Fat, value_parser = choice::<MethodKind>())]
+    pub method: MethodKind,
     /// The route solver of the proposed method: reverse, exchange, jump (RLS moves), two-opt or exact.
     #[arg(long, default_value = "reverse")]
     pub operator: String,
     /// RLS iterations.
     #[arg(long, default_value_t = 10_000)]
     pub iterations: u64,
-    /// When Operation B starts: all-joined (the text) or pseudocode (Algorithm 1's ν < N).
-    #[arg(long, default_value = "all-joined", value_parser = ["all-joined", "pseudocode"])]
-    pub switch: String,
-    /// Over which sheep "nearest" ranges in Operation A: gathered (eq. 24) or all (Algorithm 1's wording).
-    #[arg(long, default_value = "gathered", value_parser = ["gathered", "all"])]
-    pub nearest: String,
+    /// When Operation B starts: all-joined (the text, eq. 23) or pseudocode (Algorithm 1's ν < N).
+    #[arg(long, default_value_t = SwitchRule::AllJoined, value_parser = choice::<SwitchRule>())]
+    pub switch: SwitchRule,
+    /// Over which sheep "nearest" ranges in Operation A: gathered (eq. 25) or all (Algorithm 1's wording).
+    #[arg(long, default_value_t = NearestScope::Gathered, value_parser = choice::<NearestScope>())]
+    pub nearest: NearestScope,
 }
 
 /// Parses an operator / solver name with an RLS iteration budget.
@@ -43,24 +45,16 @@ impl MethodArgs {
     /// The proposed method's options.
     pub fn options(&self) -> ProposedOptions {
         ProposedOptions {
-            switch: if self.switch == "pseudocode" {
-                SwitchRule::Pseudocode
-            } else {
-                SwitchRule::AllJoined
-            },
-            nearest: if self.nearest == "all" {
-                NearestScope::All
-            } else {
-                NearestScope::Gathered
-            },
+            switch: self.switch,
+            nearest: self.nearest,
         }
     }
 
     /// The method these flags describe.
     pub fn method(&self) -> Result<Method, String> {
-        Ok(match self.method.as_str() {
-            "fat" => Method::Fat,
-            _ => Method::Proposed {
+        Ok(match self.method {
+            MethodKind::Fat => Method::Fat,
+            MethodKind::Proposed => Method::Proposed {
                 solver: solver_from(&self.operator, self.iterations)?,
                 options: self.options(),
             },
@@ -125,7 +119,7 @@ pub fn report(world: &World, method: &Method, seed: u64) -> SimulateReport {
     let s = world.summary();
     let plan = world.plan();
     SimulateReport {
-        method: method.name().to_string(),
+        method: method.kind().name().to_string(),
         operator: method.solver().map(|s| s.name().to_string()),
         seed,
         n: p.n,
@@ -371,11 +365,11 @@ pub struct CompareArgs {
     #[arg(long, default_value_t = 10_000)]
     iterations: u64,
     /// When Operation B starts: all-joined or pseudocode.
-    #[arg(long, default_value = "all-joined", value_parser = ["all-joined", "pseudocode"])]
-    switch: String,
+    #[arg(long, default_value_t = SwitchRule::AllJoined, value_parser = choice::<SwitchRule>())]
+    switch: SwitchRule,
     /// Over which sheep "nearest" ranges in Operation A: gathered or all.
-    #[arg(long, default_value = "gathered", value_parser = ["gathered", "all"])]
-    nearest: String,
+    #[arg(long, default_value_t = NearestScope::Gathered, value_parser = choice::<NearestScope>())]
+    nearest: NearestScope,
     /// Print a JSON array instead of a table.
     #[arg(long)]
     json: bool,
@@ -384,18 +378,15 @@ pub struct CompareArgs {
 /// Runs `compare`: FAT and the proposed method (each solver) on the same settled flock.
 pub fn compare(a: CompareArgs) -> Result<(), String> {
     let params = a.params.params()?;
-    let margs = MethodArgs {
-        method: "proposed".into(),
-        operator: String::new(),
-        iterations: a.iterations,
-        switch: a.switch.clone(),
-        nearest: a.nearest.clone(),
+    let options = ProposedOptions {
+        switch: a.switch,
+        nearest: a.nearest,
     };
     let mut methods = vec![Method::Fat];
     for op in &a.operators {
         methods.push(Method::Proposed {
             solver: solver_from(op, a.iterations)?,
-            options: margs.options(),
+            options,
         });
     }
     let mut rows = Vec::new();

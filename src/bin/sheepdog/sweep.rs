@@ -13,25 +13,17 @@ use std::time::Instant;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use sheepdog::experiment::grid::{
-    parse_nearest, parse_switch, Config, Shard, Sweep, SweepMethod, DEFAULT_MAX_STEPS,
-    DEFAULT_TRIALS,
+    Config, Shard, Sweep, SweepMethod, DEFAULT_MAX_STEPS, DEFAULT_TRIALS,
 };
 use sheepdog::experiment::plot::{self, Metric};
 use sheepdog::experiment::record::{self, ConfigKey};
 use sheepdog::experiment::summary::{self, dedupe};
 use sheepdog::experiment::{pending_jobs, run_sweep, Event, SingleCase};
-use sheepdog::guidance::ProposedOptions;
+use sheepdog::guidance::{NearestScope, ProposedOptions, SwitchRule};
 use sheepdog::params::{ModelOptions, ModelPreset, Params};
 use sheepdog::route::DEFAULT_ITERATIONS;
 
-use crate::io::write_file;
-
-fn options(switch: &str, nearest: &str) -> Result<ProposedOptions, String> {
-    Ok(ProposedOptions {
-        switch: parse_switch(switch).map_err(|e| e.to_string())?,
-        nearest: parse_nearest(nearest).map_err(|e| e.to_string())?,
-    })
-}
+use crate::io::{choice, write_file};
 
 /// `sheepdog sweep`.
 #[derive(Debug, Args)]
@@ -66,14 +58,14 @@ pub struct SweepArgs {
     #[arg(long, value_name = "FILE")]
     out: PathBuf,
     /// The model reading: paper (literal), raw, capped, raw-capped.
-    #[arg(long, default_value = "paper")]
+    #[arg(long, default_value_t = ModelPreset::Paper, value_parser = choice::<ModelPreset>())]
     model: ModelPreset,
-    /// When Operation B starts: all-joined (the text) or pseudocode (Algorithm 1's ν < N).
-    #[arg(long, default_value = "all-joined", value_parser = ["all-joined", "pseudocode"])]
-    switch: String,
-    /// Over which sheep "nearest" ranges in Operation A: gathered (eq. 24) or all.
-    #[arg(long, default_value = "gathered", value_parser = ["gathered", "all"])]
-    nearest: String,
+    /// When Operation B starts: all-joined (the text, eq. 23) or pseudocode (Algorithm 1's ν < N).
+    #[arg(long, default_value_t = SwitchRule::AllJoined, value_parser = choice::<SwitchRule>())]
+    switch: SwitchRule,
+    /// Over which sheep "nearest" ranges in Operation A: gathered (eq. 25) or all.
+    #[arg(long, default_value_t = NearestScope::Gathered, value_parser = choice::<NearestScope>())]
+    nearest: NearestScope,
     /// RLS iterations.
     #[arg(long, default_value_t = DEFAULT_ITERATIONS)]
     iterations: u32,
@@ -92,7 +84,10 @@ pub struct SweepArgs {
 pub fn sweep(a: SweepArgs) -> Result<(), String> {
     let config = Config {
         model: a.model,
-        options: options(&a.switch, &a.nearest)?,
+        options: ProposedOptions {
+            switch: a.switch,
+            nearest: a.nearest,
+        },
         max_steps: a.max_steps,
         iterations: a.iterations,
         base_seed: a.seed,
@@ -276,7 +271,7 @@ pub fn report(a: ReportArgs) -> Result<(), String> {
         ("heatmap_distance.svg", plot::heatmaps(&summaries, Metric::Distance, &subtitle).map_err(|e| e.to_string())?, "Figure 13 as heatmaps: mean J over successful runs, one panel per method, N × ρ"),
         ("figure12_success.svg", plot::paper_panels(&summaries, Metric::Success, &subtitle).map_err(|e| e.to_string())?, "Figure 12 in the paper's layout: one panel per N, ρ horizontal, one line per method"),
         ("figure13_distance.svg", plot::paper_panels(&summaries, Metric::Distance, &subtitle).map_err(|e| e.to_string())?, "Figure 13 in the paper's layout: one panel per N, ρ horizontal, one line per method"),
-        ("table2_initial_radius.csv", summary::table2_csv(&t2), "Table 2: R_init from eq. 20 against the printed values"),
+        ("table2_initial_radius.csv", summary::table2_csv(&t2), "Table 2: R_init from eq. 27 against the printed values"),
         ("table2_initial_radius.md", summary::table2_markdown(&t2), "Table 2 in the paper's layout"),
         ("claims.md", claims.to_markdown(), "the paper's claims with the measured numbers and verdicts"),
     ];
@@ -323,17 +318,17 @@ pub struct FiguresArgs {
     #[arg(long, default_value_t = 1)]
     seed: u64,
     /// The model reading: paper (literal), raw, capped, raw-capped.
-    #[arg(long, default_value = "paper")]
+    #[arg(long, default_value_t = ModelPreset::Paper, value_parser = choice::<ModelPreset>())]
     model: ModelPreset,
     /// RLS iterations.
     #[arg(long, default_value_t = DEFAULT_ITERATIONS)]
     iterations: u32,
     /// When Operation B starts: all-joined or pseudocode.
-    #[arg(long, default_value = "all-joined", value_parser = ["all-joined", "pseudocode"])]
-    switch: String,
+    #[arg(long, default_value_t = SwitchRule::AllJoined, value_parser = choice::<SwitchRule>())]
+    switch: SwitchRule,
     /// Over which sheep "nearest" ranges in Operation A: gathered or all.
-    #[arg(long, default_value = "gathered", value_parser = ["gathered", "all"])]
-    nearest: String,
+    #[arg(long, default_value_t = NearestScope::Gathered, value_parser = choice::<NearestScope>())]
+    nearest: NearestScope,
     /// The output directory (created if absent).
     #[arg(long, value_name = "DIR")]
     out: PathBuf,
@@ -350,7 +345,10 @@ pub fn figures(a: FiguresArgs) -> Result<(), String> {
         params,
         a.seed,
         a.iterations,
-        options(&a.switch, &a.nearest)?,
+        ProposedOptions {
+            switch: a.switch,
+            nearest: a.nearest,
+        },
     )
     .map_err(|e| e.to_string())?;
     std::fs::create_dir_all(&a.out)

@@ -1,4 +1,5 @@
-//! The world: the flock, the dog, a guidance strategy and the metrics, advanced by a fixed step.
+//! One run: the flock, the dog, a guidance strategy and the metrics, advanced by a fixed step; and the route
+//! design that precedes a run of the proposed method.
 //!
 //! One call of [`World::step`] is one time step k → k + 1 of eqs. 2 and 10, **synchronous**: the sheep velocities
 //! (eq. 3) and the dog's command and velocity (eq. 11) are all computed from the state at k, then everything
@@ -7,18 +8,25 @@
 //! that has not succeeded after T steps is **censored**: a failure, not an error. J (eq. 9) is the dog's path
 //! length Σ_{k=1}^{k_end} ‖x_d[k] − x_d[k−1]‖.
 //!
+//! A run of the proposed method is built in two stages, which the page shows one after the other: a
+//! [`RouteDesign`] (the settled flock of (parameters, seed) and a steppable [`RouteSearch`] on it), then, once
+//! its search is done, the [`World`] that follows the planned route ([`RouteDesign::into_world`]).
+//! [`World::new`] is exactly those two stages run back to back, so a design stepped in any batches and then
+//! turned into a world is the same run, bit for bit.
+//!
 //! Same (parameters, method, seed) ⇒ bit-identical trajectory: every operation is IEEE-754 `+ − × ÷ √` in a fixed
 //! order, with no platform math function, no hashing of floats and no parallelism inside a run.
 
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
-use super::dog::{control_velocity, DogGains};
-use super::placement::{place, Flock, FlockDynamics};
-use crate::error::Result;
+use crate::choice::{impl_choice, Choice};
+use crate::error::{Error, Result};
 use crate::guidance::{DogCommand, Fat, Guidance, Method, Phase, Proposed, ProposedOptions};
 use crate::params::Params;
-use crate::route::{self, Plan, RouteProblem};
+use crate::route::{Plan, Progress, RouteProblem, RouteSearch, Solver};
+use crate::sim::dog::{control_velocity, DogGains};
+use crate::sim::{place, Flock, FlockDynamics};
 
 /// How a run stands.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -35,6 +43,57 @@ pub enum Outcome {
     Censored,
 }
 
+impl Outcome {
+    /// The outcome's kind (its name is the JSON `status`).
+    #[must_use]
+    pub fn kind(self) -> OutcomeKind {
+        match self {
+            Outcome::Running => OutcomeKind::Running,
+            Outcome::Success { .. } => OutcomeKind::Success,
+            Outcome::Censored => OutcomeKind::Censored,
+        }
+    }
+
+    /// k_end, on success.
+    #[must_use]
+    pub fn k_end(self) -> Option<u32> {
+        match self {
+            Outcome::Success { k_end } => Some(k_end),
+            Outcome::Running | Outcome::Censored => None,
+        }
+    }
+}
+
+/// The kind of an [`Outcome`], without its data.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum OutcomeKind {
+    /// Neither succeeded nor censored yet.
+    Running,
+    /// Every sheep reached the goal disk (eq. 8).
+    Success,
+    /// T steps passed without success.
+    Censored,
+}
+
+impl Choice for OutcomeKind {
+    const FIELD: &'static str = "outcome";
+    const ALL: &'static [Self] = &[
+        OutcomeKind::Running,
+        OutcomeKind::Success,
+        OutcomeKind::Censored,
+    ];
+
+    fn name(self) -> &'static str {
+        match self {
+            OutcomeKind::Running => "running",
+            OutcomeKind::Success => "success",
+            OutcomeKind::Censored => "censored",
+        }
+    }
+}
+
+impl_choice!(serde: OutcomeKind);
+
 /// A summary of a finished (or stopped) run.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct RunSummary {
@@ -44,6 +103,104 @@ pub struct RunSummary {
     pub steps: u32,
     /// J: the dog's total distance over those steps.
     pub distance: f64,
+}
+
+/// The route design of a run of the proposed method: the settled flock of (parameters, seed) and a steppable
+/// route search on it, started from the seed's random order (section 3.1).
+///
+/// Step it in any batches (the page runs one per frame), then turn it into the [`World`] that follows its plan
+/// with [`RouteDesign::into_world`] or [`RouteDesign::to_world`]: the result is exactly
+/// `World::new(params, &Method::Proposed { solver, options }, seed)`, the CLI's run.
+#[derive(Debug, Clone)]
+pub struct RouteDesign {
+    params: Params,
+    flock: Flock,
+    search: RouteSearch,
+}
+
+impl RouteDesign {
+    /// Places and settles the flock of (`params`, `seed`) and prepares `solver` on it (nothing is run yet).
+    ///
+    /// # Errors
+    /// [`Error::OutOfRange`] for invalid parameters or solver budgets, on `n` for more sheep than the route
+    /// planner takes, on `solver` for the exact solver beyond its size limit.
+    pub fn new(params: Params, solver: Solver, seed: u64) -> Result<Self> {
+        let flock = place(&params, seed)?;
+        let problem = RouteProblem::for_flock(&params, &flock)?;
+        let search = RouteSearch::new(problem, solver, seed)?;
+        Ok(Self {
+            params,
+            flock,
+            search,
+        })
+    }
+
+    /// Runs up to `k` more iterations of the search (see [`RouteSearch::step`]).
+    pub fn step(&mut self, k: u64) -> Progress {
+        self.search.step(k)
+    }
+
+    /// Runs the search to the end of its budget.
+    pub fn finish(&mut self) -> Progress {
+        self.search.finish()
+    }
+
+    /// Starts or stops recording the search's W per iteration (see [`RouteSearch::record_trace`]).
+    pub fn record_trace(&mut self, on: bool) {
+        self.search.record_trace(on);
+    }
+
+    /// Whether the search's budget is spent (the design can become a world).
+    #[must_use]
+    pub fn is_done(&self) -> bool {
+        self.search.progress().done
+    }
+
+    /// The parameters.
+    #[must_use]
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    /// The settled flock (the state at k = 0 of the run).
+    #[must_use]
+    pub fn flock(&self) -> &Flock {
+        &self.flock
+    }
+
+    /// The route search: progress, budget, orders, trace and plan.
+    #[must_use]
+    pub fn search(&self) -> &RouteSearch {
+        &self.search
+    }
+
+    /// The world that follows the finished design's plan with `options`.
+    ///
+    /// # Errors
+    /// [`Error::Input`] if the search has not finished (its route would not be the one [`World::new`] plans).
+    pub fn into_world(self, options: ProposedOptions) -> Result<World> {
+        let plan = self.finished_plan()?;
+        World::with_plan(self.params, self.flock, plan, options)
+    }
+
+    /// As [`RouteDesign::into_world`], keeping the design (the page keeps it on screen).
+    ///
+    /// # Errors
+    /// As [`RouteDesign::into_world`].
+    pub fn to_world(&self, options: ProposedOptions) -> Result<World> {
+        let plan = self.finished_plan()?;
+        World::with_plan(self.params.clone(), self.flock.clone(), plan, options)
+    }
+
+    fn finished_plan(&self) -> Result<Plan> {
+        if self.is_done() {
+            Ok(self.search.plan())
+        } else {
+            Err(Error::Input(
+                "the route design has not finished: step or finish it first".into(),
+            ))
+        }
+    }
 }
 
 /// The simulation state.
@@ -70,7 +227,7 @@ impl World {
     /// The settled flock of (`params`, `seed`) with the dog at x_d[0], guided by FAT.
     ///
     /// # Errors
-    /// [`crate::Error::OutOfRange`] if `params` is invalid.
+    /// [`Error::OutOfRange`] if `params` is invalid.
     pub fn fat(params: Params, seed: u64) -> Result<Self> {
         Self::new(params, &Method::Fat, seed)
     }
@@ -79,27 +236,29 @@ impl World {
     ///
     /// The flock depends on (`params`, `seed`) only, never on the method, so FAT and every operator of the
     /// proposed method start from the identical flock. The proposed method plans its route on the settled
-    /// flock with [`route::plan`] and the same `seed` (the route search draws from its own stream).
+    /// flock with the same `seed` (the route search draws from its own stream): a [`RouteDesign`] run to the
+    /// end, then [`RouteDesign::into_world`].
     ///
     /// # Errors
-    /// [`crate::Error::OutOfRange`] if `params` is invalid; [`crate::Error::Solver`] if the route solver cannot
-    /// handle the instance (e.g. Held–Karp beyond its size limit).
+    /// As [`RouteDesign::new`] (FAT: invalid parameters only).
     pub fn new(params: Params, method: &Method, seed: u64) -> Result<Self> {
-        let flock = place(&params, seed)?;
         match method {
-            Method::Fat => Self::from_flock(params, flock, Guidance::Fat(Fat)),
+            Method::Fat => {
+                let flock = place(&params, seed)?;
+                Self::from_flock(params, flock, Guidance::Fat(Fat))
+            }
             Method::Proposed { solver, options } => {
-                let problem = RouteProblem::new(params.dog_start, &flock.positions, params.goal)?;
-                let plan = route::plan(&problem, solver, seed)?;
-                Self::with_plan(params, flock, plan, *options)
+                let mut design = RouteDesign::new(params, *solver, seed)?;
+                design.finish();
+                design.into_world(*options)
             }
         }
     }
 
-    /// A world guided by the proposed method along an already planned route (e.g. the one the page animated).
+    /// A world guided by the proposed method along an already planned route.
     ///
     /// # Errors
-    /// As [`World::from_flock`]; [`crate::Error::Input`] if the plan's order is not a permutation of the flock.
+    /// As [`World::from_flock`]; [`Error::Input`] if the plan's order is not a permutation of the flock.
     pub fn with_plan(
         params: Params,
         flock: Flock,
@@ -113,7 +272,7 @@ impl World {
             params.goal_radius,
         )?;
         if plan.order.len() != flock.len() {
-            return Err(crate::Error::Input(format!(
+            return Err(Error::Input(format!(
                 "the route visits {} sheep but the flock has {}",
                 plan.order.len(),
                 flock.len()
@@ -127,11 +286,10 @@ impl World {
     /// A world from an explicit flock and strategy, the dog at `params.dog_start`.
     ///
     /// # Errors
-    /// [`crate::Error::OutOfRange`] if the dynamics parameters are invalid; [`crate::Error::Input`] if the flock
-    /// is empty, its arrays disagree in length, or a coordinate is not finite.
+    /// [`Error::OutOfRange`] if the dynamics parameters are invalid; as [`Flock::validate`] for the flock.
     pub fn from_flock(params: Params, flock: Flock, guidance: Guidance) -> Result<Self> {
         params.validate_dynamics()?;
-        validate_flock(&flock)?;
+        flock.validate()?;
         let dog = params.dog_start;
         let dynamics = FlockDynamics::new(&params);
         let gains = DogGains::from_params(&params);
@@ -243,6 +401,7 @@ impl World {
     }
 
     /// The summary so far.
+    #[must_use]
     pub fn summary(&self) -> RunSummary {
         RunSummary {
             success: matches!(self.outcome, Outcome::Success { .. }),
@@ -252,119 +411,94 @@ impl World {
     }
 
     /// The parameters.
+    #[must_use]
     pub fn params(&self) -> &Params {
         &self.params
     }
 
     /// The flock (positions x[k] and velocities v[k − 1]).
+    #[must_use]
     pub fn flock(&self) -> &Flock {
         &self.flock
     }
 
     /// The sheep positions x_i[k].
+    #[must_use]
     pub fn sheep(&self) -> &[DVec2] {
         &self.flock.positions
     }
 
     /// The dog's position x_d[k].
+    #[must_use]
     pub fn dog(&self) -> DVec2 {
         self.dog
     }
 
     /// The dog's last velocity v_d[k − 1] (0 before the first step).
+    #[must_use]
     pub fn dog_velocity(&self) -> DVec2 {
         self.dog_velocity
     }
 
     /// The dog's positions x_d[0..=k].
+    #[must_use]
     pub fn dog_trail(&self) -> &[DVec2] {
         &self.dog_trail
     }
 
     /// J[0..=k]: the dog's cumulative distance after each step.
+    #[must_use]
     pub fn distance_trail(&self) -> &[f64] {
         &self.distance_trail
     }
 
     /// The current step k.
+    #[must_use]
     pub fn k(&self) -> u32 {
         self.k
     }
 
     /// J[k] (eq. 9).
+    #[must_use]
     pub fn distance(&self) -> f64 {
         self.distance
     }
 
     /// The number of sheep within g_r of x_g.
+    #[must_use]
     pub fn in_goal(&self) -> usize {
         self.in_goal
     }
 
     /// The outcome so far.
+    #[must_use]
     pub fn outcome(&self) -> Outcome {
         self.outcome
     }
 
     /// The strategy and its state.
+    #[must_use]
     pub fn guidance(&self) -> &Guidance {
         &self.guidance
     }
 
     /// The current phase.
+    #[must_use]
     pub fn phase(&self) -> Phase {
         self.guidance.phase()
     }
 
     /// The planned route (proposed method only).
+    #[must_use]
     pub fn plan(&self) -> Option<&Plan> {
         self.plan.as_ref()
     }
 
     /// The command used in the last step (`None` before the first).
+    #[must_use]
     pub fn last_command(&self) -> Option<DogCommand> {
         self.command
     }
-}
-
-/// Checks that a flock is non-empty, its arrays agree and every coordinate is finite.
-///
-/// # Errors
-/// [`crate::Error::Input`] naming the problem.
-pub fn validate_flock(flock: &Flock) -> Result<()> {
-    use crate::error::Error;
-    if flock.positions.is_empty() {
-        return Err(Error::Input(
-            "the flock is empty: at least one sheep is needed".into(),
-        ));
-    }
-    if flock.positions.len() > crate::params::N_MAX {
-        return Err(Error::out_of_range(
-            "n",
-            flock.positions.len(),
-            format!("at most {}", crate::params::N_MAX),
-        ));
-    }
-    if flock.velocities.len() != flock.positions.len() {
-        return Err(Error::Input(format!(
-            "{} positions but {} velocities",
-            flock.positions.len(),
-            flock.velocities.len()
-        )));
-    }
-    let bound = crate::params::COORDINATE_BOUND;
-    for (i, (p, v)) in flock.positions.iter().zip(&flock.velocities).enumerate() {
-        if !(p.is_finite()
-            && v.is_finite()
-            && p.abs().max_element() <= bound
-            && v.abs().max_element() <= bound)
-        {
-            return Err(Error::Input(format!(
-                "sheep {i}: coordinates must be finite and within ±{bound:e}"
-            )));
-        }
-    }
-    Ok(())
 }
 
 #[cfg(test)]
@@ -421,11 +555,42 @@ mod tests {
         let p = Params::default();
         assert!(World::from_flock(p.clone(), Flock::at_rest(vec![]), Guidance::Fat(Fat)).is_err());
         let nan = Flock::at_rest(vec![DVec2::new(f64::NAN, 0.0)]);
-        assert!(World::from_flock(p.clone(), nan, Guidance::Fat(Fat)).is_err());
-        let mismatched = Flock {
-            positions: vec![DVec2::ZERO],
-            velocities: vec![],
+        assert!(World::from_flock(p, nan, Guidance::Fat(Fat)).is_err());
+    }
+
+    #[test]
+    fn outcome_names() {
+        crate::choice::assert_serde_names::<OutcomeKind>();
+        for o in [
+            Outcome::Running,
+            Outcome::Success { k_end: 3 },
+            Outcome::Censored,
+        ] {
+            let json = serde_json::to_value(o).unwrap();
+            assert_eq!(json["status"], o.kind().name(), "{json}");
+        }
+        assert_eq!(Outcome::Success { k_end: 3 }.k_end(), Some(3));
+        assert_eq!(Outcome::Censored.k_end(), None);
+    }
+
+    #[test]
+    fn a_design_stepped_in_batches_is_world_new() {
+        let params = Params::with_flock(8, 0.001);
+        let solver = Solver::Rls {
+            operator: crate::route::Operator::Jump,
+            iterations: 300,
         };
-        assert!(World::from_flock(p, mismatched, Guidance::Fat(Fat)).is_err());
+        let options = ProposedOptions::default();
+        let mut design = RouteDesign::new(params.clone(), solver, 4).unwrap();
+        design.record_trace(true);
+        assert!(design.to_world(options).is_err(), "not finished yet");
+        while !design.step(37).done {}
+        assert_eq!(design.search().trace().len(), 301);
+        let mut paged = design.to_world(options).unwrap();
+        let mut direct = World::new(params, &Method::Proposed { solver, options }, 4).unwrap();
+        assert_eq!(paged.plan(), direct.plan());
+        assert_eq!(paged.run(), direct.run());
+        assert_eq!(paged.dog_trail(), direct.dog_trail());
+        assert_eq!(design.into_world(options).unwrap().plan(), direct.plan());
     }
 }
