@@ -4,11 +4,11 @@
 //! |---|---|---|---|
 //! | `n` | N | 10 … 50 (default 20) | number of sheep |
 //! | `density` | ρ | 6 … 14 × 10⁻⁴ (default 0.0012) | initial density; R_init = √(N / (π ρ)) (eq. 27) |
-//! | `goal` | x_g | [0, 0] | destination |
+//! | `goal` | x_g | \[0, 0\] | destination |
 //! | `goal_radius` | g_r | 20 | destination radius (eq. 8) |
 //! | `capture_radius` | r_d | 30 | radius of the capture test, eq. 19 (the dog has reached π₁) |
 //! | `max_steps` | T | 10 000 | censoring time |
-//! | `dog_start` | x_d[0] | [−30, 50] | the dog's initial position |
+//! | `dog_start` | x_d\[0\] | \[−30, 50\] | the dog's initial position |
 //! | `interaction_radius` | r_s | 20 | sheep interact within this closed disk (eq. 1) |
 //! | `k_separation` | K_s1 | 100 | gain of v_i,1 |
 //! | `k_alignment` | K_s2 | 0.5 | gain of v_i,2 |
@@ -81,10 +81,10 @@ impl_choice!(serde: Alignment);
 pub struct ModelOptions {
     /// Unit (paper) or raw alignment.
     pub alignment: Alignment,
-    /// Optional cap on the length of a sheep's step |v_i[k]| (the paper has none).
+    /// Optional cap on the length of a sheep's step |v_i\[k\]| (the paper has none).
     pub step_cap: Option<f64>,
     /// Whether the (stationary) dog repels the sheep during the settling steps. The paper's eq. 2 contains the
-    /// flight term, and the dog stands at x_d[0] from the start, so the literal reading is `true`.
+    /// flight term, and the dog stands at x_d\[0\] from the start, so the literal reading is `true`.
     pub settle_with_dog: bool,
 }
 
@@ -194,7 +194,7 @@ pub struct Params {
     /// T: the censoring time.
     #[serde(alias = "T")]
     pub max_steps: u32,
-    /// x_d[0]: the dog's initial position.
+    /// x_d\[0\]: the dog's initial position.
     #[serde(alias = "x_d0")]
     pub dog_start: DVec2,
     /// r_s: the sheep interaction radius.

@@ -6,7 +6,7 @@
 //! moves. Before each step the world checks the goal condition (eq. 8) on the state at k; the first k at which
 //! every sheep is within g_r of x_g is k_end (possibly 0, if the settled flock already sits in the goal). A run
 //! that has not succeeded after T steps is **censored**: a failure, not an error. J (eq. 9) is the dog's path
-//! length Σ_{k=1}^{k_end} ‖x_d[k] − x_d[k−1]‖.
+//! length Σ_{k=1}^{k_end} ‖x_d\[k\] − x_d\[k−1\]‖.
 //!
 //! A run of the proposed method is built in two stages, which the page shows one after the other: a
 //! [`RouteDesign`] (the settled flock of (parameters, seed) and a steppable [`RouteSearch`] on it), then, once
@@ -224,7 +224,7 @@ pub struct World {
 }
 
 impl World {
-    /// The settled flock of (`params`, `seed`) with the dog at x_d[0], guided by FAT.
+    /// The settled flock of (`params`, `seed`) with the dog at x_d\[0\], guided by FAT.
     ///
     /// # Errors
     /// [`Error::OutOfRange`] if `params` is invalid.
@@ -416,37 +416,37 @@ impl World {
         &self.params
     }
 
-    /// The flock (positions x[k] and velocities v[k − 1]).
+    /// The flock (positions x\[k\] and velocities v\[k − 1\]).
     #[must_use]
     pub fn flock(&self) -> &Flock {
         &self.flock
     }
 
-    /// The sheep positions x_i[k].
+    /// The sheep positions x_i\[k\].
     #[must_use]
     pub fn sheep(&self) -> &[DVec2] {
         &self.flock.positions
     }
 
-    /// The dog's position x_d[k].
+    /// The dog's position x_d\[k\].
     #[must_use]
     pub fn dog(&self) -> DVec2 {
         self.dog
     }
 
-    /// The dog's last velocity v_d[k − 1] (0 before the first step).
+    /// The dog's last velocity v_d\[k − 1\] (0 before the first step).
     #[must_use]
     pub fn dog_velocity(&self) -> DVec2 {
         self.dog_velocity
     }
 
-    /// The dog's positions x_d[0..=k].
+    /// The dog's positions x_d\[0..=k\].
     #[must_use]
     pub fn dog_trail(&self) -> &[DVec2] {
         &self.dog_trail
     }
 
-    /// J[0..=k]: the dog's cumulative distance after each step.
+    /// J\[0..=k\]: the dog's cumulative distance after each step.
     #[must_use]
     pub fn distance_trail(&self) -> &[f64] {
         &self.distance_trail
@@ -458,7 +458,7 @@ impl World {
         self.k
     }
 
-    /// J[k] (eq. 9).
+    /// J\[k\] (eq. 9).
     #[must_use]
     pub fn distance(&self) -> f64 {
         self.distance

@@ -152,7 +152,7 @@ export class StageRenderer {
 
     this.drawGrid();
     const p = s.params;
-    // Placement disk (eq. 20): where the flock was scattered before settling.
+    // Placement disk (eq. 27): where the flock was scattered before settling.
     if (s.rInit > 0) {
       ctx.setLineDash([2 * dpr, 5 * dpr]);
       ctx.strokeStyle = c.placement;
@@ -194,8 +194,8 @@ export class StageRenderer {
     const sheep = s.sheep, n2 = s.sheepLen;
     const r = Math.min(6, Math.max(n2 <= 400 ? 2.6 : 1.5, 1.5 * this.scale / dpr)) * dpr;
 
-    // Proposed-method overlays: the provisional destination x_πν with its g_r disk (eq. 25), or, while
-    // approaching, the r_d disk around π₁ (eq. 21).
+    // Proposed-method overlays: the provisional destination x_πν with its g_r disk (the gather test, eq. 21),
+    // or, while approaching, the r_d disk around π₁ (the capture test, eq. 19).
     if (s.stage === 'herd' && s.destination >= 0) {
       const dx = this.sx(sheep[2 * s.destination]), dy = this.sy(sheep[2 * s.destination + 1]);
       this.ring(dx, dy, p.goal_radius * this.scale, c.dest, [5 * dpr, 4 * dpr]);

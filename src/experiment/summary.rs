@@ -225,7 +225,7 @@ pub const TABLE2_PRINTED: [(f64, [f64; 5]); 5] = [
     (0.0014, [47.68, 67.43, 82.59, 95.47, 106.6]),
 ];
 
-/// One entry of Table 2: eq. 20 against the printed value.
+/// One entry of Table 2: eq. 27 against the printed value.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Table2Entry {
     /// ρ.
@@ -236,11 +236,11 @@ pub struct Table2Entry {
     pub r_init: f64,
     /// The value printed in the paper.
     pub printed: f64,
-    /// Whether eq. 20 to 4 significant figures equals the printed value.
+    /// Whether eq. 27 to 4 significant figures equals the printed value.
     pub matches: bool,
 }
 
-/// Table 2 recomputed from eq. 20, entry by entry against the paper's printed values.
+/// Table 2 recomputed from eq. 27, entry by entry against the paper's printed values.
 pub fn table2() -> Vec<Table2Entry> {
     let mut out = Vec::new();
     for (rho, row) in TABLE2_PRINTED {
@@ -280,7 +280,7 @@ pub fn table2_csv(t: &[Table2Entry]) -> String {
 /// Table 2 as a Markdown table in the paper's layout (rows ρ, columns N), mismatches marked.
 pub fn table2_markdown(t: &[Table2Entry]) -> String {
     let mut s = String::from(
-        "# Table 2: R_init = sqrt(N / (pi rho)) (eq. 20), to 4 significant figures\n\n\
+        "# Table 2: R_init = sqrt(N / (pi rho)) (eq. 27), to 4 significant figures\n\n\
          | ρ \\ N | 10 | 20 | 30 | 40 | 50 |\n|---|---|---|---|---|---|\n",
     );
     for (rho, _) in TABLE2_PRINTED {

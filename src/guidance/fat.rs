@@ -1,5 +1,5 @@
-//! Farthest Agent Targeting (section 2.3): target t[k], the sheep farthest from the goal (eq. 15), be repelled
-//! by n[k], the sheep nearest to the dog (eq. 16), push towards the goal (v_d3 of eq. 14). Ties go to the lowest
+//! Farthest Agent Targeting (section 2.3): target t\[k\], the sheep farthest from the goal (eq. 15), be repelled
+//! by n\[k\], the sheep nearest to the dog (eq. 16), push towards the goal (v_d3 of eq. 14). Ties go to the lowest
 //! index.
 
 use glam::DVec2;

@@ -6,9 +6,9 @@
 //! proposed method differ only in the command, never in the physics, and the page, the CLI and the experiments
 //! treat them alike through [`Guidance`].
 //!
-//! * [`fat`]: Farthest Agent Targeting, the selection rules t[k] (eq. 15) and n[k] (eq. 16).
+//! * [`fat`]: Farthest Agent Targeting, the selection rules t\[k\] (eq. 15) and n\[k\] (eq. 16).
 //! * [`proposed`]: the route-based gathering of section 3.2 (eqs. 19–26): the capture test (eq. 19), the
-//!   I-updates (eqs. 20, 22), the gather test (eq. 21), the end of Operation A (eq. 23), t̃[k] and ñ[k]
+//!   I-updates (eqs. 20, 22), the gather test (eq. 21), the end of Operation A (eq. 23), t̃\[k\] and ñ\[k\]
 //!   (eqs. 24–25) and the push point x_πν of v_d3 (eq. 26).
 //! * [`farthest_from`] and [`nearest_to`] here: the arg max / arg min behind eqs. 15–16 and 24–25, over any
 //!   index set. **Ties** go to the **lowest sheep index**.
@@ -28,9 +28,9 @@ pub use proposed::{NearestScope, Proposed, ProposedOptions, SwitchRule};
 /// The arguments of the control law for one step.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DogCommand {
-    /// The sheep the dog is attracted to (t[k] or t̃[k]).
+    /// The sheep the dog is attracted to (t\[k\] or t̃\[k\]).
     pub target: usize,
-    /// The sheep the dog is repelled from (n[k] or ñ[k]).
+    /// The sheep the dog is repelled from (n\[k\] or ñ\[k\]).
     pub nearest: usize,
     /// The point the flock is pushed towards (x_g, or x_πν in Operation A).
     pub push_point: DVec2,

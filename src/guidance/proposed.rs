@@ -1,11 +1,11 @@
 //! The proposed guidance (section 3.2, Algorithm 1): gather the sheep one by one along a planned route
 //! (Operation A), then drive the whole flock to the goal (Operation B).
 //!
-//! With the planned order π (from [`crate::route`]) and the set I of provisionally guided sheep (I[0] = ∅):
+//! With the planned order π (from [`crate::route`]) and the set I of provisionally guided sheep (I\[0\] = ∅):
 //! * **ν = 1 — approach.** The dog closes on π₁ with the FAT law *targeting π₁*: target π₁, push point x_g
 //!   (the text says "the sheepdog moves to the location of the sheep using FAT"; FAT's push point is the goal).
 //!   When ‖x_π₁ − x_d‖ ≤ r_d (the capture test, eq. 19), π₁ joins I (eq. 20) and ν = 2.
-//! * **ν ≥ 2 — gather.** The current position x_πν[k] is the provisional destination. The dog runs the FAT law
+//! * **ν ≥ 2 — gather.** The current position x_πν\[k\] is the provisional destination. The dog runs the FAT law
 //!   restricted to I: target t̃ = arg max_{i∈I} ‖x_πν − x_i‖ (eq. 24), nearest ñ = arg min_{i∈I} ‖x_d − x_i‖
 //!   (eq. 25), push point x_πν (v_d3 of eq. 26). When every sheep of I is within g_r of x_πν (the gather test,
 //!   eq. 21), π_ν joins I (eq. 22) and ν increases.
@@ -38,7 +38,7 @@ use crate::error::{Error, Result};
 /// When Operation B (drive to the goal) begins.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum SwitchRule {
-    /// When every sheep has joined I (the text, "U = I[k]", eq. 23). Default.
+    /// When every sheep has joined I (the text, "U = I\[k\]", eq. 23). Default.
     #[default]
     AllJoined,
     /// Algorithm 1's `ν < N` read literally: as soon as N − 1 sheep have joined.
@@ -213,7 +213,7 @@ impl Proposed {
         }
     }
 
-    /// π_ν joins I: I[k + 1] = I[k] ∪ {π_ν} (eq. 20 for ν = 1, eq. 22 after).
+    /// π_ν joins I: I\[k + 1\] = I\[k\] ∪ {π_ν} (eq. 20 for ν = 1, eq. 22 after).
     fn join(&mut self, k: u32) {
         let s = self.order[self.next];
         self.in_set[s] = true;

@@ -321,7 +321,7 @@ pub fn tour_to_order(tour: &[u32], order: &mut [usize]) {
     }
 }
 
-/// A random test instance: N sheep uniform on [−80, 80]², the dog at (−30, 50), the goal at the origin.
+/// A random test instance: N sheep uniform on \[−80, 80\]², the dog at (−30, 50), the goal at the origin.
 #[cfg(test)]
 pub(crate) fn random_instance(n: usize, seed: u64) -> RouteProblem {
     use crate::rng::{stream, Stream};

@@ -252,7 +252,7 @@ impl Opt {
         None
     }
 
-    /// Moves t[i..=j] to just after the node now at position `q` (q ∉ i−1..=j), reversed if asked.
+    /// Moves t\[i..=j\] to just after the node now at position `q` (q ∉ i−1..=j), reversed if asked.
     fn move_segment(&mut self, t: &mut [u32], i: usize, j: usize, q: usize, reversed: bool) {
         let len = j - i + 1;
         let (lo, hi, seg) = if q > j {
@@ -428,7 +428,7 @@ impl LocalSearch {
     }
 
     /// Starts (clearing any previous trace) or stops recording the best W after every round (see
-    /// [`SearchState::record_trace`]).
+    /// [`SearchState::trace`]; the trace is reserved up front).
     pub fn record_trace(&mut self, on: bool) {
         self.state.record_trace(on);
     }

@@ -192,7 +192,7 @@ impl Rls {
     }
 
     /// Starts (clearing any previous trace) or stops recording W after every iteration (see
-    /// [`SearchState::record_trace`]).
+    /// [`SearchState::trace`]; the trace is reserved up front).
     pub fn record_trace(&mut self, on: bool) {
         self.state.record_trace(on);
     }

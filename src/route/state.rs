@@ -131,16 +131,17 @@ impl SearchState {
         }
     }
 
-    /// The recorded W per iteration (see [`SearchState::record_trace`]).
+    /// The recorded W per iteration, once the solver's `record_trace(true)` switched recording on: it starts
+    /// with the best W at that moment, so `trace()[t]` is the best W after `t` further iterations, up to
+    /// [`MAX_TRACE_LEN`] values (the first ones). Empty when not recording.
     #[must_use]
     pub fn trace(&self) -> &[f64] {
         &self.trace
     }
 
-    /// Starts (clearing any previous trace) or stops recording the best W after every iteration. When switched
-    /// on, the trace starts with the current best W, so `trace()[t]` is W after `t` further iterations, up to
-    /// [`MAX_TRACE_LEN`] values (the first ones). The rest of the budget is reserved at once, so recording
-    /// allocates nothing while the search steps.
+    /// Starts (clearing any previous trace) or stops recording the best W after every iteration (see
+    /// [`SearchState::trace`]). The rest of the budget is reserved at once, so recording allocates nothing while
+    /// the search steps.
     pub(super) fn record_trace(&mut self, on: bool) {
         self.recording = on;
         self.trace.clear();

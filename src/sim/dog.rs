@@ -1,6 +1,6 @@
 //! The dog's control law, eqs. 10–14: physics only, as a function of (target, nearest, push point).
 //!
-//! x_d[k+1] = x_d[k] + v_d[k] (eq. 10) and v_d = K_d1 v_d1 + K_d2 v_d2 + K_d3 v_d3 (eq. 11) with
+//! x_d\[k+1\] = x_d\[k\] + v_d\[k\] (eq. 10) and v_d = K_d1 v_d1 + K_d2 v_d2 + K_d3 v_d3 (eq. 11) with
 //! * v_d1 = −(x_d − x_t) / ‖x_d − x_t‖ — attraction to the target sheep t (eq. 12);
 //! * v_d2 = (x_d − x_n) / ‖x_d − x_n‖³ — repulsion from the nearest sheep n (eq. 13);
 //! * v_d3 = (x_d − p) / ‖x_d − p‖ — repulsion from the point p the flock is pushed towards (eq. 14 with p = x_g;

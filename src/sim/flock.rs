@@ -1,9 +1,9 @@
 //! The flock and the sheep law, eqs. 1–7: separation, alignment, cohesion and flight from the dog.
 //!
-//! v_i[k] = K_s1 v_i,1 + K_s2 v_i,2 + K_s3 v_i,3 + K_s4 v_i,4 (eq. 3) and x_i[k+1] = x_i[k] + v_i[k] (eq. 2), with
-//! the neighbour set S_i[k] = { η ≠ i : ‖x_i − x_η‖ ≤ r_s } (eq. 1, a *closed* disk, i excluded).
+//! v_i\[k\] = K_s1 v_i,1 + K_s2 v_i,2 + K_s3 v_i,3 + K_s4 v_i,4 (eq. 3) and x_i\[k+1\] = x_i\[k\] + v_i\[k\] (eq. 2), with
+//! the neighbour set S_i\[k\] = { η ≠ i : ‖x_i − x_η‖ ≤ r_s } (eq. 1, a *closed* disk, i excluded).
 //!
-//! [`Flock`] is the state (x[k] and v[k − 1]); [`FlockDynamics`] advances it by the sheep law with reused
+//! [`Flock`] is the state (x\[k\] and v\[k − 1\]); [`FlockDynamics`] advances it by the sheep law with reused
 //! buffers; the functions below are the law's terms, one per equation.
 //!
 //! # Conventions for the cases the paper leaves open
@@ -13,14 +13,14 @@
 //!   contributes to alignment. (Pushing it apart along an arbitrary direction would need a random or
 //!   index-dependent choice; zero keeps the step a deterministic, finite function of the state.)
 //! * **A neighbour whose previous velocity is zero**, and **the very first step** (k = 0 of the settling, where
-//!   no v[k−1] exists and it is taken as 0): the unit vector v/‖v‖ is taken as 0, so that neighbour contributes
+//!   no v\[k−1\] exists and it is taken as 0): the unit vector v/‖v‖ is taken as 0, so that neighbour contributes
 //!   nothing to alignment but still counts in |S_i|.
 //! * **The dog on top of a sheep** (x_d = x_i): v_i,4 = 0.
 //! * **Ties** never arise in the sheep law; sums run over neighbours in increasing index order, so the grid and
 //!   the all-pairs search give bit-identical sums (see [`super::grid`]).
 //!
 //! Near-coincident pairs are *not* softened in the paper reading: two sheep 0.1 apart get a separation kick of
-//! K_s1 / 0.01 = 10⁴. The model option `step_cap` bounds ‖v_i[k]‖ (a documented variant, not the paper's).
+//! K_s1 / 0.01 = 10⁴. The model option `step_cap` bounds ‖v_i\[k\]‖ (a documented variant, not the paper's).
 
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
@@ -32,9 +32,9 @@ use crate::params::{Alignment, Params, MAX_COORDINATE, MAX_N};
 /// Sheep positions and their previous velocities.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Flock {
-    /// x_i[k].
+    /// x_i\[k\].
     pub positions: Vec<DVec2>,
-    /// v_i[k − 1] (zeros when there is no previous step).
+    /// v_i\[k − 1\] (zeros when there is no previous step).
     pub velocities: Vec<DVec2>,
 }
 
@@ -134,7 +134,7 @@ impl FlockDynamics {
         &self.law
     }
 
-    /// Computes v_i[k] for every sheep (eq. 3) from the state at k; `dog` is `None` when it does not act.
+    /// Computes v_i\[k\] for every sheep (eq. 3) from the state at k; `dog` is `None` when it does not act.
     pub fn velocities(&mut self, flock: &Flock, dog: Option<DVec2>) -> &[DVec2] {
         self.grid.boids_terms(
             &self.law,
@@ -183,7 +183,7 @@ pub struct SheepLaw {
     pub k_flight: f64,
     /// Unit (eq. 5) or raw alignment.
     pub alignment: Alignment,
-    /// Optional cap on ‖v_i[k]‖.
+    /// Optional cap on ‖v_i\[k\]‖.
     pub step_cap: Option<f64>,
 }
 
@@ -222,7 +222,7 @@ pub fn separation_summand(offset: DVec2) -> DVec2 {
     }
 }
 
-/// One neighbour's alignment summand of eq. 5: v_η[k−1] / ‖v_η[k−1]‖ (0 for a zero velocity), or the raw
+/// One neighbour's alignment summand of eq. 5: v_η\[k−1\] / ‖v_η\[k−1\]‖ (0 for a zero velocity), or the raw
 /// velocity under [`Alignment::Raw`].
 #[inline]
 #[must_use]

@@ -6,10 +6,10 @@
 //!    `sin`/`cos`, whose last bit differs between platform math libraries).
 //! 2. **Settling.** `settling_steps` (50) steps of the sheep law, eq. 2. The dog does **not move** while the flock
 //!    settles. Whether it *repels* is the model option `settle_with_dog`: the paper reading (`true`) keeps the
-//!    flight term of eq. 3 with the dog standing at x_d[0], because eq. 2 is the whole sheep law and the dog is
+//!    flight term of eq. 3 with the dog standing at x_d\[0\], because eq. 2 is the whole sheep law and the dog is
 //!    already placed there; `false` settles the flock as if the dog were absent.
 //! 3. The settled flock is the state at **k = 0**; the velocities of the last settling step are carried over as
-//!    v[−1], so the first guided step sees the flock's actual motion (with 0 settling steps, v[−1] = 0).
+//!    v\[−1\], so the first guided step sees the flock's actual motion (with 0 settling steps, v\[−1\] = 0).
 //!    The dog's travel J counts from k = 0 only.
 
 use glam::DVec2;
@@ -37,7 +37,7 @@ pub fn scatter(params: &Params, rng: &mut rng::Rng) -> Vec<DVec2> {
     out
 }
 
-/// Runs the settling steps of section 4.1 on a flock (the dog standing at x_d[0] repels it when
+/// Runs the settling steps of section 4.1 on a flock (the dog standing at x_d\[0\] repels it when
 /// `settle_with_dog`).
 pub fn settle(params: &Params, flock: &mut Flock) {
     let mut dynamics = FlockDynamics::new(params);
