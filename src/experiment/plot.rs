@@ -173,7 +173,7 @@ fn rho_label(rho: f64) -> String {
     }
 }
 
-/// Heatmaps in the layout: one panel per method, N on the vertical axis (ascending upwards), ρ on the
+/// Heatmaps, one panel per method: N on the vertical axis (ascending upwards), ρ on the
 /// horizontal axis, the value printed in each cell; one colour scale shared by the panels (linear 0–100 % for
 /// success, logarithmic between the smallest and largest cell for J). Cells without a value are grey.
 ///
