@@ -150,8 +150,7 @@ impl SingleCase {
             for m in marks {
                 search.step(m - done);
                 done = m;
-                let order = search.order().to_vec();
-                let cost = problem.cost(&order);
+                let Plan { order, cost, .. } = search.plan();
                 snapshots.push(RouteSnapshot {
                     iteration: m,
                     order,
