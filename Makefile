@@ -41,12 +41,14 @@ CARGO_LOCKED      ?= $(if $(CI),--locked,)
 export WASM_PACK_VERSION WASM_TARGET E2E_DIR
 
 .PHONY: help tools tools-rust tools-wasm-pack tools-wasm-bindgen tools-chromium tools-node \
-        wasm demo serve test fmt-check clippy test-native clippy-wasm test-web test-e2e bench clean
+        tools-slurm wasm demo serve test fmt-check clippy test-native clippy-wasm test-web test-e2e \
+        test-cluster bench clean
 
 help:
 	@echo 'make demo    build the WebAssembly page and serve it on http://127.0.0.1:$(PORT)/ (PORT=...)'
 	@echo 'make test    fmt, clippy, cargo test, browser tests, wasm build, page e2e'
-	@echo 'make tools   install what is missing (rust wasm target, wasm-pack, wasm-bindgen-cli, chromium, node deps)'
+	@echo 'make test-cluster  the sweep as a Slurm job array on a one-node cluster started here (root; installs slurm-wlm, munge)'
+	@echo 'make tools   install what is missing (rust wasm target, wasm-pack, wasm-bindgen-cli, chromium, node deps, slurm)'
 	@echo 'make wasm    wasm-pack build into $(WASM_OUT) + wasm-opt'
 	@echo 'make bench   cargo bench'
 	@echo 'make clean   remove build outputs'
@@ -64,6 +66,8 @@ tools-chromium:
 	@.ci/tools chromium
 tools-node:
 	@.ci/tools node
+tools-slurm:
+	@.ci/tools slurm
 
 # ---------------------------------------------------------------- wasm + demo
 # wasm-opt is off in Cargo.toml ([package.metadata.wasm-pack.profile.release]) and
@@ -127,6 +131,17 @@ test-e2e: wasm tools-node tools-chromium
 	  CHROMIUM_PATH=$(CHROMIUM) ARTIFACTS_DIR=$(ARTIFACTS) \
 	    npm --prefix $(E2E_DIR) test; \
 	else echo 'test-e2e: no $(E2E_DIR)/package.json yet: SKIPPED'; fi
+
+# The sweep on a real Slurm (tests/cluster/run.sh): a one-node cluster started here (munged, slurmctld and
+# slurmd on localhost, free ports, everything in a temporary folder that is removed again) runs
+# examples/slurm/sweep.sbatch as a 4-task job array of 1 CPU each; one task is requeued after its CSV is cut
+# back to a partial line; the merged shards must hold exactly the rows of the single-machine `sheepdog sweep`.
+# Needs root (sudo is used if you are not); Debian's slurm-wlm and munge are installed when missing (~30 s
+# with apt-get update). Takes ~15 s. Own build of the CLI, so under `make -k test` a failing unit test does
+# not skip it.
+test-cluster: tools-slurm
+	$(CARGO) build $(CARGO_LOCKED) $(CARGO_TEST_FLAGS) --bin sheepdog
+	SHEEPDOG=$(TARGET_DIR)/$(CLI_PROFILE_DIR)/sheepdog tests/cluster/run.sh
 
 # ---------------------------------------------------------------- misc
 bench: tools-rust

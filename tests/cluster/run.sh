@@ -1,0 +1,208 @@
+#!/usr/bin/env bash
+# The sweep on a real Slurm: `make test-cluster` runs this as root, with SHEEPDOG set to the CLI built from the
+# current sources.
+#
+#   SHEEPDOG=target/debug/sheepdog tests/cluster/run.sh
+#
+# 1. starts a one-node Slurm cluster in a temporary folder (tests/cluster/slurm-local.sh: munged, slurmctld,
+#    slurmd on localhost, free ports, nothing outside the folder);
+# 2. submits examples/slurm/sweep.sbatch as a job array of SHARDS tasks of 1 CPU each, for a small sweep
+#    (SWEEP_ARGS), and waits for every task to complete;
+# 3. checks each task's log: it ran its own shard, on 1 thread (the CPUs Slurm granted, not the machine's cores);
+# 4. requeues one task after cutting its CSV back to a partial line (what a task killed mid-write leaves) and
+#    checks the requeued task repaired the line and ran only the missing runs;
+# 5. merges the shards (merge_shards below) and checks the rows are exactly those of the single-machine
+#    `sheepdog sweep` with the same SWEEP_ARGS (same_runs below);
+# 6. shuts the cluster down (also on failure or Ctrl-C) and removes the folder.
+#
+# Environment: SHEEPDOG (required), SHARDS (4), SWEEP_ARGS (a small sweep), JOB_TIMEOUT (300 s),
+# KEEP_CLUSTER_DIR=1 (keep the folder, e.g. to read the logs). On failure it prints the daemons' logs and the
+# tasks' output.
+set -euo pipefail
+
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+# shellcheck source=tests/cluster/slurm-local.sh
+source "$here/slurm-local.sh"
+
+SHARDS=${SHARDS:-4}
+SWEEP_ARGS=${SWEEP_ARGS:---model paper --n 10,20 --rho 0.001,0.0012 --methods fat,reverse,jump --trials 8 --max-steps 2000 --seed 3}
+JOB_TIMEOUT=${JOB_TIMEOUT:-300}
+SBATCH_SCRIPT=$root/examples/slurm/sweep.sbatch
+REQUEUED_TASK=2
+
+say() { printf 'test-cluster: %s\n' "$*" >&2; }
+failure=
+fail() {
+  failure=$*
+  printf 'test-cluster: FAILED: %s\n' "$*" >&2
+  exit 1
+}
+
+[[ -n ${SHEEPDOG:-} ]] || fail "set SHEEPDOG to the sheepdog binary (make test-cluster does)"
+SHEEPDOG=$(realpath "$SHEEPDOG")
+[[ -x $SHEEPDOG ]] || fail "SHEEPDOG=$SHEEPDOG is not an executable"
+if [[ $(id -u) -ne 0 ]]; then
+  command -v sudo >/dev/null 2>&1 || fail "needs root (slurmd runs the jobs) and there is no sudo"
+  say "not root: running under sudo"
+  exec sudo --preserve-env=SHEEPDOG,SHARDS,SWEEP_ARGS,JOB_TIMEOUT,KEEP_CLUSTER_DIR,TMPDIR "$0" "$@"
+fi
+read -r -a sweep_args <<<"$SWEEP_ARGS"
+
+dir=$(mktemp -d "${TMPDIR:-/tmp}/sheepdog-cluster.XXXXXX")
+job=$dir/job
+shards=$job/shards
+status=1
+cleanup() {
+  local rc=$?
+  trap - EXIT INT TERM
+  ((status == 0)) || cluster_logs
+  if ((status != 0)) && [[ -d $job ]]; then
+    for f in "$job"/task-*.out; do
+      [[ -f $f ]] && { printf '\n----- %s\n' "${f#"$dir"/}" >&2; cat "$f" >&2; }
+    done
+  fi
+  cluster_stop || rc=1
+  if [[ ${KEEP_CLUSTER_DIR:-} == 1 ]]; then say "kept $dir"; else rm -rf "$dir"; fi
+  # The verdict again, below the logs.
+  [[ -z $failure ]] || printf '\ntest-cluster: FAILED: %s\n' "$failure" >&2
+  exit "$rc"
+}
+trap cleanup EXIT
+trap 'say "interrupted"; exit 130' INT
+trap 'say "terminated"; exit 143' TERM
+
+# ------------------------------------------------------------------------- the merge step (one place)
+# Merges the shard CSVs "$@" into $1… as one runs CSV: the header once, then every shard's rows.
+merge_shards() {
+  local out=$1
+  shift
+  { head -n 1 "$1" && for f in "$@"; do tail -n +2 "$f"; done; } >"$out"
+}
+
+# Succeeds if the merged CSV $1 holds exactly the rows of the single-machine CSV $2 (each as often), and $2 is
+# in the canonical order (record::sort_canonical: configuration, N, ρ, trial, then method in
+# grid::METHOD_ORDER), so that a merge that sorts canonically reproduces the single-machine file byte for byte.
+same_runs() {
+  local merged=$1 single=$2
+  cmp -s <(head -n 1 "$merged") <(head -n 1 "$single") || { say "headers differ"; return 1; }
+  if ! diff <(tail -n +2 "$merged" | LC_ALL=C sort) <(tail -n +2 "$single" | LC_ALL=C sort) >"$dir/rows.diff"; then
+    say "rows differ (< merged shards, > single machine):"
+    head -n 20 "$dir/rows.diff" >&2
+    return 1
+  fi
+  if ! tail -n +2 "$single" | canonical_sort | cmp -s - <(tail -n +2 "$single"); then
+    say "the single-machine CSV is not in canonical order"
+    return 1
+  fi
+}
+
+# Sorts runs-CSV rows (stdin, no header) canonically. Columns: 1-6 configuration, 7 n, 8 rho, 9 method, 10 trial.
+canonical_sort() {
+  awk -F, -v OFS=, 'BEGIN { split("fat reverse exchange jump two-opt exact", m, " "); for (i in m) rank[m[i]] = i }
+    { r = ($9 in rank) ? rank[$9] : 99; print r, $0 }' |
+    LC_ALL=C sort -t, -s -k2,2 -k3,3 -k4,4 -k5,5n -k6,6n -k7,7n -k8,8n -k9,9g -k11,11n -k1,1n -k10,10 |
+    cut -d, -f2-
+}
+
+# The whole merge-and-check, in one line: when `sheepdog merge` lands this becomes
+#   "$SHEEPDOG" merge "${shard_files[@]}" --out "$merged" && cmp "$merged" "$single"
+merge_and_check() { merge_shards "$merged" "${shard_files[@]}" && same_runs "$merged" "$single"; }
+
+# ------------------------------------------------------------------------- job helpers
+# Waits until no task of job $1 is pending or running.
+wait_job() {
+  local id=$1 deadline=$((SECONDS + JOB_TIMEOUT))
+  while [[ -n $(squeue -h -j "$id" -o %i 2>/dev/null) ]]; do
+    ((SECONDS < deadline)) || {
+      squeue -j "$id" >&2 || true
+      fail "job $id not finished after $JOB_TIMEOUT s"
+    }
+    cluster_check_alive || fail "a daemon died while job $id ran"
+    sleep 0.2
+  done
+}
+
+# "task state exit-code" per task of job $1, e.g. "2 COMPLETED 0:0".
+task_states() {
+  scontrol -o show job "$1" | awk '{
+    t = s = e = "?"
+    for (i = 1; i <= NF; i++) {
+      if ($i ~ /^ArrayTaskId=/) t = substr($i, 13)
+      else if ($i ~ /^JobState=/) s = substr($i, 10)
+      else if ($i ~ /^ExitCode=/) e = substr($i, 10)
+    }
+    print t, s, e }' | sort -n
+}
+
+# Fails unless every task 1..SHARDS of job $1 completed with exit code 0.
+check_completed() {
+  local states want
+  states=$(task_states "$1")
+  want=$(for ((i = 1; i <= SHARDS; i++)); do echo "$i COMPLETED 0:0"; done)
+  [[ $states == "$want" ]] || fail "job $1 did not complete every task; task, state, exit code:"$'\n'"$states"
+}
+
+# The last "sweep: model …" line of a task's log.
+sweep_line() { grep '^sweep: model ' "$job/task-$1.out" | tail -n 1; }
+
+# ------------------------------------------------------------------------- the test
+start=$SECONDS
+cluster_start "$dir" || fail "the cluster did not start"
+say "cluster up in $((SECONDS - start)) s"
+
+mkdir -p "$job"
+submitted=$SECONDS
+# The sweep settings travel in the environment (sbatch passes it on: --export=ALL is its default); the script's
+# own #SBATCH lines are overridden by the options given here, as a user would.
+jobid=$(cd "$job" && SHEEPDOG=$SHEEPDOG OUT=$shards SWEEP_ARGS=$SWEEP_ARGS \
+  sbatch --parsable --array=1-"$SHARDS" --cpus-per-task=1 --time=00:10:00 \
+  --output="$job/task-%a.out" "$SBATCH_SCRIPT") || fail "sbatch failed"
+jobid=${jobid%%;*}
+say "submitted job array $jobid: $SHARDS tasks of 1 CPU"
+wait_job "$jobid"
+check_completed "$jobid"
+say "all $SHARDS tasks completed in $((SECONDS - submitted)) s"
+
+shard_files=()
+for ((i = 1; i <= SHARDS; i++)); do
+  f=$shards/shard-$i-of-$SHARDS.csv
+  [[ -f $f ]] || fail "task $i wrote no $f"
+  shard_files+=("$f")
+  line=$(sweep_line "$i")
+  [[ $line == *"shard $i/$SHARDS:"*" to run on 1 threads" ]] ||
+    fail "task $i did not run shard $i/$SHARDS on 1 thread (its --cpus-per-task): '$line'"
+done
+say "each task ran its own shard on 1 thread"
+
+# Requeue: cut the shard back to a partial line, as a task killed mid-write leaves it, and requeue that task.
+victim=${shard_files[REQUEUED_TASK - 1]}
+rows=$(($(wc -l <"$victim") - 1))
+((rows >= 2)) || fail "shard $REQUEUED_TASK has only $rows rows: pick a bigger sweep"
+cp "$victim" "$dir/victim.orig"
+keep=$(head -n "$rows" "$victim" | wc -c) # the header and all rows but the last
+head -c "$((keep - 10))" "$dir/victim.orig" >"$victim"    # …and the row before loses its last 10 bytes
+scontrol requeue "${jobid}_$REQUEUED_TASK" || fail "scontrol requeue failed"
+# A requeued job waits for a begin time ~20 s ahead (a margin for the old credential to expire); our one node
+# has nothing else to do, so start it now.
+scontrol update JobId="${jobid}_$REQUEUED_TASK" StartTime=now || fail "scontrol update StartTime failed"
+wait_job "$jobid"
+check_completed "$jobid"
+line=$(sweep_line "$REQUEUED_TASK")
+grep -q "^sweep: removed a partial last line" "$job/task-$REQUEUED_TASK.out" ||
+  fail "the requeued task did not repair the partial line"
+[[ $line == *", $((rows - 2)) already in "*", 2 to run on 1 threads" ]] ||
+  fail "the requeued task should have found $((rows - 2)) rows and run the 2 missing ones: '$line'"
+grep -q '(restart 1)' "$job/task-$REQUEUED_TASK.out" || fail "task $REQUEUED_TASK's log shows no restart"
+say "the requeued task repaired its CSV and ran only the 2 missing runs"
+
+single=$dir/single.csv
+merged=$dir/merged.csv
+"$SHEEPDOG" sweep "${sweep_args[@]}" --quiet --out "$single" 2>"$dir/single.err" ||
+  { cat "$dir/single.err" >&2; fail "the single-machine sweep failed"; }
+total=$(($(wc -l <"$single") - 1))
+merge_and_check || fail "the merged shards differ from the single-machine sweep"
+say "merged $SHARDS shards: the same $total runs as the single-machine sweep ($(sed -n 's/.* to run on \([0-9]*\) threads$/\1/p' "$dir/single.err") threads)"
+
+status=0
+say "passed in $((SECONDS - start)) s"
