@@ -2,7 +2,8 @@
 #
 #   make demo   install what is missing, build the wasm page, serve it on http://127.0.0.1:$(PORT)
 #   make test   install what is missing, then fmt, clippy (native + wasm), cargo test,
-#               browser tests (tests/web.rs), wasm build, page e2e (tests/e2e)
+#               browser tests (tests/web.rs), wasm build, page e2e (tests/e2e), the sweep on a
+#               one-node Slurm cluster (tests/cluster)
 #
 # Both are idempotent: tools already installed at the right version are skipped in
 # seconds (see .ci/tools). Other targets: tools, wasm, bench, clean, help.
@@ -46,7 +47,7 @@ export WASM_PACK_VERSION WASM_TARGET E2E_DIR
 
 help:
 	@echo 'make demo    build the WebAssembly page and serve it on http://127.0.0.1:$(PORT)/ (PORT=...)'
-	@echo 'make test    fmt, clippy, cargo test, browser tests, wasm build, page e2e'
+	@echo 'make test    fmt, clippy, cargo test, browser tests, wasm build, page e2e, Slurm job array'
 	@echo 'make test-cluster  the sweep as a Slurm job array on a one-node cluster started here (root; installs slurm-wlm, munge)'
 	@echo 'make tools   install what is missing (rust wasm target, wasm-pack, wasm-bindgen-cli, chromium, node deps, slurm)'
 	@echo 'make wasm    wasm-pack build into $(WASM_OUT) + wasm-opt'
@@ -54,7 +55,7 @@ help:
 	@echo 'make clean   remove build outputs'
 
 # ---------------------------------------------------------------- tools
-tools: tools-rust tools-wasm-pack tools-wasm-bindgen tools-chromium tools-node
+tools: tools-rust tools-wasm-pack tools-wasm-bindgen tools-chromium tools-node tools-slurm
 
 tools-rust:
 	@.ci/tools rust
@@ -92,7 +93,7 @@ serve:
 # ---------------------------------------------------------------- test
 # Steps run in this order; `make -k test` (as .ci/run does) runs every step even
 # after one fails, skips only what depends on the failure, and still exits non-zero.
-test: tools fmt-check clippy test-native clippy-wasm test-web wasm test-e2e
+test: tools fmt-check clippy test-native clippy-wasm test-web wasm test-e2e test-cluster
 	@echo 'make test: all steps passed'
 
 fmt-check: tools-rust

@@ -65,12 +65,12 @@ cleanup() {
   cluster_stop || rc=1
   if [[ ${KEEP_CLUSTER_DIR:-} == 1 ]]; then say "kept $dir"; else rm -rf "$dir"; fi
   # The verdict again, below the logs.
-  [[ -z $failure ]] || printf '\ntest-cluster: FAILED: %s\n' "$failure" >&2
+  ((rc == 0)) || printf '\ntest-cluster: FAILED: %s\n' "${failure:-see the first error above}" >&2
   exit "$rc"
 }
 trap cleanup EXIT
-trap 'say "interrupted"; exit 130' INT
-trap 'say "terminated"; exit 143' TERM
+trap 'failure="interrupted (SIGINT)"; exit 130' INT
+trap 'failure="terminated (SIGTERM)"; exit 143' TERM
 
 # ------------------------------------------------------------------------- the merge step (one place)
 # Merges the shard CSVs "$@" into $1… as one runs CSV: the header once, then every shard's rows.
@@ -118,7 +118,7 @@ wait_job() {
       squeue -j "$id" >&2 || true
       fail "job $id not finished after $JOB_TIMEOUT s"
     }
-    cluster_check_alive || fail "a daemon died while job $id ran"
+    cluster_check_alive
     sleep 0.2
   done
 }
@@ -148,7 +148,7 @@ sweep_line() { grep '^sweep: model ' "$job/task-$1.out" | tail -n 1; }
 
 # ------------------------------------------------------------------------- the test
 start=$SECONDS
-cluster_start "$dir" || fail "the cluster did not start"
+cluster_start "$dir"
 say "cluster up in $((SECONDS - start)) s"
 
 mkdir -p "$job"

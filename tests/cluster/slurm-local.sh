@@ -8,6 +8,9 @@
 #                         then KILL after 10 s) and checks none is left
 #   cluster_logs          prints the tail of each daemon's log (for a failure report)
 #
+# An error in cluster_start ends the calling script (exit 1), whose EXIT trap should call cluster_stop, which
+# stops whatever had started by then; cluster_stop itself returns 1 if a process it started is left.
+#
 # Needs root (slurmd runs the jobs as their submitting user; here SlurmUser=root) and Debian's slurm-wlm and
 # munge (`.ci/tools slurm`). Nothing outside DIR is written; Debian's own munge and slurm services and their
 # /etc files are neither used nor touched, and the cluster's ports are picked free, so a second cluster (another
@@ -22,7 +25,10 @@ CLUSTER_DIR=
 CLUSTER_PIDS=() # "name:pid", in start order
 
 cluster_say() { printf 'cluster: %s\n' "$*" >&2; }
-cluster_die() { printf 'cluster: ERROR: %s\n' "$*" >&2; return 1; }
+cluster_die() {
+  printf 'cluster: ERROR: %s\n' "$*" >&2
+  exit 1
+}
 
 # A TCP port nothing on this machine uses (from 20000–59999), other than $1.
 cluster_free_port() {
@@ -59,7 +65,7 @@ cluster_wait_for() {
   local deadline=$((SECONDS + timeout))
   until "$@" >/dev/null 2>&1; do
     ((SECONDS < deadline)) || cluster_die "$what: not ready after $timeout s"
-    cluster_check_alive || return 1
+    cluster_check_alive
     sleep 0.2
   done
 }
@@ -94,10 +100,11 @@ cluster_start() {
   cluster_spawn munged munged --foreground --socket="$sock" --key-file="$CLUSTER_DIR/munge/munge.key" \
     --pid-file="$CLUSTER_DIR/munge/munged.pid" --log-file="$CLUSTER_DIR/log/munged.log" \
     --seed-file="$CLUSTER_DIR/munge/munged.seed"
-  cluster_wait_for 20 "munged" bash -c "munge -S '$sock' -n | unmunge -S '$sock'" || return 1
+  cluster_wait_for 20 "munged" bash -c "munge -S '$sock' -n | unmunge -S '$sock'"
 
   local ctld_port slurmd_port node
-  ctld_port=$(cluster_free_port) && slurmd_port=$(cluster_free_port "$ctld_port") || return 1
+  ctld_port=$(cluster_free_port) || exit 1
+  slurmd_port=$(cluster_free_port "$ctld_port") || exit 1
   # "NodeName=vm CPUs=2 Boards=1 SocketsPerBoard=1 CoresPerSocket=2 ThreadsPerCore=1 RealMemory=24105"
   node=$(slurmd -C | head -n 1) || cluster_die "slurmd -C failed"
   [[ $node == NodeName=* ]] || cluster_die "unexpected slurmd -C output: $node"
@@ -140,15 +147,15 @@ PartitionName=test Nodes=localhost Default=YES MaxTime=INFINITE State=UP
 EOF
 
   cluster_spawn slurmctld slurmctld -D -i
-  cluster_wait_for 30 "slurmctld" scontrol ping || return 1
+  cluster_wait_for 30 "slurmctld" scontrol ping
   cluster_spawn slurmd slurmd -D -N localhost
-  cluster_wait_for 60 "slurmd (node localhost idle)" cluster_node_idle || return 1
+  cluster_wait_for 60 "slurmd (node localhost idle)" cluster_node_idle
   cluster_say "up in $CLUSTER_DIR (slurmctld :$ctld_port, slurmd :$slurmd_port; $node)"
 }
 
 cluster_stop() {
   [[ -n $CLUSTER_DIR ]] || return 0
-  local entry pid name left=() deadline
+  local entry pid name left=() deadline i
   # Jobs first: slurmd leaves running job steps (slurmstepd and the job's processes) alone when it stops.
   if [[ -S $CLUSTER_DIR/munge/munge.socket ]] && scontrol ping >/dev/null 2>&1; then
     scancel --full --quiet --user=root 2>/dev/null || true
@@ -176,7 +183,10 @@ cluster_stop() {
   done
   CLUSTER_PIDS=()
   unset SLURM_CONF
-  ((${#left[@]} == 0)) || cluster_die "still running: ${left[*]}"
+  ((${#left[@]} == 0)) || {
+    cluster_say "ERROR: still running: ${left[*]}"
+    return 1
+  }
 }
 
 cluster_logs() {
