@@ -10,7 +10,9 @@
 #    (SWEEP_ARGS), and waits for every task to complete;
 # 3. checks each task's log: it ran its own shard, on 1 thread (the CPUs Slurm granted, not the machine's cores);
 # 4. requeues one task after cutting its CSV back to a partial line (what a task killed mid-write leaves) and
-#    checks the requeued task repaired the line and ran only the missing runs;
+#    checks the requeued task repaired the line, ran only the missing runs and wrote the same file again;
+#    deletes another shard and re-runs that task alone, as a user would after a failure (with SHARDS set; the
+#    script must refuse without it);
 # 5. merges the shards (merge_shards below) and checks the rows are exactly those of the single-machine
 #    `sheepdog sweep` with the same SWEEP_ARGS (same_runs below);
 # 6. shuts the cluster down (also on failure or Ctrl-C) and removes the folder.
@@ -135,12 +137,23 @@ task_states() {
     print t, s, e }' | sort -n
 }
 
-# Fails unless every task 1..SHARDS of job $1 completed with exit code 0.
-check_completed() {
-  local states want
+# Fails unless the tasks of job $1 ended as $2 ("task state exit-code" lines; default: 1..SHARDS completed).
+check_tasks() {
+  local states want=${2:-$(for ((i = 1; i <= SHARDS; i++)); do echo "$i COMPLETED 0:0"; done)}
   states=$(task_states "$1")
-  want=$(for ((i = 1; i <= SHARDS; i++)); do echo "$i COMPLETED 0:0"; done)
-  [[ $states == "$want" ]] || fail "job $1 did not complete every task; task, state, exit code:"$'\n'"$states"
+  [[ $states == "$want" ]] ||
+    fail "job $1: tasks (task, state, exit code) ended as"$'\n'"$states"$'\n'"not as"$'\n'"$want"
+}
+
+# Submits the job array script with sbatch options "$@" (1 CPU a task) and prints the job id. The sweep's
+# settings travel in the environment (sbatch passes it on: --export=ALL is its default); options given here
+# override the script's own #SBATCH lines, as a user's would.
+submit() {
+  local id
+  id=$(cd "$job" && SHEEPDOG=$SHEEPDOG OUT=$shards SWEEP_ARGS=$SWEEP_ARGS \
+    sbatch --parsable --cpus-per-task=1 --time=00:10:00 --output="$job/task-%a.out" "$@" "$SBATCH_SCRIPT") ||
+    fail "sbatch $* failed"
+  printf '%s\n' "${id%%;*}"
 }
 
 # The last "sweep: model …" line of a task's log.
@@ -153,15 +166,10 @@ say "cluster up in $((SECONDS - start)) s"
 
 mkdir -p "$job"
 submitted=$SECONDS
-# The sweep settings travel in the environment (sbatch passes it on: --export=ALL is its default); the script's
-# own #SBATCH lines are overridden by the options given here, as a user would.
-jobid=$(cd "$job" && SHEEPDOG=$SHEEPDOG OUT=$shards SWEEP_ARGS=$SWEEP_ARGS \
-  sbatch --parsable --array=1-"$SHARDS" --cpus-per-task=1 --time=00:10:00 \
-  --output="$job/task-%a.out" "$SBATCH_SCRIPT") || fail "sbatch failed"
-jobid=${jobid%%;*}
+jobid=$(submit --array=1-"$SHARDS")
 say "submitted job array $jobid: $SHARDS tasks of 1 CPU"
 wait_job "$jobid"
-check_completed "$jobid"
+check_tasks "$jobid"
 say "all $SHARDS tasks completed in $((SECONDS - submitted)) s"
 
 shard_files=()
@@ -187,14 +195,32 @@ scontrol requeue "${jobid}_$REQUEUED_TASK" || fail "scontrol requeue failed"
 # has nothing else to do, so start it now.
 scontrol update JobId="${jobid}_$REQUEUED_TASK" StartTime=now || fail "scontrol update StartTime failed"
 wait_job "$jobid"
-check_completed "$jobid"
+check_tasks "$jobid"
 line=$(sweep_line "$REQUEUED_TASK")
 grep -q "^sweep: removed a partial last line" "$job/task-$REQUEUED_TASK.out" ||
   fail "the requeued task did not repair the partial line"
 [[ $line == *", $((rows - 2)) already in "*", 2 to run on 1 threads" ]] ||
   fail "the requeued task should have found $((rows - 2)) rows and run the 2 missing ones: '$line'"
 grep -q '(restart 1)' "$job/task-$REQUEUED_TASK.out" || fail "task $REQUEUED_TASK's log shows no restart"
-say "the requeued task repaired its CSV and ran only the 2 missing runs"
+cmp -s "$victim" "$dir/victim.orig" || fail "the requeued task's CSV differs from the one it first wrote"
+say "the requeued task repaired its CSV and ran only the 2 missing runs: the same file again"
+
+# Re-running one lost shard as a job of its own needs SHARDS (the array is smaller than the sweep); without it
+# the script refuses to run a shard of the wrong sweep.
+lost=$((SHARDS > 2 ? 3 : SHARDS))
+lost_csv=${shard_files[lost - 1]}
+mv "$lost_csv" "$dir/lost.orig"
+id=$(submit --array="$lost")
+wait_job "$id"
+check_tasks "$id" "$lost FAILED 2:0"
+grep -q "sweep.sbatch: ERROR: task $lost is not a shard of 1..1" "$job/task-$lost.out" ||
+  fail "task $lost without SHARDS did not fail with the script's own error"
+[[ ! -e $lost_csv ]] || fail "task $lost without SHARDS wrote $lost_csv"
+id=$(SHARDS=$SHARDS submit --array="$lost")
+wait_job "$id"
+check_tasks "$id" "$lost COMPLETED 0:0"
+cmp -s "$lost_csv" "$dir/lost.orig" || fail "shard $lost, re-run on its own, differs from the first run"
+say "shard $lost re-run alone: refused without SHARDS, the same file with SHARDS=$SHARDS"
 
 single=$dir/single.csv
 merged=$dir/merged.csv
