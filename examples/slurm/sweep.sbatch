@@ -54,7 +54,8 @@ SWEEP_ARGS=${SWEEP_ARGS:---model paper --n 10,20,30,40,50 --rho 0.0006,0.0008,0.
 # libraries match (the same OS image), as a login node usually does.
 SHEEPDOG=${SHEEPDOG:-sheepdog}
 
-# Where the shards go (one CSV per task). Relative paths are relative to the folder you submitted from.
+# Where the shards go (one CSV per task), relative to the job's working folder: the folder you submitted from,
+# or sbatch --chdir.
 OUT=${OUT:-shards}
 
 # How many shards the sweep has: the array's size unless set (see "Re-running only some tasks" above).
@@ -70,11 +71,11 @@ die() { printf 'sweep.sbatch: ERROR: %s\n' "$*" >&2; exit 2; }
 command -v "$SHEEPDOG" >/dev/null 2>&1 ||
   die "no sheepdog binary '$SHEEPDOG' on $(hostname): set SHEEPDOG=/path/to/sheepdog (see above)"
 
-# Threads: the CPUs Slurm granted this task. Unset means sbatch was given no --cpus-per-task, and then a task
-# gets one CPU. (Never the node's core count: that would oversubscribe a shared node.)
-THREADS=${SLURM_CPUS_PER_TASK:-1}
+# Threads: the CPUs Slurm granted this task, --cpus-per-task; without that option, the CPUs the job holds on
+# this node (one core on most clusters, the whole node where nodes are allocated whole). Never the node's core
+# count as such: on a shared node that would run 64 threads on 4 granted CPUs.
+THREADS=${SLURM_CPUS_PER_TASK:-${SLURM_CPUS_ON_NODE:-1}}
 
-cd "${SLURM_SUBMIT_DIR:-.}"
 mkdir -p "$OUT"
 shard_csv=$OUT/shard-$SLURM_ARRAY_TASK_ID-of-$SHARDS.csv
 read -r -a sweep_args <<<"$SWEEP_ARGS"
