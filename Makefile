@@ -138,7 +138,7 @@ test-e2e: wasm tools-node tools-chromium
 # examples/slurm/sweep.sbatch as a 4-task job array of 1 CPU each; one task is requeued after its CSV is cut
 # back to a partial line; the merged shards must hold exactly the rows of the single-machine `sheepdog sweep`.
 # Needs root (sudo is used if you are not); Debian's slurm-wlm and munge are installed when missing (~30 s
-# with apt-get update). Takes ~15 s. Own build of the CLI, so under `make -k test` a failing unit test does
+# with apt-get update). Takes ~11 s. Own build of the CLI, so under `make -k test` a failing unit test does
 # not skip it.
 test-cluster: tools-slurm
 	$(CARGO) build $(CARGO_LOCKED) $(CARGO_TEST_FLAGS) --bin sheepdog

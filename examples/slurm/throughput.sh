@@ -8,7 +8,7 @@
 # Each reading runs the paper's whole grid (25 cells × FAT, Reverse, Exchange, Jump; T = 10 000; 10 000 RLS
 # iterations) with TRIALS trials a cell (default 10: 1 000 runs) on one thread, so the mix of cheap and censored
 # runs is the paper's. Environment: TRIALS (10), MODELS ("paper raw capped raw-capped"), RUNS (10⁶, the sweep to
-# size), CORES_PER_NODE (64), NODES ("10 100").
+# size), CORES_PER_NODE (64), NODES ("1 10 100").
 set -euo pipefail
 
 SHEEPDOG=${1:-}
@@ -21,7 +21,7 @@ TRIALS=${TRIALS:-10}
 MODELS=${MODELS:-paper raw capped raw-capped}
 RUNS=${RUNS:-1000000}
 CORES_PER_NODE=${CORES_PER_NODE:-64}
-NODES=${NODES:-10 100}
+NODES=${NODES:-1 10 100}
 
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -29,7 +29,7 @@ trap 'rm -rf "$tmp"' EXIT
 echo "# $("$SHEEPDOG" --version 2>/dev/null || echo sheepdog) on $(hostname), $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "# paper grid, $TRIALS trials a cell, --threads 1; sizing $RUNS runs on $CORES_PER_NODE-core nodes"
 printf '| reading | runs | wall s | CPU s | runs per core-second | core-hours for %s runs |' "$RUNS"
-for n in $NODES; do printf ' wall on %s nodes |' "$n"; done
+for n in $NODES; do printf ' wall, %s × %s cores |' "$n" "$CORES_PER_NODE"; done
 printf '\n|---|---|---|---|---|---|'
 for _ in $NODES; do printf -- '---|'; done
 printf '\n'
