@@ -1,8 +1,8 @@
 //! Named options: one set of names per closed choice, shared by JSON, the CLI, the URL, the page and errors.
 //!
 //! Every option with a fixed set of values (the model preset, the alignment reading, the switch rule, the
-//! nearest-sheep scope, the RLS operator, the route solver, the method kind, the phase and the outcome kind)
-//! implements [`Choice`]: a field name ([`Choice::FIELD`]), every value in a documented order
+//! nearest-sheep scope, the RLS operator, the route solver and its family, the method kind, the phase and the
+//! outcome kind) implements [`Choice`]: a field name ([`Choice::FIELD`]), every value in a documented order
 //! ([`Choice::ALL`]) and one name per value ([`Choice::name`]). Everything else is derived from those three,
 //! so a name is written exactly once:
 //! * [`parse`] (and each type's `FromStr`) accepts exactly the names, and refuses anything else with an

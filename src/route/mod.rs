@@ -131,7 +131,7 @@ fn default_restarts() -> u32 {
 ///
 /// By name ([`Choice`], [`FromStr`](std::str::FromStr), [`Display`](std::fmt::Display)): `exchange`, `jump`,
 /// `reverse` (RLS with [`DEFAULT_ITERATIONS`]), `exact`, `two-opt` (with [`DEFAULT_RESTARTS`]); a name stands
-/// for that solver with its default budget, and [`Solver::parse_with_iterations`] sets the RLS budget. In JSON:
+/// for that solver with its default budget, and [`Solver::with_iterations`] sets the RLS budget. In JSON:
 /// `{"solver": "rls", "operator": "reverse", "iterations": 10000}`, `{"solver": "exact"}`,
 /// `{"solver": "two-opt", "restarts": 2000}` (omitted fields take their defaults).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -196,6 +196,33 @@ impl Choice for Solver {
 
 impl_choice!(Solver);
 
+/// A solver family, without its settings: the `solver` tag of [`Solver`]'s JSON form.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum SolverKind {
+    /// [`Solver::Rls`], the paper's Randomized Local Search.
+    #[default]
+    Rls,
+    /// [`Solver::Exact`], Held–Karp.
+    Exact,
+    /// [`Solver::TwoOpt`], 2-opt + Or-opt with kicked restarts.
+    TwoOpt,
+}
+
+impl Choice for SolverKind {
+    const FIELD: &'static str = "solver";
+    const ALL: &'static [Self] = &[SolverKind::Rls, SolverKind::Exact, SolverKind::TwoOpt];
+
+    fn name(self) -> &'static str {
+        match self {
+            SolverKind::Rls => "rls",
+            SolverKind::Exact => "exact",
+            SolverKind::TwoOpt => "two-opt",
+        }
+    }
+}
+
+impl_choice!(SolverKind);
+
 impl Solver {
     /// RLS with `operator` and the paper's 10 000 iterations.
     #[must_use]
@@ -206,32 +233,49 @@ impl Solver {
         }
     }
 
+    /// The solver's family.
+    #[must_use]
+    pub const fn kind(&self) -> SolverKind {
+        match self {
+            Solver::Rls { .. } => SolverKind::Rls,
+            Solver::Exact => SolverKind::Exact,
+            Solver::TwoOpt { .. } => SolverKind::TwoOpt,
+        }
+    }
+
+    /// This solver with an RLS budget of `iterations` (`exact` and `two-opt` are returned unchanged).
+    #[must_use]
+    pub const fn with_iterations(self, iterations: u32) -> Self {
+        match self {
+            Solver::Rls { operator, .. } => Solver::Rls {
+                operator,
+                iterations,
+            },
+            other => other,
+        }
+    }
+
     /// The solver named `name` (see [`Choice::ALL`]), with `iterations` RLS iterations if it is an RLS
     /// operator (ignored for `exact` and `two-opt`).
     ///
     /// # Errors
     /// [`Error::OutOfRange`] naming `solver` for an unknown name, or `iterations` beyond [`MAX_ITERATIONS`].
     pub fn parse_with_iterations(name: &str, iterations: u64) -> Result<Self> {
-        let solver = match name.parse::<Solver>()? {
-            Solver::Rls { operator, .. } => {
-                let iterations = u32::try_from(iterations)
-                    .ok()
-                    .filter(|&i| i <= MAX_ITERATIONS)
-                    .ok_or_else(|| {
-                        Error::out_of_range(
-                            "iterations",
-                            iterations,
-                            format!("an integer in 0..={MAX_ITERATIONS}"),
-                        )
-                    })?;
-                Solver::Rls {
-                    operator,
+        let solver = name.parse::<Solver>()?;
+        if solver.kind() != SolverKind::Rls {
+            return Ok(solver);
+        }
+        let iterations = u32::try_from(iterations)
+            .ok()
+            .filter(|&i| i <= MAX_ITERATIONS)
+            .ok_or_else(|| {
+                Error::out_of_range(
+                    "iterations",
                     iterations,
-                }
-            }
-            other => other,
-        };
-        Ok(solver)
+                    format!("an integer in 0..={MAX_ITERATIONS}"),
+                )
+            })?;
+        Ok(solver.with_iterations(iterations))
     }
 
     /// The whole budget in iterations, the unit of [`Progress::iteration`]: RLS's iterations, two-opt's
@@ -499,6 +543,33 @@ mod tests {
                 RouteSearch::new(instance(3), s, 0).unwrap().budget()
             );
         }
+    }
+
+    #[test]
+    fn kinds_are_the_json_tags() {
+        crate::choice::assert_round_trip::<SolverKind>();
+        for &s in Solver::ALL {
+            let json = serde_json::to_value(s.with_iterations(7)).unwrap();
+            assert_eq!(json["solver"], s.kind().name(), "{s}");
+        }
+        let jump = Solver::paper(Operator::Jump).with_iterations(7);
+        assert_eq!(
+            jump,
+            Solver::Rls {
+                operator: Operator::Jump,
+                iterations: 7
+            }
+        );
+        assert_eq!(Solver::Exact.with_iterations(7), Solver::Exact);
+        assert_eq!(
+            Solver::parse_with_iterations("two-opt", u64::MAX).unwrap(),
+            Solver::TwoOpt {
+                restarts: DEFAULT_RESTARTS
+            }
+        );
+        assert_eq!(Solver::parse_with_iterations("jump", 7).unwrap(), jump);
+        let e = Solver::parse_with_iterations("jump", u64::from(MAX_ITERATIONS) + 1).unwrap_err();
+        assert_eq!(e.field(), Some("iterations"));
     }
 
     #[test]
