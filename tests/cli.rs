@@ -1,48 +1,13 @@
 //! The `sheepdog` command line: output schemas, the `step` cross-check contract, and clean errors.
 #![cfg(not(target_arch = "wasm32"))]
 
-use std::io::Write;
-use std::process::{Command, Output, Stdio};
-
+use glam::DVec2;
 use serde_json::Value;
+use sheepdog::route::{held_karp, RouteProblem};
 
-fn sheepdog(args: &[&str], stdin: Option<&str>) -> Output {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_sheepdog"))
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let mut pipe = child.stdin.take().unwrap();
-    pipe.write_all(stdin.unwrap_or("").as_bytes()).unwrap();
-    drop(pipe);
-    child.wait_with_output().unwrap()
-}
-
-fn json_of(out: &Output) -> Value {
-    assert!(
-        out.status.success(),
-        "stderr: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).unwrap()
-}
-
-fn assert_clean_error(out: &Output, needle: &str) {
-    assert_eq!(
-        out.status.code(),
-        Some(2),
-        "stdout: {}",
-        String::from_utf8_lossy(&out.stdout)
-    );
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(
-        err.contains(needle),
-        "stderr {err:?} should mention {needle:?}"
-    );
-    assert!(!err.contains("panicked"), "no panic trace: {err}");
-}
+#[path = "common/cli.rs"]
+mod cli;
+use cli::{assert_clean_error, json_of, sheepdog, sheepdog_head};
 
 #[test]
 fn simulate_json_has_the_documented_fields() {
@@ -50,7 +15,7 @@ fn simulate_json_has_the_documented_fields() {
         &[
             "simulate", "--method", "fat", "--n", "10", "--rho", "0.001", "--seed", "6", "--json",
         ],
-        None,
+        "",
     ));
     assert_eq!(v["success"], true);
     assert_eq!(v["steps"], 115);
@@ -66,7 +31,7 @@ fn simulate_json_has_the_documented_fields() {
             "1",
             "--json",
         ],
-        None,
+        "",
     ));
     assert_eq!(v["method"], "proposed");
     assert_eq!(v["operator"], "reverse");
@@ -92,7 +57,7 @@ fn simulate_writes_a_trace() {
             "--trace",
             csv.to_str().unwrap(),
         ],
-        None,
+        "",
     );
     assert!(out.status.success());
     let text = std::fs::read_to_string(&csv).unwrap();
@@ -113,7 +78,7 @@ fn simulate_writes_a_trace() {
             "--trace",
             json.to_str().unwrap(),
         ],
-        None,
+        "",
     );
     assert!(out.status.success());
     let v: Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
@@ -125,7 +90,7 @@ fn simulate_writes_a_trace() {
 fn placement_prints_the_settled_flock() {
     let v = json_of(&sheepdog(
         &["placement", "--n", "15", "--rho", "0.001", "--seed", "3"],
-        None,
+        "",
     ));
     assert_eq!(v["sheep"].as_array().unwrap().len(), 15);
     assert_eq!(v["dog"], serde_json::json!([-30.0, 50.0]));
@@ -141,7 +106,7 @@ fn step_is_one_synchronous_fat_step() {
     // One sheep 10 below the dog, no neighbours: it flees 500/10² = 5; the dog runs FAT on the state at k.
     let v = json_of(&sheepdog(
         &["step"],
-        Some(r#"{"sheep": [[-30, 40]], "dog": [-30, 50]}"#),
+        r#"{"sheep": [[-30, 40]], "dog": [-30, 50]}"#,
     ));
     assert_eq!(v["sheep"], serde_json::json!([[-30.0, 35.0]]));
     assert_eq!(v["velocity"], serde_json::json!([[0.0, -5.0]]));
@@ -152,7 +117,7 @@ fn step_is_one_synchronous_fat_step() {
     // Overrides and previous velocities are honoured; numbers round-trip at full precision.
     let input = r#"{"sheep": [[0, 0], [3, 4]], "prev_velocity": [[1, 0], [0, 1]], "dog": [100, 100],
                    "params": {"k_flight": 0, "K_d1": 1, "model": {"alignment": "raw"}}}"#;
-    let v = json_of(&sheepdog(&["step"], Some(input)));
+    let v = json_of(&sheepdog(&["step"], input));
     let vel = v["velocity"][0].as_array().unwrap();
     // sheep 0: -100*(3,4)/125 + 0.5*(0,1) + 2*(0.6,0.8) = (-2.4+1.2, -3.2+0.5+1.6)
     assert!((vel[0].as_f64().unwrap() - (-1.2)).abs() < 1e-12);
@@ -174,7 +139,7 @@ fn compare_rows_share_one_flock() {
             "reverse,exact",
             "--json",
         ],
-        None,
+        "",
     ));
     let rows = v.as_array().unwrap();
     assert_eq!(rows.len(), 3);
@@ -196,20 +161,75 @@ fn compare_rows_share_one_flock() {
     );
 }
 
+/// A temporary directory for one test, removed when dropped.
+struct TempDir(std::path::PathBuf);
+
+impl TempDir {
+    fn new(name: &str) -> Self {
+        let dir = std::env::temp_dir().join(format!("sheepdog-cli-{name}-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        TempDir(dir)
+    }
+
+    /// `name` inside the directory, written with `text`.
+    fn file(&self, name: &str, text: &[u8]) -> String {
+        let path = self.0.join(name);
+        std::fs::write(&path, text).unwrap();
+        self.path(name)
+    }
+
+    /// `name` inside the directory, as an argument.
+    fn path(&self, name: &str) -> String {
+        self.0.join(name).to_str().unwrap().to_string()
+    }
+}
+
+impl Drop for TempDir {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
 #[test]
-fn bad_input_is_one_line_and_exit_2() {
-    assert_clean_error(&sheepdog(&["simulate", "--n", "0"], None), "n");
-    assert_clean_error(&sheepdog(&["simulate", "--rho", "-1"], None), "density");
-    assert_clean_error(&sheepdog(&["simulate", "--rho", "abc"], None), "rho");
-    assert_clean_error(
-        &sheepdog(
-            &["simulate", "--method", "proposed", "--operator", "nope"],
-            None,
+fn bad_flags_are_one_line_and_exit_2() {
+    let dir = TempDir::new("bad-flags");
+    let out = dir.path("runs.csv");
+    let bad_json = dir.file("bad.json", b"{\"n\": ");
+    let unknown_field = dir.file("unknown.json", br#"{"K_s9": 1}"#);
+    let missing = dir.path("missing.json");
+    for (args, needle) in [
+        (&["simulate", "--n", "0"][..], "invalid n = 0"),
+        (&["simulate", "--n", "-1"], "'--n <N>'"),
+        (&["simulate", "--n", "2.5"], "'--n <N>'"),
+        (&["simulate", "--rho", "-1"], "invalid density = -1"),
+        (&["simulate", "--rho", "abc"], "'--rho <RHO>'"),
+        (&["simulate", "--rho", "nan"], "invalid density = NaN"),
+        (&["simulate", "--rho", "inf"], "invalid density = inf"),
+        (
+            &["simulate", "--seed", "18446744073709551616"],
+            "'--seed <SEED>'",
         ),
-        "solver",
-    );
-    assert_clean_error(
-        &sheepdog(
+        (&["simulate", "--seed", "-1"], "'--seed <SEED>'"),
+        (&["simulate", "--max-steps", "0"], "invalid max_steps = 0"),
+        (&["simulate", "--step-cap", "0"], "invalid step_cap = 0"),
+        (&["simulate", "--step-cap", "nan"], "invalid step_cap = NaN"),
+        (&["simulate", "--step-cap", "-3"], "invalid step_cap = -3"),
+        (
+            &["simulate", "--step-cap", "wide"],
+            "'--step-cap <LEN|none>'",
+        ),
+        (
+            &["simulate", "--settle-with-dog", "maybe"],
+            "'--settle-with-dog <BOOL>'",
+        ),
+        (&["simulate", "--params", &missing], "cannot read"),
+        (&["simulate", "--params", &bad_json], "invalid JSON"),
+        (&["simulate", "--params", &unknown_field], "K_s9"),
+        (
+            &["simulate", "--iterations", "100000001"],
+            "'--iterations <ITERATIONS>'",
+        ),
+        (
             &[
                 "simulate",
                 "--method",
@@ -219,41 +239,436 @@ fn bad_input_is_one_line_and_exit_2() {
                 "--n",
                 "40",
             ],
-            None,
+            "Held–Karp",
         ),
-        "Held–Karp",
-    );
-    assert_clean_error(
-        &sheepdog(&["simulate", "--step-cap", "-3"], None),
-        "step_cap",
-    );
-    assert_clean_error(&sheepdog(&["step"], Some("not json")), "invalid JSON");
-    assert_clean_error(
-        &sheepdog(&["step"], Some(r#"{"sheep": [], "dog": [0, 0]}"#)),
-        "empty",
-    );
-    assert_clean_error(
-        &sheepdog(
-            &["step"],
-            Some(r#"{"sheep": [[0, 0]], "dog": [0, 0], "params": {"K_s9": 1}}"#),
+        (&["placement", "--n", "20001"], "invalid n = 20001"),
+        (
+            &["route", "--iterations", "100000001"],
+            "'--iterations <ITERATIONS>'",
         ),
-        "K_s9",
-    );
-    assert_clean_error(
-        &sheepdog(
-            &["step"],
-            Some(r#"{"sheep": [[0, 0]], "prev_velocity": [], "dog": [0, 0]}"#),
+        (
+            &["route", "--restarts", "10000001"],
+            "'--restarts <RESTARTS>'",
         ),
-        "velocities",
+        (
+            &["route", "--from-placement", "--n", "5000"],
+            "invalid n = 5000",
+        ),
+        (
+            &["compare", "--iterations", "5000000000"],
+            "'--iterations <ITERATIONS>'",
+        ),
+        (
+            &["sweep", "--out", &out, "--shard", "0/3"],
+            "invalid shard \"0/3\"",
+        ),
+        (
+            &["sweep", "--out", &out, "--shard", "4/3"],
+            "invalid shard \"4/3\"",
+        ),
+        (&["sweep", "--out", &out, "--trials", "0"], "trials"),
+        (&["sweep", "--out", &out, "--n", "0"], "invalid n = 0"),
+        (
+            &["sweep", "--out", &out, "--rho", "nan"],
+            "invalid density = NaN",
+        ),
+        (
+            &["sweep", "--out", &out, "--iterations", "100000001"],
+            "'--iterations <ITERATIONS>'",
+        ),
+        (
+            &["sweep", "--out", &dir.path("no/such/dir/runs.csv")],
+            "cannot",
+        ),
+        (
+            &["figures", "--out", &dir.path("figures"), "--rho", "nan"],
+            "invalid density = NaN",
+        ),
+        (
+            &["figures", "--out", &dir.path("figures"), "--rho", "-1"],
+            "invalid density = -1",
+        ),
+        (&["frobnicate"], "frobnicate"),
+    ] {
+        assert_clean_error(&sheepdog(args, ""), needle);
+    }
+    assert!(!std::path::Path::new(&out).exists(), "no sweep ran");
+}
+
+#[test]
+fn bad_choices_get_the_core_message() {
+    use sheepdog::choice::parse;
+    use sheepdog::guidance::{MethodKind, NearestScope, SwitchRule};
+    use sheepdog::params::{Alignment, ModelPreset};
+    use sheepdog::route::{Operator, Solver, SolverKind};
+
+    fn message<T: sheepdog::Choice + std::fmt::Debug>() -> String {
+        parse::<T>("nope").unwrap_err().to_string()
+    }
+    let dir = TempDir::new("bad-choices");
+    let runs = dir.path("runs.csv");
+    let report = dir.path("report");
+    for (args, needle) in [
+        (
+            &["simulate", "--model", "nope"][..],
+            message::<ModelPreset>(),
+        ),
+        (&["simulate", "--alignment", "nope"], message::<Alignment>()),
+        (&["simulate", "--method", "nope"], message::<MethodKind>()),
+        (&["simulate", "--operator", "nope"], message::<Solver>()),
+        (&["simulate", "--switch", "nope"], message::<SwitchRule>()),
+        (
+            &["simulate", "--nearest", "nope"],
+            message::<NearestScope>(),
+        ),
+        (&["placement", "--model", "nope"], message::<ModelPreset>()),
+        (&["route", "--operator", "nope"], message::<Operator>()),
+        (&["route", "--solver", "nope"], message::<SolverKind>()),
+        (
+            &["compare", "--operators", "reverse,nope"],
+            message::<Solver>(),
+        ),
+        (
+            &["sweep", "--out", &runs, "--model", "nope"],
+            message::<ModelPreset>(),
+        ),
+        (
+            &["sweep", "--out", &runs, "--switch", "nope"],
+            message::<SwitchRule>(),
+        ),
+        (
+            &["figures", "--out", &report, "--nearest", "nope"],
+            message::<NearestScope>(),
+        ),
+        (
+            &["report", "--out", &report, &runs, "--model", "nope"],
+            message::<ModelPreset>(),
+        ),
+        (
+            &["report", "--out", &report, &runs, "--switch", "nope"],
+            message::<SwitchRule>(),
+        ),
+        (
+            &["report", "--out", &report, &runs, "--nearest", "nope"],
+            message::<NearestScope>(),
+        ),
+    ] {
+        assert_clean_error(&sheepdog(args, ""), &needle);
+    }
+}
+
+#[test]
+fn help_lists_every_choice_with_its_meaning() {
+    use sheepdog::guidance::{MethodKind, NearestScope, SwitchRule};
+    use sheepdog::params::{Alignment, ModelPreset};
+    use sheepdog::route::{Operator, Solver, SolverKind};
+    use sheepdog::Choice;
+
+    fn names<T: Choice>() -> Vec<&'static str> {
+        T::names().collect()
+    }
+    let model = [names::<ModelPreset>(), names::<Alignment>()].concat();
+    let proposed = [names::<SwitchRule>(), names::<NearestScope>()].concat();
+    for (command, choices) in [
+        (
+            "simulate",
+            [
+                &model[..],
+                &proposed,
+                &names::<MethodKind>(),
+                &names::<Solver>(),
+            ]
+            .concat(),
+        ),
+        ("placement", model.clone()),
+        (
+            "route",
+            [&model[..], &names::<SolverKind>(), &names::<Operator>()].concat(),
+        ),
+        (
+            "compare",
+            [&model[..], &proposed, &names::<Solver>()].concat(),
+        ),
+        ("sweep", [&names::<ModelPreset>()[..], &proposed].concat()),
+        ("report", [&names::<ModelPreset>()[..], &proposed].concat()),
+        ("figures", [&names::<ModelPreset>()[..], &proposed].concat()),
+    ] {
+        let out = sheepdog(&[command, "--help"], "");
+        assert!(out.status.success());
+        let help = String::from_utf8(out.stdout).unwrap();
+        for name in choices {
+            // clap's long help lists each possible value with its one-line help: "- name: help".
+            assert!(
+                help.lines()
+                    .any(|l| l.trim_start().starts_with(&format!("- {name}: "))),
+                "{command} --help explains {name}:\n{help}"
+            );
+        }
+    }
+}
+
+#[test]
+fn route_plans_and_rejects_bad_input() {
+    const DOG: DVec2 = DVec2::new(-30.0, 50.0);
+    let route = |args: &[&str], stdin: &str| sheepdog(&[&["route"], args].concat(), stdin);
+    let doc = r#"{"start": [-30, 50], "goal": [0, 0], "sheep": [[10, 10], [20, -5], [-15, 30], [40, 40], [0, 5]]}"#;
+    let v = json_of(&route(&["--solver", "exact"], doc));
+    let order: Vec<usize> = serde_json::from_value(v["order"].clone()).unwrap();
+    let sheep = [
+        [10.0, 10.0],
+        [20.0, -5.0],
+        [-15.0, 30.0],
+        [40.0, 40.0],
+        [0.0, 5.0],
+    ]
+    .map(|[x, y]| DVec2::new(x, y));
+    let p = RouteProblem::new(DOG, &sheep, DVec2::ZERO).unwrap();
+    assert_eq!(v["cost"].as_f64().unwrap(), p.cost(&order));
+    assert_eq!(v["cost"].as_f64().unwrap(), held_karp(&p).unwrap().1);
+
+    for args in [
+        ["--solver", "rls"],
+        ["--operator", "jump"],
+        ["--solver", "two-opt"],
+    ] {
+        let v = json_of(&route(&args, doc));
+        assert!(v["cost"].as_f64().unwrap() <= v["initial_cost"].as_f64().unwrap());
+    }
+
+    // A generated, settled flock, with the per-iteration trace.
+    let dir = TempDir::new("route-trace");
+    let trace = dir.path("trace.csv");
+    let v = json_of(&route(
+        &[
+            "--from-placement",
+            "--n",
+            "12",
+            "--seed",
+            "3",
+            "--iterations",
+            "500",
+            "--trace",
+            &trace,
+        ],
+        "",
+    ));
+    let sheep: Vec<DVec2> = serde_json::from_value(v["sheep"].clone()).unwrap();
+    assert_eq!(sheep.len(), 12);
+    let p = RouteProblem::new(DOG, &sheep, DVec2::ZERO).unwrap();
+    let order: Vec<usize> = serde_json::from_value(v["order"].clone()).unwrap();
+    assert_eq!(v["cost"].as_f64().unwrap(), p.cost(&order));
+    let csv = std::fs::read_to_string(&trace).unwrap();
+    let rows: Vec<&str> = csv.lines().collect();
+    assert_eq!(rows.len(), 502);
+    assert_eq!(rows[0], "iteration,cost");
+    assert_eq!(
+        rows[1].split(',').nth(1).unwrap().parse::<f64>().unwrap(),
+        v["initial_cost"].as_f64().unwrap()
     );
+    // The trace is the running W of the O(1) deltas; "cost" is a full recomputation: equal to rounding.
+    let last: f64 = rows[501].strip_prefix("500,").unwrap().parse().unwrap();
+    assert!((last - v["cost"].as_f64().unwrap()).abs() <= 1e-9 * last);
+
+    let too_many = format!(
+        r#"{{"start": [0, 0], "goal": [0, 0], "sheep": {:?}}}"#,
+        [[1.0, 2.0]; 21]
+    );
+    for (args, input, needle) in [
+        (
+            &[][..],
+            r#"{"start": [0, 0], "goal": [0, 0], "sheep": []}"#,
+            "invalid n = 0",
+        ),
+        (
+            &[][..],
+            r#"{"start": [0, 0], "sheep": [[1, 1]]}"#,
+            "missing field `goal`",
+        ),
+        (
+            &[][..],
+            r#"{"start": [0, 0], "goal": [0], "sheep": [[1, 1]]}"#,
+            "invalid JSON",
+        ),
+        (
+            &[][..],
+            r#"{"start": [0, 0], "goal": [0, 0], "sheep": [[1e999, 1]]}"#,
+            "invalid JSON",
+        ),
+        (&[][..], "not json", "invalid JSON"),
+        (&["--operator", "swap"][..], doc, "invalid operator = swap"),
+        (&["--solver", "exact"][..], &too_many, "Held–Karp"),
+    ] {
+        assert_clean_error(&route(args, input), needle);
+    }
+}
+
+#[test]
+fn step_rejects_malformed_states() {
+    for (input, needle) in [
+        ("not json", "invalid JSON"),
+        ("", "invalid JSON"),
+        (r#"{"sheep": [], "dog": [0, 0]}"#, "empty"),
+        (r#"{"sheep": [[0, 0]]}"#, "missing field `dog`"),
+        (r#"{"sheep": [[0]], "dog": [0, 0]}"#, "invalid JSON"),
+        (r#"{"sheep": [[0, 0]], "dog": [0, 0, 0]}"#, "invalid JSON"),
+        (r#"{"sheep": [[0, "1"]], "dog": [0, 0]}"#, "invalid JSON"),
+        (r#"{"sheep": [[1e999, 0]], "dog": [0, 0]}"#, "invalid JSON"),
+        (r#"{"sheep": [[1e300, 0]], "dog": [0, 0]}"#, "invalid"),
+        (
+            r#"{"sheep": [[0, 0]], "dog": [0, 0], "wind": 3}"#,
+            "unknown field `wind`",
+        ),
+        (
+            r#"{"sheep": [[0, 0]], "dog": [0, 0], "params": {"K_s9": 1}}"#,
+            "K_s9",
+        ),
+        (
+            r#"{"sheep": [[0, 0]], "dog": [0, 0], "params": {"r_s": -1}}"#,
+            "invalid",
+        ),
+        (
+            r#"{"sheep": [[0, 0]], "prev_velocity": [], "dog": [0, 0]}"#,
+            "velocities",
+        ),
+    ] {
+        assert_clean_error(&sheepdog(&["step"], input), needle);
+    }
     assert_clean_error(
-        &sheepdog(&["step", "/nonexistent/state.json"], None),
+        &sheepdog(&["step", "/nonexistent/state.json"], ""),
         "cannot read",
     );
-    assert_clean_error(&sheepdog(&["frobnicate"], None), "frobnicate");
-    let out = sheepdog(&["simulate", "--n", "0"], None);
-    assert_eq!(
-        String::from_utf8_lossy(&out.stderr).trim().lines().count(),
-        1
+}
+
+#[test]
+fn report_rejects_what_is_not_a_runs_csv() {
+    let dir = TempDir::new("report");
+    let out = dir.path("report");
+    let text = dir.file("notes.txt", b"a,b\n1,2\n");
+    let binary = dir.file("binary.csv", &[0xff, 0xfe, 0x00, 0x01, b'\n', 0x80]);
+    let empty = dir.file("empty.csv", b"");
+    let header = "model,switch,nearest,max_steps,iterations,base_seed,n,rho,method,trial,seed,success,k_end,distance,route_cost,initial_route_cost\n";
+    let short_row = dir.file(
+        "short.csv",
+        format!("{header}paper,all-joined\n").as_bytes(),
     );
+    for (input, needle) in [
+        (dir.path("missing.csv"), "cannot read"),
+        (text, "not a runs CSV"),
+        (binary, "binary.csv"),
+        (short_row, "short.csv:2"),
+        (empty, "no rows"),
+    ] {
+        assert_clean_error(&sheepdog(&["report", "--out", &out, &input], ""), needle);
+    }
+}
+
+/// The first lines a normal run of each subcommand prints to stderr (sweep's summary of what it will run).
+fn is_usual_note(line: &str) -> bool {
+    line.starts_with("sweep: model ")
+}
+
+#[test]
+fn a_reader_closing_stdout_early_ends_the_run_quietly() {
+    // Each case reads `bytes` bytes and closes the pipe, as `| head -c BYTES` does. With 0 the pipe closes before
+    // the first write; otherwise the output is longer than a pipe's buffer (64 KiB), so a later write fails.
+    let many_sheep = serde_json::json!({
+        "sheep": (0..3000).map(|i| [f64::from(i % 60) * 7.0, f64::from(i / 60) * 7.0]).collect::<Vec<_>>(),
+        "dog": [-30, 50],
+    })
+    .to_string();
+    let sweep = [
+        "sweep",
+        "--n",
+        "10",
+        "--rho",
+        "0.001",
+        "--methods",
+        "fat",
+        "--trials",
+        "4",
+        "--quiet",
+        "--out",
+        "/dev/stdout",
+    ];
+    let cases: [(&[&str], &str, usize); 13] = [
+        (
+            &["placement", "--n", "2000", "--rho", "0.001", "--seed", "3"],
+            "",
+            10,
+        ),
+        (&["placement"], "", 0),
+        (&["simulate"], "", 0),
+        (&["simulate", "--method", "proposed", "--json"], "", 0),
+        (
+            &["simulate", "--max-steps", "300", "--trace", "/dev/stdout"],
+            "",
+            10,
+        ),
+        (&["route", "--from-placement"], "", 0),
+        (
+            &["route", "--from-placement", "--trace", "/dev/stdout"],
+            "",
+            10,
+        ),
+        (&["compare", "--n", "10", "--operators", "reverse"], "", 0),
+        (
+            &["compare", "--n", "10", "--operators", "reverse", "--json"],
+            "",
+            0,
+        ),
+        (&["step"], &many_sheep, 10),
+        (&["step"], r#"{"sheep": [[0, 0]], "dog": [-30, 50]}"#, 0),
+        (&sweep, "", 10),
+        (&["simulate", "--help"], "", 0),
+    ];
+    for (args, stdin, bytes) in cases {
+        let out = sheepdog_head(args, stdin, bytes);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(0), "{args:?}: {err}");
+        assert!(
+            err.lines().all(is_usual_note),
+            "{args:?} ends silently: {err}"
+        );
+    }
+}
+
+#[test]
+fn sweep_streams_the_runs_csv_to_a_pipe() {
+    let dir = TempDir::new("sweep-pipe");
+    let file = dir.path("runs.csv");
+    let args = |out: &str| {
+        [
+            "sweep",
+            "--n",
+            "10",
+            "--rho",
+            "0.001",
+            "--methods",
+            "fat,reverse",
+            "--trials",
+            "2",
+            "--quiet",
+            "--out",
+        ]
+        .into_iter()
+        .chain([out])
+        .map(str::to_string)
+        .collect::<Vec<_>>()
+    };
+    let run = |out: &str| {
+        let args = args(out);
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        sheepdog(&args, "")
+    };
+    let to_file = run(&file);
+    assert!(to_file.status.success());
+    let to_stdout = run("/dev/stdout");
+    assert!(
+        to_stdout.status.success(),
+        "{}",
+        String::from_utf8_lossy(&to_stdout.stderr)
+    );
+    let written = std::fs::read(&file).unwrap();
+    assert_eq!(written.iter().filter(|&&b| b == b'\n').count(), 1 + 4);
+    assert_eq!(to_stdout.stdout, written);
 }

@@ -1,6 +1,6 @@
 #![cfg(not(target_arch = "wasm32"))]
-//! Route design (section 3.1): W(π), the O(1) deltas, RLS, Held–Karp, 2-opt + Or-opt, determinism, the CLI,
-//! and (ignored by default) the route-quality study: how often each solver reaches the optimum on settled flocks.
+//! Route design (section 3.1): W(π), the O(1) deltas, RLS, Held–Karp, 2-opt + Or-opt, determinism, and
+//! (ignored by default) the route-quality study: how often each solver reaches the optimum on settled flocks.
 
 use glam::DVec2;
 use proptest::prelude::*;
@@ -294,114 +294,6 @@ fn reverse_beats_exchange_on_average() {
         mean[0] < mean[1] && mean[1] < mean[2],
         "Reverse, Jump, Exchange means: {mean:?}"
     );
-}
-
-fn cli(args: &[&str], stdin: &str) -> (i32, String, String) {
-    use std::io::Write;
-    use std::process::{Command, Stdio};
-    let mut child = Command::new(env!("CARGO_BIN_EXE_sheepdog"))
-        .arg("route")
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    // The child may exit (bad flags) before reading its input.
-    let _ = child.stdin.take().unwrap().write_all(stdin.as_bytes());
-    let out = child.wait_with_output().unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8(out.stdout).unwrap(),
-        String::from_utf8(out.stderr).unwrap(),
-    )
-}
-
-#[test]
-fn cli_plans_and_rejects_bad_input() {
-    let doc = r#"{"start": [-30, 50], "goal": [0, 0], "sheep": [[10, 10], [20, -5], [-15, 30], [40, 40], [0, 5]]}"#;
-    let (code, out, err) = cli(&["--solver", "exact"], doc);
-    assert_eq!(code, 0, "{err}");
-    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
-    let order: Vec<usize> = serde_json::from_value(v["order"].clone()).unwrap();
-    let sheep = [
-        [10.0, 10.0],
-        [20.0, -5.0],
-        [-15.0, 30.0],
-        [40.0, 40.0],
-        [0.0, 5.0],
-    ]
-    .map(|[x, y]| DVec2::new(x, y));
-    let p = RouteProblem::new(DOG, &sheep, DVec2::ZERO).unwrap();
-    assert_eq!(v["cost"].as_f64().unwrap(), p.cost(&order));
-    assert_eq!(v["cost"].as_f64().unwrap(), held_karp(&p).unwrap().1);
-
-    for args in [
-        ["--solver", "rls"],
-        ["--operator", "jump"],
-        ["--solver", "two-opt"],
-    ] {
-        let (code, out, err) = cli(&args, doc);
-        assert_eq!(code, 0, "{args:?}: {err}");
-        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
-        assert!(v["cost"].as_f64().unwrap() <= v["initial_cost"].as_f64().unwrap());
-    }
-
-    // A generated, settled flock, with the per-iteration trace.
-    let trace =
-        std::env::temp_dir().join(format!("sheepdog-route-trace-{}.csv", std::process::id()));
-    let trace_arg = trace.to_str().unwrap();
-    let (code, out, err) = cli(
-        &[
-            "--from-placement",
-            "--n",
-            "12",
-            "--seed",
-            "3",
-            "--iterations",
-            "500",
-            "--trace",
-            trace_arg,
-        ],
-        "",
-    );
-    assert_eq!(code, 0, "{err}");
-    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
-    let sheep: Vec<DVec2> = serde_json::from_value(v["sheep"].clone()).unwrap();
-    assert_eq!(sheep.len(), 12);
-    let p = RouteProblem::new(DOG, &sheep, DVec2::ZERO).unwrap();
-    let order: Vec<usize> = serde_json::from_value(v["order"].clone()).unwrap();
-    assert_eq!(v["cost"].as_f64().unwrap(), p.cost(&order));
-    let csv = std::fs::read_to_string(&trace).unwrap();
-    let _ = std::fs::remove_file(&trace);
-    let rows: Vec<&str> = csv.lines().collect();
-    assert_eq!(rows.len(), 502);
-    assert_eq!(rows[0], "iteration,cost");
-    assert_eq!(
-        rows[1].split(',').nth(1).unwrap().parse::<f64>().unwrap(),
-        v["initial_cost"].as_f64().unwrap()
-    );
-    // The trace is the running W of the O(1) deltas; "cost" is a full recomputation: equal to rounding.
-    let last: f64 = rows[501].strip_prefix("500,").unwrap().parse().unwrap();
-    assert!((last - v["cost"].as_f64().unwrap()).abs() <= 1e-9 * last);
-
-    for (args, input) in [
-        (&[][..], r#"{"start": [0, 0], "goal": [0, 0], "sheep": []}"#),
-        (&[][..], r#"{"start": [0, 0], "sheep": [[1, 1]]}"#),
-        (&[][..], "not json"),
-        (&["--operator", "swap"][..], doc),
-        (
-            &["--solver", "exact"][..],
-            &format!(
-                r#"{{"start": [0, 0], "goal": [0, 0], "sheep": {:?}}}"#,
-                [[1.0, 2.0]; 21]
-            ),
-        ),
-    ] {
-        let (code, out, err) = cli(args, input);
-        assert_eq!(code, 2, "{args:?} {input}: {out}");
-        assert!(!err.is_empty() && !err.contains("panicked"), "{err}");
-    }
 }
 
 #[test]

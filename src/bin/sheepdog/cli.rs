@@ -1,7 +1,9 @@
 //! Argument parsing and dispatch. Each subcommand lives in its own module beside this one.
 
-use clap::{Parser, Subcommand};
+use clap::error::ErrorKind;
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 
+use crate::io::{note, Stop};
 use crate::{route, simulate, sweep};
 
 /// Route design in a sheepdog system: simulate, plan routes and run the paper's experiments.
@@ -32,26 +34,53 @@ enum Command {
     Figures(sweep::FiguresArgs),
 }
 
-/// Parses the arguments, runs the subcommand and returns the process exit code.
+/// The command line, with every flag's value free to start with `-`: a negative number is then a value, and
+/// its error names the flag (`invalid value '-1' for '--n <N>'`) instead of reading as an unknown flag.
+fn command() -> clap::Command {
+    fn negative_values(cmd: clap::Command) -> clap::Command {
+        cmd.mut_args(|arg| {
+            let takes_values = arg.get_action().takes_values();
+            arg.allow_negative_numbers(takes_values)
+        })
+        .mut_subcommands(negative_values)
+    }
+    negative_values(Cli::command())
+}
+
+/// clap's message for `e` on one line: its first paragraph (the error and, for a bad value, the possible
+/// values), without the usage block and the tips.
+fn one_line(e: &clap::Error) -> String {
+    let text = e.render().to_string();
+    let first: Vec<&str> = text
+        .trim_start()
+        .lines()
+        .take_while(|l| !l.trim().is_empty())
+        .map(str::trim)
+        .collect();
+    let line = first.join(" ");
+    line.strip_prefix("error: ").unwrap_or(&line).to_string()
+}
+
+/// Parses the arguments, runs the subcommand and returns the process exit code: 0 on success (and when a
+/// reader closed stdout early), 2 for bad input with one line on stderr.
 pub fn main() -> i32 {
-    let cli = match Cli::try_parse() {
+    let parsed = command()
+        .try_get_matches()
+        .and_then(|matches| Cli::from_arg_matches(&matches));
+    let cli = match parsed {
         Ok(cli) => cli,
         Err(e) if !e.use_stderr() => {
-            // --help and --version.
+            // --help and --version (a closed stdout is fine here too).
             let _ = e.print();
             return 0;
         }
+        Err(e) if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+            // `sheepdog` alone: the help, on stderr.
+            let _ = e.print();
+            return 2;
+        }
         Err(e) => {
-            // One line: clap's first line ("error: …"), without the usage block.
-            let text = e.render().to_string();
-            let first = text
-                .lines()
-                .find(|l| !l.trim().is_empty())
-                .unwrap_or("error: invalid arguments");
-            eprintln!(
-                "sheepdog: {} (see sheepdog --help)",
-                first.trim_start_matches("error: ").trim()
-            );
+            note(format!("sheepdog: {} (see sheepdog --help)", one_line(&e)));
             return 2;
         }
     };
@@ -66,9 +95,9 @@ pub fn main() -> i32 {
         Command::Figures(a) => sweep::figures(a),
     };
     match result {
-        Ok(()) => 0,
-        Err(msg) => {
-            eprintln!("sheepdog: error: {msg}");
+        Ok(()) | Err(Stop::ReaderGone) => 0,
+        Err(Stop::Failed(message)) => {
+            note(format!("sheepdog: error: {message}"));
             2
         }
     }

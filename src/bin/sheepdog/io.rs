@@ -1,17 +1,166 @@
-//! Shared CLI plumbing: reading JSON from a file or stdin, the common parameter flags, and errors as strings.
+//! Shared CLI plumbing: the value parsers of the core's choices, the common flags, reading input, and output
+//! that ends quietly when its reader goes away.
+//!
+//! # Errors and closed pipes
+//! A subcommand returns a [`Stop`] when it cannot go on. Bad input is [`Stop::Failed`]: one line on stderr and
+//! exit code 2. A reader that closes the pipe early (`sheepdog placement … | head -c 10`) is normal use, not an
+//! error: Rust ignores SIGPIPE, so the next write fails with `BrokenPipe`, and every write to stdout or to an
+//! output file (a named pipe, `/dev/stdout`) goes through a [`Sink`], which turns that into
+//! [`Stop::ReaderGone`]: the subcommand stops at once and the process exits with 0, printing nothing more.
+//! Notes on stderr ([`note`]) are for a person watching and never stop a run.
 
-use std::io::Read;
+use std::fmt::Display;
+use std::fs::{File, OpenOptions};
+use std::io::{BufWriter, Read, Write};
+use std::marker::PhantomData;
 use std::path::{Path, PathBuf};
 
-use clap::builder::{PossibleValuesParser, TypedValueParser};
+use clap::builder::{PossibleValue, TypedValueParser};
 use clap::Args;
-use sheepdog::params::{Alignment, ModelOptions, ModelPreset, Params};
+use serde::Serialize;
+use sheepdog::experiment::ExperimentError;
+use sheepdog::guidance::{Method, MethodKind, NearestScope, ProposedOptions, SwitchRule};
+use sheepdog::params::{Alignment, ModelOptions, ModelPreset, Params, DEFAULT_STEP_CAP};
+use sheepdog::route::{
+    Operator, Solver, SolverKind, DEFAULT_ITERATIONS, MAX_EXACT_N, MAX_ITERATIONS,
+};
 use sheepdog::Choice;
 
-/// The value parser of a core [`Choice`]: exactly its names, listed in `--help` and in the error for any other
-/// value.
-pub fn choice<T: Choice + Clone + Send + Sync>() -> impl TypedValueParser<Value = T> {
-    PossibleValuesParser::new(T::names()).try_map(|name| sheepdog::choice::parse::<T>(&name))
+/// Why a subcommand ended before it finished.
+#[derive(Debug)]
+pub enum Stop {
+    /// Bad input, or an output that cannot be written: one line on stderr, exit code 2.
+    Failed(String),
+    /// The reader of an output (stdout, or a pipe named as an output file) closed it: exit code 0, silently.
+    ReaderGone,
+}
+
+/// What a subcommand returns.
+pub type CliResult<T = ()> = Result<T, Stop>;
+
+impl From<String> for Stop {
+    fn from(message: String) -> Self {
+        Stop::Failed(message)
+    }
+}
+
+impl From<sheepdog::Error> for Stop {
+    fn from(e: sheepdog::Error) -> Self {
+        Stop::Failed(e.to_string())
+    }
+}
+
+impl From<ExperimentError> for Stop {
+    fn from(e: ExperimentError) -> Self {
+        Stop::Failed(e.to_string())
+    }
+}
+
+/// Writes one line to stderr for a person watching. A closed stderr is ignored: the run goes on.
+pub fn note(line: impl Display) {
+    let _ = writeln!(std::io::stderr(), "{line}");
+}
+
+/// An output that notices when its reader has gone away: a write that fails with `BrokenPipe` marks it, and
+/// [`Sink::stop`] then turns any error met while writing to it into [`Stop::ReaderGone`].
+pub struct Sink<W> {
+    inner: W,
+    name: String,
+    reader_gone: bool,
+}
+
+impl<W: Write> Sink<W> {
+    /// `inner`, named `name` in error messages.
+    pub fn new(inner: W, name: impl Into<String>) -> Self {
+        Self {
+            inner,
+            name: name.into(),
+            reader_gone: false,
+        }
+    }
+
+    /// Whether a write found the reader gone.
+    pub fn reader_gone(&self) -> bool {
+        self.reader_gone
+    }
+
+    /// The [`Stop`] for `error`, met while writing to this sink.
+    pub fn stop(&self, error: impl Display) -> Stop {
+        if self.reader_gone {
+            Stop::ReaderGone
+        } else {
+            Stop::Failed(format!("cannot write {}: {error}", self.name))
+        }
+    }
+
+    /// Writes all of `bytes` and flushes.
+    pub fn write_all_and_flush(&mut self, bytes: &[u8]) -> CliResult {
+        self.write_all(bytes)
+            .and_then(|()| self.flush())
+            .map_err(|e| self.stop(e))
+    }
+
+    fn watch<T>(&mut self, result: std::io::Result<T>) -> std::io::Result<T> {
+        if let Err(e) = &result {
+            self.reader_gone |= e.kind() == std::io::ErrorKind::BrokenPipe;
+        }
+        result
+    }
+}
+
+impl<W: Write> Write for Sink<W> {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        let result = self.inner.write(buf);
+        self.watch(result)
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        let result = self.inner.flush();
+        self.watch(result)
+    }
+}
+
+/// Stdout as a [`Sink`].
+pub fn stdout() -> Sink<std::io::StdoutLock<'static>> {
+    Sink::new(std::io::stdout().lock(), "stdout")
+}
+
+/// Prints `text` on stdout.
+pub fn print(text: &str) -> CliResult {
+    stdout().write_all_and_flush(text.as_bytes())
+}
+
+/// Prints `value` on stdout as one line of JSON.
+pub fn print_json(value: &impl Serialize) -> CliResult {
+    let mut line = serde_json::to_string(value).map_err(|e| e.to_string())?;
+    line.push('\n');
+    print(&line)
+}
+
+/// The file at `path`, opened by `options`, as a buffered [`Sink`].
+pub fn open(path: &Path, options: &OpenOptions) -> CliResult<Sink<BufWriter<File>>> {
+    let file = options
+        .open(path)
+        .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    Ok(Sink::new(BufWriter::new(file), path.display().to_string()))
+}
+
+/// Creates (or truncates) the file at `path`, writes it with `write` and flushes it.
+pub fn write_with<E: Display>(
+    path: &Path,
+    write: impl FnOnce(&mut Sink<BufWriter<File>>) -> Result<(), E>,
+) -> CliResult {
+    let mut out = open(
+        path,
+        File::options().write(true).create(true).truncate(true),
+    )?;
+    write(&mut out).map_err(|e| out.stop(e))?;
+    out.flush().map_err(|e| out.stop(e))
+}
+
+/// Writes `text` to the file at `path`.
+pub fn write_file(path: &Path, text: &str) -> CliResult {
+    write_with(path, |out| out.write_all(text.as_bytes()))
 }
 
 /// Reads a whole file, or stdin when `path` is `None` or `-`.
@@ -30,37 +179,188 @@ pub fn read_input(path: Option<&Path>) -> Result<String, String> {
     }
 }
 
+/// The name of an input in messages: its path, or `stdin`.
+pub fn input_name(path: Option<&Path>) -> String {
+    match path {
+        Some(p) if p != Path::new("-") => p.display().to_string(),
+        _ => "stdin".to_string(),
+    }
+}
+
 /// Parses JSON into `T`, naming the source in the error.
 pub fn parse_json<T: serde::de::DeserializeOwned>(text: &str, source: &str) -> Result<T, String> {
     serde_json::from_str(text).map_err(|e| format!("{source}: invalid JSON: {e}"))
 }
 
-/// Writes `text` to `path`.
-pub fn write_file(path: &Path, text: &str) -> Result<(), String> {
-    std::fs::write(path, text).map_err(|e| format!("cannot write {}: {e}", path.display()))
+/// A core [`Choice`] as the CLI offers it: one line of `--help` per value.
+pub trait Described: Choice + Send + Sync {
+    /// What the value means, in a few words.
+    fn help(self) -> String;
 }
 
-/// The flags that set the flock, the parameters and the model reading; shared by every subcommand.
+impl Described for ModelPreset {
+    fn help(self) -> String {
+        match self {
+            ModelPreset::Paper => "the literal reading: unit alignment (eq. 5), no step cap".into(),
+            ModelPreset::Raw => "alignment over the neighbours' raw velocities".into(),
+            ModelPreset::Capped => {
+                format!("the paper's model with each step capped at {DEFAULT_STEP_CAP}")
+            }
+            ModelPreset::RawCapped => "raw alignment and the step cap together".into(),
+        }
+    }
+}
+
+impl Described for Alignment {
+    fn help(self) -> String {
+        match self {
+            Alignment::Unit => "the mean of the neighbours' unit velocities (eq. 5)",
+            Alignment::Raw => "the mean of the neighbours' raw velocities",
+        }
+        .into()
+    }
+}
+
+impl Described for MethodKind {
+    fn help(self) -> String {
+        match self {
+            MethodKind::Fat => "Farthest Agent Targeting, the baseline (section 2.3)",
+            MethodKind::Proposed => {
+                "the proposed method: plan a route, gather along it, drive (section 3)"
+            }
+        }
+        .into()
+    }
+}
+
+impl Described for SwitchRule {
+    fn help(self) -> String {
+        match self {
+            SwitchRule::AllJoined => {
+                "when every sheep has joined the gathered set I (the text, eq. 23)"
+            }
+            SwitchRule::Pseudocode => "when N − 1 sheep have joined I (Algorithm 1's ν < N)",
+        }
+        .into()
+    }
+}
+
+impl Described for NearestScope {
+    fn help(self) -> String {
+        match self {
+            NearestScope::Gathered => "the gathered set I (ñ, eq. 25)",
+            NearestScope::All => "every sheep (Algorithm 1's wording)",
+        }
+        .into()
+    }
+}
+
+impl Described for Operator {
+    fn help(self) -> String {
+        match self {
+            Operator::Exchange => "swap two sheep in the order",
+            Operator::Jump => "move one sheep to another place in the order",
+            Operator::Reverse => "reverse a stretch of the order (the paper's best)",
+        }
+        .into()
+    }
+}
+
+impl Described for Solver {
+    fn help(self) -> String {
+        match self {
+            Solver::Rls { operator, .. } => format!("RLS, {}", operator.help()),
+            Solver::Exact => SolverKind::Exact.help(),
+            Solver::TwoOpt { .. } => "2-opt + Or-opt with kicked restarts (any N)".into(),
+        }
+    }
+}
+
+impl Described for SolverKind {
+    fn help(self) -> String {
+        match self {
+            SolverKind::Rls => {
+                "the paper's Randomized Local Search with --operator for --iterations".into()
+            }
+            SolverKind::Exact => format!("Held–Karp: the proven optimum (N ≤ {MAX_EXACT_N})"),
+            SolverKind::TwoOpt => "2-opt + Or-opt with --restarts kicked restarts (any N)".into(),
+        }
+    }
+}
+
+/// The clap value parser of a [`Described`] choice; see [`choice`].
+#[derive(Clone)]
+pub struct ChoiceParser<T>(PhantomData<fn() -> T>);
+
+/// The value parser of a core [`Choice`]: the core parses the value (and words the error), and `--help` lists
+/// every name with what it means.
+pub fn choice<T: Described + Clone>() -> ChoiceParser<T> {
+    ChoiceParser(PhantomData)
+}
+
+impl<T: Described + Clone> TypedValueParser for ChoiceParser<T> {
+    type Value = T;
+
+    fn parse_ref(
+        &self,
+        cmd: &clap::Command,
+        arg: Option<&clap::Arg>,
+        value: &std::ffi::OsStr,
+    ) -> Result<T, clap::Error> {
+        // clap's parser for a function: an error names the flag, then gives the core's message.
+        (|name: &str| sheepdog::choice::parse::<T>(name)).parse_ref(cmd, arg, value)
+    }
+
+    fn possible_values(&self) -> Option<Box<dyn Iterator<Item = PossibleValue> + '_>> {
+        Some(Box::new(
+            T::ALL
+                .iter()
+                .map(|&c| PossibleValue::new(c.name()).help(c.help())),
+        ))
+    }
+}
+
+/// The value parser of an RLS iteration count: an integer in `0..=MAX_ITERATIONS`.
+pub fn iterations() -> clap::builder::RangedI64ValueParser<u32> {
+    clap::value_parser!(u32).range(..=i64::from(MAX_ITERATIONS))
+}
+
+/// The value of `--step-cap`: a length, or `none` for no cap.
+#[derive(Debug, Clone, Copy)]
+pub struct StepCap(Option<f64>);
+
+fn step_cap(text: &str) -> Result<StepCap, String> {
+    match text {
+        "none" => Ok(StepCap(None)),
+        _ => text
+            .parse()
+            .map(|cap| StepCap(Some(cap)))
+            .map_err(|_| "expected a number or none".to_string()),
+    }
+}
+
+/// The flags that set the flock, the parameters and the model reading; shared by every subcommand that runs a
+/// flock.
 #[derive(Debug, Clone, Args)]
 pub struct ParamArgs {
     /// N: the number of sheep.
     #[arg(long, default_value_t = 20)]
     pub n: usize,
-    /// ρ: the initial density (R_init = sqrt(N / (π ρ))).
-    #[arg(long, default_value_t = 0.0012, allow_negative_numbers = true)]
+    /// ρ: the initial density (R_init = sqrt(N / (π ρ)), eq. 27).
+    #[arg(long, default_value_t = 0.0012)]
     pub rho: f64,
     /// A JSON file of parameter overrides (any subset of the Params fields; see the README).
     #[arg(long, value_name = "FILE")]
     pub params: Option<PathBuf>,
-    /// The model reading: paper (literal), raw (raw-velocity alignment), capped (step cap 10), raw-capped.
+    /// The model reading.
     #[arg(long, default_value_t = ModelPreset::Paper, value_parser = choice::<ModelPreset>())]
     pub model: ModelPreset,
     /// Override the alignment reading of the preset.
     #[arg(long, value_parser = choice::<Alignment>())]
     pub alignment: Option<Alignment>,
     /// Override the step cap of the preset (a positive length; `none` removes it).
-    #[arg(long, value_name = "LEN|none", allow_negative_numbers = true)]
-    pub step_cap: Option<String>,
+    #[arg(long, value_name = "LEN|none", value_parser = step_cap)]
+    pub step_cap: Option<StepCap>,
     /// Whether the standing dog repels the flock while it settles (paper: yes).
     #[arg(long, value_name = "BOOL")]
     pub settle_with_dog: Option<bool>,
@@ -71,7 +371,7 @@ pub struct ParamArgs {
 
 impl ParamArgs {
     /// The validated parameters these flags describe.
-    pub fn params(&self) -> Result<Params, String> {
+    pub fn params(&self) -> CliResult<Params> {
         let mut p = match &self.params {
             Some(path) => {
                 parse_json::<Params>(&read_input(Some(path))?, &path.display().to_string())?
@@ -86,14 +386,8 @@ impl ParamArgs {
         if let Some(a) = self.alignment {
             p.model.alignment = a;
         }
-        if let Some(cap) = &self.step_cap {
-            p.model.step_cap = if cap == "none" {
-                None
-            } else {
-                Some(cap.parse::<f64>().map_err(|_| {
-                    format!("invalid --step-cap {cap:?}: expected a number or none")
-                })?)
-            };
+        if let Some(StepCap(cap)) = self.step_cap {
+            p.model.step_cap = cap;
         }
         if let Some(b) = self.settle_with_dog {
             p.model.settle_with_dog = b;
@@ -101,7 +395,39 @@ impl ParamArgs {
         if let Some(t) = self.max_steps {
             p.max_steps = t;
         }
-        p.validate().map_err(|e| e.to_string())?;
+        p.validate()?;
         Ok(p)
+    }
+}
+
+/// The settings of the proposed method other than its route solver; shared by every subcommand that runs it.
+#[derive(Debug, Clone, Copy, Args)]
+pub struct ProposedArgs {
+    /// RLS iterations of the route search.
+    #[arg(long, default_value_t = DEFAULT_ITERATIONS, value_parser = iterations())]
+    pub iterations: u32,
+    /// When Operation B starts.
+    #[arg(long, default_value_t = SwitchRule::AllJoined, value_parser = choice::<SwitchRule>())]
+    pub switch: SwitchRule,
+    /// Over which sheep "nearest" ranges in Operation A.
+    #[arg(long, default_value_t = NearestScope::Gathered, value_parser = choice::<NearestScope>())]
+    pub nearest: NearestScope,
+}
+
+impl ProposedArgs {
+    /// The proposed method's options.
+    pub fn options(&self) -> ProposedOptions {
+        ProposedOptions {
+            switch: self.switch,
+            nearest: self.nearest,
+        }
+    }
+
+    /// The proposed method with `solver`, run for `--iterations` if it is RLS.
+    pub fn method(&self, solver: Solver) -> Method {
+        Method::Proposed {
+            solver: solver.with_iterations(self.iterations),
+            options: self.options(),
+        }
     }
 }

@@ -1,28 +1,20 @@
 //! `route`: plan the order in which the dog visits the sheep (section 3.1) and print it as JSON.
 
-use std::fmt::Write as _;
+use std::io::Write;
 use std::path::PathBuf;
 
-use clap::{Args, ValueEnum};
+use clap::Args;
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 use sheepdog::route::{
-    Operator, RouteProblem, RouteSearch, Solver, DEFAULT_ITERATIONS, DEFAULT_RESTARTS,
+    Operator, RouteProblem, RouteSearch, Solver, SolverKind, DEFAULT_ITERATIONS, DEFAULT_RESTARTS,
+    MAX_RESTARTS,
 };
 use sheepdog::sim::place;
 
-use crate::io::{choice, parse_json, read_input, write_file, ParamArgs};
-
-/// The solver families of `--solver`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum SolverKind {
-    /// The paper's Randomized Local Search with `--operator` for `--iterations`.
-    Rls,
-    /// Held–Karp: the proven optimum (N ≤ 20).
-    Exact,
-    /// 2-opt + Or-opt with `--restarts` kicked restarts (any N).
-    TwoOpt,
-}
+use crate::io::{
+    self, choice, input_name, iterations, parse_json, read_input, CliResult, ParamArgs,
+};
 
 /// `sheepdog route`.
 #[derive(Debug, Args)]
@@ -38,16 +30,20 @@ pub struct RouteArgs {
     #[command(flatten)]
     params: ParamArgs,
     /// The solver.
-    #[arg(long, value_enum, default_value_t = SolverKind::Rls)]
+    #[arg(long, default_value_t = SolverKind::Rls, value_parser = choice::<SolverKind>())]
     solver: SolverKind,
-    /// The RLS mutation operator: reverse a segment, exchange two sheep, or jump one sheep elsewhere.
+    /// The RLS mutation operator.
     #[arg(long, default_value_t = Operator::Reverse, value_parser = choice::<Operator>())]
     operator: Operator,
     /// RLS iterations.
-    #[arg(long, default_value_t = DEFAULT_ITERATIONS)]
+    #[arg(long, default_value_t = DEFAULT_ITERATIONS, value_parser = iterations())]
     iterations: u32,
     /// Kicked restarts of the two-opt solver.
-    #[arg(long, default_value_t = DEFAULT_RESTARTS)]
+    #[arg(
+        long,
+        default_value_t = DEFAULT_RESTARTS,
+        value_parser = clap::value_parser!(u32).range(..=i64::from(MAX_RESTARTS))
+    )]
     restarts: u32,
     /// The seed: the placement (with --from-placement) and the route search draw their own streams from it.
     #[arg(long, default_value_t = 1)]
@@ -72,7 +68,7 @@ struct Instance {
 struct RouteReport {
     /// 0-based indices into "sheep".
     order: Vec<usize>,
-    /// W(order).
+    /// W(order) (eq. 17).
     cost: f64,
     /// W of the random initial order.
     initial_cost: f64,
@@ -99,59 +95,52 @@ impl RouteArgs {
         }
     }
 
-    fn instance(&self) -> Result<(Instance, bool), String> {
+    /// The instance to plan on, and whether it was generated.
+    fn instance(&self) -> CliResult<(Instance, bool)> {
         if self.from_placement {
             let params = self.params.params()?;
-            let flock = place(&params, self.seed).map_err(|e| e.to_string())?;
-            Ok((
-                Instance {
-                    start: params.dog_start,
-                    goal: params.goal,
-                    sheep: flock.positions,
-                },
-                true,
-            ))
-        } else {
-            let source = match &self.input {
-                Some(p) if p.as_os_str() != "-" => p.display().to_string(),
-                _ => "stdin".to_string(),
+            let flock = place(&params, self.seed)?;
+            let instance = Instance {
+                start: params.dog_start,
+                goal: params.goal,
+                sheep: flock.positions,
             };
-            Ok((
-                parse_json(&read_input(self.input.as_deref())?, &source)?,
-                false,
-            ))
+            return Ok((instance, true));
         }
+        let input = self.input.as_deref();
+        let instance = parse_json(&read_input(input)?, &input_name(input))?;
+        Ok((instance, false))
     }
 }
 
+/// Writes `costs` as CSV `iteration,cost`.
+fn write_costs(out: impl Write, costs: &[f64]) -> csv::Result<()> {
+    let mut csv = csv::Writer::from_writer(out);
+    csv.write_record(["iteration", "cost"])?;
+    for (k, w) in costs.iter().enumerate() {
+        csv.write_record([k.to_string(), w.to_string()])?;
+    }
+    csv.flush()?;
+    Ok(())
+}
+
 /// Runs `route`: prints {"order", "cost", "initial_cost"} (plus the instance with --from-placement).
-pub fn run(args: RouteArgs) -> Result<(), String> {
+pub fn run(args: RouteArgs) -> CliResult {
     let (instance, generated) = args.instance()?;
-    let problem = RouteProblem::new(instance.start, &instance.sheep, instance.goal)
-        .map_err(|e| e.to_string())?;
-    let mut search =
-        RouteSearch::new(problem, args.solver(), args.seed).map_err(|e| e.to_string())?;
+    let problem = RouteProblem::new(instance.start, &instance.sheep, instance.goal)?;
+    let mut search = RouteSearch::new(problem, args.solver(), args.seed)?;
     search.record_trace(args.trace.is_some());
     search.finish();
     if let Some(path) = &args.trace {
-        let mut csv = String::from("iteration,cost\n");
-        for (k, w) in search.trace().iter().enumerate() {
-            let _ = writeln!(csv, "{k},{w}");
-        }
-        write_file(path, &csv)?;
+        io::write_with(path, |out| write_costs(out, search.trace()))?;
     }
     let plan = search.plan();
-    let report = RouteReport {
+    io::print_json(&RouteReport {
         order: plan.order,
         cost: plan.cost,
         initial_cost: plan.initial_cost,
         start: generated.then_some(instance.start),
         goal: generated.then_some(instance.goal),
         sheep: generated.then_some(instance.sheep),
-    };
-    println!(
-        "{}",
-        serde_json::to_string(&report).map_err(|e| e.to_string())?
-    );
-    Ok(())
+    })
 }

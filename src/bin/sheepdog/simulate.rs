@@ -1,64 +1,43 @@
-//! `simulate`, `placement` and `step`: one run, one settled flock, one synchronous step.
+//! `simulate`, `placement`, `step` and `compare`: one run, one settled flock, one synchronous step, and every
+//! method on one flock.
 
 use std::fmt::Write as _;
-use std::path::PathBuf;
+use std::io::Write;
+use std::path::{Path, PathBuf};
 
 use clap::Args;
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
-use sheepdog::guidance::{
-    Fat, Guidance, Method, MethodKind, NearestScope, ProposedOptions, SwitchRule,
-};
+use sheepdog::guidance::{Fat, Guidance, Method, MethodKind, Phase};
 use sheepdog::params::Params;
 use sheepdog::route::Solver;
 use sheepdog::sim::{place, Flock};
 use sheepdog::{Choice, World};
 
-use crate::io::{choice, parse_json, read_input, write_file, ParamArgs};
+use crate::io::{
+    self, choice, input_name, parse_json, read_input, CliResult, ParamArgs, ProposedArgs,
+};
 
 /// The flags that choose the guidance method.
 #[derive(Debug, Clone, Args)]
 pub struct MethodArgs {
     /// The guidance method.
     #[arg(long, default_value_t = MethodKind::Fat, value_parser = choice::<MethodKind>())]
-    pub method: MethodKind,
-    /// The route solver of the proposed method: reverse, exchange, jump (RLS moves), two-opt or exact.
-    #[arg(long, default_value = "reverse")]
-    pub operator: String,
-    /// RLS iterations.
-    #[arg(long, default_value_t = 10_000)]
-    pub iterations: u64,
-    /// When Operation B starts: all-joined (the text, eq. 23) or pseudocode (Algorithm 1's ν < N).
-    #[arg(long, default_value_t = SwitchRule::AllJoined, value_parser = choice::<SwitchRule>())]
-    pub switch: SwitchRule,
-    /// Over which sheep "nearest" ranges in Operation A: gathered (eq. 25) or all (Algorithm 1's wording).
-    #[arg(long, default_value_t = NearestScope::Gathered, value_parser = choice::<NearestScope>())]
-    pub nearest: NearestScope,
-}
-
-/// Parses an operator / solver name with an RLS iteration budget.
-pub fn solver_from(name: &str, iterations: u64) -> Result<Solver, String> {
-    Solver::parse_with_iterations(name, iterations).map_err(|e| e.to_string())
+    method: MethodKind,
+    /// The route solver of the proposed method.
+    #[arg(long, default_value_t = Solver::default(), value_parser = choice::<Solver>())]
+    operator: Solver,
+    #[command(flatten)]
+    proposed: ProposedArgs,
 }
 
 impl MethodArgs {
-    /// The proposed method's options.
-    pub fn options(&self) -> ProposedOptions {
-        ProposedOptions {
-            switch: self.switch,
-            nearest: self.nearest,
-        }
-    }
-
     /// The method these flags describe.
-    pub fn method(&self) -> Result<Method, String> {
-        Ok(match self.method {
+    fn method(&self) -> Method {
+        match self.method {
             MethodKind::Fat => Method::Fat,
-            MethodKind::Proposed => Method::Proposed {
-                solver: solver_from(&self.operator, self.iterations)?,
-                options: self.options(),
-            },
-        })
+            MethodKind::Proposed => self.proposed.method(self.operator),
+        }
     }
 }
 
@@ -75,169 +54,206 @@ pub struct SimulateArgs {
     /// Print one JSON object instead of text.
     #[arg(long)]
     json: bool,
-    /// Write the trajectory to FILE: CSV (long format k,agent,x,y) if it ends in .csv, JSON otherwise.
+    /// Write the trajectory to FILE: CSV (long format k,agent,x,y,phase) if it ends in .csv, JSON otherwise.
     #[arg(long, value_name = "FILE")]
     trace: Option<PathBuf>,
 }
 
 /// The JSON printed by `simulate --json`.
 #[derive(Debug, Serialize)]
-pub struct SimulateReport {
+struct SimulateReport {
     /// "fat" or "proposed".
-    pub method: String,
+    method: MethodKind,
     /// The route solver (proposed) or null.
-    pub operator: Option<String>,
+    operator: Option<&'static str>,
     /// The seed.
-    pub seed: u64,
+    seed: u64,
     /// N.
-    pub n: usize,
+    n: usize,
     /// ρ.
-    pub rho: f64,
+    rho: f64,
     /// The model preset name, or "custom".
-    pub model: String,
+    model: &'static str,
     /// Whether the flock reached the goal within T.
-    pub success: bool,
+    success: bool,
     /// k_end on success, else T.
-    pub steps: u32,
-    /// J.
-    pub distance: f64,
+    steps: u32,
+    /// J (eq. 9).
+    distance: f64,
     /// W of the planned route (proposed) or null.
-    pub route_cost: Option<f64>,
+    route_cost: Option<f64>,
     /// W of the random initial route (proposed) or null.
-    pub initial_route_cost: Option<f64>,
+    initial_route_cost: Option<f64>,
     /// The planned order (0-based sheep indices), proposed only.
-    pub planned_order: Option<Vec<usize>>,
+    planned_order: Option<Vec<usize>>,
     /// The actual order of joins with their steps, proposed only.
-    pub joins: Option<Vec<sheepdog::guidance::proposed::Join>>,
+    joins: Option<Vec<sheepdog::guidance::proposed::Join>>,
     /// The final phase.
-    pub phase: String,
+    phase: Phase,
 }
 
-/// Builds the report of a finished world.
-pub fn report(world: &World, method: &Method, seed: u64) -> SimulateReport {
-    let p = world.params();
-    let s = world.summary();
-    let plan = world.plan();
-    SimulateReport {
-        method: method.kind().name().to_string(),
-        operator: method.solver().map(|s| s.name().to_string()),
-        seed,
-        n: p.n,
-        rho: p.density,
-        model: p
-            .model
-            .as_preset()
-            .map_or_else(|| "custom".to_string(), |m| m.name().to_string()),
-        success: s.success,
-        steps: s.steps,
-        distance: s.distance,
-        route_cost: plan.map(|p| p.cost),
-        initial_route_cost: plan.map(|p| p.initial_cost),
-        planned_order: plan.map(|p| p.order.clone()),
-        joins: world.guidance().proposed().map(|p| p.joins().to_vec()),
-        phase: world.phase().name().to_string(),
-    }
-}
-
-struct Trace {
-    dog: Vec<DVec2>,
-    sheep: Vec<Vec<DVec2>>,
-    phase: Vec<&'static str>,
-}
-
-/// Runs `simulate`.
-pub fn simulate(a: SimulateArgs) -> Result<(), String> {
-    let params = a.params.params()?;
-    let method = a.method.method()?;
-    let mut world = World::new(params, &method, a.seed).map_err(|e| e.to_string())?;
-    let mut trace = a.trace.as_ref().map(|_| Trace {
-        dog: vec![world.dog()],
-        sheep: vec![world.sheep().to_vec()],
-        phase: vec![world.phase().name()],
-    });
-    while world.step() {
-        if let Some(t) = trace.as_mut() {
-            t.dog.push(world.dog());
-            t.sheep.push(world.sheep().to_vec());
-            t.phase.push(world.phase().name());
+impl SimulateReport {
+    /// The report of a finished world.
+    fn of(world: &World, method: &Method, seed: u64) -> Self {
+        let p = world.params();
+        let s = world.summary();
+        let plan = world.plan();
+        SimulateReport {
+            method: method.kind(),
+            operator: method.solver().map(|s| s.name()),
+            seed,
+            n: p.n,
+            rho: p.density,
+            model: p.model.as_preset().map_or("custom", |m| m.name()),
+            success: s.success,
+            steps: s.steps,
+            distance: s.distance,
+            route_cost: plan.map(|p| p.cost),
+            initial_route_cost: plan.map(|p| p.initial_cost),
+            planned_order: plan.map(|p| p.order.clone()),
+            joins: world.guidance().proposed().map(|p| p.joins().to_vec()),
+            phase: world.phase(),
         }
     }
-    if let (Some(t), Some(path)) = (trace.as_mut(), a.trace.as_ref()) {
-        // The final state (the step that reached the goal) is recorded too.
-        if t.dog.len() < world.dog_trail().len() {
-            t.dog.push(world.dog());
-            t.sheep.push(world.sheep().to_vec());
-            t.phase.push(world.phase().name());
-        }
-        write_trace(path, t)?;
-    }
-    let r = report(&world, &method, a.seed);
-    if a.json {
-        println!("{}", serde_json::to_string(&r).map_err(|e| e.to_string())?);
-    } else {
+
+    /// The report as text, one quantity per line.
+    fn to_text(&self) -> String {
         let mut out = String::new();
         let _ = writeln!(
             out,
             "method     {}{}",
-            r.method,
-            r.operator
-                .as_deref()
-                .map(|o| format!(" ({o})"))
-                .unwrap_or_default()
+            self.method,
+            self.operator.map(|o| format!(" ({o})")).unwrap_or_default()
         );
         let _ = writeln!(
             out,
             "flock      N = {}, rho = {}, seed = {}, model = {}",
-            r.n, r.rho, r.seed, r.model
+            self.n, self.rho, self.seed, self.model
         );
-        if let (Some(w0), Some(w)) = (r.initial_route_cost, r.route_cost) {
+        if let (Some(w0), Some(w)) = (self.initial_route_cost, self.route_cost) {
             let _ = writeln!(out, "route      W = {w:.4} (random initial route {w0:.4})");
         }
-        let _ = writeln!(out, "success    {}", r.success);
+        let _ = writeln!(out, "success    {}", self.success);
         let _ = writeln!(
             out,
             "steps      {}{}",
-            r.steps,
-            if r.success { "" } else { " (censored at T)" }
+            self.steps,
+            if self.success { "" } else { " (censored at T)" }
         );
-        let _ = writeln!(out, "distance   J = {:.4}", r.distance);
-        print!("{out}");
+        let _ = writeln!(out, "distance   J = {:.4}", self.distance);
+        out
     }
-    Ok(())
 }
 
-fn write_trace(path: &std::path::Path, t: &Trace) -> Result<(), String> {
-    let is_csv = path
-        .extension()
-        .is_some_and(|e| e.eq_ignore_ascii_case("csv"));
-    let text = if is_csv {
-        let mut s = String::from("k,agent,x,y,phase\n");
-        for (k, (dog, sheep)) in t.dog.iter().zip(&t.sheep).enumerate() {
-            let _ = writeln!(s, "{k},dog,{},{},{}", dog.x, dog.y, t.phase[k]);
-            for (i, x) in sheep.iter().enumerate() {
-                let _ = writeln!(s, "{k},{i},{},{},{}", x.x, x.y, t.phase[k]);
+/// A run's trajectory: one frame per step k = 0 ..= k_end, each the dog, the sheep and the phase.
+struct Trace {
+    /// N.
+    n: usize,
+    dog: Vec<DVec2>,
+    /// The frames' sheep, one frame after the other.
+    sheep: Vec<DVec2>,
+    phase: Vec<Phase>,
+}
+
+impl Trace {
+    /// A trace holding the world's current state as its first frame.
+    fn start(world: &World) -> Self {
+        let mut trace = Trace {
+            n: world.sheep().len(),
+            dog: Vec::new(),
+            sheep: Vec::new(),
+            phase: Vec::new(),
+        };
+        trace.record(world);
+        trace
+    }
+
+    fn record(&mut self, world: &World) {
+        self.dog.push(world.dog());
+        self.sheep.extend_from_slice(world.sheep());
+        self.phase.push(world.phase());
+    }
+
+    /// The sheep of each frame.
+    fn sheep_frames(&self) -> std::slice::Chunks<'_, DVec2> {
+        self.sheep.chunks(self.n)
+    }
+
+    /// Writes the trace as CSV in long format: `k,agent,x,y,phase`, the dog's row then the sheep's per frame.
+    fn write_csv(&self, out: impl Write) -> csv::Result<()> {
+        let mut csv = csv::Writer::from_writer(out);
+        csv.write_record(["k", "agent", "x", "y", "phase"])?;
+        let frames = self.dog.iter().zip(self.sheep_frames()).zip(&self.phase);
+        for (k, ((dog, sheep), phase)) in frames.enumerate() {
+            let (k, phase) = (k.to_string(), phase.name());
+            let agents = std::iter::once(("dog".to_string(), dog))
+                .chain(sheep.iter().enumerate().map(|(i, x)| (i.to_string(), x)));
+            for (agent, p) in agents {
+                let (x, y) = (p.x.to_string(), p.y.to_string());
+                csv.write_record([k.as_str(), agent.as_str(), x.as_str(), y.as_str(), phase])?;
             }
         }
-        s
-    } else {
+        csv.flush()?;
+        Ok(())
+    }
+
+    /// Writes the trace as one JSON object {"dog": [[x, y], …], "sheep": [[[x, y], …], …], "phase": […]}.
+    fn write_json(&self, out: impl Write) -> serde_json::Result<()> {
         #[derive(Serialize)]
-        struct J<'a> {
-            dog: Vec<[f64; 2]>,
-            sheep: Vec<Vec<[f64; 2]>>,
-            phase: &'a [&'static str],
+        struct Frames<'a> {
+            dog: &'a [DVec2],
+            sheep: Vec<&'a [DVec2]>,
+            phase: &'a [Phase],
         }
-        let j = J {
-            dog: t.dog.iter().map(|p| p.to_array()).collect(),
-            sheep: t
-                .sheep
-                .iter()
-                .map(|s| s.iter().map(|p| p.to_array()).collect())
-                .collect(),
-            phase: &t.phase,
+        let frames = Frames {
+            dog: &self.dog,
+            sheep: self.sheep_frames().collect(),
+            phase: &self.phase,
         };
-        serde_json::to_string(&j).map_err(|e| e.to_string())?
-    };
-    write_file(path, &text)
+        serde_json::to_writer(out, &frames)
+    }
+
+    /// Writes the trace to `path`: CSV if its name ends in `.csv`, JSON otherwise.
+    fn write(&self, path: &Path) -> CliResult {
+        let is_csv = path
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("csv"));
+        io::write_with(path, |out| {
+            if is_csv {
+                self.write_csv(out).map_err(|e| e.to_string())
+            } else {
+                self.write_json(out).map_err(|e| e.to_string())
+            }
+        })
+    }
+}
+
+/// Runs `simulate`.
+pub fn simulate(a: SimulateArgs) -> CliResult {
+    let params = a.params.params()?;
+    let method = a.method.method();
+    let mut world = World::new(params, &method, a.seed)?;
+    let mut trace = a.trace.is_some().then(|| Trace::start(&world));
+    loop {
+        let k = world.k();
+        let running = world.step();
+        // The step that ends the run (the flock reached the goal, or T) is a frame too.
+        if let Some(t) = trace.as_mut().filter(|_| world.k() > k) {
+            t.record(&world);
+        }
+        if !running {
+            break;
+        }
+    }
+    if let (Some(t), Some(path)) = (&trace, &a.trace) {
+        t.write(path)?;
+    }
+    let report = SimulateReport::of(&world, &method, a.seed);
+    if a.json {
+        io::print_json(&report)
+    } else {
+        io::print(&report.to_text())
+    }
 }
 
 /// `sheepdog placement`.
@@ -251,20 +267,18 @@ pub struct PlacementArgs {
 }
 
 /// Runs `placement`: prints {"sheep", "velocity", "dog", "goal", "initial_radius", "seed", "params"}.
-pub fn placement(a: PlacementArgs) -> Result<(), String> {
+pub fn placement(a: PlacementArgs) -> CliResult {
     let params = a.params.params()?;
-    let flock = place(&params, a.seed).map_err(|e| e.to_string())?;
-    let out = serde_json::json!({
+    let flock = place(&params, a.seed)?;
+    io::print_json(&serde_json::json!({
         "seed": a.seed,
         "initial_radius": params.initial_radius(),
-        "sheep": flock.positions.iter().map(|p| p.to_array()).collect::<Vec<_>>(),
-        "velocity": flock.velocities.iter().map(|p| p.to_array()).collect::<Vec<_>>(),
-        "dog": params.dog_start.to_array(),
-        "goal": params.goal.to_array(),
+        "sheep": flock.positions,
+        "velocity": flock.velocities,
+        "dog": params.dog_start,
+        "goal": params.goal,
         "params": params,
-    });
-    println!("{out}");
-    Ok(())
+    }))
 }
 
 /// `sheepdog step`.
@@ -277,73 +291,51 @@ pub struct StepArgs {
 /// The input of `step`.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct StepInput {
+struct StepInput {
     /// x_i[k].
-    pub sheep: Vec<[f64; 2]>,
+    sheep: Vec<DVec2>,
     /// v_i[k − 1]; zeros if absent.
     #[serde(default)]
-    pub prev_velocity: Option<Vec<[f64; 2]>>,
+    prev_velocity: Option<Vec<DVec2>>,
     /// x_d[k].
-    pub dog: [f64; 2],
+    dog: DVec2,
     /// Parameter overrides (Table 1 otherwise); `n`, `density` and `dog_start` are ignored.
     #[serde(default)]
-    pub params: Option<Params>,
+    params: Option<Params>,
 }
 
 /// The output of `step`.
 #[derive(Debug, Serialize)]
-pub struct StepOutput {
+struct StepOutput<'a> {
     /// x_i[k + 1].
-    pub sheep: Vec<[f64; 2]>,
+    sheep: &'a [DVec2],
     /// v_i[k].
-    pub velocity: Vec<[f64; 2]>,
+    velocity: &'a [DVec2],
     /// x_d[k + 1].
-    pub dog: [f64; 2],
+    dog: DVec2,
 }
 
-/// One synchronous FAT step of an explicit state (the cross-implementation check).
-pub fn step_state(input: StepInput) -> Result<StepOutput, String> {
+/// Runs `step`: one synchronous FAT step of an explicit state (the cross-implementation check).
+pub fn step(a: StepArgs) -> CliResult {
+    let source = input_name(a.input.as_deref());
+    let input: StepInput = parse_json(&read_input(a.input.as_deref())?, &source)?;
     let mut params = input.params.unwrap_or_default();
-    let positions: Vec<DVec2> = input.sheep.iter().map(|&p| DVec2::from_array(p)).collect();
-    let velocities: Vec<DVec2> = match input.prev_velocity {
-        Some(v) => v.iter().map(|&p| DVec2::from_array(p)).collect(),
-        None => vec![DVec2::ZERO; positions.len()],
-    };
-    params.dog_start = DVec2::from_array(input.dog);
+    params.dog_start = input.dog;
     params.max_steps = params.max_steps.max(1);
     let flock = Flock {
-        positions,
-        velocities,
+        velocities: input
+            .prev_velocity
+            .unwrap_or_else(|| vec![DVec2::ZERO; input.sheep.len()]),
+        positions: input.sheep,
     };
-    let mut world =
-        World::from_flock(params, flock, Guidance::Fat(Fat)).map_err(|e| e.to_string())?;
+    let mut world = World::from_flock(params, flock, Guidance::Fat(Fat))?;
     // A state already in the goal is still advanced: `step` is the bare dynamics, not a run.
     world.force_step();
-    Ok(StepOutput {
-        sheep: world.sheep().iter().map(|p| p.to_array()).collect(),
-        velocity: world
-            .flock()
-            .velocities
-            .iter()
-            .map(|p| p.to_array())
-            .collect(),
-        dog: world.dog().to_array(),
+    io::print_json(&StepOutput {
+        sheep: world.sheep(),
+        velocity: &world.flock().velocities,
+        dog: world.dog(),
     })
-}
-
-/// Runs `step`.
-pub fn step(a: StepArgs) -> Result<(), String> {
-    let source = a
-        .input
-        .as_ref()
-        .map_or_else(|| "stdin".to_string(), |p| p.display().to_string());
-    let input: StepInput = parse_json(&read_input(a.input.as_deref())?, &source)?;
-    let out = step_state(input)?;
-    println!(
-        "{}",
-        serde_json::to_string(&out).map_err(|e| e.to_string())?
-    );
-    Ok(())
 }
 
 /// `sheepdog compare`.
@@ -358,59 +350,46 @@ pub struct CompareArgs {
     #[arg(
         long,
         value_delimiter = ',',
-        default_value = "reverse,exchange,jump,two-opt"
+        default_value = "reverse,exchange,jump,two-opt",
+        value_parser = choice::<Solver>()
     )]
-    operators: Vec<String>,
-    /// RLS iterations.
-    #[arg(long, default_value_t = 10_000)]
-    iterations: u64,
-    /// When Operation B starts: all-joined or pseudocode.
-    #[arg(long, default_value_t = SwitchRule::AllJoined, value_parser = choice::<SwitchRule>())]
-    switch: SwitchRule,
-    /// Over which sheep "nearest" ranges in Operation A: gathered or all.
-    #[arg(long, default_value_t = NearestScope::Gathered, value_parser = choice::<NearestScope>())]
-    nearest: NearestScope,
+    operators: Vec<Solver>,
+    #[command(flatten)]
+    proposed: ProposedArgs,
     /// Print a JSON array instead of a table.
     #[arg(long)]
     json: bool,
 }
 
+/// One row of `compare --json`.
+#[derive(Serialize)]
+struct CompareRow {
+    method: MethodKind,
+    operator: Option<&'static str>,
+    success: bool,
+    steps: u32,
+    distance: f64,
+    route_cost: Option<f64>,
+    initial_route_cost: Option<f64>,
+}
+
 /// Runs `compare`: FAT and the proposed method (each solver) on the same settled flock.
-pub fn compare(a: CompareArgs) -> Result<(), String> {
+pub fn compare(a: CompareArgs) -> CliResult {
     let params = a.params.params()?;
-    let options = ProposedOptions {
-        switch: a.switch,
-        nearest: a.nearest,
-    };
-    let mut methods = vec![Method::Fat];
-    for op in &a.operators {
-        methods.push(Method::Proposed {
-            solver: solver_from(op, a.iterations)?,
-            options,
-        });
-    }
+    let methods =
+        std::iter::once(Method::Fat).chain(a.operators.iter().map(|&s| a.proposed.method(s)));
     let mut rows = Vec::new();
-    for m in &methods {
-        let mut w = World::new(params.clone(), m, a.seed).map_err(|e| e.to_string())?;
-        w.run();
-        rows.push(report(&w, m, a.seed));
+    for m in methods {
+        let mut world = World::new(params.clone(), &m, a.seed)?;
+        world.run();
+        rows.push(SimulateReport::of(&world, &m, a.seed));
     }
     if a.json {
-        #[derive(Serialize)]
-        struct Row<'a> {
-            method: &'a str,
-            operator: Option<&'a str>,
-            success: bool,
-            steps: u32,
-            distance: f64,
-            route_cost: Option<f64>,
-            initial_route_cost: Option<f64>,
-        }
-        let out: Vec<Row> = rows
-            .iter()
-            .map(|r| Row {
-                method: &r.method,
-                operator: r.operator.as_deref(),
+        let rows: Vec<CompareRow> = rows
+            .into_iter()
+            .map(|r| CompareRow {
+                method: r.method,
+                operator: r.operator,
                 success: r.success,
                 steps: r.steps,
                 distance: r.distance,
@@ -418,31 +397,31 @@ pub fn compare(a: CompareArgs) -> Result<(), String> {
                 initial_route_cost: r.initial_route_cost,
             })
             .collect();
-        println!(
-            "{}",
-            serde_json::to_string(&out).map_err(|e| e.to_string())?
-        );
-    } else {
-        println!(
-            "N = {}, rho = {}, seed = {}, model = {}",
-            params.n, params.density, a.seed, rows[0].model
-        );
-        println!(
-            "{:<10} {:<9} {:>7} {:>7} {:>12} {:>12}",
-            "method", "operator", "success", "k_end", "J", "W"
-        );
-        for r in &rows {
-            println!(
-                "{:<10} {:<9} {:>7} {:>7} {:>12.3} {:>12}",
-                r.method,
-                r.operator.as_deref().unwrap_or("-"),
-                r.success,
-                r.steps,
-                r.distance,
-                r.route_cost
-                    .map_or_else(|| "-".to_string(), |w| format!("{w:.3}"))
-            );
-        }
+        return io::print_json(&rows);
     }
-    Ok(())
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "N = {}, rho = {}, seed = {}, model = {}",
+        params.n, params.density, a.seed, rows[0].model
+    );
+    let _ = writeln!(
+        out,
+        "{:<10} {:<9} {:>7} {:>7} {:>12} {:>12}",
+        "method", "operator", "success", "k_end", "J", "W"
+    );
+    for r in &rows {
+        let _ = writeln!(
+            out,
+            "{:<10} {:<9} {:>7} {:>7} {:>12.3} {:>12}",
+            r.method.name(),
+            r.operator.unwrap_or("-"),
+            r.success,
+            r.steps,
+            r.distance,
+            r.route_cost
+                .map_or_else(|| "-".to_string(), |w| format!("{w:.3}"))
+        );
+    }
+    io::print(&out)
 }

@@ -1,10 +1,14 @@
 //! `sweep`, `report` and `figures`: the paper's evaluation (section 4) from the command line.
 //!
 //! * `sheepdog sweep --out runs.csv` runs the N × ρ grid (resumable, shardable, parallel) into a runs CSV;
+//!   `--out` may also be a pipe or `/dev/stdout`, which gets the whole CSV (nothing to resume there);
 //! * `sheepdog report runs.csv --out DIR` writes the summary, the heatmaps, Table 2 and the claims;
 //! * `sheepdog figures --out DIR` writes the single-case figures of section 4.2.
 
+use std::collections::HashSet;
 use std::fmt::Write as _;
+use std::fs::File;
+use std::io::BufWriter;
 use std::ops::ControlFlow;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -16,14 +20,15 @@ use sheepdog::experiment::grid::{
     Config, Shard, Sweep, SweepMethod, DEFAULT_MAX_STEPS, DEFAULT_TRIALS,
 };
 use sheepdog::experiment::plot::{self, Metric};
-use sheepdog::experiment::record::{self, ConfigKey};
+use sheepdog::experiment::record::{self, ConfigKey, RunKey};
 use sheepdog::experiment::summary::{self, dedupe};
-use sheepdog::experiment::{pending_jobs, run_sweep, Event, SingleCase};
-use sheepdog::guidance::{NearestScope, ProposedOptions, SwitchRule};
+use sheepdog::experiment::{pending_jobs, run_sweep, Event, ExperimentError, SingleCase};
+use sheepdog::guidance::{NearestScope, SwitchRule};
 use sheepdog::params::{ModelOptions, ModelPreset, Params};
-use sheepdog::route::DEFAULT_ITERATIONS;
+use sheepdog::route::MAX_EXACT_N;
+use sheepdog::Choice;
 
-use crate::io::{choice, write_file};
+use crate::io::{self, choice, note, write_file, CliResult, ProposedArgs, Sink, Stop};
 
 /// `sheepdog sweep`.
 #[derive(Debug, Args)]
@@ -54,21 +59,15 @@ pub struct SweepArgs {
     /// Run only shard i of n (1-based): the trials whose seed ≡ i − 1 (mod n).
     #[arg(long, value_name = "i/n")]
     shard: Option<Shard>,
-    /// The runs CSV to append to (created if absent; rows already there are skipped).
+    /// The runs CSV to append to (created if absent; rows already there are skipped), or a pipe to stream the
+    /// whole CSV to (e.g. /dev/stdout).
     #[arg(long, value_name = "FILE")]
     out: PathBuf,
-    /// The model reading: paper (literal), raw, capped, raw-capped.
+    /// The model reading.
     #[arg(long, default_value_t = ModelPreset::Paper, value_parser = choice::<ModelPreset>())]
     model: ModelPreset,
-    /// When Operation B starts: all-joined (the text, eq. 23) or pseudocode (Algorithm 1's ν < N).
-    #[arg(long, default_value_t = SwitchRule::AllJoined, value_parser = choice::<SwitchRule>())]
-    switch: SwitchRule,
-    /// Over which sheep "nearest" ranges in Operation A: gathered (eq. 25) or all.
-    #[arg(long, default_value_t = NearestScope::Gathered, value_parser = choice::<NearestScope>())]
-    nearest: NearestScope,
-    /// RLS iterations.
-    #[arg(long, default_value_t = DEFAULT_ITERATIONS)]
-    iterations: u32,
+    #[command(flatten)]
+    proposed: ProposedArgs,
     /// T: the censoring time.
     #[arg(long, default_value_t = DEFAULT_MAX_STEPS)]
     max_steps: u32,
@@ -80,57 +79,80 @@ pub struct SweepArgs {
     quiet: bool,
 }
 
+/// Whether `path` is a stream (a pipe, a terminal, `/dev/stdout` not redirected to a file) rather than a file.
+fn is_stream(path: &Path) -> bool {
+    std::fs::metadata(path).is_ok_and(|m| !m.is_file() && !m.is_dir())
+}
+
+/// The runs already in the runs CSV at `path` (none if it is absent), after removing a partial last line.
+fn runs_done(path: &Path) -> CliResult<HashSet<RunKey>> {
+    let removed = record::repair_tail(path)?;
+    if removed > 0 {
+        note(format!(
+            "sweep: removed a partial last line ({removed} bytes) from {}",
+            path.display()
+        ));
+    }
+    if !path.exists() {
+        return Ok(HashSet::new());
+    }
+    Ok(record::keys(&record::read_rows(path)?))
+}
+
+/// The output of the rows: the runs CSV at `path` to append to, or a stream, which gets the header first.
+fn open_rows(path: &Path, stream: bool) -> CliResult<Sink<BufWriter<File>>> {
+    if !stream {
+        let file = record::open_append(path)?;
+        return Ok(Sink::new(BufWriter::new(file), path.display().to_string()));
+    }
+    let mut out = io::open(path, File::options().write(true))?;
+    out.write_all_and_flush(record::header_line().as_bytes())?;
+    Ok(out)
+}
+
 /// Runs `sweep`.
-pub fn sweep(a: SweepArgs) -> Result<(), String> {
+pub fn sweep(a: SweepArgs) -> CliResult {
     let config = Config {
         model: a.model,
-        options: ProposedOptions {
-            switch: a.switch,
-            nearest: a.nearest,
-        },
+        options: a.proposed.options(),
         max_steps: a.max_steps,
-        iterations: a.iterations,
+        iterations: a.proposed.iterations,
         base_seed: a.seed,
     };
     let methods = a
         .methods
         .iter()
-        .map(|m| SweepMethod::parse(m.trim(), a.iterations))
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(|e| e.to_string())?;
-    let sweep = Sweep::new(config, a.n.clone(), a.rho.clone(), methods, a.trials)
-        .map_err(|e| e.to_string())?;
+        .map(|m| SweepMethod::parse(m.trim(), a.proposed.iterations))
+        .collect::<Result<Vec<_>, _>>()?;
+    let sweep = Sweep::new(config, a.n.clone(), a.rho.clone(), methods, a.trials)?;
     let shard = a.shard.unwrap_or(Shard::WHOLE);
-
-    let removed = record::repair_tail(&a.out).map_err(|e| e.to_string())?;
-    if removed > 0 {
-        eprintln!(
-            "sweep: removed a partial last line ({removed} bytes) from {}",
-            a.out.display()
-        );
-    }
-    let existing = if a.out.exists() {
-        record::read_rows(&a.out).map_err(|e| e.to_string())?
+    let stream = is_stream(&a.out);
+    let done = if stream {
+        HashSet::new()
     } else {
-        Vec::new()
+        runs_done(&a.out)?
     };
-    let done = record::keys(&existing);
     let all = sweep.jobs(shard);
     let pending = pending_jobs(&sweep, shard, &done);
     for (cell, m) in sweep.skipped() {
-        eprintln!(
-            "sweep: skipping {} at N = {}, ρ = {} (Held–Karp is limited to N ≤ 20)",
+        note(format!(
+            "sweep: skipping {} at N = {}, ρ = {} (Held–Karp is limited to N ≤ {MAX_EXACT_N})",
             m.name(),
             cell.n,
             cell.rho
-        );
+        ));
     }
-    let threads = a.threads.unwrap_or(0);
+    // Opened before the plan is announced, so an output that cannot be written is the only message.
+    let out = if pending.is_empty() && !stream {
+        None
+    } else {
+        Some(open_rows(&a.out, stream)?)
+    };
     let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
+        .num_threads(a.threads.unwrap_or(0))
         .build()
         .map_err(|e| e.to_string())?;
-    eprintln!(
+    note(format!(
         "sweep: model {}, {} cells × {} methods × {} trials, shard {shard}: {} runs, {} already in {}, {} to run on {} \
          threads",
         a.model,
@@ -142,17 +164,15 @@ pub fn sweep(a: SweepArgs) -> Result<(), String> {
         a.out.display(),
         pending.len(),
         pool.current_num_threads()
-    );
-    if pending.is_empty() {
+    ));
+    let Some(mut out) = out else {
         return Ok(());
-    }
+    };
     let cells_total = {
         let mut c: Vec<usize> = pending.iter().map(|j| j.cell.index).collect();
         c.dedup();
         c.len()
     };
-    let file = record::open_append(&a.out).map_err(|e| e.to_string())?;
-    let mut out = std::io::BufWriter::new(file);
     let bar = if a.quiet {
         ProgressBar::hidden()
     } else {
@@ -168,28 +188,33 @@ pub fn sweep(a: SweepArgs) -> Result<(), String> {
     bar.set_message(format!("cells 0/{cells_total}"));
     let cells_done = AtomicUsize::new(0);
     let start = Instant::now();
-    let stats = pool
-        .install(|| {
-            run_sweep(&sweep, &pending, &mut out, |e| {
-                match e {
-                    Event::Run(_) => bar.inc(1),
-                    Event::CellWritten { .. } => {
-                        let c = cells_done.fetch_add(1, Ordering::Relaxed) + 1;
-                        bar.set_message(format!("cells {c}/{cells_total}"));
-                    }
+    let ran = pool.install(|| {
+        run_sweep(&sweep, &pending, &mut out, |e| {
+            match e {
+                Event::Run(_) => bar.inc(1),
+                Event::CellWritten { .. } => {
+                    let c = cells_done.fetch_add(1, Ordering::Relaxed) + 1;
+                    bar.set_message(format!("cells {c}/{cells_total}"));
                 }
-                ControlFlow::Continue(())
-            })
+            }
+            ControlFlow::Continue(())
         })
-        .map_err(|e| e.to_string())?;
+    });
     bar.finish_and_clear();
-    eprintln!(
+    let stats = ran.map_err(|e| {
+        if out.reader_gone() {
+            Stop::ReaderGone
+        } else {
+            e.into()
+        }
+    })?;
+    note(format!(
         "sweep: {} runs in {} cells written to {} in {:.1} s",
         stats.rows_written,
         stats.cells_written,
         a.out.display(),
         start.elapsed().as_secs_f64()
-    );
+    ));
     Ok(())
 }
 
@@ -203,14 +228,14 @@ pub struct ReportArgs {
     #[arg(long, value_name = "DIR")]
     out: PathBuf,
     /// Keep only the rows of this model reading.
-    #[arg(long)]
-    model: Option<String>,
+    #[arg(long, value_parser = choice::<ModelPreset>())]
+    model: Option<ModelPreset>,
     /// Keep only the rows of this switch rule.
-    #[arg(long)]
-    switch: Option<String>,
+    #[arg(long, value_parser = choice::<SwitchRule>())]
+    switch: Option<SwitchRule>,
     /// Keep only the rows of this nearest-sheep scope.
-    #[arg(long)]
-    nearest: Option<String>,
+    #[arg(long, value_parser = choice::<NearestScope>())]
+    nearest: Option<NearestScope>,
     /// Keep only the rows of this base seed.
     #[arg(long)]
     seed: Option<u64>,
@@ -224,40 +249,44 @@ fn describe(c: &ConfigKey) -> String {
 }
 
 /// Runs `report`.
-pub fn report(a: ReportArgs) -> Result<(), String> {
+pub fn report(a: ReportArgs) -> CliResult {
     let mut rows = Vec::new();
     for p in &a.inputs {
-        rows.extend(record::read_rows(p).map_err(|e| e.to_string())?);
+        rows.extend(record::read_rows(p)?);
     }
-    let (rows, dropped) = dedupe(rows).map_err(|e| e.to_string())?;
+    let (rows, dropped) = dedupe(rows)?;
     if dropped > 0 {
-        eprintln!("report: {dropped} duplicate rows counted once");
+        note(format!("report: {dropped} duplicate rows counted once"));
     }
     let rows: Vec<_> = rows
         .into_iter()
-        .filter(|r| a.model.as_ref().map_or(true, |m| &r.config.model == m))
-        .filter(|r| a.switch.as_ref().map_or(true, |m| &r.config.switch == m))
-        .filter(|r| a.nearest.as_ref().map_or(true, |m| &r.config.nearest == m))
+        .filter(|r| a.model.map_or(true, |m| r.config.model == m.name()))
+        .filter(|r| a.switch.map_or(true, |s| r.config.switch == s.name()))
+        .filter(|r| a.nearest.map_or(true, |n| r.config.nearest == n.name()))
         .filter(|r| a.seed.map_or(true, |s| r.config.base_seed == s))
         .collect();
     let configs = summary::configs(&rows);
     match configs.len() {
-        0 => return Err("no rows left to report (check the files and the filters)".into()),
+        0 => {
+            return Err(Stop::Failed(
+                "no rows left to report (check the files and the filters)".into(),
+            ))
+        }
         1 => {}
         _ => {
             let list: Vec<String> = configs.iter().map(|c| format!("[{c}]")).collect();
-            return Err(format!(
+            return Err(Stop::Failed(format!(
                 "the rows hold {} configurations; pick one with --model/--switch/--nearest/--seed: {}",
                 configs.len(),
                 list.join(", ")
-            ));
+            )));
         }
     }
     let config = &configs[0];
     std::fs::create_dir_all(&a.out)
         .map_err(|e| format!("cannot create {}: {e}", a.out.display()))?;
     let summaries = summary::summarize(&rows);
-    let claims = summary::claims(&rows).map_err(|e| e.to_string())?;
+    let claims = summary::claims(&rows)?;
     let t2 = summary::table2();
     let runs_per = claims.min_runs;
     let subtitle = format!(
@@ -267,10 +296,10 @@ pub fn report(a: ReportArgs) -> Result<(), String> {
     );
     let files: Vec<(&str, String, &str)> = vec![
         ("summary.csv", summary::summary_csv(&summaries), "per cell and method: success rate, mean and sd of J over successful runs, mean k_end, mean J over all runs, mean W"),
-        ("heatmap_success.svg", plot::heatmaps(&summaries, Metric::Success, &subtitle).map_err(|e| e.to_string())?, "Figure 12 as heatmaps: success rate, one panel per method, N × ρ"),
-        ("heatmap_distance.svg", plot::heatmaps(&summaries, Metric::Distance, &subtitle).map_err(|e| e.to_string())?, "Figure 13 as heatmaps: mean J over successful runs, one panel per method, N × ρ"),
-        ("figure12_success.svg", plot::paper_panels(&summaries, Metric::Success, &subtitle).map_err(|e| e.to_string())?, "Figure 12 in the paper's layout: one panel per N, ρ horizontal, one line per method"),
-        ("figure13_distance.svg", plot::paper_panels(&summaries, Metric::Distance, &subtitle).map_err(|e| e.to_string())?, "Figure 13 in the paper's layout: one panel per N, ρ horizontal, one line per method"),
+        ("heatmap_success.svg", plot::heatmaps(&summaries, Metric::Success, &subtitle)?, "Figure 12 as heatmaps: success rate, one panel per method, N × ρ"),
+        ("heatmap_distance.svg", plot::heatmaps(&summaries, Metric::Distance, &subtitle)?, "Figure 13 as heatmaps: mean J over successful runs, one panel per method, N × ρ"),
+        ("figure12_success.svg", plot::paper_panels(&summaries, Metric::Success, &subtitle)?, "Figure 12 in the paper's layout: one panel per N, ρ horizontal, one line per method"),
+        ("figure13_distance.svg", plot::paper_panels(&summaries, Metric::Distance, &subtitle)?, "Figure 13 in the paper's layout: one panel per N, ρ horizontal, one line per method"),
         ("table2_initial_radius.csv", summary::table2_csv(&t2), "Table 2: R_init from eq. 27 against the printed values"),
         ("table2_initial_radius.md", summary::table2_markdown(&t2), "Table 2 in the paper's layout"),
         ("claims.md", claims.to_markdown(), "the paper's claims with the measured numbers and verdicts"),
@@ -296,12 +325,12 @@ pub fn report(a: ReportArgs) -> Result<(), String> {
         let _ = writeln!(index, "| {claim} | {verdict} |");
     }
     write_file(&a.out.join("README.md"), &index)?;
-    eprintln!(
+    note(format!(
         "report: {} runs, {} cells → {}",
         rows.len(),
         summaries.len(),
         a.out.display()
-    );
+    ));
     Ok(())
 }
 
@@ -317,46 +346,28 @@ pub struct FiguresArgs {
     /// The seed (placement and route search).
     #[arg(long, default_value_t = 1)]
     seed: u64,
-    /// The model reading: paper (literal), raw, capped, raw-capped.
+    /// The model reading.
     #[arg(long, default_value_t = ModelPreset::Paper, value_parser = choice::<ModelPreset>())]
     model: ModelPreset,
-    /// RLS iterations.
-    #[arg(long, default_value_t = DEFAULT_ITERATIONS)]
-    iterations: u32,
-    /// When Operation B starts: all-joined or pseudocode.
-    #[arg(long, default_value_t = SwitchRule::AllJoined, value_parser = choice::<SwitchRule>())]
-    switch: SwitchRule,
-    /// Over which sheep "nearest" ranges in Operation A: gathered or all.
-    #[arg(long, default_value_t = NearestScope::Gathered, value_parser = choice::<NearestScope>())]
-    nearest: NearestScope,
+    #[command(flatten)]
+    proposed: ProposedArgs,
     /// The output directory (created if absent).
     #[arg(long, value_name = "DIR")]
     out: PathBuf,
 }
 
 /// Runs `figures`.
-pub fn figures(a: FiguresArgs) -> Result<(), String> {
+pub fn figures(a: FiguresArgs) -> CliResult {
     let params = Params {
         model: ModelOptions::preset(a.model),
         ..Params::with_flock(a.n, a.rho)
     };
-    params.validate().map_err(|e| e.to_string())?;
-    let case = SingleCase::compute(
-        params,
-        a.seed,
-        a.iterations,
-        ProposedOptions {
-            switch: a.switch,
-            nearest: a.nearest,
-        },
-    )
-    .map_err(|e| e.to_string())?;
+    params.validate()?;
+    let case = SingleCase::compute(params, a.seed, a.proposed.iterations, a.proposed.options())?;
     std::fs::create_dir_all(&a.out)
         .map_err(|e| format!("cannot create {}: {e}", a.out.display()))?;
-    let write = |name: &str,
-                 text: Result<String, sheepdog::experiment::ExperimentError>|
-     -> Result<(), String> {
-        write_file(&a.out.join(name), &text.map_err(|e| e.to_string())?)
+    let write = |name: &str, text: Result<String, ExperimentError>| -> CliResult {
+        write_file(&a.out.join(name), &text?)
     };
     for (i, op) in case.operators.iter().enumerate() {
         write(
@@ -372,16 +383,12 @@ pub fn figures(a: FiguresArgs) -> Result<(), String> {
         )?;
     }
     write_file(&a.out.join("single_case.md"), &case.to_markdown())?;
-    eprintln!(
+    note(format!(
         "figures: N = {}, ρ = {}, seed {} → {}",
         a.n,
         a.rho,
         a.seed,
-        display(&a.out)
-    );
+        a.out.display()
+    ));
     Ok(())
-}
-
-fn display(p: &Path) -> String {
-    p.display().to_string()
 }
