@@ -15,14 +15,13 @@
 //! * [`guidance`]: what the dog aims at — FAT (eqs. 15–16) and the proposed route-based gathering (eqs. 19–26).
 //! * [`world`]: one run — the state, the fixed step, success (eq. 8), J (eq. 9), censoring at T; and the
 //!   [`RouteDesign`] that precedes a run of the proposed method.
-//! * `experiment` (native only): sweeps, summaries and figures; `wasm` (wasm32 only): the browser bindings;
-//!   `src/bin/sheepdog`: the command line.
+//! * [`experiment`]: sweeps, their CSV, summaries, the claims and (native only) the parallel runner and the
+//!   figures; `wasm` (wasm32 only): the browser bindings; `src/bin/sheepdog`: the command line.
 //!
 //! The core is pure Rust and compiles natively and for `wasm32-unknown-unknown`.
 
 pub mod choice;
 pub mod error;
-#[cfg(not(target_arch = "wasm32"))]
 pub mod experiment;
 pub mod guidance;
 pub mod params;

@@ -9,11 +9,19 @@ use sheepdog::experiment::grid::{Config, Shard, Sweep, SweepMethod};
 use sheepdog::experiment::plot::{self, Metric};
 use sheepdog::experiment::record::{self, RunRow};
 use sheepdog::experiment::summary::{self, dedupe};
-use sheepdog::experiment::{pending_jobs, run_job, run_sweep, trial_seed, Event, SingleCase};
+use sheepdog::experiment::{
+    claims, pending_jobs, run_job, run_sweep, trial_seed, Event, SingleCase, Verdict,
+};
 use sheepdog::guidance::ProposedOptions;
 use sheepdog::params::{ModelPreset, Params};
 use sheepdog::rng::derive_seed;
+use sheepdog::route::Operator;
 use sheepdog::sim::placement::place;
+use sheepdog::Choice;
+
+fn method(name: &str) -> SweepMethod {
+    name.parse().unwrap()
+}
 
 /// A small, fast sweep: 2 × 2 cells, FAT and two operators, 3 trials, T = 400, 300 RLS iterations.
 fn small_sweep() -> Sweep {
@@ -25,7 +33,7 @@ fn small_sweep() -> Sweep {
     };
     let methods = ["fat", "reverse", "jump"]
         .iter()
-        .map(|m| SweepMethod::parse(m, 300).unwrap())
+        .map(|m| SweepMethod::parse_with_iterations(m, 300).unwrap())
         .collect();
     Sweep::new(config, vec![10, 20], vec![0.0012, 0.0014], methods, 3).unwrap()
 }
@@ -283,14 +291,17 @@ paper,all-joined,gathered,10000,10000,1,20,0.001,fat,0,21,true,800,1000,,
 fn summary_statistics_on_a_hand_made_csv() {
     let rows = record::read_rows_from(HAND_MADE.as_bytes(), "hand").unwrap();
     let s = summary::summarize(&rows);
-    assert_eq!(s.len(), 4);
-    let names: Vec<(usize, &str)> = s.iter().map(|c| (c.n, c.method.as_str())).collect();
+    assert_eq!(s.cells().len(), 4);
+    let names: Vec<(usize, &str)> = s.cells().iter().map(|c| (c.n, c.method.name())).collect();
     assert_eq!(
         names,
         vec![(10, "fat"), (10, "reverse"), (20, "fat"), (20, "reverse")],
         "canonical order"
     );
-    let fat = &s[0];
+    assert_eq!(s.axes().ns, [10, 20]);
+    assert_eq!(s.axes().rhos, [0.001]);
+    assert_eq!(s.axes().methods, [SweepMethod::Fat, method("reverse")]);
+    let fat = &s.cells()[0];
     assert_eq!((fat.runs, fat.successes), (3, 2));
     assert!((fat.success_rate - 2.0 / 3.0).abs() < 1e-15);
     assert_eq!(fat.mean_distance, Some(150.0));
@@ -302,52 +313,142 @@ fn summary_statistics_on_a_hand_made_csv() {
     assert_eq!(fat.mean_k_end, Some(400.0), "over the successful runs only");
     assert!((fat.mean_distance_all - 5300.0 / 3.0).abs() < 1e-9);
     assert_eq!(fat.mean_route_cost, None);
-    let rev = &s[1];
+    let rev = &s.cells()[1];
     assert_eq!((rev.runs, rev.successes, rev.success_rate), (2, 2, 1.0));
     assert_eq!(rev.mean_distance, Some(60.0));
     assert_eq!(rev.mean_route_cost, Some(50.0));
     assert_eq!(rev.mean_initial_route_cost, Some(100.0));
-    assert_eq!(s[2].sd_distance, None, "one run has no sample sd");
+    assert_eq!(s.cells()[2].sd_distance, None, "one run has no sample sd");
+    assert_eq!(s.cell(20, 0.001, method("reverse")), Some(&s.cells()[3]));
 
     let csv = summary::summary_csv(&s);
     let mut lines = csv.lines();
     assert_eq!(lines.next().unwrap(), summary::SUMMARY_HEADER.join(","));
-    assert!(lines.next().unwrap().starts_with(
-        "paper,all-joined,gathered,10000,10000,1,10,0.001,56.418958354775626,fat,3,2,"
-    ));
+    assert_eq!(
+        lines.next().unwrap(),
+        "paper,all-joined,gathered,10000,10000,1,10,0.001,56.418958354775626,fat,3,2,\
+         0.6666666666666666,150,70.71067811865476,400,1766.6666666666667,,"
+    );
 
-    let c = summary::claims(&rows).unwrap();
-    assert_eq!(c.ns, vec![10, 20]);
+    let c = claims(&rows).unwrap();
+    assert_eq!(c.axes.ns, vec![10, 20]);
     let r = &c.ratios[0];
-    assert_eq!(r.method, "reverse");
-    assert_eq!(r.success_means, vec![Some(60.0 / 150.0), Some(0.3)]);
+    assert_eq!(r.method, method("reverse"));
+    let at10 = &r.per_n[0];
+    assert_eq!(at10.of_means.value, Some(60.0 / 150.0));
+    assert_eq!(
+        (
+            at10.of_means.cells,
+            at10.of_means.method_runs,
+            at10.of_means.fat_runs
+        ),
+        (1, 2, 2),
+        "the successful runs behind the means"
+    );
+    assert_eq!((at10.all_runs.method_runs, at10.all_runs.fat_runs), (2, 3));
+    assert_eq!(r.per_n[1].of_means.value, Some(0.3));
     // Paired: trials 0 and 1 both succeeded at N = 10 (50/100, 70/200); trial 0 at N = 20.
-    assert_eq!(r.paired[0], Some((0.5 + 0.35) / 2.0));
-    assert_eq!(r.paired[1], Some(0.3));
-    assert!(!c.success_near_100());
-    assert_eq!(c.equal_at_smallest_n("reverse"), Some(false));
+    assert_eq!(at10.paired.value, Some((0.5 + 0.35) / 2.0));
+    assert_eq!(at10.paired.method_runs, 2);
+    assert_eq!(r.per_n[1].paired.value, Some(0.3));
+    assert_eq!(c.success_near_100(), Verdict::NotConfirmed);
+    assert_eq!(
+        c.fails_less_than_fat(method("reverse")),
+        Verdict::Confirmed,
+        "reverse never fails, FAT once"
+    );
+    assert_eq!(
+        c.equal_at_smallest_n(method("reverse")),
+        Verdict::NotConfirmed
+    );
     assert_eq!((r.cells_compared, r.cells_below_fat), (1, 1));
-    assert_eq!(c.smaller_as_n_grows("reverse"), Some(true));
-    assert_eq!(c.strictly_falling("reverse"), Some(true));
-    assert_eq!(c.smaller_as_n_grows("fat"), None);
-    assert_eq!(c.reverse_best(), None, "one operator alone ranks nothing");
-    // Add a worse Jump at N = 10: Reverse is then the best operator.
+    assert_eq!(c.smaller_as_n_grows(method("reverse")), Verdict::Confirmed);
+    assert_eq!(c.strictly_falling(method("reverse")), Some(true));
+    assert_eq!(
+        c.smaller_as_n_grows(SweepMethod::Fat),
+        Verdict::NotMeasurable
+    );
+    assert_eq!(
+        c.reverse_best(),
+        Verdict::NotMeasurable,
+        "one operator alone ranks nothing"
+    );
+    // Add a Jump twice as long on every flock: Reverse is then the best operator.
     let mut with_jump = rows.clone();
-    for r in rows.iter().filter(|r| r.method == "reverse") {
+    for r in rows.iter().filter(|r| r.method == method("reverse")) {
         with_jump.push(RunRow {
-            method: "jump".into(),
+            method: method("jump"),
             distance: r.distance * 2.0,
             ..r.clone()
         });
     }
-    let c2 = summary::claims(&with_jump).unwrap();
-    assert_eq!(c2.reverse_best(), Some(true));
-    assert_eq!(c2.ranking[0].method, "reverse");
+    let c2 = claims(&with_jump).unwrap();
+    assert_eq!(c2.reverse_best(), Verdict::Confirmed);
+    assert_eq!(c2.ranking[0].method, method("reverse"));
+    assert_eq!(c2.ranking[0].successes_common, 2 + 1, "N = 10 and N = 20");
     assert_eq!(c2.ranking[1].cells_best_distance, 0);
     let md = c.to_markdown();
     assert!(
-        md.contains("| fat | 66.7 % | 83.3 % | 100.0 % | 1 of 2 |"),
+        md.contains("| fat | 66.7 % | 83.3 % | 100.0 % | 1 of 2 | 3 of 4 |"),
         "{md}"
+    );
+    assert!(
+        md.contains("| reverse | ratio of means | 0.400 (n = 2 / 2) | 0.300 (n = 1 / 1) |"),
+        "{md}"
+    );
+    assert!(
+        md.contains("|  | paired | 0.425 (2 pairs) | 0.300 (1 pair) |"),
+        "{md}"
+    );
+}
+
+#[test]
+fn claim_2a_depends_on_the_statistic_when_the_paired_ratio_disagrees() {
+    // One cell, two trials: FAT J = 100 and 1000, the proposed method J = 105 and 400. The ratio of means
+    // (252.5 / 550 = 0.46) is far from 1, the mean paired ratio ((1.05 + 0.4) / 2 = 0.725) too; make the pairs
+    // agree with "about equal" (1.05 and 0.95) while the means do not.
+    let text = format!(
+        "{}\
+         paper,all-joined,gathered,10000,10000,1,10,0.001,fat,0,11,true,300,100,,\n\
+         paper,all-joined,gathered,10000,10000,1,10,0.001,fat,1,12,true,300,1000,,\n\
+         paper,all-joined,gathered,10000,10000,1,10,0.001,reverse,0,11,true,100,105,40,90\n\
+         paper,all-joined,gathered,10000,10000,1,10,0.001,reverse,1,12,true,100,950,40,90\n\
+         paper,all-joined,gathered,10000,10000,1,10,0.001,reverse,2,13,true,100,50,40,90\n",
+        record::header_line()
+    );
+    let rows = record::read_rows_from(text.as_bytes(), "mem").unwrap();
+    let c = claims(&rows).unwrap();
+    let at = &c.ratios[0].per_n[0];
+    assert_eq!(at.paired.value, Some((1.05 + 0.95) / 2.0));
+    assert_eq!(at.of_means.value, Some((1105.0 / 3.0) / 550.0));
+    assert_eq!(
+        c.equal_at_smallest_n(method("reverse")),
+        Verdict::DependsOnStatistic
+    );
+    let line = &c.verdicts()[2];
+    assert_eq!(line.claim, "2a. J(reverse) ≈ J(FAT) at N = 10");
+    assert_eq!(
+        line.detail,
+        "ratio of means 0.670 (n = 3 / 2), paired 1.000 (2 pairs)"
+    );
+}
+
+#[test]
+fn a_method_cannot_fail_less_often_than_a_fat_that_never_fails() {
+    let text = HAND_MADE.replace(",fat,2,13,false,10000,5000,,", ",fat,2,13,true,700,300,,");
+    let rows = record::read_rows_from(text.as_bytes(), "hand").unwrap();
+    let c = claims(&rows).unwrap();
+    assert_eq!(c.fat_success().unwrap().failures(), 0);
+    assert_eq!(
+        c.fails_less_than_fat(method("reverse")),
+        Verdict::NotConfirmed
+    );
+    assert!(c
+        .to_markdown()
+        .contains("FAT never fails under this reading"));
+    assert_eq!(
+        c.verdicts()[1].detail,
+        "fails in 0 of 3 runs, FAT in 0 of 4"
     );
 }
 
@@ -365,14 +466,14 @@ fn duplicates_and_conflicts() {
     assert!(dedupe(bad).is_err());
     let mut mixed = rows.clone();
     mixed.push(RunRow {
-        config: record::ConfigKey {
-            model: "raw".into(),
-            ..rows[0].config.clone()
+        config: Config {
+            model: ModelPreset::Raw,
+            ..rows[0].config
         },
         ..rows[0].clone()
     });
     assert!(
-        summary::claims(&mixed).is_err(),
+        claims(&mixed).is_err(),
         "the claims refuse to mix model readings"
     );
     assert_eq!(summary::configs(&mixed).len(), 2);
@@ -389,7 +490,7 @@ fn report_figures_are_svg() {
         let svg = plot::paper_panels(&s, m, "test").unwrap();
         assert!(svg.contains("N = 20"));
     }
-    assert!(plot::heatmaps(&[], Metric::Success, "").is_err());
+    assert!(plot::heatmaps(&summary::Summary::default(), Metric::Success, "").is_err());
 }
 
 #[test]
@@ -402,7 +503,8 @@ fn single_case_is_consistent_with_the_runs() {
     assert_eq!(case.operators.len(), 3);
     assert_eq!(case.runs.len(), 4);
     for (op, run) in case.operators.iter().zip(&case.runs) {
-        assert_eq!(op.name, run.method);
+        assert_eq!(case.run_of(op.operator), Some(run));
+        assert_eq!(op.operator.name(), run.method.name());
         assert_eq!(op.trace.len(), 2001);
         assert_eq!(op.trace[0], case.initial_cost);
         let iters: Vec<u64> = op.snapshots.iter().map(|s| s.iteration).collect();
@@ -416,7 +518,8 @@ fn single_case_is_consistent_with_the_runs() {
         );
         assert!(op.last_improvement() <= 2000 && op.within_of_final(0.01) <= op.last_improvement());
     }
-    assert_eq!(case.runs[3].method, "fat");
+    assert_eq!(case.runs[3].method, SweepMethod::Fat);
+    assert_eq!(case.operators[0].operator, Operator::Reverse);
     for run in &case.runs {
         assert_eq!(run.dog_trail.len(), run.summary.steps as usize + 1);
     }
@@ -431,4 +534,102 @@ fn single_case_is_consistent_with_the_runs() {
     }
     assert!(plot::route_figure(&case, 3).is_err());
     assert!(case.to_markdown().contains("W(π_ini) ="));
+}
+
+/// The committed folder of a model reading, `www/figures/<model>/`.
+fn figures_dir(model: ModelPreset) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("www/figures")
+        .join(model.name())
+}
+
+#[test]
+fn committed_runs_files_read_and_rewrite_to_the_same_bytes() {
+    for &model in ModelPreset::ALL {
+        let text = std::fs::read_to_string(figures_dir(model).join("runs.csv")).unwrap();
+        let rows = record::read_rows_from(text.as_bytes(), model.name()).unwrap();
+        assert_eq!(rows.len(), 10_000, "{model}");
+        assert!(rows.iter().all(|r| r.config.model == model));
+        assert!(
+            record::to_csv_string(&rows) == text,
+            "{model}: runs.csv does not round-trip byte for byte"
+        );
+    }
+}
+
+/// `sheepdog report www/figures/<model>/runs.csv --out www/figures/<model>` rewrites every committed file of the
+/// folder byte for byte (the CLI writes exactly [`report_files`]), and the folder holds nothing else but the
+/// runs and the single-case figures.
+#[test]
+fn committed_reports_regenerate_byte_for_byte() {
+    use sheepdog::experiment::report::report_files;
+    let mut readings = Vec::new();
+    for &model in ModelPreset::ALL {
+        let dir = figures_dir(model);
+        let rows = record::read_rows(&dir.join("runs.csv")).unwrap();
+        let files = report_files(&rows).unwrap();
+        for f in &files {
+            let committed = std::fs::read_to_string(dir.join(&f.name))
+                .unwrap_or_else(|e| panic!("{model}/{}: {e}", f.name));
+            assert!(
+                committed == f.contents,
+                "{model}/{} differs from what `sheepdog report` writes; regenerate it with \
+                 `sheepdog report www/figures/{model}/runs.csv --out www/figures/{model}`",
+                f.name
+            );
+        }
+        for entry in std::fs::read_dir(&dir).unwrap() {
+            let name = entry.unwrap().file_name().into_string().unwrap();
+            assert!(
+                name == "runs.csv" || name == "single-case" || files.iter().any(|f| f.name == name),
+                "{model}/{name} is not written by `sheepdog report`"
+            );
+        }
+        readings.push((model, claims(&rows).unwrap()));
+    }
+    // The index's verdict table is the four readings' verdicts side by side.
+    let table = sheepdog::experiment::markdown::verdicts_by_reading(
+        &readings
+            .iter()
+            .map(|(m, c)| (m.name(), c))
+            .collect::<Vec<_>>(),
+    );
+    let index = std::fs::read_to_string(
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("www/figures/README.md"),
+    )
+    .unwrap();
+    let expected = format!("## Verdicts by model reading\n\n{table}");
+    assert!(
+        index.ends_with(&expected),
+        "www/figures/README.md must end with:\n{expected}"
+    );
+}
+
+#[test]
+fn committed_single_case_figures_regenerate_byte_for_byte() {
+    use sheepdog::experiment::report::single_case_files;
+    use sheepdog::params::ModelOptions;
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("www/figures");
+    for (&model, dir) in ModelPreset::ALL.iter().zip([
+        root.join("single-case"),
+        figures_dir(ModelPreset::Raw).join("single-case"),
+        figures_dir(ModelPreset::Capped).join("single-case"),
+        figures_dir(ModelPreset::RawCapped).join("single-case"),
+    ]) {
+        // `sheepdog figures --model <model>`: N = 20, ρ = 0.0012, seed 1, 10 000 iterations.
+        let params = Params {
+            model: ModelOptions::preset(model),
+            ..Params::with_flock(20, 0.0012)
+        };
+        let case = SingleCase::compute(params, 1, 10_000, ProposedOptions::default()).unwrap();
+        for f in single_case_files(&case).unwrap() {
+            let committed = std::fs::read_to_string(dir.join(&f.name)).unwrap();
+            assert!(
+                committed == f.contents,
+                "{}/{} differs from what `sheepdog figures --model {model}` writes",
+                dir.display(),
+                f.name
+            );
+        }
+    }
 }

@@ -1,10 +1,15 @@
-//! What a sweep is: its configuration, its grid of cells, its jobs and their seeds, and the shards.
+//! What a sweep is: its configuration, its grid of cells, its methods, its jobs and their seeds, and the shards.
+//!
+//! Everything here is plain data and compiles for `wasm32` too: a browser running a sweep in workers builds the
+//! same [`Sweep`], hands out the same [`Job`]s with the same [`trial_seed`]s and gets the same rows.
 
-use crate::choice::Choice;
-use crate::guidance::{Method, ProposedOptions};
+use std::cmp::Ordering;
+
+use crate::choice::{self, impl_choice, Choice};
+use crate::guidance::{Method, MethodKind, ProposedOptions};
 use crate::params::{self, ModelOptions, ModelPreset, Params};
 use crate::rng::derive_seed;
-use crate::route::{Solver, DEFAULT_ITERATIONS, MAX_EXACT_N};
+use crate::route::{Operator, Solver, DEFAULT_ITERATIONS, DEFAULT_RESTARTS, MAX_EXACT_N};
 
 use super::{ExperimentError, Result};
 
@@ -12,24 +17,19 @@ use super::{ExperimentError, Result};
 pub const DEFAULT_NS: [usize; 5] = [10, 20, 30, 40, 50];
 /// The paper's initial densities ρ (Table 1).
 pub const DEFAULT_RHOS: [f64; 5] = [0.0006, 0.0008, 0.0010, 0.0012, 0.0014];
-/// The paper's methods: FAT and the proposed method with each RLS operator.
-pub const DEFAULT_METHODS: [&str; 4] = ["fat", "reverse", "exchange", "jump"];
+/// The paper's methods, FAT and the proposed method with each RLS operator: the first four of
+/// [`SweepMethod::ALL`], with the paper's 10 000 iterations.
+pub const DEFAULT_METHODS: &[SweepMethod] = SweepMethod::ALL.split_at(4).0;
 /// The paper's number of trials per cell and method.
 pub const DEFAULT_TRIALS: u32 = 100;
 /// The paper's censoring time T.
 pub const DEFAULT_MAX_STEPS: u32 = 10_000;
-/// The canonical order of the method names (for files, tables and panels); unknown names come after, sorted.
-pub const METHOD_ORDER: [&str; 6] = ["fat", "reverse", "exchange", "jump", "two-opt", "exact"];
-
-/// The rank of a method name in [`METHOD_ORDER`] (unknown names rank after every known one).
-pub fn method_rank(name: &str) -> usize {
-    METHOD_ORDER
-        .iter()
-        .position(|m| *m == name)
-        .unwrap_or(METHOD_ORDER.len())
-}
 
 /// One method of a sweep: FAT, or the proposed method with a route solver.
+///
+/// Named ([`Choice`]) `fat` (the name of [`MethodKind::Fat`]) or by its solver's name ([`Solver`]'s
+/// [`Choice`] names): one list of names for the CLI's `--methods`, the runs CSV's `method` column and the
+/// figures. [`Choice::ALL`] is the canonical order of files, tables and panels.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum SweepMethod {
     /// Farthest Agent Targeting.
@@ -38,40 +38,85 @@ pub enum SweepMethod {
     Proposed(Solver),
 }
 
-impl SweepMethod {
-    /// The method by name (`fat`, `reverse`, `exchange`, `jump`, `two-opt`, `exact`), RLS with `iterations`.
-    ///
-    /// # Errors
-    /// [`ExperimentError::Input`] for an unknown name or an iteration count out of range.
-    pub fn parse(name: &str, iterations: u32) -> Result<Self> {
-        if name == "fat" {
-            return Ok(SweepMethod::Fat);
+impl Choice for SweepMethod {
+    const FIELD: &'static str = "method";
+    /// FAT, the paper's operators in the order of its figures (Reverse, Exchange, Jump), then the stronger
+    /// solvers (`two-opt`, `exact`); each solver with its default budget.
+    const ALL: &'static [Self] = &[
+        SweepMethod::Fat,
+        SweepMethod::Proposed(Solver::paper(Operator::Reverse)),
+        SweepMethod::Proposed(Solver::paper(Operator::Exchange)),
+        SweepMethod::Proposed(Solver::paper(Operator::Jump)),
+        SweepMethod::Proposed(Solver::TwoOpt {
+            restarts: DEFAULT_RESTARTS,
+        }),
+        SweepMethod::Proposed(Solver::Exact),
+    ];
+
+    fn name(self) -> &'static str {
+        match self {
+            SweepMethod::Fat => MethodKind::Fat.name(),
+            SweepMethod::Proposed(solver) => solver.name(),
         }
-        Solver::parse_with_iterations(name, u64::from(iterations))
-            .map(SweepMethod::Proposed)
-            .map_err(|_| {
-                ExperimentError::Input(format!(
-                    "invalid method {name:?}: must be one of fat, reverse, exchange, jump, two-opt, exact"
-                ))
-            })
     }
 
-    /// The method's name in files and on the command line.
-    pub fn name(&self) -> &'static str {
+    /// The position of the named method in [`Choice::ALL`] (the budget does not count).
+    fn index(self) -> usize {
+        Self::ALL
+            .iter()
+            .position(|m| m.name() == self.name())
+            .expect("ALL names every method")
+    }
+}
+
+impl_choice!(SweepMethod);
+
+impl SweepMethod {
+    /// The method named `name` (see [`Choice::ALL`]), RLS with `iterations` iterations.
+    ///
+    /// # Errors
+    /// [`crate::Error::OutOfRange`] naming `method` for an unknown name, or `iterations` beyond
+    /// [`crate::route::MAX_ITERATIONS`].
+    pub fn parse_with_iterations(name: &str, iterations: u32) -> crate::Result<Self> {
+        let method = choice::parse::<Self>(name)?.with_iterations(iterations);
+        if let SweepMethod::Proposed(solver) = method {
+            solver.validate()?;
+        }
+        Ok(method)
+    }
+
+    /// The same method with `iterations` RLS iterations (methods other than RLS are unchanged).
+    #[must_use]
+    pub const fn with_iterations(self, iterations: u32) -> Self {
         match self {
-            SweepMethod::Fat => "fat",
-            SweepMethod::Proposed(s) => s.name(),
+            SweepMethod::Fat => SweepMethod::Fat,
+            SweepMethod::Proposed(solver) => {
+                SweepMethod::Proposed(solver.with_iterations(iterations))
+            }
+        }
+    }
+
+    /// The guidance method of a run: FAT, or the proposed method with this solver and `options`.
+    #[must_use]
+    pub fn guidance(self, options: ProposedOptions) -> Method {
+        match self {
+            SweepMethod::Fat => Method::Fat,
+            SweepMethod::Proposed(solver) => Method::Proposed { solver, options },
         }
     }
 
     /// Whether the method can run on a flock of `n` sheep (Held–Karp is limited to [`MAX_EXACT_N`]).
+    #[must_use]
     pub fn supports(&self, n: usize) -> bool {
         !matches!(self, SweepMethod::Proposed(Solver::Exact) if n > MAX_EXACT_N)
     }
 }
 
 /// The settings shared by every run of a sweep (written into every row, so readings never mix silently).
-#[derive(Debug, Clone, Copy, PartialEq)]
+///
+/// Configurations are ordered as the rows of a sorted runs file: by the names of the model, the switch rule and
+/// the nearest-sheep scope, then by T, the RLS iterations and the base seed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub struct Config {
     /// The model reading.
     pub model: ModelPreset,
@@ -100,6 +145,7 @@ impl Default for Config {
 
 impl Config {
     /// Table 1 with flock (`n`, `rho`), this configuration's model and T.
+    #[must_use]
     pub fn params(&self, n: usize, rho: f64) -> Params {
         Params {
             max_steps: self.max_steps,
@@ -109,18 +155,69 @@ impl Config {
     }
 
     /// The guidance method of `m` under this configuration.
+    #[must_use]
     pub fn method(&self, m: &SweepMethod) -> Method {
-        match *m {
-            SweepMethod::Fat => Method::Fat,
-            SweepMethod::Proposed(solver) => Method::Proposed {
-                solver,
-                options: self.options,
-            },
-        }
+        m.guidance(self.options)
+    }
+
+    /// The configuration in words, for titles and reports: `model paper, switch all-joined, nearest gathered,
+    /// T = 10000, RLS iterations 10000, base seed 1`.
+    #[must_use]
+    pub fn describe(&self) -> String {
+        format!(
+            "model {}, switch {}, nearest {}, T = {}, RLS iterations {}, base seed {}",
+            self.model,
+            self.options.switch,
+            self.options.nearest,
+            self.max_steps,
+            self.iterations,
+            self.base_seed
+        )
+    }
+
+    fn sort_key(&self) -> (&'static str, &'static str, &'static str, u32, u32, u64) {
+        (
+            self.model.name(),
+            self.options.switch.name(),
+            self.options.nearest.name(),
+            self.max_steps,
+            self.iterations,
+            self.base_seed,
+        )
+    }
+}
+
+impl PartialOrd for Config {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl Ord for Config {
+    fn cmp(&self, other: &Self) -> Ordering {
+        self.sort_key().cmp(&other.sort_key())
+    }
+}
+
+/// The configuration as its CSV columns: `model=paper switch=all-joined nearest=gathered max_steps=10000
+/// iterations=10000 base_seed=1`.
+impl std::fmt::Display for Config {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "model={} switch={} nearest={} max_steps={} iterations={} base_seed={}",
+            self.model,
+            self.options.switch,
+            self.options.nearest,
+            self.max_steps,
+            self.iterations,
+            self.base_seed
+        )
     }
 }
 
 /// The seed of trial `trial` of cell (`n`, `rho`): `derive_seed(base, [n, rho.to_bits(), trial])`.
+#[must_use]
 pub fn trial_seed(base: u64, n: usize, rho: f64, trial: u32) -> u64 {
     derive_seed(base, &[n as u64, rho.to_bits(), u64::from(trial)])
 }
@@ -169,6 +266,7 @@ impl Shard {
     pub const WHOLE: Shard = Shard { index: 1, count: 1 };
 
     /// Whether the trial with this seed belongs to the shard.
+    #[must_use]
     pub fn contains(&self, seed: u64) -> bool {
         seed % self.count == self.index - 1
     }
@@ -207,10 +305,11 @@ pub struct Sweep {
 
 impl Sweep {
     /// The paper's sweep under `config` (the default lists, 100 trials).
+    #[must_use]
     pub fn paper(config: Config) -> Self {
         let methods = DEFAULT_METHODS
             .iter()
-            .map(|m| SweepMethod::parse(m, config.iterations).expect("the default methods parse"))
+            .map(|m| m.with_iterations(config.iterations))
             .collect();
         Self {
             config,
@@ -225,7 +324,7 @@ impl Sweep {
     ///
     /// # Errors
     /// [`ExperimentError::Input`] for an empty or repeated list entry, zero trials, or a method whose solver
-    /// disagrees with `config.iterations`; [`ExperimentError::Model`] for an N, ρ or T out of range.
+    /// disagrees with `config.iterations`; [`ExperimentError::Model`] for an N, ρ, T or budget out of range.
     pub fn new(
         config: Config,
         ns: Vec<usize>,
@@ -253,6 +352,9 @@ impl Sweep {
             }
         }
         for (i, m) in methods.iter().enumerate() {
+            if let SweepMethod::Proposed(solver) = m {
+                solver.validate()?;
+            }
             if methods[..i].iter().any(|o| o.name() == m.name()) {
                 return input(format!("method {} is listed twice", m.name()));
             }
@@ -277,31 +379,37 @@ impl Sweep {
     }
 
     /// The configuration.
+    #[must_use]
     pub fn config(&self) -> &Config {
         &self.config
     }
 
     /// The N list.
+    #[must_use]
     pub fn ns(&self) -> &[usize] {
         &self.ns
     }
 
     /// The ρ list.
+    #[must_use]
     pub fn rhos(&self) -> &[f64] {
         &self.rhos
     }
 
     /// The methods.
+    #[must_use]
     pub fn methods(&self) -> &[SweepMethod] {
         &self.methods
     }
 
     /// Trials per cell and method.
+    #[must_use]
     pub fn trials(&self) -> u32 {
         self.trials
     }
 
     /// The cells in grid order: N-major, then ρ, as listed.
+    #[must_use]
     pub fn cells(&self) -> Vec<Cell> {
         let mut out = Vec::with_capacity(self.ns.len() * self.rhos.len());
         for &n in &self.ns {
@@ -318,6 +426,7 @@ impl Sweep {
 
     /// Every runnable job in grid order (cell, then trial, then method as listed), restricted to `shard`.
     /// Methods that cannot run on a cell (see [`SweepMethod::supports`]) are left out; see [`Sweep::skipped`].
+    #[must_use]
     pub fn jobs(&self, shard: Shard) -> Vec<Job> {
         let mut out = Vec::new();
         for cell in self.cells() {
@@ -343,6 +452,7 @@ impl Sweep {
     }
 
     /// The (cell, method) pairs left out of [`Sweep::jobs`] because the method cannot run on the cell.
+    #[must_use]
     pub fn skipped(&self) -> Vec<(Cell, SweepMethod)> {
         let mut out = Vec::new();
         for cell in self.cells() {
@@ -378,8 +488,53 @@ mod tests {
         assert_eq!(s.cells().len(), 25);
         assert_eq!(s.jobs(Shard::WHOLE).len(), 25 * 100 * 4);
         assert!(s.skipped().is_empty());
+        assert_eq!(s.methods(), DEFAULT_METHODS);
         let names: Vec<_> = s.methods().iter().map(|m| m.name()).collect();
-        assert_eq!(names, DEFAULT_METHODS);
+        assert_eq!(names, ["fat", "reverse", "exchange", "jump"]);
+    }
+
+    #[test]
+    fn sweep_methods_have_one_name_each_and_reuse_the_solvers() {
+        crate::choice::assert_round_trip::<SweepMethod>();
+        assert_eq!(SweepMethod::ALL.len(), Solver::ALL.len() + 1);
+        for solver in Solver::ALL {
+            let m = SweepMethod::Proposed(*solver);
+            assert!(SweepMethod::ALL.contains(&m), "{solver}");
+            assert_eq!(m.name(), solver.name());
+        }
+        let m = SweepMethod::parse_with_iterations("jump", 300).unwrap();
+        assert_eq!(
+            m,
+            SweepMethod::Proposed(Solver::Rls {
+                operator: Operator::Jump,
+                iterations: 300
+            })
+        );
+        assert_eq!(m.index(), 3);
+        assert_eq!(
+            SweepMethod::parse_with_iterations("exact", 300).unwrap(),
+            SweepMethod::Proposed(Solver::Exact)
+        );
+        let e = SweepMethod::parse_with_iterations("greedy", 10).unwrap_err();
+        assert_eq!(e.field(), Some("method"));
+        let e = SweepMethod::parse_with_iterations("reverse", u32::MAX).unwrap_err();
+        assert_eq!(e.field(), Some("iterations"));
+    }
+
+    #[test]
+    fn configs_print_and_order_by_their_names() {
+        let c = Config::default();
+        assert_eq!(
+            c.to_string(),
+            "model=paper switch=all-joined nearest=gathered max_steps=10000 iterations=10000 base_seed=1"
+        );
+        let mut all: Vec<Config> = ModelPreset::ALL
+            .iter()
+            .map(|&model| Config { model, ..c })
+            .collect();
+        all.sort();
+        let names: Vec<_> = all.iter().map(|c| c.model.name()).collect();
+        assert_eq!(names, ["capped", "paper", "raw", "raw-capped"]);
     }
 
     #[test]
@@ -387,7 +542,7 @@ mod tests {
         let c = Config::default();
         let m = vec![
             SweepMethod::Fat,
-            SweepMethod::parse("exact", c.iterations).unwrap(),
+            SweepMethod::parse_with_iterations("exact", c.iterations).unwrap(),
         ];
         let s = Sweep::new(c, vec![10, 30], vec![0.001], m, 2).unwrap();
         assert_eq!(s.jobs(Shard::WHOLE).len(), 2 * 2 + 2);
@@ -412,8 +567,7 @@ mod tests {
             1
         )
         .is_err());
-        assert!(SweepMethod::parse("greedy", 10).is_err());
-        let other = SweepMethod::parse("reverse", 5).unwrap();
+        let other = SweepMethod::parse_with_iterations("reverse", 5).unwrap();
         assert!(Sweep::new(c, vec![10], vec![0.001], vec![other], 1).is_err());
     }
 }

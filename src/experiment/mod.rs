@@ -1,14 +1,23 @@
 //! The paper's evaluation (section 4) as a batch experiment: the N × ρ sweep, its summaries, the heatmaps of
 //! Figures 12 and 13, Table 2, the claims, and the single-case figures of section 4.2.
 //!
-//! * [`grid`]: what a sweep is — the configuration ([`Config`]), the grid ([`Sweep`]), the trial seeds
-//!   ([`trial_seed`]), the jobs in grid order and the deterministic shards ([`Shard`]).
-//! * [`record`]: one CSV row per run ([`RunRow`]), its resume key ([`RunKey`]), reading and appending CSV files.
-//! * [`runner`]: running one job ([`run_job`]) and a whole sweep in parallel ([`run_sweep`]), appending the rows
-//!   cell by cell in grid order and flushing after each cell.
-//! * [`summary`]: per-cell statistics ([`CellSummary`]), Table 2 ([`table2`]) and the claims ([`claims`]).
-//! * [`plot`]: SVG figures with plotters (heatmaps, the paper-layout panels, the single-case figures).
+//! * [`grid`]: what a sweep is — the configuration ([`Config`]), the methods ([`SweepMethod`]), the grid
+//!   ([`Sweep`]), the trial seeds ([`trial_seed`]), the jobs in grid order and the deterministic shards
+//!   ([`Shard`]).
+//! * [`record`]: one CSV row per run ([`RunRow`]), its resume key ([`RunKey`]), writing and reading the runs CSV.
+//! * [`runner`]: running one job ([`run_job`]), the jobs still to run, and putting finished rows back in grid
+//!   order ([`GridOrder`]); `parallel` (native): a whole sweep on the rayon pool ([`run_sweep`]), appending the
+//!   rows cell by cell in grid order and flushing after each cell.
+//! * [`summary`]: per-cell statistics ([`CellSummary`], [`Summary`]) and the grid's axes ([`Axes`]), derived once
+//!   for the claims and the figures; [`stats`]: the means they use.
+//! * [`mod@table2`]: Table 2 recomputed; [`mod@claims`]: the paper's claims measured, with the runs behind each number;
+//!   [`markdown`]: every Markdown text (claims, verdicts, Table 2, a report's index, the single case).
 //! * [`single`]: the single-case data of section 4.2 ([`SingleCase`]).
+//! * `plot` and `report` (native): SVG figures with plotters, and the files of `sheepdog report` and
+//!   `sheepdog figures`.
+//!
+//! Everything but `parallel`, `plot`, `report` and the file functions of [`record`] compiles for `wasm32`, so a
+//! page can run a sweep's jobs in Web Workers and offer the CSV `sheepdog sweep` writes, byte for byte.
 //!
 //! # The protocol (the defaults)
 //! N ∈ {10, 20, 30, 40, 50} × ρ ∈ {6, 8, 10, 12, 14} × 10⁻⁴, methods FAT and the proposed method with the RLS
@@ -28,18 +37,31 @@
 //! concatenate (repeated header lines are skipped by the reader) into the same rows as a whole run, equal to it
 //! after [`record::sort_canonical`].
 
+pub mod claims;
 pub mod grid;
+pub mod markdown;
+#[cfg(not(target_arch = "wasm32"))]
+mod parallel;
+#[cfg(not(target_arch = "wasm32"))]
 pub mod plot;
 pub mod record;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod report;
 pub mod runner;
 pub mod single;
+pub mod stats;
 pub mod summary;
+pub mod table2;
 
+pub use claims::{claims, Claims, Verdict};
 pub use grid::{trial_seed, Cell, Config, Job, Shard, Sweep, SweepMethod};
+#[cfg(not(target_arch = "wasm32"))]
+pub use parallel::{run_sweep, Event, SweepStats};
 pub use record::{RunKey, RunRow};
-pub use runner::{pending_jobs, run_job, run_sweep, Event, SweepStats};
+pub use runner::{pending_jobs, run_job, GridOrder};
 pub use single::SingleCase;
-pub use summary::{claims, summarize, table2, CellSummary};
+pub use summary::{summarize, Axes, CellSummary, Summary};
+pub use table2::table2;
 
 /// Everything that can go wrong in an experiment.
 #[derive(Debug, thiserror::Error)]

@@ -3,17 +3,25 @@
 
 use glam::DVec2;
 use plotters::coord::Shift;
+use plotters::drawing::DrawingAreaErrorKind;
 use plotters::prelude::*;
+use plotters::style::colors::colormaps::ViridisRGB;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
+use super::grid::SweepMethod;
 use super::single::SingleCase;
-use super::summary::CellSummary;
+use super::summary::{CellSummary, Summary};
 use super::{ExperimentError, Result};
+use crate::choice::Choice;
+use crate::route::{Operator, Solver};
 
 type Area<'a> = DrawingArea<SVGBackend<'a>, Shift>;
 
-fn pe<E: std::fmt::Display>(e: E) -> ExperimentError {
-    ExperimentError::Plot(e.to_string())
+/// A drawing error is a plot error, so `?` converts it.
+impl<E: std::error::Error + Send + Sync> From<DrawingAreaErrorKind<E>> for ExperimentError {
+    fn from(e: DrawingAreaErrorKind<E>) -> Self {
+        ExperimentError::Plot(e.to_string())
+    }
 }
 
 const FONT: &str = "sans-serif";
@@ -22,58 +30,48 @@ const DOG: RGBColor = RGBColor(31, 119, 180);
 const ROUTE: RGBColor = RGBColor(40, 40, 40);
 const GOAL: RGBColor = RGBColor(44, 160, 44);
 const MISSING: RGBColor = RGBColor(210, 210, 210);
-/// One colour per method, in [`super::grid::METHOD_ORDER`].
-const METHOD_COLORS: [RGBColor; 7] = [
+/// One colour per method, in [`SweepMethod::ALL`] order: FAT, Reverse, Exchange, Jump, two-opt, exact.
+const METHOD_COLORS: [RGBColor; 6] = [
     RGBColor(80, 80, 80),
     RGBColor(214, 39, 40),
     RGBColor(31, 119, 180),
     RGBColor(44, 160, 44),
     RGBColor(148, 103, 189),
     RGBColor(255, 127, 14),
-    RGBColor(140, 86, 75),
 ];
+const _: () = assert!(METHOD_COLORS.len() == SweepMethod::ALL.len());
 
-fn method_color(name: &str) -> RGBColor {
-    METHOD_COLORS[super::grid::method_rank(name).min(METHOD_COLORS.len() - 1)]
+fn method_color(m: SweepMethod) -> RGBColor {
+    METHOD_COLORS[m.index()]
 }
 
-/// The label of a method in figures: `FAT`, `proposed (Reverse)`, …
-pub fn method_label(name: &str) -> String {
-    match name {
-        "fat" => "FAT".to_string(),
-        "reverse" => "proposed (Reverse)".to_string(),
-        "exchange" => "proposed (Exchange)".to_string(),
-        "jump" => "proposed (Jump)".to_string(),
-        "two-opt" => "proposed (2-opt)".to_string(),
-        "exact" => "proposed (exact)".to_string(),
-        other => format!("proposed ({other})"),
-    }
+fn operator_method(operator: Operator) -> SweepMethod {
+    SweepMethod::Proposed(Solver::paper(operator))
 }
 
-/// A viridis-like colour for `t` in [0, 1].
+/// The label of a method in figures: `FAT`, `proposed (Reverse)`, …, `proposed (2-opt)`, `proposed (exact)`.
+#[must_use]
+pub fn method_label(m: SweepMethod) -> String {
+    let solver = match m {
+        SweepMethod::Fat => return "FAT".to_string(),
+        SweepMethod::Proposed(Solver::Rls { operator, .. }) => match operator {
+            Operator::Reverse => "Reverse",
+            Operator::Exchange => "Exchange",
+            Operator::Jump => "Jump",
+        },
+        SweepMethod::Proposed(Solver::TwoOpt { .. }) => "2-opt",
+        SweepMethod::Proposed(Solver::Exact) => "exact",
+    };
+    format!("proposed ({solver})")
+}
+
+/// The heatmap colour of `t` in [0, 1]: plotters' viridis (a value that is not finite gets the colour of 0).
 fn colormap(t: f64) -> RGBColor {
-    const STOPS: [(f64, [f64; 3]); 5] = [
-        (0.0, [68.0, 1.0, 84.0]),
-        (0.25, [59.0, 82.0, 139.0]),
-        (0.5, [33.0, 145.0, 140.0]),
-        (0.75, [94.0, 201.0, 98.0]),
-        (1.0, [253.0, 231.0, 37.0]),
-    ];
-    let t = if t.is_finite() {
+    ViridisRGB::get_color(if t.is_finite() {
         t.clamp(0.0, 1.0)
     } else {
         0.0
-    };
-    let i = STOPS
-        .iter()
-        .rposition(|(s, _)| *s <= t)
-        .unwrap_or(0)
-        .min(STOPS.len() - 2);
-    let (t0, c0) = STOPS[i];
-    let (t1, c1) = STOPS[i + 1];
-    let u = (t - t0) / (t1 - t0);
-    let ch = |k: usize| (c0[k] + u * (c1[k] - c0[k])).round() as u8;
-    RGBColor(ch(0), ch(1), ch(2))
+    })
 }
 
 fn text_color_on(c: RGBColor) -> RGBColor {
@@ -124,44 +122,19 @@ impl Metric {
     }
 }
 
-/// The axes of a summary: N ascending, ρ ascending, methods in canonical order.
 /// Draws a figure's title and subtitle, centred across `width`, in the top band `top`.
 fn draw_heading(top: &Area<'_>, width: u32, title: &str, subtitle: &str) -> Result<()> {
     top.draw(&Text::new(
         title.to_string(),
         (width as i32 / 2, 18),
         centered(20, BLACK),
-    ))
-    .map_err(pe)?;
+    ))?;
     top.draw(&Text::new(
         subtitle.to_string(),
         (width as i32 / 2, 42),
         centered(13, RGBColor(90, 90, 90)),
-    ))
-    .map_err(pe)?;
+    ))?;
     Ok(())
-}
-
-fn axes(summaries: &[CellSummary]) -> (Vec<usize>, Vec<f64>, Vec<String>) {
-    let mut ns: Vec<usize> = summaries.iter().map(|c| c.n).collect();
-    ns.sort_unstable();
-    ns.dedup();
-    let mut rhos: Vec<f64> = summaries.iter().map(|c| c.rho).collect();
-    rhos.sort_by(f64::total_cmp);
-    rhos.dedup();
-    let mut methods: Vec<String> = summaries.iter().map(|c| c.method.clone()).collect();
-    methods.sort_by(|a, b| {
-        super::grid::method_rank(a)
-            .cmp(&super::grid::method_rank(b))
-            .then(a.cmp(b))
-    });
-    methods.dedup();
-    (ns, rhos, methods)
-}
-
-fn find<'a>(s: &'a [CellSummary], n: usize, rho: f64, m: &str) -> Option<&'a CellSummary> {
-    s.iter()
-        .find(|c| c.n == n && c.rho.to_bits() == rho.to_bits() && c.method == m)
 }
 
 fn rho_label(rho: f64) -> String {
@@ -178,15 +151,20 @@ fn rho_label(rho: f64) -> String {
 /// success, logarithmic between the smallest and largest cell for J). Cells without a value are grey.
 ///
 /// # Errors
-/// [`ExperimentError::Plot`] if drawing fails, [`ExperimentError::Input`] if `summaries` is empty.
-pub fn heatmaps(summaries: &[CellSummary], metric: Metric, subtitle: &str) -> Result<String> {
-    let (ns, rhos, methods) = axes(summaries);
+/// [`ExperimentError::Plot`] if drawing fails, [`ExperimentError::Input`] if `summary` is empty.
+pub fn heatmaps(summary: &Summary, metric: Metric, subtitle: &str) -> Result<String> {
+    let (ns, rhos, methods) = (
+        &summary.axes().ns,
+        &summary.axes().rhos,
+        &summary.axes().methods,
+    );
     if methods.is_empty() {
         return Err(ExperimentError::Input(
             "nothing to plot: the summary is empty".into(),
         ));
     }
-    let values: Vec<f64> = summaries
+    let values: Vec<f64> = summary
+        .cells()
         .iter()
         .filter_map(|c| metric.value(c))
         .filter(|v| v.is_finite())
@@ -218,7 +196,7 @@ pub fn heatmaps(summaries: &[CellSummary], metric: Metric, subtitle: &str) -> Re
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
-        root.fill(&WHITE).map_err(pe)?;
+        root.fill(&WHITE)?;
         let (top, rest) = root.split_vertically(56);
         draw_heading(&top, w, metric.title(), subtitle)?;
         let (panels_area, bar) = rest.split_vertically(ph * rows as u32);
@@ -228,105 +206,83 @@ pub fn heatmaps(summaries: &[CellSummary], metric: Metric, subtitle: &str) -> Re
             // Data coordinates: cells are unit squares at [i, i+1] × [j, j+1]; the labels live in the margin.
             let mut chart = ChartBuilder::on(area)
                 .margin(8)
-                .build_cartesian_2d(-1.3..nc + 0.1, -1.1..nr + 0.75)
-                .map_err(pe)?;
-            chart
-                .draw_series(std::iter::once(Text::new(
-                    method_label(m),
-                    (nc / 2.0, nr + 0.4),
-                    centered(15, BLACK),
-                )))
-                .map_err(pe)?;
+                .build_cartesian_2d(-1.3..nc + 0.1, -1.1..nr + 0.75)?;
+            chart.draw_series(std::iter::once(Text::new(
+                method_label(*m),
+                (nc / 2.0, nr + 0.4),
+                centered(15, BLACK),
+            )))?;
             for (j, &n) in ns.iter().enumerate() {
                 for (i, &rho) in rhos.iter().enumerate() {
                     let (x, y) = (i as f64, j as f64);
-                    let v = find(summaries, n, rho, m)
+                    let v = summary
+                        .cell(n, rho, *m)
                         .and_then(|c| metric.value(c))
                         .filter(|v| v.is_finite());
                     let fill = v.map_or(MISSING, |v| colormap(scale(v)));
-                    chart
-                        .draw_series(std::iter::once(Rectangle::new(
-                            [(x, y), (x + 1.0, y + 1.0)],
-                            fill.filled(),
-                        )))
-                        .map_err(pe)?;
-                    chart
-                        .draw_series(std::iter::once(Rectangle::new(
-                            [(x, y), (x + 1.0, y + 1.0)],
-                            WHITE.stroke_width(1),
-                        )))
-                        .map_err(pe)?;
+                    chart.draw_series(std::iter::once(Rectangle::new(
+                        [(x, y), (x + 1.0, y + 1.0)],
+                        fill.filled(),
+                    )))?;
+                    chart.draw_series(std::iter::once(Rectangle::new(
+                        [(x, y), (x + 1.0, y + 1.0)],
+                        WHITE.stroke_width(1),
+                    )))?;
                     let label = v.map_or_else(|| "—".to_string(), |v| metric.format(v));
                     let size = if label.len() > 4 { 11 } else { 13 };
                     // A mean over fewer successful runs than runs says so: "n = 3" under the value.
-                    let partial = find(summaries, n, rho, m).filter(|c| {
+                    let partial = summary.cell(n, rho, *m).filter(|c| {
                         metric == Metric::Distance && c.successes > 0 && c.successes < c.runs
                     });
                     let y_label = if partial.is_some() { y + 0.6 } else { y + 0.5 };
-                    chart
-                        .draw_series(std::iter::once(Text::new(
-                            label,
-                            (x + 0.5, y_label),
-                            centered(size, text_color_on(fill)),
-                        )))
-                        .map_err(pe)?;
+                    chart.draw_series(std::iter::once(Text::new(
+                        label,
+                        (x + 0.5, y_label),
+                        centered(size, text_color_on(fill)),
+                    )))?;
                     if let Some(c) = partial {
-                        chart
-                            .draw_series(std::iter::once(Text::new(
-                                format!("n = {}", c.successes),
-                                (x + 0.5, y + 0.27),
-                                centered(9, text_color_on(fill)),
-                            )))
-                            .map_err(pe)?;
+                        chart.draw_series(std::iter::once(Text::new(
+                            format!("n = {}", c.successes),
+                            (x + 0.5, y + 0.27),
+                            centered(9, text_color_on(fill)),
+                        )))?;
                     }
                 }
-                chart
-                    .draw_series(std::iter::once(Text::new(
-                        n.to_string(),
-                        (-0.3, j as f64 + 0.5),
-                        centered(12, BLACK),
-                    )))
-                    .map_err(pe)?;
+                chart.draw_series(std::iter::once(Text::new(
+                    n.to_string(),
+                    (-0.3, j as f64 + 0.5),
+                    centered(12, BLACK),
+                )))?;
             }
             for (i, &rho) in rhos.iter().enumerate() {
-                chart
-                    .draw_series(std::iter::once(Text::new(
-                        rho_label(rho),
-                        (i as f64 + 0.5, -0.3),
-                        centered(12, BLACK),
-                    )))
-                    .map_err(pe)?;
+                chart.draw_series(std::iter::once(Text::new(
+                    rho_label(rho),
+                    (i as f64 + 0.5, -0.3),
+                    centered(12, BLACK),
+                )))?;
             }
-            chart
-                .draw_series(std::iter::once(Text::new(
-                    "ρ (×10⁻⁴)".to_string(),
-                    (nc / 2.0, -0.8),
-                    centered(13, BLACK),
-                )))
-                .map_err(pe)?;
-            chart
-                .draw_series(std::iter::once(Text::new(
-                    "N".to_string(),
-                    (-0.95, nr / 2.0),
-                    centered(13, BLACK),
-                )))
-                .map_err(pe)?;
+            chart.draw_series(std::iter::once(Text::new(
+                "ρ (×10⁻⁴)".to_string(),
+                (nc / 2.0, -0.8),
+                centered(13, BLACK),
+            )))?;
+            chart.draw_series(std::iter::once(Text::new(
+                "N".to_string(),
+                (-0.95, nr / 2.0),
+                centered(13, BLACK),
+            )))?;
         }
         // The colour bar.
         let bar = bar.margin(10, 26, (w / 4) as i32, (w / 4) as i32);
-        let mut chart = ChartBuilder::on(&bar)
-            .build_cartesian_2d(0.0..1.0, 0.0..1.0)
-            .map_err(pe)?;
+        let mut chart = ChartBuilder::on(&bar).build_cartesian_2d(0.0..1.0, 0.0..1.0)?;
         let steps = 100;
-        chart
-            .draw_series((0..steps).map(|k| {
-                let t0 = k as f64 / steps as f64;
-                Rectangle::new(
-                    [(t0, 0.0), (t0 + 1.0 / steps as f64 + 1e-3, 1.0)],
-                    colormap(t0).filled(),
-                )
-            }))
-            .map_err(pe)?;
+        chart.draw_series((0..steps).map(|k| {
+            let t0 = k as f64 / steps as f64;
+            Rectangle::new(
+                [(t0, 0.0), (t0 + 1.0 / steps as f64 + 1e-3, 1.0)],
+                colormap(t0).filled(),
+            )
+        }))?;
         let ticks: Vec<(f64, String)> = match metric {
             Metric::Success => (0..=4)
                 .map(|k| (k as f64 / 4.0, format!("{} %", 25 * k)))
@@ -347,10 +303,9 @@ pub fn heatmaps(summaries: &[CellSummary], metric: Metric, subtitle: &str) -> Re
                 label,
                 ((t * f64::from(bw)) as i32, bh as i32 + 12),
                 centered(12, BLACK),
-            ))
-            .map_err(pe)?;
+            ))?;
         }
-        root.present().map_err(pe)?;
+        root.present()?;
     }
     Ok(svg)
 }
@@ -360,8 +315,12 @@ pub fn heatmaps(summaries: &[CellSummary], metric: Metric, subtitle: &str) -> Re
 ///
 /// # Errors
 /// As [`heatmaps`].
-pub fn paper_panels(summaries: &[CellSummary], metric: Metric, subtitle: &str) -> Result<String> {
-    let (ns, rhos, methods) = axes(summaries);
+pub fn paper_panels(summary: &Summary, metric: Metric, subtitle: &str) -> Result<String> {
+    let (ns, rhos, methods) = (
+        &summary.axes().ns,
+        &summary.axes().rhos,
+        &summary.axes().methods,
+    );
     if methods.is_empty() {
         return Err(ExperimentError::Input(
             "nothing to plot: the summary is empty".into(),
@@ -370,7 +329,8 @@ pub fn paper_panels(summaries: &[CellSummary], metric: Metric, subtitle: &str) -
     let ymax = match metric {
         Metric::Success => 105.0,
         Metric::Distance => {
-            summaries
+            summary
+                .cells()
                 .iter()
                 .filter_map(|c| c.mean_distance)
                 .fold(0.0, f64::max)
@@ -380,7 +340,8 @@ pub fn paper_panels(summaries: &[CellSummary], metric: Metric, subtitle: &str) -
     };
     let ymin = match metric {
         Metric::Success => {
-            let lo = summaries
+            let lo = summary
+                .cells()
                 .iter()
                 .map(|c| 100.0 * c.success_rate)
                 .fold(100.0, f64::min);
@@ -397,7 +358,7 @@ pub fn paper_panels(summaries: &[CellSummary], metric: Metric, subtitle: &str) -
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
-        root.fill(&WHITE).map_err(pe)?;
+        root.fill(&WHITE)?;
         let (top, rest) = root.split_vertically(56);
         draw_heading(&top, w, metric.title(), subtitle)?;
         let (rest, legend_area) = rest.split_vertically(ph * rows as u32);
@@ -416,8 +377,7 @@ pub fn paper_panels(summaries: &[CellSummary], metric: Metric, subtitle: &str) -
                     .margin(10)
                     .x_label_area_size(34)
                     .y_label_area_size(50)
-                    .build_cartesian_2d(x0..x1, ymin..ymax)
-                    .map_err(pe)?;
+                    .build_cartesian_2d(x0..x1, ymin..ymax)?;
                 chart
                     .configure_mesh()
                     .x_labels(rhos.len() + 2)
@@ -432,14 +392,14 @@ pub fn paper_panels(summaries: &[CellSummary], metric: Metric, subtitle: &str) -
                     .y_label_formatter(&|v| format!("{v:.0}"))
                     .max_light_lines(1)
                     .light_line_style(RGBColor(240, 240, 240))
-                    .draw()
-                    .map_err(pe)?;
-                for m in &methods {
-                    let color = method_color(m);
+                    .draw()?;
+                for m in methods {
+                    let color = method_color(*m);
                     // One polyline per run of consecutive ρ with a value: a missing cell breaks the line.
                     let mut segments: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
-                    for &rho in &rhos {
-                        match find(summaries, n, rho, m)
+                    for &rho in rhos {
+                        match summary
+                            .cell(n, rho, *m)
                             .and_then(|c| metric.value(c))
                             .filter(|v| v.is_finite())
                         {
@@ -458,12 +418,9 @@ pub fn paper_panels(summaries: &[CellSummary], metric: Metric, subtitle: &str) -
                         }
                     }
                     for seg in segments.iter().filter(|s| !s.is_empty()) {
+                        chart.draw_series(LineSeries::new(seg.clone(), color.stroke_width(2)))?;
                         chart
-                            .draw_series(LineSeries::new(seg.clone(), color.stroke_width(2)))
-                            .map_err(pe)?;
-                        chart
-                            .draw_series(seg.iter().map(|&p| Circle::new(p, 3, color.filled())))
-                            .map_err(pe)?;
+                            .draw_series(seg.iter().map(|&p| Circle::new(p, 3, color.filled())))?;
                     }
                 }
             }
@@ -473,25 +430,21 @@ pub fn paper_panels(summaries: &[CellSummary], metric: Metric, subtitle: &str) -
         let slot = (lw / methods.len() as u32) as i32;
         for (i, m) in methods.iter().enumerate() {
             let cx = slot * i as i32 + 20;
-            let color = method_color(m);
-            legend_area
-                .draw(&PathElement::new(
-                    vec![(cx, 16), (cx + 26, 16)],
-                    color.stroke_width(3),
-                ))
-                .map_err(pe)?;
-            legend_area
-                .draw(&Text::new(
-                    method_label(m),
-                    (cx + 32, 16),
-                    (FONT, 13)
-                        .into_font()
-                        .color(&BLACK)
-                        .pos(Pos::new(HPos::Left, VPos::Center)),
-                ))
-                .map_err(pe)?;
+            let color = method_color(*m);
+            legend_area.draw(&PathElement::new(
+                vec![(cx, 16), (cx + 26, 16)],
+                color.stroke_width(3),
+            ))?;
+            legend_area.draw(&Text::new(
+                method_label(*m),
+                (cx + 32, 16),
+                (FONT, 13)
+                    .into_font()
+                    .color(&BLACK)
+                    .pos(Pos::new(HPos::Left, VPos::Center)),
+            ))?;
         }
-        root.present().map_err(pe)?;
+        root.present()?;
     }
     Ok(svg)
 }
@@ -555,8 +508,7 @@ fn draw_field(area: &Area<'_>, f: &Field<'_>) -> Result<()> {
         .margin(8)
         .x_label_area_size(26)
         .y_label_area_size(40)
-        .build_cartesian_2d(x0..x1, y0..y1)
-        .map_err(pe)?;
+        .build_cartesian_2d(x0..x1, y0..y1)?;
     chart
         .configure_mesh()
         .x_labels(5)
@@ -565,8 +517,7 @@ fn draw_field(area: &Area<'_>, f: &Field<'_>) -> Result<()> {
         .y_label_formatter(&|v| format!("{v:.0}"))
         .max_light_lines(1)
         .light_line_style(RGBColor(240, 240, 240))
-        .draw()
-        .map_err(pe)?;
+        .draw()?;
     let disk: Vec<(f64, f64)> = (0..=96)
         .map(|k| {
             let a = std::f64::consts::TAU * f64::from(k) / 96.0;
@@ -576,23 +527,17 @@ fn draw_field(area: &Area<'_>, f: &Field<'_>) -> Result<()> {
             )
         })
         .collect();
-    chart
-        .draw_series(std::iter::once(Polygon::new(
-            disk.clone(),
-            GOAL.mix(0.15).filled(),
-        )))
-        .map_err(pe)?;
-    chart
-        .draw_series(std::iter::once(PathElement::new(
-            disk,
-            GOAL.stroke_width(1),
-        )))
-        .map_err(pe)?;
+    chart.draw_series(std::iter::once(Polygon::new(
+        disk.clone(),
+        GOAL.mix(0.15).filled(),
+    )))?;
+    chart.draw_series(std::iter::once(PathElement::new(
+        disk,
+        GOAL.stroke_width(1),
+    )))?;
     if let Some(route) = &f.route {
         let pts: Vec<(f64, f64)> = route.iter().map(|p| (p.x, p.y)).collect();
-        chart
-            .draw_series(DashedLineSeries::new(pts, 6, 4, ROUTE.stroke_width(1)))
-            .map_err(pe)?;
+        chart.draw_series(DashedLineSeries::new(pts, 6, 4, ROUTE.stroke_width(1)))?;
     }
     if let Some(trail) = f.trail {
         // Drop consecutive points closer than 0.25 units: invisible, and they only bloat the file.
@@ -604,31 +549,23 @@ fn draw_field(area: &Area<'_>, f: &Field<'_>) -> Result<()> {
                 last = Some(*p);
             }
         }
-        chart
-            .draw_series(LineSeries::new(pts, DOG.mix(0.8).stroke_width(1)))
-            .map_err(pe)?;
+        chart.draw_series(LineSeries::new(pts, DOG.mix(0.8).stroke_width(1)))?;
     }
-    chart
-        .draw_series(
-            f.ghost_sheep
-                .iter()
-                .map(|p| Circle::new((p.x, p.y), 3, SHEEP.mix(0.6).stroke_width(1))),
-        )
-        .map_err(pe)?;
-    chart
-        .draw_series(
-            f.sheep
-                .iter()
-                .map(|p| Circle::new((p.x, p.y), 3, SHEEP.filled())),
-        )
-        .map_err(pe)?;
-    chart
-        .draw_series(std::iter::once(Circle::new(
-            (f.dog.x, f.dog.y),
-            5,
-            DOG.filled(),
-        )))
-        .map_err(pe)?;
+    chart.draw_series(
+        f.ghost_sheep
+            .iter()
+            .map(|p| Circle::new((p.x, p.y), 3, SHEEP.mix(0.6).stroke_width(1))),
+    )?;
+    chart.draw_series(
+        f.sheep
+            .iter()
+            .map(|p| Circle::new((p.x, p.y), 3, SHEEP.filled())),
+    )?;
+    chart.draw_series(std::iter::once(Circle::new(
+        (f.dog.x, f.dog.y),
+        5,
+        DOG.filled(),
+    )))?;
     let label = |s: &str, p: DVec2| {
         Text::new(
             s.to_string(),
@@ -639,9 +576,7 @@ fn draw_field(area: &Area<'_>, f: &Field<'_>) -> Result<()> {
                 .pos(Pos::new(HPos::Left, VPos::Bottom)),
         )
     };
-    chart
-        .draw_series([label("S", f.start), label("G", f.goal)])
-        .map_err(pe)?;
+    chart.draw_series([label("S", f.start), label("G", f.goal)])?;
     Ok(())
 }
 
@@ -675,10 +610,10 @@ pub fn route_figure(case: &SingleCase, operator_index: usize) -> Result<String> 
     {
         let root = SVGBackend::with_string(&mut svg, (side * cols as u32, side * rows as u32 + 50))
             .into_drawing_area();
-        root.fill(&WHITE).map_err(pe)?;
+        root.fill(&WHITE)?;
         let title = format!(
             "Route design with {} (N = {}, ρ = {}, seed {}): sheep (red), dog (blue), S start, G goal, dashed route",
-            op.name,
+            op.operator,
             case.params.n,
             case.params.density,
             case.seed
@@ -688,8 +623,7 @@ pub fn route_figure(case: &SingleCase, operator_index: usize) -> Result<String> 
             title,
             ((side * cols as u32 / 2) as i32, 25),
             centered(15, BLACK),
-        ))
-        .map_err(pe)?;
+        ))?;
         let areas = rest.split_evenly((rows, cols));
         let mut fields = vec![
             Field::of_case(case, "random placement".into(), &case.raw, None),
@@ -711,7 +645,7 @@ pub fn route_figure(case: &SingleCase, operator_index: usize) -> Result<String> 
         for (f, area) in fields.iter().zip(&areas) {
             draw_field(area, f)?;
         }
-        root.present().map_err(pe)?;
+        root.present()?;
     }
     Ok(svg)
 }
@@ -745,7 +679,7 @@ pub fn convergence_figure(case: &SingleCase) -> Result<String> {
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (760, 480)).into_drawing_area();
-        root.fill(&WHITE).map_err(pe)?;
+        root.fill(&WHITE)?;
         let mut chart = ChartBuilder::on(&root)
             .caption(
                 format!(
@@ -757,8 +691,7 @@ pub fn convergence_figure(case: &SingleCase) -> Result<String> {
             .margin(14)
             .x_label_area_size(40)
             .y_label_area_size(60)
-            .build_cartesian_2d((1.0..iters).log_scale(), wmin..wmax)
-            .map_err(pe)?;
+            .build_cartesian_2d((1.0..iters).log_scale(), wmin..wmax)?;
         chart
             .configure_mesh()
             .x_desc("iteration (log scale)")
@@ -767,8 +700,7 @@ pub fn convergence_figure(case: &SingleCase) -> Result<String> {
             .y_label_formatter(&|v| format!("{v:.0}"))
             .max_light_lines(1)
             .light_line_style(RGBColor(240, 240, 240))
-            .draw()
-            .map_err(pe)?;
+            .draw()?;
         for op in &case.operators {
             // A step function through the changes only (the trace is piecewise constant).
             let mut pts: Vec<(f64, f64)> = Vec::new();
@@ -784,15 +716,14 @@ pub fn convergence_figure(case: &SingleCase) -> Result<String> {
                 }
             }
             pts.push((iters, prev));
-            let color = method_color(&op.name);
+            let color = method_color(operator_method(op.operator));
             let label = format!(
                 "{} (final W = {:.4})",
-                op.name,
+                op.operator,
                 op.trace.last().copied().unwrap_or(f64::NAN)
             );
             chart
-                .draw_series(LineSeries::new(pts, color.stroke_width(2)))
-                .map_err(pe)?
+                .draw_series(LineSeries::new(pts, color.stroke_width(2)))?
                 .label(label)
                 .legend(move |(x, y)| {
                     PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(3))
@@ -803,9 +734,8 @@ pub fn convergence_figure(case: &SingleCase) -> Result<String> {
             .background_style(WHITE.mix(0.9))
             .border_style(RGBColor(180, 180, 180))
             .label_font((FONT, 13))
-            .draw()
-            .map_err(pe)?;
-        root.present().map_err(pe)?;
+            .draw()?;
+        root.present()?;
     }
     Ok(svg)
 }
@@ -830,7 +760,7 @@ pub fn trajectory_figure(case: &SingleCase, method_index: usize) -> Result<Strin
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (620, 660)).into_drawing_area();
-        root.fill(&WHITE).map_err(pe)?;
+        root.fill(&WHITE)?;
         let (top, rest) = root.split_vertically(44);
         let status = if run.summary.success {
             format!("success at k = {}", run.summary.steps)
@@ -840,13 +770,12 @@ pub fn trajectory_figure(case: &SingleCase, method_index: usize) -> Result<Strin
         top.draw(&Text::new(
             format!(
                 "{}: {status}, J = {:.1}",
-                method_label(&run.method),
+                method_label(run.method),
                 run.summary.distance
             ),
             (310, 24),
             centered(15, BLACK),
-        ))
-        .map_err(pe)?;
+        ))?;
         let f = Field {
             title: "dog trajectory (solid), planned route (dashed), sheep at k = 0 (hollow) and at the end".into(),
             sheep: &run.final_sheep,
@@ -860,7 +789,7 @@ pub fn trajectory_figure(case: &SingleCase, method_index: usize) -> Result<Strin
             bounds,
         };
         draw_field(&rest, &f)?;
-        root.present().map_err(pe)?;
+        root.present()?;
     }
     Ok(svg)
 }
@@ -872,11 +801,34 @@ mod tests {
     #[test]
     fn colormap_endpoints_and_contrast() {
         assert_eq!(colormap(0.0), RGBColor(68, 1, 84));
-        assert_eq!(colormap(1.0), RGBColor(253, 231, 37));
+        assert_eq!(colormap(1.0), RGBColor(254, 232, 37));
         assert_eq!(colormap(f64::NAN), colormap(0.0));
+        assert_eq!(colormap(7.0), colormap(1.0));
+        assert_eq!(colormap(-1.0), colormap(0.0));
         assert_eq!(text_color_on(colormap(0.0)), WHITE);
         assert_eq!(text_color_on(colormap(1.0)), BLACK);
         assert_eq!(rho_label(0.0006), "6");
         assert_eq!(rho_label(0.0012), "12");
+    }
+
+    #[test]
+    fn every_method_has_a_label_and_its_own_colour() {
+        let labels: Vec<String> = SweepMethod::ALL.iter().map(|&m| method_label(m)).collect();
+        assert_eq!(
+            labels,
+            [
+                "FAT",
+                "proposed (Reverse)",
+                "proposed (Exchange)",
+                "proposed (Jump)",
+                "proposed (2-opt)",
+                "proposed (exact)"
+            ]
+        );
+        let m = SweepMethod::parse_with_iterations("jump", 300).unwrap();
+        assert_eq!(
+            method_color(m),
+            method_color(operator_method(Operator::Jump))
+        );
     }
 }

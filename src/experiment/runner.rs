@@ -1,22 +1,21 @@
-//! Running a sweep: one job, and many in parallel, with the rows appended cell by cell.
+//! Running a sweep's jobs: one job ([`run_job`]), the jobs still to run ([`pending_jobs`]), and putting
+//! finished runs back in grid order ([`GridOrder`]).
+//!
+//! This part compiles for `wasm32`: a page that runs the jobs in Web Workers, in whatever order they finish,
+//! feeds their rows to a [`GridOrder`] and writes the cells it releases with [`super::record::write_rows`],
+//! which gives exactly the bytes of `sheepdog sweep`. The native, parallel runner is [`super::run_sweep`].
 
 use std::collections::HashSet;
-use std::io::Write;
-use std::ops::ControlFlow;
-use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::Mutex;
 
-use rayon::iter::{ParallelBridge, ParallelIterator};
-
-use super::grid::{Cell, Config, Job, Shard, Sweep};
-use super::record::{write_rows, RunKey, RunRow};
-use super::{ExperimentError, Result};
+use super::grid::{Config, Job, Shard, Sweep};
+use super::record::{RunKey, RunRow};
+use super::Result;
 use crate::world::World;
 
 /// Runs one job: builds the world of (N, ρ, method, seed) under `config` and runs it to success or T.
 ///
 /// # Errors
-/// [`ExperimentError::Model`] if the model refuses the run (invalid parameters, a solver limit).
+/// [`super::ExperimentError::Model`] if the model refuses the run (invalid parameters, a solver limit).
 pub fn run_job(config: &Config, job: &Job) -> Result<RunRow> {
     let params = config.params(job.cell.n, job.cell.rho);
     let method = config.method(&job.method);
@@ -26,6 +25,7 @@ pub fn run_job(config: &Config, job: &Job) -> Result<RunRow> {
 }
 
 /// The jobs of `sweep` in `shard` whose keys are not in `done`, in grid order.
+#[must_use]
 pub fn pending_jobs(sweep: &Sweep, shard: Shard, done: &HashSet<RunKey>) -> Vec<Job> {
     let config = sweep.config();
     sweep
@@ -35,145 +35,116 @@ pub fn pending_jobs(sweep: &Sweep, shard: Shard, done: &HashSet<RunKey>) -> Vec<
         .collect()
 }
 
-/// What [`run_sweep`] reports while it works.
-#[derive(Debug, Clone, Copy)]
-pub enum Event<'a> {
-    /// A run finished (its row is buffered until its cell is complete).
-    Run(&'a Job),
-    /// All pending runs of a cell finished and its rows were written and flushed.
-    CellWritten {
-        /// The cell.
-        cell: Cell,
-        /// The number of rows written.
-        rows: usize,
-    },
+/// The rows of one cell, complete and in order (by trial, then method as listed).
+#[derive(Debug, Clone, PartialEq)]
+pub struct CellRows {
+    /// The cell's index in grid order ([`super::Cell::index`]).
+    pub cell: usize,
+    /// Its rows.
+    pub rows: Vec<RunRow>,
 }
 
-/// What a finished (or stopped) [`run_sweep`] did.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub struct SweepStats {
-    /// Runs completed (including those of cells not written because the sweep was stopped).
-    pub runs: usize,
-    /// Rows written.
-    pub rows_written: usize,
-    /// Cells written.
-    pub cells_written: usize,
-    /// Whether the callback stopped the sweep before every job ran.
-    pub stopped: bool,
-}
-
-struct Sink<'w, W: Write> {
-    out: &'w mut W,
-    /// Per cell index: the buffered rows (with their method index for ordering) and the jobs still to finish.
+/// Puts the rows of finished jobs back in grid order, whatever order the jobs finish in.
+///
+/// Built from the jobs to run (e.g. [`pending_jobs`]), it buffers the rows of each cell until every job of the
+/// cell has finished, then releases whole cells in grid order (cells by index; inside a cell by trial, then
+/// method as listed). Writing the released cells one after the other gives the bytes of an uninterrupted,
+/// sequential run of those jobs; only the cells in flight are buffered.
+#[derive(Debug, Clone)]
+pub struct GridOrder {
+    /// Per cell index: the buffered rows with (trial, method index), and the jobs still to finish.
     buffers: Vec<Vec<(u32, usize, RunRow)>>,
     remaining: Vec<usize>,
-    /// Cells with pending jobs, in grid order, and the next one to write.
+    /// The cells with jobs, in grid order, and the next one to release.
     order: Vec<usize>,
     next: usize,
-    stats: SweepStats,
-    error: Option<ExperimentError>,
 }
 
-impl<W: Write> Sink<'_, W> {
-    /// Writes every complete cell at the front of the queue; returns the cells written.
-    fn drain(&mut self) -> Result<Vec<(usize, usize)>> {
-        let mut written = Vec::new();
+impl GridOrder {
+    /// The order of `jobs` of `sweep`.
+    #[must_use]
+    pub fn new(sweep: &Sweep, jobs: &[Job]) -> Self {
+        let cells = sweep.cells().len();
+        let mut remaining = vec![0usize; cells];
+        let mut order = Vec::new();
+        for j in jobs {
+            if remaining[j.cell.index] == 0 {
+                order.push(j.cell.index);
+            }
+            remaining[j.cell.index] += 1;
+        }
+        order.sort_unstable();
+        Self {
+            buffers: vec![Vec::new(); cells],
+            remaining,
+            order,
+            next: 0,
+        }
+    }
+
+    /// Adds the row of a finished `job` (one of the jobs this order was built from, each once) and returns the
+    /// cells it completes at the front of the queue, in grid order (often none, sometimes several).
+    ///
+    /// # Panics
+    /// If `job` has already been pushed as often as it was listed, or was not listed.
+    pub fn push(&mut self, job: &Job, row: RunRow) -> Vec<CellRows> {
+        let c = job.cell.index;
+        assert!(
+            self.remaining[c] > 0,
+            "a job of cell {c} pushed more often than listed"
+        );
+        self.buffers[c].push((job.trial, job.method_index, row));
+        self.remaining[c] -= 1;
+        let mut out = Vec::new();
         while self.next < self.order.len() && self.remaining[self.order[self.next]] == 0 {
-            let c = self.order[self.next];
-            let mut buf = std::mem::take(&mut self.buffers[c]);
+            let cell = self.order[self.next];
+            let mut buf = std::mem::take(&mut self.buffers[cell]);
             buf.sort_by_key(|(trial, m, _)| (*trial, *m));
-            let rows: Vec<RunRow> = buf.into_iter().map(|(_, _, r)| r).collect();
-            write_rows(self.out, &rows)?;
-            self.out
-                .flush()
-                .map_err(|e| ExperimentError::Io(format!("cannot flush the runs file: {e}")))?;
-            self.stats.rows_written += rows.len();
-            self.stats.cells_written += 1;
-            written.push((c, rows.len()));
+            out.push(CellRows {
+                cell,
+                rows: buf.into_iter().map(|(_, _, r)| r).collect(),
+            });
             self.next += 1;
         }
-        Ok(written)
+        out
+    }
+
+    /// Whether every cell has been released.
+    #[must_use]
+    pub fn is_done(&self) -> bool {
+        self.next == self.order.len()
     }
 }
 
-/// Runs `jobs` (from [`pending_jobs`], in grid order) of `sweep` on the current rayon pool and appends their rows
-/// to `out`, a whole cell at a time, in grid order (inside a cell: by trial, then method as listed), flushing
-/// after each cell. Jobs are handed to the threads in the order given, so cells complete roughly in order and
-/// only the cells in flight are buffered.
-///
-/// `on_event` is called (from the worker threads) after every run and every written cell; returning
-/// [`ControlFlow::Break`] stops the sweep: no new job starts, and cells not complete are not written (as if the
-/// process had been killed, but without a partial line).
-///
-/// # Errors
-/// The first error of a run or of writing; the rows of the cells written before it stay in `out`.
-pub fn run_sweep<W, F>(sweep: &Sweep, jobs: &[Job], out: &mut W, on_event: F) -> Result<SweepStats>
-where
-    W: Write + Send,
-    F: Fn(Event<'_>) -> ControlFlow<()> + Sync,
-{
-    let cells = sweep.cells();
-    let mut remaining = vec![0usize; cells.len()];
-    let mut order = Vec::new();
-    for j in jobs {
-        if remaining[j.cell.index] == 0 {
-            order.push(j.cell.index);
-        }
-        remaining[j.cell.index] += 1;
-    }
-    order.sort_unstable();
-    let sink = Mutex::new(Sink {
-        out,
-        buffers: vec![Vec::new(); cells.len()],
-        remaining,
-        order,
-        next: 0,
-        stats: SweepStats::default(),
-        error: None,
-    });
-    let stop = AtomicBool::new(false);
-    let config = sweep.config();
-    jobs.iter().par_bridge().for_each(|job| {
-        if stop.load(Ordering::Relaxed) {
-            return;
-        }
-        let result = run_job(config, job);
-        let mut s = sink.lock().unwrap_or_else(|e| e.into_inner());
-        let written = match result {
-            Ok(row) => {
-                s.stats.runs += 1;
-                s.buffers[job.cell.index].push((job.trial, job.method_index, row));
-                s.remaining[job.cell.index] -= 1;
-                s.drain()
-            }
-            Err(e) => Err(e),
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::experiment::grid::SweepMethod;
+
+    #[test]
+    fn rows_come_out_in_grid_order_whatever_the_finishing_order() {
+        let config = Config {
+            max_steps: 50,
+            iterations: 20,
+            ..Config::default()
         };
-        let written = match written {
-            Ok(w) => w,
-            Err(e) => {
-                s.error.get_or_insert(e);
-                stop.store(true, Ordering::Relaxed);
-                return;
-            }
-        };
-        drop(s);
-        let mut brk = on_event(Event::Run(job)).is_break();
-        for (c, rows) in written {
-            brk |= on_event(Event::CellWritten {
-                cell: cells[c],
-                rows,
-            })
-            .is_break();
+        let methods = vec![
+            SweepMethod::Fat,
+            SweepMethod::parse_with_iterations("reverse", 20).unwrap(),
+        ];
+        let sweep = Sweep::new(config, vec![5, 6], vec![0.001, 0.002], methods, 2).unwrap();
+        let jobs = sweep.jobs(Shard::WHOLE);
+        let rows: Vec<RunRow> = jobs.iter().map(|j| run_job(&config, j).unwrap()).collect();
+        let mut order = GridOrder::new(&sweep, &jobs);
+        let mut released = Vec::new();
+        // Finish the jobs backwards: nothing can be released before the first cell's jobs are all done.
+        for (j, r) in jobs.iter().zip(&rows).rev() {
+            released.extend(order.push(j, r.clone()));
         }
-        if brk {
-            stop.store(true, Ordering::Relaxed);
-        }
-    });
-    let s = sink.into_inner().unwrap_or_else(|e| e.into_inner());
-    if let Some(e) = s.error {
-        return Err(e);
+        assert!(order.is_done());
+        let cells: Vec<usize> = released.iter().map(|c| c.cell).collect();
+        assert_eq!(cells, [0, 1, 2, 3]);
+        let flat: Vec<RunRow> = released.into_iter().flat_map(|c| c.rows).collect();
+        assert_eq!(flat, rows, "the rows of a sequential run, in its order");
     }
-    let mut stats = s.stats;
-    stats.stopped = stop.load(Ordering::Relaxed);
-    Ok(stats)
 }

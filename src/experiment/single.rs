@@ -1,13 +1,12 @@
 //! The single case of section 4.2 (N = 20, ρ = 0.0012, one seed): the placement, the settled flock, the route
 //! of each RLS operator with snapshots and its W-per-iteration trace, and the guided runs of every method.
-
-use std::fmt::Write as _;
+//! Its Markdown is [`SingleCase::to_markdown`] (in [`super::markdown`]), its figures are in `plot`.
 
 use glam::DVec2;
 
+use super::grid::SweepMethod;
 use super::Result;
-use crate::choice::Choice;
-use crate::guidance::{Method, ProposedOptions};
+use crate::guidance::ProposedOptions;
 use crate::params::Params;
 use crate::rng::{self, Stream};
 use crate::route::{Operator, Plan, RouteProblem, RouteSearch, Solver};
@@ -16,13 +15,15 @@ use crate::world::{RunSummary, World};
 
 /// The paper's reported values for its own single case (section 4.2), for comparison.
 pub mod paper {
-    /// W(π_ini).
+    use crate::route::Operator;
+
+    /// W(π_ini) (eq. 28).
     pub const INITIAL_COST: f64 = 1619.3436;
-    /// W(π_opt) and k_end per operator: Reverse, Exchange, Jump.
-    pub const OPERATORS: [(&str, f64, u32); 3] = [
-        ("reverse", 459.1970, 275),
-        ("exchange", 739.3775, 4686),
-        ("jump", 532.2572, 353),
+    /// W(π_opt) (eqs. 29–31) and k_end per operator: Reverse, Exchange, Jump.
+    pub const OPERATORS: [(Operator, f64, u32); 3] = [
+        (Operator::Reverse, 459.1970, 275),
+        (Operator::Exchange, 739.3775, 4686),
+        (Operator::Jump, 532.2572, 353),
     ];
     /// k_end of FAT.
     pub const FAT_K_END: u32 = 479;
@@ -42,8 +43,8 @@ pub struct RouteSnapshot {
 /// One RLS operator on the single case.
 #[derive(Debug, Clone, PartialEq)]
 pub struct OperatorCase {
-    /// The operator's name.
-    pub name: String,
+    /// The operator.
+    pub operator: Operator,
     /// The route at the snapshot iterations (the last is the final route).
     pub snapshots: Vec<RouteSnapshot>,
     /// W after every iteration, starting with W(π_ini).
@@ -52,11 +53,13 @@ pub struct OperatorCase {
 
 impl OperatorCase {
     /// The final route.
+    #[must_use]
     pub fn last(&self) -> &RouteSnapshot {
         self.snapshots.last().expect("at least one snapshot")
     }
 
     /// The last iteration at which W decreased (0 if it never did).
+    #[must_use]
     pub fn last_improvement(&self) -> usize {
         self.trace
             .windows(2)
@@ -65,6 +68,7 @@ impl OperatorCase {
     }
 
     /// The first iteration at which W is within `fraction` (e.g. 0.01) of its final value.
+    #[must_use]
     pub fn within_of_final(&self, fraction: f64) -> usize {
         let last = self.trace.last().copied().unwrap_or(f64::NAN);
         self.trace
@@ -77,8 +81,8 @@ impl OperatorCase {
 /// One guided run of the single case.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MethodCase {
-    /// The method's name (`fat`, `reverse`, …).
-    pub method: String,
+    /// The method (RLS with the case's iterations, or FAT).
+    pub method: SweepMethod,
     /// Success, k_end and J.
     pub summary: RunSummary,
     /// The dog's positions x_d[0..=k_end].
@@ -158,7 +162,7 @@ impl SingleCase {
                 });
             }
             operators.push(OperatorCase {
-                name: op.name().to_string(),
+                operator: op,
                 snapshots,
                 trace: search.trace().to_vec(),
             });
@@ -166,19 +170,18 @@ impl SingleCase {
         let mut runs = Vec::new();
         let methods = order
             .iter()
-            .map(|&op| Method::Proposed {
-                solver: Solver::Rls {
-                    operator: op,
+            .map(|&operator| {
+                SweepMethod::Proposed(Solver::Rls {
+                    operator,
                     iterations,
-                },
-                options,
+                })
             })
-            .chain(std::iter::once(Method::Fat));
-        for m in methods {
-            let mut world = World::new(params.clone(), &m, seed)?;
+            .chain(std::iter::once(SweepMethod::Fat));
+        for method in methods {
+            let mut world = World::new(params.clone(), &method.guidance(options), seed)?;
             let summary = world.run();
             runs.push(MethodCase {
-                method: m.solver().map_or("fat", |s| s.name()).to_string(),
+                method,
                 summary,
                 dog_trail: world.dog_trail().to_vec(),
                 final_sheep: world.sheep().to_vec(),
@@ -197,83 +200,11 @@ impl SingleCase {
         })
     }
 
-    /// The single case's numbers as Markdown, beside the paper's (whose flock is not reproducible: only the
-    /// orderings and orders of magnitude compare).
-    pub fn to_markdown(&self) -> String {
-        let one_based = |o: &[usize]| {
-            o.iter()
-                .map(|i| (i + 1).to_string())
-                .collect::<Vec<_>>()
-                .join(", ")
-        };
-        let mut s = String::new();
-        let _ = writeln!(
-            s,
-            "# Single case (section 4.2): N = {}, ρ = {}, R_init = {:.2}, seed {}, model {}\n",
-            self.params.n,
-            self.params.density,
-            self.params.initial_radius(),
-            self.seed,
-            self.params.model.as_preset().map_or("custom", |p| p.name())
-        );
-        let _ = writeln!(
-            s,
-            "Orders are 1-based sheep indices, as in the paper. The paper's flock is its own random draw, so its \
-             numbers are not expected to recur; compare the orderings (which operator plans the cheapest route, \
-             which run is shortest) and the convergence.\n"
-        );
-        let _ = writeln!(s, "π_ini = [{}]\n", one_based(&self.initial_order));
-        let _ = writeln!(
-            s,
-            "W(π_ini) = {:.4} (paper: {:.4})\n",
-            self.initial_cost,
-            paper::INITIAL_COST
-        );
-        let _ = writeln!(
-            s,
-            "| operator | W(π_opt) | paper W | last improvement at i | within 1 % of final at i | success | k_end | \
-             paper k_end | J |"
-        );
-        let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|");
-        for op in &self.operators {
-            let run = self.runs.iter().find(|r| r.method == op.name);
-            let (pw, pk) = paper::OPERATORS
-                .iter()
-                .find(|(n, _, _)| *n == op.name)
-                .map_or((f64::NAN, 0), |&(_, w, k)| (w, k));
-            let _ = writeln!(
-                s,
-                "| {} | {:.4} | {:.4} | {} | {} | {} | {} | {} | {:.1} |",
-                op.name,
-                op.last().cost,
-                pw,
-                op.last_improvement(),
-                op.within_of_final(0.01),
-                run.map_or("—".into(), |r| r.summary.success.to_string()),
-                run.map_or("—".into(), |r| r.summary.steps.to_string()),
-                pk,
-                run.map_or(f64::NAN, |r| r.summary.distance)
-            );
-        }
-        if let Some(fat) = self.runs.iter().find(|r| r.method == "fat") {
-            let _ = writeln!(
-                s,
-                "| FAT | — | — | — | — | {} | {} | {} | {:.1} |",
-                fat.summary.success,
-                fat.summary.steps,
-                paper::FAT_K_END,
-                fat.summary.distance
-            );
-        }
-        s.push('\n');
-        for op in &self.operators {
-            let _ = writeln!(
-                s,
-                "π_opt ({}) = [{}]\n",
-                op.name,
-                one_based(&op.last().order)
-            );
-        }
-        s
+    /// The guided run of the proposed method with `operator`.
+    #[must_use]
+    pub fn run_of(&self, operator: Operator) -> Option<&MethodCase> {
+        self.runs.iter().find(|r| {
+            matches!(r.method, SweepMethod::Proposed(Solver::Rls { operator: o, .. }) if o == operator)
+        })
     }
 }
