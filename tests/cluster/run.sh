@@ -84,7 +84,7 @@ merge_shards() {
 
 # Succeeds if the merged CSV $1 holds exactly the rows of the single-machine CSV $2 (each as often), and $2 is
 # in the canonical order (record::sort_canonical: configuration, N, ρ, trial, then method in
-# grid::METHOD_ORDER), so that a merge that sorts canonically reproduces the single-machine file byte for byte.
+# grid::SweepMethod::ALL), so that a merge that sorts canonically reproduces the single-machine file byte for byte.
 same_runs() {
   local merged=$1 single=$2
   cmp -s <(head -n 1 "$merged") <(head -n 1 "$single") || { say "headers differ"; return 1; }
