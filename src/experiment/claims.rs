@@ -224,9 +224,15 @@ pub fn claims(rows: &[RunRow]) -> Result<Claims> {
         .filter(|&m| m != SweepMethod::Fat)
         .collect();
     let ratios = if axes.methods.contains(&SweepMethod::Fat) {
+        // FAT's run of each trial, by (N, ρ bits, trial), for the paired ratio.
+        let fat: FatRuns = rows
+            .iter()
+            .filter(|r| r.method == SweepMethod::Fat)
+            .map(|r| ((r.n, r.rho.to_bits(), r.trial), r))
+            .collect();
         proposed
             .iter()
-            .map(|&m| ratio_row(&summary, rows, m))
+            .map(|&m| ratio_row(&summary, rows, &fat, m))
             .collect()
     } else {
         Vec::new()
@@ -259,14 +265,16 @@ fn success_stats(summary: &Summary, method: SweepMethod) -> SuccessStats {
     }
 }
 
-fn ratio_row(summary: &Summary, rows: &[RunRow], method: SweepMethod) -> RatioRow {
+/// FAT's run of each trial, by (N, ρ bits, trial).
+type FatRuns<'a> = HashMap<(usize, u64, u32), &'a RunRow>;
+
+fn ratio_row(
+    summary: &Summary,
+    rows: &[RunRow],
+    fat: &FatRuns<'_>,
+    method: SweepMethod,
+) -> RatioRow {
     let axes = summary.axes();
-    // FAT's run of each trial, by (N, ρ bits, trial), for the paired ratio.
-    let fat: HashMap<(usize, u64, u32), &RunRow> = rows
-        .iter()
-        .filter(|r| r.method == SweepMethod::Fat)
-        .map(|r| ((r.n, r.rho.to_bits(), r.trial), r))
-        .collect();
     let (mut cells_compared, mut cells_below_fat) = (0, 0);
     let mut per_n = Vec::with_capacity(axes.ns.len());
     for &n in &axes.ns {
