@@ -11,11 +11,16 @@
 // Headless Chromium paces requestAnimationFrame itself (about 60 Hz here, software compositing, no GPU), so the
 // rAF delta shows whether frames were dropped, and the work time shows the headroom: a frame fits in 60 fps
 // when its work stays well under 16.7 ms.
+//
+// Then it counts the page's calls into the wasm module over another CALL_FRAMES frames (default 120): every
+// method of the running Simulation / RouteDesign objects is wrapped in a counter, and the counts are split into
+// the work (step, advance, finish) and everything else (reads: getters, pointers, summaries), per frame.
 
 import { serve } from './server.mjs';
 import { launch, ROOT } from './browser.mjs';
 
 const FRAMES = Number(process.env.FRAMES || 300);
+const CALL_FRAMES = Number(process.env.CALL_FRAMES || 120);
 const SCENARIOS = [
   { name: 'N=50 proposed, herding, 60 steps/s', q: 'n=50&rho=0.0012&method=proposed&operator=reverse&seed=7&speed=60', phase: 'herd' },
   { name: 'N=50 proposed, route design (2400 it/s)', q: 'n=50&rho=0.0012&method=proposed&operator=reverse&iterations=1000000&seed=7&speed=60', phase: 'design' },
@@ -35,11 +40,46 @@ function stats(xs) {
 
 const f = (v) => v.toFixed(2).padStart(6);
 
+/**
+ * Runs in the page: wraps every method of the live wasm objects' classes in a counter, waits `frames` frames
+ * and returns the counts (reads = every call but the work calls), then unwraps.
+ */
+async function countCalls(frames) {
+  const work = ['step', 'advance', 'finish'];
+  const app = window.__sheepdog.app;
+  const protos = new Set();
+  for (const s of app.sides) for (const o of [s.sim, s.design]) if (o) protos.add(Object.getPrototypeOf(o));
+  const byName = {};
+  const undo = [];
+  for (const proto of protos) {
+    for (const name of Object.getOwnPropertyNames(proto)) {
+      const d = Object.getOwnPropertyDescriptor(proto, name);
+      if (name === 'constructor' || name === 'free' || typeof d.value !== 'function') continue;
+      const orig = d.value;
+      const key = `${proto.constructor.name}.${name}`;
+      proto[name] = function (...args) { byName[key] = (byName[key] || 0) + 1; return orig.apply(this, args); };
+      undo.push(() => { proto[name] = orig; });
+    }
+  }
+  const f0 = app.frameCount;
+  await new Promise((resolve) => {
+    const tick = () => (app.frameCount >= f0 + frames ? resolve() : requestAnimationFrame(tick));
+    requestAnimationFrame(tick);
+  });
+  const n = app.frameCount - f0;
+  for (const u of undo) u();
+  let reads = 0, workCalls = 0;
+  for (const [k, v] of Object.entries(byName)) {
+    if (work.includes(k.split('.')[1])) workCalls += v; else reads += v;
+  }
+  return { frames: n, reads, work: workCalls, byName };
+}
+
 const server = await serve(ROOT, '/perf/');
 const browser = await launch();
 const ua = await (await browser.newPage()).evaluate(() => navigator.userAgent);
 console.log(`frame times over ${FRAMES} frames, 1280×800 viewport at devicePixelRatio 1; ${ua}`);
-console.log('scenario'.padEnd(44) + ' | rAF Δ ms mean  med  p95  max |   fps | sim ms mean  p95 | work ms mean   p95   max | steps/s');
+console.log('scenario'.padEnd(44) + ' | rAF Δ ms mean  med  p95  max |   fps | sim ms mean  p95 | work ms mean   p95   max | steps/s | calls/frame: reads work');
 for (const sc of SCENARIOS) {
   const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
   page.on('pageerror', (e) => console.error('pageerror', e.message));
@@ -54,7 +94,10 @@ for (const sc of SCENARIOS) {
   const d = stats(r.deltas), s = stats(r.sim), w = stats(r.work);
   const secs = (r.now - start[1]) / 1000;
   const sps = sc.phase === 'herd' ? ((r.k - k0) / secs).toFixed(0) : '–';
-  console.log(`${sc.name.padEnd(44)} | ${f(d.mean)} ${f(d.median)} ${f(d.p95)} ${f(d.max)} | ${(1000 / d.mean).toFixed(1).padStart(5)} | ${f(s.mean)} ${f(s.p95)} | ${f(w.mean)} ${f(w.p95)} ${f(w.max)} | ${sps}${r.state !== sc.phase ? ` (ended in ${r.state})` : ''}`);
+  const calls = await page.evaluate(countCalls, CALL_FRAMES);
+  const c = `${(calls.reads / calls.frames).toFixed(1).padStart(6)} ${(calls.work / calls.frames).toFixed(1).padStart(5)}`;
+  console.log(`${sc.name.padEnd(44)} | ${f(d.mean)} ${f(d.median)} ${f(d.p95)} ${f(d.max)} | ${(1000 / d.mean).toFixed(1).padStart(5)} | ${f(s.mean)} ${f(s.p95)} | ${f(w.mean)} ${f(w.p95)} ${f(w.max)} | ${sps.padStart(7)} | ${c}${r.state !== sc.phase ? ` (ended in ${r.state})` : ''}`);
+  if (process.env.CALLS_DETAIL) console.log('   ', JSON.stringify(calls.byName));
   await page.close();
 }
 await browser.close();
