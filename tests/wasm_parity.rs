@@ -68,3 +68,47 @@ fn stepped_design_then_herding_equals_one_call() {
         assert_eq!(paged.plan(), direct.plan(), "{op}");
     }
 }
+
+/// The invariant the bindings' kept W relies on (`sheepdog::wasm::RouteDesign` recomputes W only when the
+/// accepted count moved): whatever the solver and the batch sizes, the reported order changes only with an
+/// accepted move, round or solve, and the recomputed W of the plan is that of the reported order.
+#[test]
+fn the_reported_order_changes_only_with_the_accepted_count() {
+    let params = Params::with_flock(30, 0.0012);
+    let solvers = [
+        Solver::paper(Operator::Exchange),
+        Solver::paper(Operator::Jump),
+        Solver::paper(Operator::Reverse),
+        Solver::TwoOpt { restarts: 300 },
+        Solver::Exact,
+    ];
+    for solver in solvers {
+        let params = if solver == Solver::Exact {
+            Params::with_flock(12, 0.0012)
+        } else {
+            params.clone()
+        };
+        let mut design = RouteDesign::new(params, solver, SEED).unwrap();
+        let (mut order, mut accepted) = (design.search().order().to_vec(), 0);
+        for batch in [1, 3, 10, 1, 50, 200, 7].into_iter().cycle() {
+            let progress = design.step(batch);
+            let search = design.search();
+            if progress.accepted == accepted {
+                assert_eq!(
+                    search.order(),
+                    order,
+                    "{solver:?}: the order moved without an accepted move"
+                );
+            }
+            assert_eq!(
+                search.plan().cost.to_bits(),
+                search.problem().cost(search.order()).to_bits(),
+                "{solver:?}"
+            );
+            (order, accepted) = (search.order().to_vec(), progress.accepted);
+            if progress.done {
+                break;
+            }
+        }
+    }
+}

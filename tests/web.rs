@@ -3,18 +3,26 @@
 //! (or, without a browser, `wasm-pack test --node -- --test web`).
 //!
 //! * creating a simulation and a route design, stepping them, and reading the typed-array views;
-//! * bad parameters, seeds, solvers and indices returning errors (never panicking);
+//! * the per-frame snapshot equal to the individual getters after every kind of change, and the design's kept W
+//!   equal to the core's recomputed one;
+//! * the exported enums, option lists, defaults and limits equal to the core's;
+//! * bad parameters, seeds, solvers and indices throwing JS `Error`s that name their `field` (never panicking);
 //! * a seed's result through the bindings equal, bit for bit, to the core run in the same module and to the
-//!   native result pinned below — `tests/wasm_parity.rs` asserts the same constants natively, so a divergence
-//!   between native and wasm fails one of the two (and the e2e test compares the page with the CLI).
+//!   native result pinned in `tests/common/pinned.rs` — `tests/wasm_parity.rs` asserts the same constants
+//!   natively, so a divergence between native and wasm fails one of the two (and the e2e test compares the page
+//!   with the CLI).
 
 #![cfg(target_arch = "wasm32")]
 
-use js_sys::{Float64Array, Object, Reflect, Uint32Array, WebAssembly};
-use sheepdog::guidance::{Method, ProposedOptions};
-use sheepdog::route::{Operator, Solver};
-use sheepdog::wasm::{self, RouteDesign, Simulation};
-use sheepdog::{Params, World};
+use js_sys::{Array, Float64Array, Object, Reflect, Uint32Array, WebAssembly};
+use sheepdog::choice::Choice;
+use sheepdog::guidance::{self, Method, MethodKind, NearestScope, ProposedOptions, SwitchRule};
+use sheepdog::params::{Alignment, MAX_DENSITY, MAX_N, MIN_DENSITY};
+use sheepdog::route::{self, Operator, Solver};
+use sheepdog::wasm::{
+    self, DesignSlot, FieldError, Outcome, Phase, RouteDesign, Simulation, SimulationSlot,
+};
+use sheepdog::{ModelPreset, OutcomeKind, Params, World};
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::*;
 
@@ -34,6 +42,10 @@ fn obj(fields: &[(&str, JsValue)]) -> JsValue {
     o.into()
 }
 
+fn get(value: &JsValue, key: &str) -> JsValue {
+    Reflect::get(value, &key.into()).unwrap()
+}
+
 fn paper_params() -> JsValue {
     obj(&[("n", 20.into()), ("density", 0.0012.into())])
 }
@@ -46,18 +58,33 @@ fn rls(operator: &str, iterations: u32) -> JsValue {
     ])
 }
 
+/// The thrown JS `Error`'s message and `field` property (`None` for null).
 #[track_caller]
-fn message<T>(r: Result<T, wasm_bindgen::JsError>) -> String {
-    match r {
-        Ok(_) => panic!("expected an error"),
-        Err(e) => {
-            let v: JsValue = e.into();
-            v.dyn_into::<js_sys::Error>()
-                .expect("a JS Error")
-                .message()
-                .into()
-        }
-    }
+fn error<T>(r: Result<T, FieldError>) -> (String, Option<String>) {
+    let Err(e) = r else {
+        panic!("expected an error")
+    };
+    let v: JsValue = e.into();
+    let field = get(&v, "field");
+    assert!(
+        field.is_null() || field.is_string(),
+        "field is a string or null: {field:?}"
+    );
+    let e = v.dyn_into::<js_sys::Error>().expect("a JS Error");
+    (e.message().into(), field.as_string())
+}
+
+#[track_caller]
+fn message<T>(r: Result<T, FieldError>) -> String {
+    error(r).0
+}
+
+/// Asserts that `r` fails on `field` with a message starting with `start`.
+#[track_caller]
+fn fails_on<T>(r: Result<T, FieldError>, field: Option<&str>, start: &str) {
+    let (m, f) = error(r);
+    assert_eq!(f.as_deref(), field, "{m}");
+    assert!(m.starts_with(start), "{m:?} should start with {start:?}");
 }
 
 fn buffer() -> js_sys::ArrayBuffer {
@@ -77,8 +104,85 @@ fn u32_view(ptr: *const usize, len: usize) -> Vec<u32> {
     Uint32Array::new_with_byte_offset_and_length(&buffer(), ptr as u32, len as u32).to_vec()
 }
 
+fn strings(a: &JsValue) -> Vec<String> {
+    Array::from(a)
+        .iter()
+        .map(|v| v.as_string().unwrap())
+        .collect()
+}
+
 fn summary_field(sim: &Simulation, field: &str) -> JsValue {
-    Reflect::get(&sim.summary().unwrap(), &field.into()).unwrap()
+    get(&sim.summary().unwrap(), field)
+}
+
+/// The simulation's snapshot, read as the page reads it, equals every getter, bit for bit.
+#[track_caller]
+fn assert_snapshot(sim: &Simulation) {
+    let snap = f64_view(sim.snapshot_ptr(), sim.snapshot_len());
+    assert_eq!(snap.len(), SimulationSlot::ALL.len());
+    let expected = |slot: SimulationSlot| -> f64 {
+        match slot {
+            SimulationSlot::K => f64::from(sim.k()),
+            SimulationSlot::Distance => sim.distance(),
+            SimulationSlot::InGoal => sim.in_goal() as f64,
+            SimulationSlot::Outcome => f64::from(sim.outcome() as u8),
+            SimulationSlot::Phase => f64::from(sim.phase() as u8),
+            SimulationSlot::DogX => sim.dog_x(),
+            SimulationSlot::DogY => sim.dog_y(),
+            SimulationSlot::Target => f64::from(sim.target()),
+            SimulationSlot::Destination => f64::from(sim.destination()),
+            SimulationSlot::SheepPtr => sim.sheep_ptr() as usize as f64,
+            SimulationSlot::SheepLen => sim.sheep_len() as f64,
+            SimulationSlot::TrailPtr => sim.trail_ptr() as usize as f64,
+            SimulationSlot::TrailLen => sim.trail_len() as f64,
+            SimulationSlot::DistanceTrailPtr => sim.distance_trail_ptr() as usize as f64,
+            SimulationSlot::DistanceTrailLen => sim.distance_trail_len() as f64,
+            SimulationSlot::GatheredPtr => sim.gathered_ptr() as usize as f64,
+            SimulationSlot::GatheredLen => sim.gathered_len() as f64,
+        }
+    };
+    for slot in SimulationSlot::ALL {
+        assert_eq!(
+            snap[slot as usize].to_bits(),
+            expected(slot).to_bits(),
+            "{slot:?} at k = {}",
+            sim.k()
+        );
+    }
+}
+
+/// The design's snapshot equals every getter, bit for bit, and its W is the core's recomputed W of the same
+/// search stepped alongside (`core`).
+#[track_caller]
+fn assert_design_snapshot(d: &RouteDesign, core: &sheepdog::RouteDesign) {
+    let snap = f64_view(d.snapshot_ptr(), d.snapshot_len());
+    assert_eq!(snap.len(), DesignSlot::ALL.len());
+    let expected = |slot: DesignSlot| -> f64 {
+        match slot {
+            DesignSlot::Iteration => d.iteration(),
+            DesignSlot::Accepted => d.accepted(),
+            DesignSlot::Cost => d.cost(),
+            DesignSlot::Done => f64::from(u8::from(d.done())),
+            DesignSlot::OrderPtr => d.order_ptr() as usize as f64,
+            DesignSlot::OrderLen => d.order_len() as f64,
+            DesignSlot::TracePtr => d.trace_ptr() as usize as f64,
+            DesignSlot::TraceLen => d.trace_len() as f64,
+        }
+    };
+    for slot in DesignSlot::ALL {
+        assert_eq!(
+            snap[slot as usize].to_bits(),
+            expected(slot).to_bits(),
+            "{slot:?} at iteration {}",
+            d.iteration()
+        );
+    }
+    let plan = core.search().plan();
+    assert_eq!(d.cost().to_bits(), plan.cost.to_bits(), "W is the full W");
+    assert_eq!(
+        u32_view(d.order_ptr(), d.order_len()),
+        plan.order.iter().map(|&i| i as u32).collect::<Vec<_>>()
+    );
 }
 
 #[wasm_bindgen_test]
@@ -90,6 +194,7 @@ fn create_step_and_read_views() {
     assert_eq!(sim.distance_trail_len(), 1);
     assert_eq!(sim.target(), -1);
     assert!(sim.running());
+    assert_eq!(sim.outcome(), Outcome::Running);
     // The sheep view is the core's flock, bit for bit.
     let core = World::fat(Params::default(), 7).unwrap();
     let view = f64_view(sim.sheep_ptr(), sim.sheep_len());
@@ -118,7 +223,8 @@ fn create_step_and_read_views() {
     sim.advance(100);
     assert_eq!(sim.trail_ptr(), ptr);
     assert_eq!(sim.trail_capacity(), 10_001);
-    assert_eq!(wasm::phase_names()[sim.phase_code() as usize], "fat");
+    assert_eq!(sim.phase(), Phase::Fat);
+    assert_eq!(wasm::phase_names()[sim.phase() as usize], "fat");
     assert_eq!(sim.order_len(), 0);
     assert_eq!(sim.gathered_len(), 0);
     assert_eq!(sim.destination(), -1);
@@ -130,9 +236,11 @@ fn route_design_improves_and_hands_over() {
     assert_eq!((d.n(), d.iteration(), d.budget()), (20, 0.0, 10_000.0));
     assert_eq!(d.cost(), d.initial_cost());
     assert_eq!(d.trace_len(), 1);
-    assert!(
-        Simulation::from_design(&d, JsValue::UNDEFINED).is_err(),
-        "not finished yet"
+    assert_eq!(d.solver_name(), "reverse");
+    fails_on(
+        Simulation::from_design(&d, JsValue::UNDEFINED),
+        None,
+        "invalid input: the route design has not finished",
     );
     let mut last = d.cost();
     while d.step(333) {
@@ -169,10 +277,12 @@ fn route_design_improves_and_hands_over() {
         u32_view(sim.order_ptr(), sim.order_len()),
         u32_view(d.order_ptr(), d.order_len())
     );
-    assert_eq!(wasm::phase_names()[sim.phase_code() as usize], "approach");
+    assert_eq!(sim.route_cost().to_bits(), d.cost().to_bits());
+    assert_eq!(sim.phase(), Phase::Approach);
     sim.finish();
     assert_eq!(sim.gathered_len(), 20);
     assert!(sim.is_gathered(0).unwrap());
+    assert_eq!(sim.outcome(), Outcome::Success);
     assert_eq!(summary_field(&sim, "outcome"), "success");
 }
 
@@ -250,126 +360,360 @@ fn bindings_equal_core_and_pinned_native() {
 }
 
 #[wasm_bindgen_test]
-fn bad_inputs_are_errors_not_panics() {
+fn simulation_snapshot_equals_the_getters() {
+    assert!(SimulationSlot::ALL
+        .iter()
+        .enumerate()
+        .all(|(i, &s)| s as usize == i));
+    let mut fat = Simulation::fat(paper_params(), SEED).unwrap();
+    assert_snapshot(&fat);
+    let ptr = fat.snapshot_ptr();
+    fat.step();
+    assert_snapshot(&fat);
+    fat.advance(37);
+    assert_snapshot(&fat);
+    fat.finish();
+    assert_snapshot(&fat);
+    assert_eq!(
+        fat.snapshot_ptr(),
+        ptr,
+        "one snapshot for the object's life"
+    );
+    assert_eq!(
+        f64_view(fat.snapshot_ptr(), fat.snapshot_len())[SimulationSlot::Outcome as usize],
+        f64::from(Outcome::Censored as u8)
+    );
+
+    let mut d = RouteDesign::new(paper_params(), rls("jump", 10_000), SEED).unwrap();
+    d.finish();
+    let mut sim = Simulation::from_design(&d, JsValue::UNDEFINED).unwrap();
+    assert_snapshot(&sim);
+    // Through every phase of the proposed method, a step at a time.
+    let mut seen = Vec::new();
+    while sim.step() {
+        assert_snapshot(&sim);
+        if seen.last() != Some(&sim.phase()) {
+            seen.push(sim.phase());
+        }
+    }
+    assert_snapshot(&sim);
+    assert_eq!(seen, [Phase::Approach, Phase::Gather, Phase::Drive]);
+    let snap = f64_view(sim.snapshot_ptr(), sim.snapshot_len());
+    assert_eq!(
+        snap[SimulationSlot::Outcome as usize],
+        f64::from(Outcome::Success as u8)
+    );
+    assert_eq!(snap[SimulationSlot::GatheredLen as usize], 20.0);
+}
+
+#[wasm_bindgen_test]
+fn design_snapshot_and_kept_w_equal_the_core() {
+    assert!(DesignSlot::ALL
+        .iter()
+        .enumerate()
+        .all(|(i, &s)| s as usize == i));
+    let rls_3000 = |operator| Solver::Rls {
+        operator,
+        iterations: 3000,
+    };
+    let solvers = [
+        (rls("exchange", 3000), rls_3000(Operator::Exchange)),
+        (rls("reverse", 3000), rls_3000(Operator::Reverse)),
+        (
+            obj(&[("solver", "two-opt".into()), ("restarts", 40.into())]),
+            Solver::TwoOpt { restarts: 40 },
+        ),
+        (obj(&[("solver", "exact".into())]), Solver::Exact),
+    ];
+    for (js, solver) in solvers {
+        let params = Params::with_flock(12, 0.0012);
+        let js_params = obj(&[("n", 12.into()), ("density", 0.0012.into())]);
+        let mut d = RouteDesign::new(js_params, js, SEED).unwrap();
+        let mut core = sheepdog::RouteDesign::new(params, solver, 7).unwrap();
+        assert_design_snapshot(&d, &core);
+        // Batches of changing size, as the page's adaptive chunks.
+        for batch in [1, 2, 7, 50, 300, 1, 1000, 5000].into_iter().cycle() {
+            let going = d.step(batch);
+            core.step(u64::from(batch));
+            assert_design_snapshot(&d, &core);
+            if !going {
+                break;
+            }
+        }
+        assert!(d.done(), "{solver:?}");
+    }
+}
+
+#[wasm_bindgen_test]
+fn enums_and_lists_are_the_cores() {
+    for &p in guidance::Phase::ALL {
+        assert_eq!(Phase::from(p) as usize, p.index(), "{p:?}");
+        assert_eq!(wasm::phase_names()[p.index()], p.name());
+    }
+    assert_eq!(wasm::phase_names().len(), guidance::Phase::ALL.len());
+    for &o in OutcomeKind::ALL {
+        assert_eq!(Outcome::from(o) as usize, o.index(), "{o:?}");
+        assert_eq!(wasm::outcome_names()[o.index()], o.name());
+    }
+    assert_eq!(wasm::outcome_names().len(), OutcomeKind::ALL.len());
+
+    let choices = wasm::choices().unwrap();
+    fn check<T: Choice + Default>(choices: &JsValue) {
+        let setting = get(choices, T::FIELD);
+        assert_eq!(
+            strings(&get(&setting, "names")),
+            T::names().collect::<Vec<_>>(),
+            "{}",
+            T::FIELD
+        );
+        assert_eq!(
+            get(&setting, "default"),
+            T::default().name(),
+            "{}",
+            T::FIELD
+        );
+        for name in T::names() {
+            assert_eq!(wasm::check_choice(T::FIELD, name).unwrap(), name);
+        }
+        fails_on(
+            wasm::check_choice(T::FIELD, "no-such-name"),
+            Some(T::FIELD),
+            &format!("invalid {} = no-such-name: must be one of", T::FIELD),
+        );
+    }
+    check::<ModelPreset>(&choices);
+    check::<Alignment>(&choices);
+    check::<MethodKind>(&choices);
+    check::<Solver>(&choices);
+    check::<Operator>(&choices);
+    check::<SwitchRule>(&choices);
+    check::<NearestScope>(&choices);
+    assert_eq!(Object::keys(choices.unchecked_ref::<Object>()).length(), 7);
+    fails_on(
+        wasm::check_choice("colour", "red"),
+        None,
+        "no setting named \"colour\"",
+    );
+
+    let l = wasm::limits().unwrap();
+    let num = |k: &str| get(&l, k).as_f64().unwrap();
+    assert_eq!(num("n_max"), MAX_N as f64);
+    assert_eq!(num("route_max_sheep"), route::MAX_ROUTE_N as f64);
+    assert_eq!(num("exact_max_sheep"), route::MAX_EXACT_N as f64);
+    assert_eq!(
+        (num("density_min"), num("density_max")),
+        (MIN_DENSITY, MAX_DENSITY)
+    );
+    assert_eq!(num("max_iterations"), f64::from(route::MAX_ITERATIONS));
+    assert_eq!(num("max_restarts"), f64::from(route::MAX_RESTARTS));
+    assert_eq!(
+        num("default_iterations"),
+        f64::from(route::DEFAULT_ITERATIONS)
+    );
+    assert_eq!(num("default_restarts"), f64::from(route::DEFAULT_RESTARTS));
+    let table1 = wasm::default_params().unwrap();
+    assert_eq!(get(&table1, "n").as_f64(), Some(20.0));
+    assert_eq!(get(&table1, "density").as_f64(), Some(0.0012));
+    assert_eq!(get(&get(&table1, "model"), "alignment"), "unit");
+}
+
+#[wasm_bindgen_test]
+fn errors_name_their_field() {
     let with = |k: &str, v: JsValue| obj(&[("n", 20.into()), ("density", 0.0012.into()), (k, v)]);
-    let m = message(Simulation::fat(obj(&[("n", 0.into())]), SEED));
-    assert!(m.starts_with("invalid n = 0"), "{m}");
+    // The core's range checks.
+    fails_on(
+        Simulation::fat(obj(&[("n", 0.into())]), SEED),
+        Some("n"),
+        "invalid n = 0",
+    );
     let m = message(Simulation::fat(obj(&[("n", 20_001.into())]), SEED));
     assert!(m.contains("1..=20000"), "{m}");
-    let m = message(Simulation::fat(obj(&[("density", (-1.0).into())]), SEED));
-    assert!(m.starts_with("invalid density"), "{m}");
-    let m = message(Simulation::fat(obj(&[("density", f64::NAN.into())]), SEED));
-    assert!(m.starts_with("invalid density"), "{m}");
-    let m = message(Simulation::fat(obj(&[("density", "abc".into())]), SEED));
-    assert!(m.starts_with("invalid parameters"), "{m}");
-    let m = message(Simulation::fat(with("k_seperation", 1.into()), SEED));
+    fails_on(
+        Simulation::fat(obj(&[("density", (-1.0).into())]), SEED),
+        Some("density"),
+        "invalid density",
+    );
+    fails_on(
+        Simulation::fat(obj(&[("density", f64::NAN.into())]), SEED),
+        Some("density"),
+        "invalid density",
+    );
+    fails_on(
+        Simulation::fat(with("k_flight", (-5.0).into()), SEED),
+        Some("k_flight"),
+        "invalid k_flight",
+    );
+    fails_on(
+        wasm::check_params(with("goal_radius", (-1.0).into())),
+        Some("goal_radius"),
+        "invalid goal_radius",
+    );
+    // A value of the wrong shape names the key it was found under.
+    let (m, f) = error(Simulation::fat(obj(&[("density", "abc".into())]), SEED));
+    assert_eq!(f.as_deref(), Some("density"), "{m}");
+    assert!(
+        m.starts_with("invalid parameters: ") && m.ends_with("(at density)"),
+        "{m}"
+    );
+    let (m, f) = error(Simulation::fat(obj(&[("n", 2.5.into())]), SEED));
+    assert_eq!(f.as_deref(), Some("n"), "{m}");
+    let (m, f) = error(Simulation::fat(
+        with("model", obj(&[("alignment", "rawx".into())])),
+        SEED,
+    ));
+    assert_eq!(f.as_deref(), Some("alignment"), "the innermost key: {m}");
+    assert!(
+        m.contains("invalid alignment = rawx") && m.ends_with("(at model.alignment)"),
+        "{m}"
+    );
+    // Unknown keys are refused, at the top and in nested objects.
+    let (m, f) = error(Simulation::fat(with("k_seperation", 1.into()), SEED));
     assert!(
         m.contains("k_seperation"),
         "unknown fields are refused: {m}"
     );
-    let m = message(Simulation::fat(
+    assert_eq!(f.as_deref(), Some("parameters"));
+    let (m, f) = error(Simulation::fat(
         with("model", obj(&[("alignmnt", "raw".into())])),
         SEED,
     ));
     assert!(m.contains("alignmnt"), "also in nested objects: {m}");
+    assert_eq!(f.as_deref(), Some("model"));
+    fails_on(
+        Simulation::fat(JsValue::from_str("n=20"), SEED),
+        Some("parameters"),
+        "invalid parameters",
+    );
+    // Accepted forms.
     let raw = Simulation::fat(with("model", obj(&[("alignment", "raw".into())])), SEED).unwrap();
-    let model = Reflect::get(&raw.params().unwrap(), &"model".into()).unwrap();
-    assert_eq!(Reflect::get(&model, &"alignment".into()).unwrap(), "raw");
+    assert_eq!(
+        get(&get(&raw.params().unwrap(), "model"), "alignment"),
+        "raw"
+    );
     let aliased = Simulation::fat(obj(&[("N", 12.into()), ("rho", 0.001.into())]), SEED).unwrap();
     assert_eq!(
         aliased.n(),
         12,
         "the paper's symbols are accepted as aliases"
     );
-    let m = message(Simulation::fat(with("k_flight", (-5.0).into()), SEED));
-    assert!(m.starts_with("invalid k_flight"), "{m}");
-    let m = message(Simulation::fat(JsValue::from_str("n=20"), SEED));
-    assert!(m.starts_with("invalid parameters"), "{m}");
+    assert!(wasm::check_params(paper_params()).is_ok());
+    assert!(
+        wasm::check_params(JsValue::UNDEFINED).is_ok(),
+        "undefined = Table 1"
+    );
+    // Seeds.
     for seed in ["", "-1", "abc", "1.5", "18446744073709551616", "0x10"] {
-        let m = message(Simulation::fat(paper_params(), seed));
-        assert!(m.starts_with("invalid seed"), "{seed:?}: {m}");
+        fails_on(
+            Simulation::fat(paper_params(), seed),
+            Some("seed"),
+            "invalid seed",
+        );
+        fails_on(wasm::check_seed(seed), Some("seed"), "invalid seed");
     }
     assert_eq!(wasm::check_seed(" 007 ").unwrap(), "7");
     assert_eq!(
         wasm::check_seed("18446744073709551615").unwrap(),
         "18446744073709551615"
     );
-    let m = message(RouteDesign::new(
+    // Solvers: the core's limits, on the field the page shows them at.
+    let (m, f) = error(RouteDesign::new(
         obj(&[("n", 30.into())]),
         obj(&[("solver", "exact".into())]),
         SEED,
     ));
-    assert!(m.starts_with("invalid solver = exact"), "{m}");
-    assert!(m.contains("Held–Karp"), "{m}");
-    let m = message(RouteDesign::new(
-        paper_params(),
-        rls("reverse", 2_000_000_000),
-        SEED,
-    ));
-    assert!(m.starts_with("invalid iterations"), "{m}");
-    let m = message(RouteDesign::new(paper_params(), rls("swap", 10), SEED));
-    assert!(m.starts_with("invalid solver"), "{m}");
-    let m = message(RouteDesign::new(
+    assert_eq!(f.as_deref(), Some("solver"));
+    assert!(
+        m.starts_with("invalid solver = exact") && m.contains("Held–Karp"),
+        "{m}"
+    );
+    fails_on(
+        RouteDesign::new(paper_params(), rls("reverse", 2_000_000_000), SEED),
+        Some("iterations"),
+        "invalid iterations = 2000000000",
+    );
+    fails_on(
+        wasm::check_solver(obj(&[
+            ("solver", "two-opt".into()),
+            ("restarts", 20_000_000.into()),
+        ])),
+        Some("restarts"),
+        "invalid restarts",
+    );
+    fails_on(
+        RouteDesign::new(paper_params(), rls("swap", 10), SEED),
+        Some("solver"),
+        "invalid solver",
+    );
+    let (m, f) = error(RouteDesign::new(
         obj(&[("n", 5000.into())]),
         rls("reverse", 10),
         SEED,
     ));
-    assert!(m.starts_with("invalid n = 5000"), "{m}");
-    assert!(m.contains("1..=4000 for the route planner"), "{m}");
-    let m = message(Simulation::new(paper_params(), JsValue::UNDEFINED, SEED));
-    assert!(m.starts_with("invalid method"), "{m}");
-    let m = message(Simulation::new(
-        paper_params(),
-        obj(&[("method", "sheep".into())]),
-        SEED,
-    ));
-    assert!(m.starts_with("invalid method"), "{m}");
-    assert!(wasm::check_params(with("goal_radius", (-1.0).into())).is_err());
-    assert!(wasm::check_params(paper_params()).is_ok());
+    assert_eq!(f.as_deref(), Some("n"));
     assert!(
-        wasm::check_params(JsValue::UNDEFINED).is_ok(),
-        "undefined = Table 1"
+        m.starts_with("invalid n = 5000") && m.contains("1..=4000 for the route planner"),
+        "{m}"
     );
     assert!(wasm::check_solver(rls("exchange", 0)).is_ok());
-    assert!(wasm::initial_radius(0.0, 0.0012).is_err());
-    assert!(wasm::initial_radius(2.5, 0.0012).is_err());
-    assert!(wasm::initial_radius(20.0, 0.0).is_err());
-    assert!((wasm::initial_radius(20.0, 0.0012).unwrap() - 72.84).abs() < 0.005);
+    // Methods and options.
+    fails_on(
+        Simulation::new(paper_params(), JsValue::UNDEFINED, SEED),
+        Some("method"),
+        "invalid method",
+    );
+    fails_on(
+        Simulation::new(paper_params(), obj(&[("method", "sheep".into())]), SEED),
+        Some("method"),
+        "invalid method",
+    );
+    let mut d = RouteDesign::new(paper_params(), rls("reverse", 10), SEED).unwrap();
+    d.finish();
+    let (m, f) = error(Simulation::from_design(
+        &d,
+        obj(&[("switch", "never".into())]),
+    ));
+    assert_eq!(f.as_deref(), Some("switch"), "{m}");
+    assert!(Simulation::from_design(&d, obj(&[("switch", "pseudocode".into())])).is_ok());
+    // Model readings by name.
+    fails_on(
+        wasm::model_options("literal"),
+        Some("model"),
+        "invalid model = literal",
+    );
+    // R_init (eq. 27) through the core's validation.
+    let radius =
+        |n: JsValue, rho: f64| wasm::initial_radius(obj(&[("n", n), ("density", rho.into())]));
+    fails_on(radius(0.into(), 0.0012), Some("n"), "invalid n = 0");
+    assert_eq!(error(radius(2.5.into(), 0.0012)).1.as_deref(), Some("n"));
+    fails_on(radius(20.into(), 0.0), Some("density"), "invalid density");
+    assert!((radius(20.into(), 0.0012).unwrap() - 72.84).abs() < 0.005);
+    assert_eq!(
+        radius(20.into(), 0.0012).unwrap(),
+        Params::default().initial_radius()
+    );
     // Index arguments are bounds-checked.
     let sim = Simulation::fat(paper_params(), SEED).unwrap();
-    assert!(message(sim.is_gathered(20)).starts_with("invalid sheep index"));
-    assert!(message(sim.sheep_position(u32::MAX)).starts_with("invalid sheep index"));
+    fails_on(sim.is_gathered(20), Some("index"), "invalid index = 20");
+    fails_on(sim.sheep_position(u32::MAX), Some("index"), "invalid index");
     assert!(!sim.is_gathered(19).unwrap());
 }
 
 #[wasm_bindgen_test]
-fn seeds_and_limits() {
+fn seeds_and_model_readings() {
     for _ in 0..4 {
         let s = wasm::random_seed().unwrap();
         assert_eq!(wasm::check_seed(&s).unwrap(), s);
         assert!(s.parse::<u64>().unwrap() <= u64::from(u32::MAX));
     }
-    let l = wasm::limits().unwrap();
-    assert_eq!(
-        Reflect::get(&l, &"n_max".into()).unwrap().as_f64(),
-        Some(20_000.0)
-    );
-    assert_eq!(
-        Reflect::get(&l, &"exact_max_sheep".into())
-            .unwrap()
-            .as_f64(),
-        Some(20.0)
-    );
     assert!(!wasm::version().is_empty());
     // Named model readings, as the CLI's --model, plug into params.model.
     let raw = wasm::model_options("raw").unwrap();
-    assert_eq!(Reflect::get(&raw, &"alignment".into()).unwrap(), "raw");
-    assert!(message(wasm::model_options("literal")).starts_with("invalid model"));
+    assert_eq!(get(&raw, "alignment"), "raw");
     let mut sim = Simulation::fat(obj(&[("model", raw)]), SEED).unwrap();
     sim.finish();
     let native = World::fat(
         Params {
-            model: sheepdog::ModelOptions::preset(sheepdog::ModelPreset::Raw),
+            model: sheepdog::ModelOptions::preset(ModelPreset::Raw),
             ..Params::default()
         },
         7,
@@ -386,6 +730,7 @@ fn seeds_and_limits() {
 fn views_survive_memory_growth() {
     let sim = Simulation::fat(paper_params(), SEED).unwrap();
     let before = f64_view(sim.sheep_ptr(), sim.sheep_len());
+    let snapshot = f64_view(sim.snapshot_ptr(), sim.snapshot_len());
     let old = buffer();
     // A 2000-sheep route problem holds a 2002² distance matrix (32 MB), and a block larger than the whole
     // current memory must grow it whatever earlier tests left behind.
@@ -401,6 +746,7 @@ fn views_survive_memory_growth() {
         before,
         "same pointer, new buffer, same data"
     );
+    assert_eq!(f64_view(sim.snapshot_ptr(), sim.snapshot_len()), snapshot);
     assert_eq!(big.sheep_len(), 4000);
     assert_eq!(block[block.len() - 1], 1);
 }

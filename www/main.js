@@ -9,12 +9,19 @@
 // rate: an accumulator converts elapsed time into whole steps, a per-frame time budget caps the work (the
 // backlog is dropped rather than letting frames pile up), and "Run to end" / speed "max" run as many steps as
 // fit in the budget, so the page never freezes even at N = 2000.
+//
+// Per frame, the only calls into wasm are the work (RouteDesign.step, Simulation.advance): each object keeps its
+// per-frame scalars (counters, W, the dog, and the pointers and lengths of its arrays) in a snapshot that the
+// work refreshes, read here through one Float64Array view indexed by the core's slot enums (DesignSlot,
+// SimulationSlot); states are compared with the exported Outcome and Phase enums.
 
 import init, * as core from './pkg/sheepdog.js';
 import { View } from './views.js';
 import { StageRenderer, Bounds, readPalette } from './render.js';
 import { LinePlot } from './plots.js';
-import { Controls, DEFAULTS, SPEEDS, solverOf, speedLabel } from './ui.js';
+import { Controls, SPEEDS, speedLabel } from './ui.js';
+
+const { Outcome, SimulationSlot: S, DesignSlot: D } = core;
 
 /** RLS iterations per herding step of the speed control (so phase 1 takes a few seconds at the default). */
 const ITERATIONS_PER_STEP = 40;
@@ -31,31 +38,39 @@ const fmt = {
 
 /** One run on screen: a proposed run (design, then simulation) or a FAT run (simulation only). */
 class Side {
-  constructor(memory, kind, settings) {
+  constructor(memory, kind, settings, controls) {
     this.kind = kind;
     const params = { n: settings.n, density: settings.rho, model: core.model_options(settings.model) };
-    this.design = null;
-    this.sim = null;
-    if (kind === 'proposed') {
-      this.design = new core.RouteDesign(params, solverOf(settings), settings.seed);
-      this.stage = 'design';
-      this.params = this.design.params();
-    } else {
-      this.sim = core.Simulation.fat(params, settings.seed);
-      this.stage = 'herd';
-      this.params = this.sim.params();
-    }
-    this.n = settings.n;
-    this.rInit = core.initial_radius(settings.n, settings.rho);
     this.v = {
+      designSnap: new View(memory, Float64Array),
       designSheep: new View(memory, Float64Array),
       order: new View(memory, Uint32Array),
       trace: new View(memory, Float64Array),
+      simSnap: new View(memory, Float64Array),
       sheep: new View(memory, Float64Array),
       trail: new View(memory, Float64Array),
       jtrail: new View(memory, Float64Array),
       gathered: new View(memory, Uint32Array),
     };
+    this.design = null;
+    this.sim = null;
+    if (kind === 'proposed') {
+      const d = new core.RouteDesign(params, controls.solverOf(settings), settings.seed);
+      this.design = d;
+      this.stage = 'design';
+      this.params = d.params();
+      // What does not change during the design: read once.
+      this.designConst = {
+        snapPtr: d.snapshot_ptr(), snapLen: d.snapshot_len(), sheepPtr: d.sheep_ptr(), sheepLen: d.sheep_len(),
+        budget: d.budget(), initialCost: d.initial_cost(),
+      };
+    } else {
+      this.attach(core.Simulation.fat(params, settings.seed));
+      this.stage = 'herd';
+      this.params = this.sim.params();
+    }
+    this.n = settings.n;
+    this.rInit = core.initial_radius(params);
     this.mask = kind === 'proposed' ? new Uint8Array(this.n) : null;
     this.maskCount = 0;
     this.trailScanned = 0;
@@ -67,9 +82,15 @@ class Side {
     this.scene = {
       params: this.params, rInit: this.rInit, stage: this.stage, sheep: null, sheepLen: 0, routeXY: null,
       order: null, orderLen: 0, trail: null, trailLen: 0, dogX: this.params.dog_start[0],
-      dogY: this.params.dog_start[1], routeVersion: 0, target: -1, destination: -1, phase: '', running: true,
+      dogY: this.params.dog_start[1], routeVersion: 0, target: -1, destination: -1, phase: -1, running: true,
       gatheredMask: this.mask, banner: '', bannerGood: true,
     };
+  }
+
+  /** Holds `sim` and what does not change during its run. */
+  attach(sim) {
+    this.sim = sim;
+    this.simConst = { snapPtr: sim.snapshot_ptr(), snapLen: sim.snapshot_len(), trailCapacity: sim.trail_capacity() };
   }
 
   free() {
@@ -78,12 +99,24 @@ class Side {
     this.sim = this.design = null;
   }
 
+  /** The design's snapshot (indexed by DesignSlot), as of its last step. */
+  get ds() {
+    const c = this.designConst;
+    return this.v.designSnap.get(c.snapPtr, c.snapLen);
+  }
+
+  /** The simulation's snapshot (indexed by SimulationSlot), as of its last step. */
+  get ss() {
+    const c = this.simConst;
+    return this.v.simSnap.get(c.snapPtr, c.snapLen);
+  }
+
   get designing() { return this.stage === 'design'; }
-  get running() { return this.stage === 'design' || (this.sim !== null && this.sim.running()); }
+  get running() { return this.stage === 'design' || (this.sim !== null && this.ss[S.Outcome] === Outcome.Running); }
 
   /** Ends phase 1: the simulation along the designed route (the CLI's run for this seed). */
   startHerding() {
-    this.sim = core.Simulation.from_design(this.design, undefined);
+    this.attach(core.Simulation.from_design(this.design, undefined));
     this.stage = 'herd';
   }
 
@@ -94,76 +127,91 @@ class Side {
   }
 
   sheepXY() {
-    if (this.sim) return this.v.sheep.get(this.sim.sheep_ptr(), this.sim.sheep_len());
-    return this.v.designSheep.get(this.design.sheep_ptr(), this.design.sheep_len());
+    if (this.sim) {
+      const ss = this.ss;
+      return this.v.sheep.get(ss[S.SheepPtr], ss[S.SheepLen]);
+    }
+    return this.designSheepXY();
+  }
+
+  designSheepXY() {
+    const c = this.designConst;
+    return this.v.designSheep.get(c.sheepPtr, c.sheepLen);
+  }
+
+  /** A view of the dog's reserved trail (interleaved x, y): x_d[0..=k] are its first snapshot[TrailLen] values. */
+  trail() {
+    const ss = this.ss;
+    return this.v.trail.get(ss[S.TrailPtr], ss[S.TrailLen], 2 * this.simConst.trailCapacity);
   }
 
   /** W per iteration so far (a reused {data, len} object). */
   trace() {
     if (!this.design) return null;
-    const t = this.traceSeries;
-    t.len = this.design.trace_len();
-    t.data = this.v.trace.get(this.design.trace_ptr(), t.len);
+    const t = this.traceSeries, ds = this.ds;
+    t.len = ds[D.TraceLen];
+    t.data = this.v.trace.get(ds[D.TracePtr], t.len);
     return t;
   }
 
   /** J[0..=k] (a reused series object for the plot). */
   jTrail() {
     if (!this.sim) return null;
-    const j = this.jSeries;
-    j.len = this.sim.distance_trail_len();
-    j.data = this.v.jtrail.get(this.sim.distance_trail_ptr(), j.len, this.sim.trail_capacity());
+    const j = this.jSeries, ss = this.ss;
+    j.len = ss[S.DistanceTrailLen];
+    j.data = this.v.jtrail.get(ss[S.DistanceTrailPtr], j.len, this.simConst.trailCapacity);
     return j;
   }
 
   phaseName(names) {
     if (this.stage === 'design') return 'design';
-    return names[this.sim.phase_code()];
+    return names.phase[this.ss[S.Phase]];
   }
 
   /** Fills the reused scene object for the renderer (no allocation in steady state). */
-  fillScene(names, waiting) {
+  fillScene(waiting) {
     const s = this.scene;
     s.stage = this.stage;
     s.sheep = this.sheepXY();
     s.sheepLen = s.sheep.length;
     if (this.design) {
-      s.routeXY = this.v.designSheep.get(this.design.sheep_ptr(), this.design.sheep_len());
-      s.orderLen = this.design.order_len();
-      s.routeVersion = this.design.accepted();
-      s.order = this.v.order.get(this.design.order_ptr(), s.orderLen);
+      const ds = this.ds;
+      s.routeXY = this.designSheepXY();
+      s.orderLen = ds[D.OrderLen];
+      s.routeVersion = ds[D.Accepted];
+      s.order = this.v.order.get(ds[D.OrderPtr], s.orderLen);
     }
     if (this.sim) {
-      const sim = this.sim;
-      const cap = 2 * sim.trail_capacity();
-      s.trailLen = sim.trail_len();
-      s.trail = this.v.trail.get(sim.trail_ptr(), s.trailLen, cap);
-      s.dogX = sim.dog_x();
-      s.dogY = sim.dog_y();
-      s.target = sim.target();
-      s.destination = sim.destination();
-      s.running = sim.running();
-      s.phase = names[sim.phase_code()];
+      const ss = this.ss;
+      s.trail = this.trail();
+      s.trailLen = ss[S.TrailLen];
+      s.dogX = ss[S.DogX];
+      s.dogY = ss[S.DogY];
+      s.target = ss[S.Target];
+      s.destination = ss[S.Destination];
+      const outcome = ss[S.Outcome];
+      s.running = outcome === Outcome.Running;
+      s.phase = ss[S.Phase];
       if (this.mask) {
-        const gl = sim.gathered_len();
+        const gl = ss[S.GatheredLen];
         if (gl > this.maskCount) {
-          const g = this.v.gathered.get(sim.gathered_ptr(), gl);
+          const g = this.v.gathered.get(ss[S.GatheredPtr], gl);
           for (let i = this.maskCount; i < gl; i++) this.mask[g[i]] = 1;
           this.maskCount = gl;
         }
       }
-      const oc = sim.outcome_code();
-      const key = oc * 2 + (waiting ? 1 : 0);
+      const key = outcome * 2 + (waiting ? 1 : 0);
       if (key !== this.bannerKey) {   // build the text once per change, not every frame
         this.bannerKey = key;
-        if (oc === 1) { s.banner = `All ${this.n} sheep in the goal at k = ${sim.k()}`; s.bannerGood = true; }
-        else if (oc === 2) { s.banner = `Censored at T = ${sim.k()}: not all sheep in the goal`; s.bannerGood = false; }
+        const k = ss[S.K];
+        if (outcome === Outcome.Success) { s.banner = `All ${this.n} sheep in the goal at k = ${k}`; s.bannerGood = true; }
+        else if (outcome === Outcome.Censored) { s.banner = `Censored at T = ${k}: not all sheep in the goal`; s.bannerGood = false; }
         else if (waiting) { s.banner = 'Waiting for the route design (FAT plans none)'; s.bannerGood = true; }
         else s.banner = '';
       }
     } else {
       s.banner = '';
-      s.phase = 'design';
+      s.phase = -1;
     }
     return s;
   }
@@ -213,13 +261,12 @@ class Stage {
 class App {
   constructor(memory) {
     this.memory = memory;
-    this.names = core.phase_names();
+    this.names = { phase: core.phase_names(), outcome: core.outcome_names() };
     this.palette = readPalette();
     this.sides = [];
     this.stages = [];
     this.playing = false;
     this.finishing = false;
-    this.speed = DEFAULTS.speed;
     this.acc = 0;
     this.last = performance.now();
     this.holdUntil = 0;
@@ -242,6 +289,9 @@ class App {
       finish: () => this.finish(),
       speed: (v) => { this.speed = v; this.acc = 0; },
     });
+    this.speed = this.controls.defaults.speed;
+    document.getElementById('speed-help').textContent =
+      `herding steps per second; the route search runs ${ITERATIONS_PER_STEP} RLS iterations per step`;
     const media = window.matchMedia('(prefers-color-scheme: dark)');
     media.addEventListener('change', () => this.repaint());
     // Per-frame timings for the frame-time script (tests/e2e/perf.mjs, through window.__sheepdog):
@@ -259,15 +309,18 @@ class App {
     this.wPlot.palette = this.jPlot.palette = this.palette;
   }
 
-  /** Builds the runs for `settings`; returns an error message (and keeps the old run) if that fails. */
+  /**
+   * Builds the runs for `settings`; if that fails, keeps the old run and returns the error (the core's carry
+   * the field they concern in `error.field`).
+   */
   apply(settings) {
     const kinds = settings.compare ? ['fat', 'proposed'] : [settings.method];
     const sides = [];
     try {
-      for (const k of kinds) sides.push(new Side(this.memory, k, settings));
+      for (const k of kinds) sides.push(new Side(this.memory, k, settings, this.controls));
     } catch (e) {
       for (const s of sides) s.free();
-      return String(e && e.message || e);
+      return e instanceof Error ? e : new Error(String(e));
     }
     for (const s of this.sides) s.free();
     for (const st of this.stages) st.dispose();
@@ -316,7 +369,7 @@ class App {
     if (this.designing()) {
       for (const s of this.sides) if (s.designing) s.designStep(1);
     } else {
-      for (const s of this.sides) if (s.sim && s.sim.running()) s.sim.step();
+      for (const s of this.sides) if (s.sim && s.running) s.sim.step();
     }
   }
 
@@ -334,9 +387,8 @@ class App {
     const xy = side.sheepXY();
     t.addPoints(xy, xy.length);
     if (side.sim) {
-      const sim = side.sim;
-      const tl = sim.trail_len();
-      const trail = side.v.trail.get(sim.trail_ptr(), tl, 2 * sim.trail_capacity());
+      const tl = side.ss[S.TrailLen];
+      const trail = side.trail();
       for (let j = side.trailScanned; j + 1 < tl; j += 2) side.trailBox.addPoint(trail[j], trail[j + 1]);
       side.trailScanned = tl;
       if (side.trailBox.valid) t.union(side.trailBox);
@@ -378,7 +430,7 @@ class App {
     while (units > 0) {
       const c = Math.max(1, Math.min(units, Math.floor(this.chunk.herd)));
       const t = performance.now();
-      for (const s of this.sides) if (s.sim && s.sim.running()) s.sim.advance(c);
+      for (const s of this.sides) if (s.sim && s.running) s.sim.advance(c);
       const dt = performance.now() - t;
       this.stepTime = dt / c;
       this.chunk.herd = Math.min(1e5, Math.max(1, dt > 0 ? c * (1 / dt) : this.chunk.herd * 2));
@@ -389,10 +441,12 @@ class App {
     return true;
   }
 
+  /** Phase-1 units per second: RLS iterations (ITERATIONS_PER_STEP per herding step), two-opt rounds (one per
+   *  step), or the one exact solve at once. */
   designRate() {
-    const op = this.settings.operator;
-    if (op === 'exact') return Infinity;
-    return op === 'two-opt' ? this.speed : this.speed * ITERATIONS_PER_STEP;
+    const slot = this.controls.slotOf(this.settings.operator);
+    if (slot === null) return Infinity;
+    return slot === 'two-opt' ? this.speed : this.speed * ITERATIONS_PER_STEP;
   }
 
   advance(dt, now) {
@@ -439,7 +493,7 @@ class App {
     for (let i = 0; i < this.sides.length; i++) {
       const side = this.sides[i], st = this.stages[i];
       this.updateView(side, st.renderer, false);
-      st.renderer.draw(side.fillScene(this.names, waiting && side.kind === 'fat'));
+      st.renderer.draw(side.fillScene(waiting && side.kind === 'fat'));
       this.writeMetrics(side, st);
     }
     this.drawPlots();
@@ -449,18 +503,18 @@ class App {
   writeMetrics(side, st) {
     st.set('phase', side.phaseName(this.names));
     if (side.design) {
-      const d = side.design;
-      st.set('iteration', fmt.int(d.iteration()), d.iteration());
-      st.set('cost', fmt.cost(d.cost()), d.cost());
-      st.set('accepted', fmt.int(d.accepted()), d.accepted());
+      const ds = side.ds;
+      st.set('iteration', fmt.int(ds[D.Iteration]), ds[D.Iteration]);
+      st.set('cost', fmt.cost(ds[D.Cost]), ds[D.Cost]);
+      st.set('accepted', fmt.int(ds[D.Accepted]), ds[D.Accepted]);
     }
     if (side.sim) {
-      const sim = side.sim;
-      st.set('step', fmt.int(sim.k()), sim.k());
-      st.set('distance', fmt.dist(sim.distance()), sim.distance());
-      st.set('in-goal', fmt.int(sim.in_goal()), sim.in_goal());
-      st.set('gathered', side.kind === 'proposed' ? fmt.int(sim.gathered_len()) : '–');
-      st.set('outcome', ['running', 'success', 'censored'][sim.outcome_code()]);
+      const ss = side.ss;
+      st.set('step', fmt.int(ss[S.K]), ss[S.K]);
+      st.set('distance', fmt.dist(ss[S.Distance]), ss[S.Distance]);
+      st.set('in-goal', fmt.int(ss[S.InGoal]), ss[S.InGoal]);
+      st.set('gathered', side.kind === 'proposed' ? fmt.int(ss[S.GatheredLen]) : '–');
+      st.set('outcome', this.names.outcome[ss[S.Outcome]]);
     } else {
       st.set('step', '0', 0);
       st.set('distance', fmt.dist(0), 0);
@@ -477,12 +531,12 @@ class App {
     if (proposed) {
       const t = proposed.trace();
       t.color = c.dog;
-      const d = proposed.design;
-      const w = d.cost();
-      if (w !== this.wNoteCost) { this.wNoteCost = w; this.wNote = `W = ${fmt.cost(w)} (start ${fmt.cost(d.initial_cost())})`; }
+      const dc = proposed.designConst;
+      const w = proposed.ds[D.Cost];
+      if (w !== this.wNoteCost) { this.wNoteCost = w; this.wNote = `W = ${fmt.cost(w)} (start ${fmt.cost(dc.initialCost)})`; }
       this.wSeries[0] = t;
       this.wSeries.length = 1;
-      this.wPlot.draw(this.wSeries, d.budget(), this.wNote);
+      this.wPlot.draw(this.wSeries, dc.budget, this.wNote);
     } else {
       this.wSeries.length = 0;
       this.wPlot.draw(this.wSeries, 1);
@@ -506,7 +560,7 @@ class App {
 
   /** The page-level state (data-state on <body>) and the verdict text once every run has ended. */
   writeState() {
-    const state = this.designing() ? 'design' : this.anyRunning() ? (this.sides.some((s) => s.sim.k() > 0) ? 'herd' : 'ready') : 'done';
+    const state = this.designing() ? 'design' : this.anyRunning() ? (this.sides.some((s) => s.ss[S.K] > 0) ? 'herd' : 'ready') : 'done';
     if (document.body.dataset.state !== state) document.body.dataset.state = state;
     if (state !== 'done' || this.verdict.dataset.done === '1') {
       if (state !== 'done') this.verdict.dataset.done = '0';
@@ -534,7 +588,7 @@ class App {
 async function main() {
   const wasm = await init();
   const app = new App(wasm.memory);
-  const { settings, messages, play } = Controls.fromQuery(location.search);
+  const { settings, messages, play } = app.controls.fromQuery(location.search);
   if (settings.seed === '' || settings.seed === undefined) settings.seed = core.random_seed();
   app.controls.fill(settings);
   const ok = app.controls.apply();
@@ -542,7 +596,9 @@ async function main() {
     // Invalid values in the URL: show why, and start from the defaults for the rest.
     const bad = app.controls.read();
     const shown = { ...(bad.errors || {}), ...messages };
-    app.apply({ ...DEFAULTS, seed: settings.seed.trim && /^\d+$/.test(settings.seed.trim()) ? settings.seed.trim() : core.random_seed() });
+    let seed;
+    try { seed = core.check_seed(settings.seed); } catch { seed = core.random_seed(); }
+    app.apply({ ...app.controls.defaults, seed });
     app.controls.showMessages(shown);
   } else if (Object.keys(messages).length) {
     app.controls.showMessages(messages);

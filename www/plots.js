@@ -16,7 +16,7 @@ function fmtTick(v) {
 export class LinePlot {
   /**
    * @param {HTMLCanvasElement} canvas
-   * @param {{xLabel: string, yLabel: string}} opts
+   * @param {{xLabel: string, empty?: string}} opts the x axis' label and the text shown while no series has data
    */
   constructor(canvas, palette, opts) {
     this.canvas = canvas;

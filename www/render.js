@@ -4,6 +4,8 @@
 // keeping the aspect ratio. The canvas backing store follows the element's CSS size times devicePixelRatio,
 // so lines stay crisp on high-DPI screens. Nothing here allocates per frame except what the Canvas API does.
 
+import { Phase } from './pkg/sheepdog.js';
+
 const TAU = Math.PI * 2;
 
 /** Reads the palette from CSS custom properties (so light/dark themes live in style.css). */
@@ -56,20 +58,6 @@ export class Bounds {
     for (let i = 0; i + 1 < len; i += 2) this.addPoint(xy[i], xy[i + 1]);
   }
   union(b) { this.addPoint(b.x0, b.y0); this.addPoint(b.x1, b.y1); }
-  /** Whether every point of xy lies inside (shrunk by `margin` of the size). */
-  containsPoints(xy, len, margin) {
-    const mx = (this.x1 - this.x0) * margin, my = (this.y1 - this.y0) * margin;
-    const x0 = this.x0 + mx, x1 = this.x1 - mx, y0 = this.y0 + my, y1 = this.y1 - my;
-    for (let i = 0; i + 1 < len; i += 2) {
-      const x = xy[i], y = xy[i + 1];
-      if (x < x0 || x > x1 || y < y0 || y > y1) return false;
-    }
-    return true;
-  }
-  contains(x, y, margin) {
-    const mx = (this.x1 - this.x0) * margin, my = (this.y1 - this.y0) * margin;
-    return x >= this.x0 + mx && x <= this.x1 - mx && y >= this.y0 + my && y <= this.y1 - my;
-  }
   grow(f) {
     const mx = (this.x1 - this.x0) * f, my = (this.y1 - this.y0) * f;
     this.x0 -= mx; this.x1 += mx; this.y0 -= my; this.y1 += my;
@@ -139,8 +127,15 @@ export class StageRenderer {
   sy(y) { return this.oy - y * this.scale; }
 
   /**
-   * Draws one frame.
-   * @param {object} s the scene: see `Side.scene()` in main.js for the fields.
+   * Draws one frame of a scene (main.js fills one reused scene object per side):
+   * * `stage`: 'design' (phase 1) or 'herd' (phase 2); `params`: the run's parameters; `rInit`: R_init (eq. 27);
+   * * `sheep`, `sheepLen`: the sheep positions (interleaved x, y) and their count of values;
+   * * `routeXY`, `order`, `orderLen`, `routeVersion`: the positions the route was planned on, the order π, its
+   *   length and a number that changes whenever π does (the route layer is redrawn only then);
+   * * `trail`, `trailLen`: the dog's trail (interleaved x, y); `dogX`, `dogY`: the dog;
+   * * `target`, `destination`: the target sheep of the last step and π_ν (−1: none); `phase`: a Phase value
+   *   (−1 while designing); `running`: whether the run goes on;
+   * * `gatheredMask`: 1 for each sheep in I (null under FAT); `banner`, `bannerGood`: the caption, if any.
    */
   draw(s) {
     this.syncSize();
@@ -200,13 +195,13 @@ export class StageRenderer {
       const dx = this.sx(sheep[2 * s.destination]), dy = this.sy(sheep[2 * s.destination + 1]);
       this.ring(dx, dy, p.goal_radius * this.scale, c.dest, [5 * dpr, 4 * dpr]);
       this.ring(dx, dy, r + 4 * dpr, c.dest, null, 2.2);
-    } else if (s.stage === 'herd' && s.phase === 'approach' && s.orderLen > 0) {
+    } else if (s.stage === 'herd' && s.phase === Phase.Approach && s.orderLen > 0) {
       const f = s.order[0];
       const dx = this.sx(sheep[2 * f]), dy = this.sy(sheep[2 * f + 1]);
       this.ring(dx, dy, p.capture_radius * this.scale, c.dest, [5 * dpr, 4 * dpr]);
       this.ring(dx, dy, r + 4 * dpr, c.dest, null, 2.2);
     }
-    // Dog → target sheep (the attraction term v_d1).
+    // Dog → target sheep (the attraction term v_d1, eq. 12).
     if (s.stage === 'herd' && s.target >= 0 && s.running) {
       ctx.strokeStyle = c.dog;
       ctx.globalAlpha = 0.45;
@@ -320,7 +315,7 @@ export class StageRenderer {
   }
 
   drawGrid() {
-    const { ctx, dpr, view: b } = this;
+    const { ctx, dpr } = this;
     const step = niceStep(110 * dpr / this.scale);
     ctx.strokeStyle = this.palette.grid;
     ctx.lineWidth = 1;
@@ -337,7 +332,6 @@ export class StageRenderer {
     }
     ctx.stroke();
     this.gridStep = step;
-    void b;
   }
 
   drawScaleBar() {

@@ -1,37 +1,68 @@
 // Controls: the settings form, its inline validation messages and the URL query (both ways).
 //
-// The page's state is the settings object below. Every setting lives in the URL query, so a copied address
-// reproduces the run:  ?n=20&rho=0.0012&method=proposed&operator=reverse&iterations=10000&seed=7&model=paper&speed=60
+// The page's state is a settings object {n, rho, method, operator, iterations, restarts, seed, model, speed,
+// compare}. Every setting lives in the URL query, so a copied address reproduces the run:
+//   ?n=20&rho=0.0012&method=proposed&operator=reverse&iterations=10000&seed=7&model=paper&speed=60
 // (+ compare=1, restarts=… for two-opt, play=1 to start playing on load). A missing seed gets a fresh random
 // one (written back into the address at once), so every run on screen has its seed in the URL.
 //
+// What the options are, their defaults and their limits come from the core (`choices()`, `limits()`,
+// `default_params()`): this file only holds their human labels, keyed by the core's names. The select menus are
+// built from the core's lists; a name without a label (or a label for a name the core does not have) is
+// reported on the console, which the page test treats as a failure, so a new option needs just its label here.
+//
 // Validation is the core's: numbers are parsed here only syntactically (is it a whole number / a decimal?),
-// then the wasm module checks ranges (`check_params`, `check_solver`, `check_seed`) and its message is shown
-// next to the field (aria-invalid + an aria-live message). Errors raised while building a run are mapped back
-// to a field by the field name the core puts in its messages.
+// then the wasm module checks ranges (`check_params`, `check_solver`, `check_seed`, `check_choice`) and its
+// message is shown next to the field (aria-invalid + an aria-live message). An error raised while building a
+// run carries the core field it concerns (`error.field`), which FORM_FIELD maps to the form control.
 
 export const SPEEDS = [1, 2, 5, 10, 20, 30, 60, 120, 240, 480, 1000, 2000, 5000, Infinity];
-export const OPERATORS = ['reverse', 'exchange', 'jump', 'two-opt', 'exact'];
-export const METHODS = ['proposed', 'fat'];
-export const MODELS = ['paper', 'raw', 'capped', 'raw-capped'];
-export const PAPER = { n: 20, rho: 0.0012 };
 
-export const DEFAULTS = Object.freeze({
-  n: 20, rho: 0.0012, method: 'proposed', operator: 'reverse', iterations: 10000, restarts: 300,
-  seed: '', speed: 60, compare: false, model: 'paper',
-});
-
-const FIELD_OF = {
-  n: 'n', density: 'rho', rho: 'rho', seed: 'seed', iterations: 'iterations', restarts: 'iterations',
-  solver: 'operator', operator: 'operator', method: 'method', model: 'model',
+/** The page's own starting choices, where it differs from the core's defaults on purpose. */
+const PAGE_START = {
+  // The page opens on the method the paper proposes (the CLI's default method is FAT, the baseline).
+  method: 'proposed',
+  // Two-opt's restarts: 300 take about 5 s at the default speed (a round per herding step); the core's
+  // default budget (limits().default_restarts) would keep a class waiting half a minute.
+  restarts: 300,
+  speed: 60,
 };
 
-/** The form field a core error message is about (`null`: no specific field). */
-export function fieldOfError(message) {
-  const m = /^invalid ([A-Za-z_]+)\b/.exec(message);
-  if (m && FIELD_OF[m[1]]) return FIELD_OF[m[1]];
-  return null;
-}
+/** Human labels of the core's option names; a function gets {limits, stepCap}. */
+const LABELS = {
+  model: {
+    paper: 'paper: eqs. 1–7 literally',
+    raw: 'raw: alignment averages raw velocities',
+    capped: (c) => `capped: a sheep steps at most ${c.stepCap}`,
+    'raw-capped': 'raw + capped',
+  },
+  method: {
+    fat: 'FAT: farthest agent targeting',
+    proposed: 'Proposed: TSP route, then gather',
+  },
+  solver: {
+    exchange: 'RLS · Exchange',
+    jump: 'RLS · Jump',
+    reverse: 'RLS · Reverse',
+    exact: (c) => `Exact (Held–Karp, N ≤ ${c.limits.exact_max_sheep})`,
+    'two-opt': '2-opt + Or-opt (iterated local search)',
+  },
+};
+
+/** The help line under the solver menu, by solver name. */
+const SOLVER_HELP = {
+  exchange: 'swap two sheep in the order',
+  jump: 'move one sheep to another place in the order',
+  reverse: 'reverse a stretch of the route (the paper’s best)',
+  exact: (c) => `the proven optimum (Held–Karp), N ≤ ${c.limits.exact_max_sheep}`,
+  'two-opt': 'a strong heuristic, far beyond the paper’s RLS',
+};
+
+/** The form control that shows an error on a core field (`error.field`); other fields go to the form's line. */
+const FORM_FIELD = {
+  n: 'n', density: 'rho', seed: 'seed', iterations: 'iterations', restarts: 'iterations',
+  solver: 'operator', operator: 'operator', method: 'method', model: 'model',
+};
 
 const INT = /^\s*\+?\d+\s*$/;
 const DEC = /^\s*\+?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?\s*$/;
@@ -49,11 +80,19 @@ export function speedLabel(v) {
   return v === Infinity ? 'max' : `${v} steps/s`;
 }
 
-/** The solver object of the core's JSON form for the settings. */
-export function solverOf(s) {
-  if (s.operator === 'exact') return { solver: 'exact' };
-  if (s.operator === 'two-opt') return { solver: 'two-opt', restarts: s.restarts };
-  return { solver: 'rls', operator: s.operator, iterations: s.iterations };
+/** The text of `table[name]` (a string, or a function of `context`), or null. */
+function textOf(table, name, context) {
+  const t = table[name];
+  return t === undefined ? null : typeof t === 'function' ? t(context) : t;
+}
+
+/**
+ * Checks that `table` labels exactly the core's `names`; reports what is missing or stale on the console
+ * (the page test fails on console errors).
+ */
+function checkLabels(what, table, names) {
+  for (const name of names) if (!(name in table)) console.error(`no label for the ${what} "${name}"`);
+  for (const name of Object.keys(table)) if (!names.includes(name)) console.error(`a label for a ${what} the core does not have: "${name}"`);
 }
 
 const RUN_KEYS = ['n', 'rho', 'seed', 'method', 'compare', 'operator', 'iterations', 'restarts', 'model'];
@@ -62,19 +101,24 @@ function sameRun(a, b) {
   return RUN_KEYS.every((k) => a[k] === b[k]);
 }
 
-function slotOf(op) {
-  return op === 'two-opt' ? 'two-opt' : op === 'exact' || !op ? null : 'rls';
-}
-
 export class Controls {
   /**
    * @param {object} core the wasm module's exports
-   * @param {object} handlers {apply(settings), play(), step(), reset(), finish(), speed(v), newSeed()}
+   * @param {object} handlers {apply(settings) → null | Error, play(), step(), reset(), finish(), speed(v)}
    */
   constructor(core, handlers) {
     this.core = core;
     this.h = handlers;
     this.limits = core.limits();
+    this.choices = core.choices();
+    const table1 = core.default_params();
+    this.context = { limits: this.limits, stepCap: core.model_options('capped').step_cap };
+    /** The settings a page without a query starts from. */
+    this.defaults = Object.freeze({
+      n: table1.n, rho: table1.density, method: PAGE_START.method, operator: this.choices.solver.default,
+      iterations: this.limits.default_iterations, restarts: PAGE_START.restarts, seed: '', speed: PAGE_START.speed,
+      compare: false, model: this.choices.model.default,
+    });
     this.form = document.getElementById('controls');
     this.el = {};
     for (const id of ['n', 'rho', 'seed', 'method', 'model', 'compare', 'operator', 'iterations', 'speed', 'speed-out',
@@ -82,12 +126,55 @@ export class Controls {
       'iterations-label', 'operator-help', 'n-help']) {
       this.el[id] = document.getElementById(id);
     }
+    this.buildMenus();
     this.el.speed.max = String(SPEEDS.length - 1);
     this.el['n-help'].textContent =
       `a whole number, 1 to ${this.limits.n_max} (proposed method: up to ${this.limits.route_max_sheep})`;
+    this.el['preset-paper'].textContent = `Paper example: N = ${table1.n}, ρ = ${table1.density}`;
     this.applied = null;     // the settings of the run on screen
-    this.slots = { rls: String(DEFAULTS.iterations), 'two-opt': String(DEFAULTS.restarts) };
+    this.slots = { rls: String(this.defaults.iterations), 'two-opt': String(this.defaults.restarts) };
     this.wire();
+  }
+
+  /** Fills the model, method and solver menus with the core's names and this file's labels. */
+  buildMenus() {
+    const { choices: c, context } = this;
+    checkLabels('model reading', LABELS.model, c.model.names);
+    checkLabels('method', LABELS.method, c.method.names);
+    checkLabels('solver', LABELS.solver, c.solver.names);
+    checkLabels('solver help', SOLVER_HELP, c.solver.names);
+    const option = (table, name) => {
+      const o = document.createElement('option');
+      o.value = name;
+      o.textContent = textOf(table, name, context) ?? name;
+      return o;
+    };
+    this.el.model.replaceChildren(...c.model.names.map((m) => option(LABELS.model, m)));
+    this.el.method.replaceChildren(...c.method.names.map((m) => option(LABELS.method, m)));
+    // The solvers in two groups: the paper's RLS operators, then the stronger solvers.
+    const rls = document.createElement('optgroup');
+    rls.label = 'RLS mutation (the paper)';
+    const strong = document.createElement('optgroup');
+    strong.label = 'Stronger solvers';
+    for (const s of c.solver.names) (this.isRls(s) ? rls : strong).append(option(LABELS.solver, s));
+    this.el.operator.replaceChildren(rls, strong);
+  }
+
+  /** Whether the solver `name` is an RLS operator (its budget is iterations). */
+  isRls(name) {
+    return this.choices.operator.names.includes(name);
+  }
+
+  /** Which text the iterations box holds for a solver: RLS iterations, two-opt restarts, or none (exact). */
+  slotOf(name) {
+    return this.isRls(name) ? 'rls' : name === 'two-opt' ? 'two-opt' : null;
+  }
+
+  /** The solver object of the core's JSON form for the settings. */
+  solverOf(s) {
+    if (this.isRls(s.operator)) return { solver: 'rls', operator: s.operator, iterations: s.iterations };
+    if (s.operator === 'two-opt') return { solver: 'two-opt', restarts: s.restarts };
+    return { solver: s.operator };
   }
 
   wire() {
@@ -104,7 +191,7 @@ export class Controls {
     el.compare.addEventListener('change', apply);
     el.operator.addEventListener('change', () => {
       // The iterations box holds RLS iterations or two-opt restarts: each keeps its own text.
-      const prev = slotOf(this.previousOperator), next = slotOf(el.operator.value);
+      const prev = this.slotOf(this.previousOperator), next = this.slotOf(el.operator.value);
       if (prev) this.slots[prev] = el.iterations.value;
       if (next) el.iterations.value = this.slots[next];
       this.previousOperator = el.operator.value;
@@ -112,8 +199,8 @@ export class Controls {
     });
     this.form.addEventListener('submit', (e) => { e.preventDefault(); apply(); });
     el['preset-paper'].addEventListener('click', () => {
-      el.n.value = String(PAPER.n);
-      el.rho.value = String(PAPER.rho);
+      el.n.value = String(this.defaults.n);
+      el.rho.value = String(this.defaults.rho);
       apply();
     });
     el['new-seed'].addEventListener('click', () => {
@@ -146,35 +233,35 @@ export class Controls {
     else if (e.key === 'e' || e.key === 'E') { this.h.finish(); }
   }
 
+  /** The label of the iterations box for solver `op` (`short`: its name in messages). */
+  budgetLabel(op, short = false) {
+    if (this.slotOf(op) !== 'two-opt') return 'RLS iterations';
+    return short ? 'Restarts' : 'Restarts (kicks after the first descent)';
+  }
+
   syncEnabled() {
     const { el } = this;
     const op = el.operator.value;
     const proposed = el.method.value === 'proposed' || el.compare.checked;
     el.operator.disabled = !proposed;
     el.method.disabled = el.compare.checked;
-    el.iterations.disabled = !proposed || op === 'exact';
-    el['iterations-label'].textContent = op === 'two-opt' ? 'Restarts (kicks after the first descent)' : 'RLS iterations';
-    el['operator-help'].textContent = {
-      reverse: 'reverse a stretch of the route (the paper’s best)',
-      exchange: 'swap two sheep in the order',
-      jump: 'move one sheep to another place in the order',
-      'two-opt': 'a strong heuristic, far beyond the paper’s RLS',
-      exact: `the proven optimum (Held–Karp), N ≤ ${this.limits.exact_max_sheep}`,
-    }[op] || '';
+    el.iterations.disabled = !proposed || this.slotOf(op) === null;
+    el['iterations-label'].textContent = this.budgetLabel(op);
+    el['operator-help'].textContent = textOf(SOLVER_HELP, op, this.context) ?? '';
   }
 
   /** Puts `s` (a settings object, possibly with raw strings from a URL) into the form fields. */
   fill(s) {
-    const { el } = this;
+    const { el, choices: c, defaults: d } = this;
     el.n.value = String(s.n);
     el.rho.value = String(s.rho);
     el.seed.value = String(s.seed);
-    el.method.value = METHODS.includes(s.method) ? s.method : DEFAULTS.method;
-    el.model.value = MODELS.includes(s.model) ? s.model : DEFAULTS.model;
-    el.operator.value = OPERATORS.includes(s.operator) ? s.operator : DEFAULTS.operator;
+    el.method.value = c.method.names.includes(s.method) ? s.method : d.method;
+    el.model.value = c.model.names.includes(s.model) ? s.model : d.model;
+    el.operator.value = c.solver.names.includes(s.operator) ? s.operator : d.operator;
     this.previousOperator = el.operator.value;
     this.slots = { rls: String(s.iterations), 'two-opt': String(s.restarts) };
-    el.iterations.value = this.slots[slotOf(el.operator.value) || 'rls'];
+    el.iterations.value = this.slots[this.slotOf(el.operator.value) || 'rls'];
     el.compare.checked = !!s.compare;
     const si = nearestSpeedIndex(s.speed);
     el.speed.value = String(si);
@@ -183,26 +270,21 @@ export class Controls {
     this.syncEnabled();
   }
 
-  /** Reads settings from a URL query string; unknown values are kept raw so that validation reports them. */
-  static fromQuery(search) {
+  /**
+   * Reads settings from a URL query string. Unknown numbers are kept raw so that validation reports them; an
+   * unknown name is replaced by the default and the core's message for it is returned in `messages`.
+   */
+  fromQuery(search) {
     const q = new URLSearchParams(search);
-    const s = { ...DEFAULTS };
-    const pre = {};
+    const s = { ...this.defaults };
+    const messages = {};
     if (q.has('n')) s.n = q.get('n');
     if (q.has('rho')) s.rho = q.get('rho');
     if (q.has('seed')) s.seed = q.get('seed');
-    if (q.has('method')) {
-      const m = q.get('method');
-      if (METHODS.includes(m)) s.method = m; else pre.method = `unknown method "${m}": choose fat or proposed`;
-    }
-    if (q.has('operator')) {
-      const o = q.get('operator');
-      if (OPERATORS.includes(o)) s.operator = o;
-      else pre.operator = `unknown operator "${o}": choose one of ${OPERATORS.join(', ')}`;
-    }
-    if (q.has('model')) {
-      const m = q.get('model');
-      if (MODELS.includes(m)) s.model = m; else pre.model = `unknown model "${m}": choose one of ${MODELS.join(', ')}`;
+    // Each named setting: [URL key, core field].
+    for (const [key, field] of [['method', 'method'], ['operator', 'solver'], ['model', 'model']]) {
+      if (!q.has(key)) continue;
+      try { s[key] = this.core.check_choice(field, q.get(key)); } catch (e) { messages[key] = e.message; }
     }
     if (q.has('iterations')) s.iterations = q.get('iterations');
     if (q.has('restarts')) s.restarts = q.get('restarts');
@@ -212,25 +294,25 @@ export class Controls {
       const x = v === 'max' ? Infinity : Number(v);
       if (x > 0) s.speed = x;
     }
-    return { settings: s, messages: pre, play: q.get('play') === '1' };
+    return { settings: s, messages, play: q.get('play') === '1' };
   }
 
   /** Parses and validates the form. Returns {settings} or {errors: {field: message}}. */
   read() {
-    const { el, core } = this;
+    const { el, core, limits } = this;
     const errors = {};
-    const s = { ...DEFAULTS };
+    const s = { ...this.defaults };
     const tryCore = (f) => { try { f(); return null; } catch (e) { return String(e.message || e); } };
 
     const nText = el.n.value;
-    if (!INT.test(nText)) errors.n = `N must be a whole number (1 to ${this.limits.n_max})`;
+    if (!INT.test(nText)) errors.n = `N must be a whole number (1 to ${limits.n_max})`;
     else {
       s.n = parseInt(nText, 10);
       const m = tryCore(() => core.check_params({ n: s.n }));
       if (m) errors.n = m;
     }
     const rText = el.rho.value;
-    if (!DEC.test(rText)) errors.rho = `ρ must be a positive decimal number, e.g. 0.0012`;
+    if (!DEC.test(rText)) errors.rho = `ρ must be a positive decimal number, e.g. ${this.defaults.rho}`;
     else {
       s.rho = Number(rText);
       const m = tryCore(() => core.check_params({ density: s.rho }));
@@ -243,20 +325,19 @@ export class Controls {
     s.model = el.model.value;
     s.compare = el.compare.checked;
     s.operator = el.operator.value;
-    const slot = slotOf(s.operator);
+    const slot = this.slotOf(s.operator);
     if (slot) this.slots[slot] = el.iterations.value;
-    const last = this.applied || DEFAULTS;
+    const last = this.applied || this.defaults;
     const toInt = (text, fallback) => (INT.test(text) ? parseInt(text, 10) : fallback);
     s.iterations = toInt(this.slots.rls, last.iterations);
     s.restarts = toInt(this.slots['two-opt'], last.restarts);
     if (slot && (s.method === 'proposed' || s.compare)) {
-      const what = slot === 'two-opt' ? 'restarts' : 'iterations';
-      const max = slot === 'two-opt' ? this.limits.max_restarts : this.limits.max_iterations;
+      const max = slot === 'two-opt' ? limits.max_restarts : limits.max_iterations;
       const text = this.slots[slot];
       if (!INT.test(text) || Number(text) > max) {
-        errors.iterations = `invalid ${what} = ${text.trim() || '(empty)'}: must be an integer in 0..=${max}`;
+        errors.iterations = `${this.budgetLabel(s.operator, true)} must be a whole number from 0 to ${max}`;
       } else {
-        const m = tryCore(() => core.check_solver(solverOf(s)));
+        const m = tryCore(() => core.check_solver(this.solverOf(s)));
         if (m) errors.iterations = m;
       }
     }
@@ -293,8 +374,9 @@ export class Controls {
     }
     const err = this.h.apply(r.settings);
     if (err) {
-      const field = fieldOfError(err);
-      this.showMessages(field ? { [field]: err } : { _: err });
+      const field = FORM_FIELD[err.field];
+      const text = String(err.message || err);
+      this.showMessages(field ? { [field]: text } : { _: text });
       return false;
     }
     this.showMessages({});
@@ -304,12 +386,13 @@ export class Controls {
     return true;
   }
 
-  /** Live feedback while typing: R_init next to ρ. */
+  /** Live feedback while typing: R_init (eq. 27) next to ρ. */
   live() {
     const { el } = this;
     let text = '–';
     if (INT.test(el.n.value) && DEC.test(el.rho.value)) {
-      try { text = this.core.initial_radius(parseInt(el.n.value, 10), Number(el.rho.value)).toFixed(2); } catch { /* shown on apply */ }
+      const params = { n: parseInt(el.n.value, 10), density: Number(el.rho.value) };
+      try { text = this.core.initial_radius(params).toFixed(2); } catch { /* shown on apply */ }
     }
     if (el['r-init'].textContent !== text) el['r-init'].textContent = text;
   }
@@ -324,7 +407,7 @@ export class Controls {
     q.set('method', s.method);
     q.set('operator', s.operator);
     q.set('iterations', String(s.iterations));
-    if (s.operator === 'two-opt') q.set('restarts', String(s.restarts));
+    if (this.slotOf(s.operator) === 'two-opt') q.set('restarts', String(s.restarts));
     q.set('seed', s.seed);
     q.set('model', s.model);
     const v = SPEEDS[Number(this.el.speed.value)];

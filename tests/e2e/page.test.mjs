@@ -168,7 +168,9 @@ test('invalid inputs are refused with an inline message and nothing breaks', asy
   await setField(page, 'seed', 'seven');
   assert.match(await page.textContent('#seed-msg'), /invalid seed/);
   await setField(page, 'iterations', '-5');
-  assert.match(await page.textContent('#iterations-msg'), /invalid iterations/);
+  assert.match(await page.textContent('#iterations-msg'), /RLS iterations must be a whole number from 0 to 100000000/);
+  await setField(page, 'iterations', '100000001');
+  assert.match(await page.textContent('#iterations-msg'), /RLS iterations must be a whole number/);
   await shot(page, 'invalid-inputs.png');
   // Refused: the run on screen and the URL are unchanged.
   assert.equal(page.url(), urlBefore);
@@ -196,7 +198,7 @@ test('invalid inputs are refused with an inline message and nothing breaks', asy
   // Bad values in the URL are reported too (and the page still starts).
   const bad = await open('?n=-3&rho=0.0012&operator=swap&seed=7');
   assert.match(await bad.textContent('#n-msg'), /whole number/);
-  assert.match(await bad.textContent('#operator-msg'), /unknown operator "swap"/);
+  assert.match(await bad.textContent('#operator-msg'), /invalid solver = swap: must be one of exchange, jump, reverse, exact, two-opt/);
   assert.equal((await metric(bad, 'phase')).text, 'design');
   await bad.context().close();
 
@@ -250,6 +252,33 @@ test('compare under the raw-alignment reading: both succeed, and the saving is s
   assert.ok(Math.abs(Number(saving.value) - (1 - prop.distance / fat.distance) * 100) < 1e-9);
   assert.equal(saving.text, ((1 - prop.distance / fat.distance) * 100).toFixed(1));
   await shot(page, 'compare-raw-saving.png');
+  await page.context().close();
+});
+
+test('the menus hold the core\'s names, each with a label, and the core\'s defaults', async () => {
+  const page = await open('?seed=7');
+  const menus = await page.evaluate(() => {
+    const c = window.__sheepdog.app.controls;
+    const read = (id) => [...document.querySelectorAll(`#${id} option`)].map((o) => [o.value, o.textContent]);
+    return { choices: c.choices, defaults: c.defaults, model: read('model'), method: read('method'), solver: read('operator') };
+  });
+  for (const [menu, field] of [['model', 'model'], ['method', 'method'], ['solver', 'solver']]) {
+    assert.deepEqual(menus[menu].map(([v]) => v), menus.choices[field].names, `${menu}: the core's names, in its order`);
+    for (const [value, label] of menus[menu]) assert.notEqual(label, value, `${menu} "${value}" has a label`);
+  }
+  assert.equal(menus.choices.model.names[0], 'paper');
+  // A page without settings in its URL starts from the core's defaults (and the proposed method).
+  assert.equal(await page.inputValue('#model'), menus.choices.model.default);
+  assert.equal(await page.inputValue('#operator'), menus.choices.solver.default);
+  assert.equal(await page.inputValue('#method'), 'proposed');
+  assert.equal(await page.inputValue('#n'), String(menus.defaults.n));
+  assert.equal(await page.inputValue('#iterations'), '10000');
+  // An unknown name in the URL gets the core's message at its menu.
+  const bad = await open('?seed=7&model=lab&method=sheep');
+  assert.match(await bad.textContent('#model-msg'), /invalid model = lab: must be one of paper, raw, capped, raw-capped/);
+  assert.match(await bad.textContent('#method-msg'), /invalid method = sheep: must be one of fat, proposed/);
+  assert.equal(await bad.inputValue('#model'), 'paper');
+  await bad.context().close();
   await page.context().close();
 });
 

@@ -1,0 +1,146 @@
+//! Crossing the boundary: JS values into core types, core values and errors out to JS.
+
+use glam::DVec2;
+use serde::{Deserialize, Serialize};
+use wasm_bindgen::prelude::*;
+
+use super::strict::{Path, Strict};
+use crate::error::Error;
+use crate::guidance::Method;
+use crate::params::Params;
+
+/// An error on its way to JS, thrown by the generated glue as a JS `Error` whose `message` is the text and
+/// whose `field` property names the field at fault (`null` when no single field is).
+///
+/// The field is the core's [`Error::field`] (`n`, `density`, `seed`, `iterations`, `restarts`, `solver`,
+/// `model`, …); for a value that does not even have the right shape, the innermost key it was found under
+/// (`density` for `{density: "abc"}`), or else the name of the argument (`parameters`, `solver`, `method`,
+/// `options`). The page maps the field to its form control and never reads the message.
+#[derive(Debug)]
+pub struct FieldError {
+    message: String,
+    field: Option<&'static str>,
+}
+
+impl FieldError {
+    /// An error that concerns no single field.
+    pub(crate) fn general(message: impl Into<String>) -> Self {
+        Self {
+            message: message.into(),
+            field: None,
+        }
+    }
+}
+
+impl From<Error> for FieldError {
+    fn from(e: Error) -> Self {
+        Self {
+            message: e.to_string(),
+            field: e.field(),
+        }
+    }
+}
+
+impl From<FieldError> for JsValue {
+    fn from(e: FieldError) -> Self {
+        let error = js_sys::Error::new(&e.message);
+        let field = e.field.map_or(JsValue::NULL, JsValue::from_str);
+        // Setting a property on a fresh Error object cannot fail.
+        let _ = js_sys::Reflect::set(&error, &JsValue::from_str("field"), &field);
+        error.into()
+    }
+}
+
+/// `value` as a `T` (`undefined` / `null`: `T::default()`), read strictly (see [`Strict`]); `what` names the
+/// argument in messages.
+pub(crate) fn from_js<T: for<'de> Deserialize<'de> + Default>(
+    value: JsValue,
+    what: &'static str,
+) -> Result<T, FieldError> {
+    if value.is_undefined() || value.is_null() {
+        return Ok(T::default());
+    }
+    strictly(value, what)
+}
+
+/// `value` deserialised through [`Strict`]; an error names the innermost key it was found under, if any.
+fn strictly<T: for<'de> Deserialize<'de>>(
+    value: JsValue,
+    what: &'static str,
+) -> Result<T, FieldError> {
+    let path = Path::default();
+    T::deserialize(Strict::new(value, &path)).map_err(|e| {
+        let path = path.into_inner(); // innermost first
+        let message = if path.is_empty() {
+            format!("invalid {what}: {e}")
+        } else {
+            let keys: Vec<_> = path.iter().rev().copied().collect();
+            format!("invalid {what}: {e} (at {})", keys.join("."))
+        };
+        FieldError {
+            message,
+            field: Some(path.first().copied().unwrap_or(what)),
+        }
+    })
+}
+
+/// `value` as a plain JS object (JSON-compatible: maps become objects).
+pub(crate) fn to_js<T: Serialize>(value: &T) -> Result<JsValue, FieldError> {
+    value
+        .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+        .map_err(|e| FieldError::general(format!("cannot convert to JS: {e}")))
+}
+
+/// A parameter object (every field optional, Table 1 defaults), validated by [`Params::validate`].
+pub(crate) fn parse_params(value: JsValue) -> Result<Params, FieldError> {
+    let p: Params = from_js(value, "parameters")?;
+    p.validate()?;
+    Ok(p)
+}
+
+/// A method object, `{method: "fat"}` or `{method: "proposed", solver: {…}, options: {…}}`.
+pub(crate) fn parse_method(value: JsValue) -> Result<Method, FieldError> {
+    if value.is_undefined() || value.is_null() {
+        return Err(FieldError {
+            message:
+                "invalid method: expected {method: \"fat\"} or {method: \"proposed\", solver: …}"
+                    .into(),
+            field: Some("method"),
+        });
+    }
+    strictly(value, "method")
+}
+
+/// A seed as decimal text: the full u64 range of the CLI's `--seed`.
+pub(crate) fn parse_seed(text: &str) -> Result<u64, Error> {
+    let t = text.trim();
+    if !t.is_empty() && t.bytes().all(|b| b.is_ascii_digit()) {
+        if let Ok(seed) = t.parse::<u64>() {
+            return Ok(seed);
+        }
+    }
+    Err(Error::out_of_range(
+        "seed",
+        format!("{text:?}"),
+        format!("an integer in 0..={}", u64::MAX),
+    ))
+}
+
+/// A sheep index argument, checked against N.
+pub(crate) fn sheep_index(i: u32, n: usize) -> Result<usize, Error> {
+    let i = i as usize;
+    if i < n {
+        Ok(i)
+    } else {
+        Err(Error::out_of_range(
+            "index",
+            i,
+            format!("a sheep index in 0..{n}"),
+        ))
+    }
+}
+
+/// The positions as a flat `f64` array (x, y interleaved; glam's `DVec2` is `#[repr(C)] {x, y}`).
+pub(crate) fn f64s(points: &[DVec2]) -> *const f64 {
+    points.as_ptr().cast()
+}

@@ -1,0 +1,232 @@
+//! Phase 1: the route design, steppable.
+
+use wasm_bindgen::prelude::*;
+
+use super::convert::{f64s, from_js, parse_params, parse_seed, to_js, FieldError};
+use crate::choice::Choice;
+use crate::route::Solver;
+use crate::world;
+
+/// The slots of [`RouteDesign::snapshot_ptr`]'s `Float64Array` (JS: `snap[DesignSlot.Cost]`).
+#[wasm_bindgen]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DesignSlot {
+    /// [`RouteDesign::iteration`].
+    Iteration = 0,
+    /// [`RouteDesign::accepted`].
+    Accepted = 1,
+    /// [`RouteDesign::cost`]: W of the current order, fully recomputed.
+    Cost = 2,
+    /// [`RouteDesign::done`]: 1 once the budget is spent, else 0.
+    Done = 3,
+    /// [`RouteDesign::order_ptr`].
+    OrderPtr = 4,
+    /// [`RouteDesign::order_len`].
+    OrderLen = 5,
+    /// [`RouteDesign::trace_ptr`].
+    TracePtr = 6,
+    /// [`RouteDesign::trace_len`].
+    TraceLen = 7,
+}
+
+impl DesignSlot {
+    /// Every slot, in snapshot order.
+    pub const ALL: [DesignSlot; 8] = [
+        DesignSlot::Iteration,
+        DesignSlot::Accepted,
+        DesignSlot::Cost,
+        DesignSlot::Done,
+        DesignSlot::OrderPtr,
+        DesignSlot::OrderLen,
+        DesignSlot::TracePtr,
+        DesignSlot::TraceLen,
+    ];
+}
+
+/// Phase 1: the route design on the settled flock, steppable (section 3.1).
+///
+/// Wraps the core [`world::RouteDesign`] (the settled flock of (params, seed) and a route search on it, started
+/// from the seed's random order), recording W after every iteration (RLS) or round (two-opt) for the live plot.
+/// Finishing it and handing it to [`super::Simulation::from_design`] gives exactly
+/// `World::new(params, Method::Proposed{solver, ..}, seed)`, i.e. the CLI's
+/// `sheepdog simulate --method proposed --seed …` run.
+///
+/// W of the current order ([`RouteDesign::cost`]) is the full recomputation the CLI reports as `route_cost`
+/// once done. It is kept, not recomputed per frame: the reported order changes only with an accepted move
+/// (RLS), an accepted round (two-opt) or the one solve (exact), so it is recomputed when the accepted count
+/// changed since the last step.
+#[wasm_bindgen]
+pub struct RouteDesign {
+    inner: world::RouteDesign,
+    cost: f64,
+    cost_accepted: u64,
+    snapshot: [f64; DesignSlot::ALL.len()],
+}
+
+impl RouteDesign {
+    /// The wrapped core design.
+    pub(crate) fn core(&self) -> &world::RouteDesign {
+        &self.inner
+    }
+
+    fn recompute_cost(&mut self) {
+        let search = self.inner.search();
+        self.cost = search.problem().cost(search.order());
+        self.cost_accepted = search.progress().accepted;
+    }
+
+    /// Brings W and the snapshot up to date after a change.
+    fn refresh(&mut self) {
+        if self.inner.search().progress().accepted != self.cost_accepted {
+            self.recompute_cost();
+        }
+        for slot in DesignSlot::ALL {
+            self.snapshot[slot as usize] = self.value(slot);
+        }
+    }
+
+    fn value(&self, slot: DesignSlot) -> f64 {
+        match slot {
+            DesignSlot::Iteration => self.iteration(),
+            DesignSlot::Accepted => self.accepted(),
+            DesignSlot::Cost => self.cost(),
+            DesignSlot::Done => f64::from(u8::from(self.done())),
+            DesignSlot::OrderPtr => self.order_ptr() as usize as f64,
+            DesignSlot::OrderLen => self.order_len() as f64,
+            DesignSlot::TracePtr => self.trace_ptr() as usize as f64,
+            DesignSlot::TraceLen => self.trace_len() as f64,
+        }
+    }
+}
+
+#[wasm_bindgen]
+impl RouteDesign {
+    /// Places and settles the flock of (`params`, `seed`) and prepares `solver` on it (nothing is run yet).
+    ///
+    /// # Errors
+    /// Invalid parameters, seed or solver; more sheep than the route planner takes (field `n`); `exact` beyond
+    /// its size limit (field `solver`).
+    #[wasm_bindgen(constructor)]
+    pub fn new(params: JsValue, solver: JsValue, seed: &str) -> Result<RouteDesign, FieldError> {
+        let params = parse_params(params)?;
+        let solver: Solver = from_js(solver, "solver")?;
+        let seed = parse_seed(seed)?;
+        let mut inner = world::RouteDesign::new(params, solver, seed)?;
+        inner.record_trace(true);
+        let mut design = RouteDesign {
+            inner,
+            cost: 0.0,
+            cost_accepted: 0,
+            snapshot: [0.0; DesignSlot::ALL.len()],
+        };
+        design.recompute_cost();
+        design.refresh();
+        Ok(design)
+    }
+
+    /// Runs up to `count` more iterations (RLS), rounds (two-opt) or the whole solve (exact); returns whether
+    /// the search is still going.
+    pub fn step(&mut self, count: u32) -> bool {
+        let going = !self.inner.step(u64::from(count)).done;
+        self.refresh();
+        going
+    }
+
+    /// Runs the search to the end of its budget.
+    pub fn finish(&mut self) {
+        self.inner.finish();
+        self.refresh();
+    }
+
+    /// The snapshot of [`DesignSlot`] values (`Float64Array` of [`RouteDesign::snapshot_len`] values), as of
+    /// the last change.
+    pub fn snapshot_ptr(&self) -> *const f64 {
+        self.snapshot.as_ptr()
+    }
+
+    /// The number of snapshot slots.
+    pub fn snapshot_len(&self) -> usize {
+        self.snapshot.len()
+    }
+
+    /// Whether the budget is spent.
+    pub fn done(&self) -> bool {
+        self.inner.is_done()
+    }
+
+    /// Iterations (RLS) or rounds (two-opt) run; 1 once exact has solved.
+    pub fn iteration(&self) -> f64 {
+        self.inner.search().progress().iteration as f64
+    }
+
+    /// The total budget in the same unit as [`RouteDesign::iteration`].
+    pub fn budget(&self) -> f64 {
+        self.inner.search().budget() as f64
+    }
+
+    /// Accepted moves (RLS) or rounds (two-opt).
+    pub fn accepted(&self) -> f64 {
+        self.inner.search().progress().accepted as f64
+    }
+
+    /// W of the current order (the best so far: no solver here accepts a worse one), fully recomputed — the
+    /// CLI's `route_cost` once done. (The trace holds the search's running values, which may differ from it in
+    /// the last bits.)
+    pub fn cost(&self) -> f64 {
+        self.cost
+    }
+
+    /// W of the random initial order.
+    pub fn initial_cost(&self) -> f64 {
+        self.inner.search().initial_cost()
+    }
+
+    /// The solver's name (one of `choices().solver.names`).
+    pub fn solver_name(&self) -> String {
+        self.inner.search().solver().name().to_string()
+    }
+
+    /// N.
+    pub fn n(&self) -> usize {
+        self.inner.flock().len()
+    }
+
+    /// The settled sheep positions x_i\[0\] (`Float64Array`, 2N values).
+    pub fn sheep_ptr(&self) -> *const f64 {
+        f64s(&self.inner.flock().positions)
+    }
+
+    /// 2N.
+    pub fn sheep_len(&self) -> usize {
+        2 * self.inner.flock().len()
+    }
+
+    /// The current order π (`Uint32Array` of 0-based sheep indices).
+    pub fn order_ptr(&self) -> *const usize {
+        self.inner.search().order().as_ptr()
+    }
+
+    /// N.
+    pub fn order_len(&self) -> usize {
+        self.inner.search().order().len()
+    }
+
+    /// W after each iteration/round so far (`Float64Array`; entry 0 is the initial W). May move when it grows
+    /// past its reservation (more than 2²⁴ iterations): read the pointer from the snapshot every frame.
+    pub fn trace_ptr(&self) -> *const f64 {
+        self.inner.search().trace().as_ptr()
+    }
+
+    /// The number of trace entries.
+    pub fn trace_len(&self) -> usize {
+        self.inner.search().trace().len()
+    }
+
+    /// The parameters in use (Table 1 defaults filled in), as a plain object.
+    ///
+    /// # Errors
+    /// None in practice (a conversion failure would be a bug).
+    pub fn params(&self) -> Result<JsValue, FieldError> {
+        to_js(self.inner.params())
+    }
+}

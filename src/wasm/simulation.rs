@@ -1,0 +1,420 @@
+//! Phase 2: the herding world, advanced by fixed steps.
+
+use serde::Serialize;
+use wasm_bindgen::prelude::*;
+
+use super::convert::{f64s, from_js, parse_method, parse_params, parse_seed, sheep_index, to_js};
+use super::{FieldError, Outcome, Phase, RouteDesign};
+use crate::choice::Choice;
+use crate::guidance::ProposedOptions;
+use crate::world::World;
+
+/// The slots of [`Simulation::snapshot_ptr`]'s `Float64Array` (JS: `snap[SimulationSlot.DogX]`).
+#[wasm_bindgen]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SimulationSlot {
+    /// [`Simulation::k`].
+    K = 0,
+    /// [`Simulation::distance`]: J\[k\].
+    Distance = 1,
+    /// [`Simulation::in_goal`].
+    InGoal = 2,
+    /// [`Simulation::outcome`]: an [`Outcome`] value.
+    Outcome = 3,
+    /// [`Simulation::phase`]: a [`Phase`] value.
+    Phase = 4,
+    /// [`Simulation::dog_x`].
+    DogX = 5,
+    /// [`Simulation::dog_y`].
+    DogY = 6,
+    /// [`Simulation::target`].
+    Target = 7,
+    /// [`Simulation::destination`].
+    Destination = 8,
+    /// [`Simulation::sheep_ptr`].
+    SheepPtr = 9,
+    /// [`Simulation::sheep_len`].
+    SheepLen = 10,
+    /// [`Simulation::trail_ptr`].
+    TrailPtr = 11,
+    /// [`Simulation::trail_len`].
+    TrailLen = 12,
+    /// [`Simulation::distance_trail_ptr`].
+    DistanceTrailPtr = 13,
+    /// [`Simulation::distance_trail_len`].
+    DistanceTrailLen = 14,
+    /// [`Simulation::gathered_ptr`].
+    GatheredPtr = 15,
+    /// [`Simulation::gathered_len`]: |I|.
+    GatheredLen = 16,
+}
+
+impl SimulationSlot {
+    /// Every slot, in snapshot order.
+    pub const ALL: [SimulationSlot; 17] = [
+        SimulationSlot::K,
+        SimulationSlot::Distance,
+        SimulationSlot::InGoal,
+        SimulationSlot::Outcome,
+        SimulationSlot::Phase,
+        SimulationSlot::DogX,
+        SimulationSlot::DogY,
+        SimulationSlot::Target,
+        SimulationSlot::Destination,
+        SimulationSlot::SheepPtr,
+        SimulationSlot::SheepLen,
+        SimulationSlot::TrailPtr,
+        SimulationSlot::TrailLen,
+        SimulationSlot::DistanceTrailPtr,
+        SimulationSlot::DistanceTrailLen,
+        SimulationSlot::GatheredPtr,
+        SimulationSlot::GatheredLen,
+    ];
+}
+
+/// A summary of a run, for the page's captions and the tests.
+#[derive(Serialize)]
+struct SimulationSummary {
+    success: bool,
+    steps: u32,
+    distance: f64,
+    outcome: &'static str,
+    k_end: Option<u32>,
+    phase: &'static str,
+    in_goal: usize,
+    n: usize,
+    method: &'static str,
+    route_cost: Option<f64>,
+    route_initial_cost: Option<f64>,
+    joins: usize,
+}
+
+/// Phase 2: the herding world (sections 2 and 3.2), advanced by fixed steps; wraps one core [`World`].
+#[wasm_bindgen]
+pub struct Simulation {
+    inner: World,
+    snapshot: [f64; SimulationSlot::ALL.len()],
+}
+
+impl Simulation {
+    fn wrap(inner: World) -> Self {
+        let mut sim = Self {
+            inner,
+            snapshot: [0.0; SimulationSlot::ALL.len()],
+        };
+        sim.refresh();
+        sim
+    }
+
+    /// Brings the snapshot up to date after a change.
+    fn refresh(&mut self) {
+        for slot in SimulationSlot::ALL {
+            self.snapshot[slot as usize] = self.value(slot);
+        }
+    }
+
+    fn value(&self, slot: SimulationSlot) -> f64 {
+        match slot {
+            SimulationSlot::K => f64::from(self.k()),
+            SimulationSlot::Distance => self.distance(),
+            SimulationSlot::InGoal => self.in_goal() as f64,
+            SimulationSlot::Outcome => f64::from(self.outcome() as u8),
+            SimulationSlot::Phase => f64::from(self.phase() as u8),
+            SimulationSlot::DogX => self.dog_x(),
+            SimulationSlot::DogY => self.dog_y(),
+            SimulationSlot::Target => f64::from(self.target()),
+            SimulationSlot::Destination => f64::from(self.destination()),
+            SimulationSlot::SheepPtr => self.sheep_ptr() as usize as f64,
+            SimulationSlot::SheepLen => self.sheep_len() as f64,
+            SimulationSlot::TrailPtr => self.trail_ptr() as usize as f64,
+            SimulationSlot::TrailLen => self.trail_len() as f64,
+            SimulationSlot::DistanceTrailPtr => self.distance_trail_ptr() as usize as f64,
+            SimulationSlot::DistanceTrailLen => self.distance_trail_len() as f64,
+            SimulationSlot::GatheredPtr => self.gathered_ptr() as usize as f64,
+            SimulationSlot::GatheredLen => self.gathered_len() as f64,
+        }
+    }
+}
+
+#[wasm_bindgen]
+impl Simulation {
+    /// The settled flock of (`params`, `seed`) guided by `method` (`{method: "fat"}` or
+    /// `{method: "proposed", solver: {…}}`); the proposed method plans its route to the end here.
+    ///
+    /// # Errors
+    /// Invalid parameters, method or seed; a solver that cannot handle the instance.
+    #[wasm_bindgen(constructor)]
+    pub fn new(params: JsValue, method: JsValue, seed: &str) -> Result<Simulation, FieldError> {
+        let params = parse_params(params)?;
+        let method = parse_method(method)?;
+        let seed = parse_seed(seed)?;
+        Ok(Self::wrap(World::new(params, &method, seed)?))
+    }
+
+    /// The settled flock of (`params`, `seed`) guided by FAT.
+    ///
+    /// # Errors
+    /// Invalid parameters or seed.
+    pub fn fat(params: JsValue, seed: &str) -> Result<Simulation, FieldError> {
+        let params = parse_params(params)?;
+        let seed = parse_seed(seed)?;
+        Ok(Self::wrap(World::fat(params, seed)?))
+    }
+
+    /// The proposed method along the route `design` found, on the same settled flock (`options`:
+    /// [`ProposedOptions`], `undefined` for the defaults).
+    ///
+    /// # Errors
+    /// If the design has not finished (the route would not be the one the CLI plans), or bad options.
+    pub fn from_design(design: &RouteDesign, options: JsValue) -> Result<Simulation, FieldError> {
+        let options: ProposedOptions = from_js(options, "options")?;
+        Ok(Self::wrap(design.core().to_world(options)?))
+    }
+
+    /// One step k → k + 1; returns whether the run is still going.
+    pub fn step(&mut self) -> bool {
+        let going = self.inner.step();
+        self.refresh();
+        going
+    }
+
+    /// At most `steps` steps; returns whether the run is still going.
+    pub fn advance(&mut self, steps: u32) -> bool {
+        let going = self.inner.advance(steps);
+        self.refresh();
+        going
+    }
+
+    /// Runs to success or censoring.
+    pub fn finish(&mut self) {
+        self.inner.run();
+        self.refresh();
+    }
+
+    /// The snapshot of [`SimulationSlot`] values (`Float64Array` of [`Simulation::snapshot_len`] values), as
+    /// of the last change.
+    pub fn snapshot_ptr(&self) -> *const f64 {
+        self.snapshot.as_ptr()
+    }
+
+    /// The number of snapshot slots.
+    pub fn snapshot_len(&self) -> usize {
+        self.snapshot.len()
+    }
+
+    /// Whether the run is still going.
+    pub fn running(&self) -> bool {
+        self.outcome() == Outcome::Running
+    }
+
+    /// How the run stands.
+    pub fn outcome(&self) -> Outcome {
+        self.inner.outcome().kind().into()
+    }
+
+    /// What the dog is doing.
+    pub fn phase(&self) -> Phase {
+        self.inner.phase().into()
+    }
+
+    /// The step k.
+    pub fn k(&self) -> u32 {
+        self.inner.k()
+    }
+
+    /// T, the censoring time.
+    pub fn max_steps(&self) -> u32 {
+        self.inner.params().max_steps
+    }
+
+    /// J\[k\] (eq. 9).
+    pub fn distance(&self) -> f64 {
+        self.inner.distance()
+    }
+
+    /// Sheep within g_r of x_g.
+    pub fn in_goal(&self) -> usize {
+        self.inner.in_goal()
+    }
+
+    /// N.
+    pub fn n(&self) -> usize {
+        self.inner.sheep().len()
+    }
+
+    /// The method's name (one of `choices().method.names`).
+    pub fn method(&self) -> String {
+        self.inner.guidance().kind().name().to_string()
+    }
+
+    /// x_d\[k\].x
+    pub fn dog_x(&self) -> f64 {
+        self.inner.dog().x
+    }
+
+    /// x_d\[k\].y
+    pub fn dog_y(&self) -> f64 {
+        self.inner.dog().y
+    }
+
+    /// The sheep the dog was attracted to in the last step (t\[k\] or t̃\[k\]); −1 before the first step.
+    pub fn target(&self) -> i32 {
+        self.inner.last_command().map_or(-1, |c| c.target as i32)
+    }
+
+    /// The point the flock was pushed towards in the last step (x_g or x_πν), x; NaN before the first step.
+    pub fn push_x(&self) -> f64 {
+        self.inner
+            .last_command()
+            .map_or(f64::NAN, |c| c.push_point.x)
+    }
+
+    /// As [`Simulation::push_x`], y.
+    pub fn push_y(&self) -> f64 {
+        self.inner
+            .last_command()
+            .map_or(f64::NAN, |c| c.push_point.y)
+    }
+
+    /// The sheep positions x_i\[k\] (`Float64Array`, 2N values).
+    pub fn sheep_ptr(&self) -> *const f64 {
+        f64s(self.inner.sheep())
+    }
+
+    /// 2N.
+    pub fn sheep_len(&self) -> usize {
+        2 * self.inner.sheep().len()
+    }
+
+    /// The dog's trail x_d\[0..=k\] (`Float64Array`, 2(k + 1) values; stable pointer).
+    pub fn trail_ptr(&self) -> *const f64 {
+        f64s(self.inner.dog_trail())
+    }
+
+    /// 2(k + 1).
+    pub fn trail_len(&self) -> usize {
+        2 * self.inner.dog_trail().len()
+    }
+
+    /// Points reserved for each trail: T + 1 (the trail pointers do not move during a run).
+    pub fn trail_capacity(&self) -> usize {
+        self.inner.params().max_steps as usize + 1
+    }
+
+    /// J\[0..=k\] (`Float64Array`, k + 1 values; stable pointer).
+    pub fn distance_trail_ptr(&self) -> *const f64 {
+        self.inner.distance_trail().as_ptr()
+    }
+
+    /// k + 1.
+    pub fn distance_trail_len(&self) -> usize {
+        self.inner.distance_trail().len()
+    }
+
+    /// The planned order π (`Uint32Array`); length 0 under FAT.
+    pub fn order_ptr(&self) -> *const usize {
+        self.inner
+            .guidance()
+            .proposed()
+            .map_or(std::ptr::null(), |p| p.order().as_ptr())
+    }
+
+    /// N under the proposed method, else 0.
+    pub fn order_len(&self) -> usize {
+        self.inner
+            .guidance()
+            .proposed()
+            .map_or(0, |p| p.order().len())
+    }
+
+    /// The set I in joining order (`Uint32Array`); length 0 under FAT.
+    pub fn gathered_ptr(&self) -> *const usize {
+        self.inner
+            .guidance()
+            .proposed()
+            .map_or(std::ptr::null(), |p| p.gathered().as_ptr())
+    }
+
+    /// |I|.
+    pub fn gathered_len(&self) -> usize {
+        self.inner
+            .guidance()
+            .proposed()
+            .map_or(0, |p| p.gathered().len())
+    }
+
+    /// Whether sheep `i` is in I.
+    ///
+    /// # Errors
+    /// If `i` ≥ N (field `index`).
+    pub fn is_gathered(&self, i: u32) -> Result<bool, FieldError> {
+        let i = sheep_index(i, self.n())?;
+        Ok(self
+            .inner
+            .guidance()
+            .proposed()
+            .is_some_and(|p| p.is_gathered(i)))
+    }
+
+    /// The position x_i\[k\] of sheep `i` as `[x, y]`.
+    ///
+    /// # Errors
+    /// If `i` ≥ N (field `index`).
+    pub fn sheep_position(&self, i: u32) -> Result<Vec<f64>, FieldError> {
+        let p = self.inner.sheep()[sheep_index(i, self.n())?];
+        Ok(vec![p.x, p.y])
+    }
+
+    /// π_ν, the sheep whose position is the provisional destination (gather phase), else −1.
+    pub fn destination(&self) -> i32 {
+        self.inner
+            .guidance()
+            .proposed()
+            .and_then(|p| p.destination_sheep())
+            .map_or(-1, |s| s as i32)
+    }
+
+    /// ν (1-based, N + 1 once every sheep joined); 0 under FAT.
+    pub fn nu(&self) -> usize {
+        self.inner.guidance().proposed().map_or(0, |p| p.nu())
+    }
+
+    /// W of the planned route; NaN under FAT.
+    pub fn route_cost(&self) -> f64 {
+        self.inner.plan().map_or(f64::NAN, |p| p.cost)
+    }
+
+    /// `{success, steps, distance, outcome, k_end, phase, in_goal, n, method, route_cost, route_initial_cost,
+    /// joins}` (`steps`/`success`/`distance` as the CLI's `--json`; names as [`outcome_names`](super::outcome_names),
+    /// [`phase_names`](super::phase_names) and `choices().method.names`).
+    ///
+    /// # Errors
+    /// None in practice (a conversion failure would be a bug).
+    pub fn summary(&self) -> Result<JsValue, FieldError> {
+        let w = &self.inner;
+        let s = w.summary();
+        let plan = w.plan();
+        to_js(&SimulationSummary {
+            success: s.success,
+            steps: s.steps,
+            distance: s.distance,
+            outcome: w.outcome().kind().name(),
+            k_end: w.outcome().k_end(),
+            phase: w.phase().name(),
+            in_goal: w.in_goal(),
+            n: self.n(),
+            method: w.guidance().kind().name(),
+            route_cost: plan.map(|p| p.cost),
+            route_initial_cost: plan.map(|p| p.initial_cost),
+            joins: w.guidance().proposed().map_or(0, |p| p.joins().len()),
+        })
+    }
+
+    /// The parameters in use, as a plain object.
+    ///
+    /// # Errors
+    /// None in practice (a conversion failure would be a bug).
+    pub fn params(&self) -> Result<JsValue, FieldError> {
+        to_js(self.inner.params())
+    }
+}
