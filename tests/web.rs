@@ -489,6 +489,14 @@ fn enums_and_lists_are_the_cores() {
     check::<SwitchRule>(&choices);
     check::<NearestScope>(&choices);
     assert_eq!(Object::keys(choices.unchecked_ref::<Object>()).length(), 7);
+    for &s in Solver::ALL {
+        assert_eq!(wasm::solver_kind(s.name()).unwrap(), s.kind().name(), "{s}");
+    }
+    fails_on(
+        wasm::solver_kind("rls"),
+        Some("solver"),
+        "invalid solver = rls",
+    );
     fails_on(
         wasm::check_choice("colour", "red"),
         None,

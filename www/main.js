@@ -25,6 +25,8 @@ const { Outcome, SimulationSlot: S, DesignSlot: D } = core;
 
 /** RLS iterations per herding step of the speed control (so phase 1 takes a few seconds at the default). */
 const ITERATIONS_PER_STEP = 40;
+/** Two-opt rounds per herding step (the default 2000 restarts take about 3 s at the default speed). */
+const ROUNDS_PER_STEP = 10;
 /** Milliseconds of simulation work allowed per frame. */
 const BUDGET_MS = 10;
 /** How long the finished route stays on screen before herding starts (when playing in real time). */
@@ -219,7 +221,7 @@ class Side {
 
 /** One stage element (canvas + metrics) for a side. */
 class Stage {
-  constructor(container, kind, palette, compare, operator) {
+  constructor(container, kind, palette, compare, solverKind) {
     const tpl = document.getElementById('stage-template');
     this.root = tpl.content.firstElementChild.cloneNode(true);
     this.root.dataset.side = kind;
@@ -235,8 +237,8 @@ class Stage {
     this.metrics = {};
     for (const el of this.root.querySelectorAll('[data-metric]')) this.metrics[el.dataset.metric] = el;
     if (kind === 'fat') for (const el of this.root.querySelectorAll('.m-design')) el.hidden = true;
-    // The unit of phase 1's progress: RLS iterations, two-opt rounds, or the one exact solve.
-    const unit = { 'two-opt': 'round', exact: 'solved' }[operator] || 'iteration';
+    // The unit of phase 1's progress, by solver family: RLS iterations, two-opt rounds, or the one exact solve.
+    const unit = { 'two-opt': 'round', exact: 'solved' }[solverKind] || 'iteration';
     this.metrics.iteration.previousElementSibling.textContent = unit;
     this.last = {};
   }
@@ -291,7 +293,7 @@ class App {
     });
     this.speed = this.controls.defaults.speed;
     document.getElementById('speed-help').textContent =
-      `herding steps per second; the route search runs ${ITERATIONS_PER_STEP} RLS iterations per step`;
+      `herding steps per second; the route search runs ${ITERATIONS_PER_STEP} RLS iterations or ${ROUNDS_PER_STEP} two-opt rounds per step`;
     const media = window.matchMedia('(prefers-color-scheme: dark)');
     media.addEventListener('change', () => this.repaint());
     // Per-frame timings for the frame-time script (tests/e2e/perf.mjs, through window.__sheepdog):
@@ -327,8 +329,9 @@ class App {
     this.sides = sides;
     this.settings = settings;
     this.stagesEl.classList.toggle('compare', settings.compare);
-    this.stages = kinds.map((k) => new Stage(this.stagesEl, k, this.palette, settings.compare, settings.operator));
-    this.wPlot.opts.xLabel = { 'two-opt': 'round', exact: 'solve' }[settings.operator] || 'iteration';
+    const solverKind = this.controls.kinds[settings.operator];
+    this.stages = kinds.map((k) => new Stage(this.stagesEl, k, this.palette, settings.compare, solverKind));
+    this.wPlot.opts.xLabel = { 'two-opt': 'round', exact: 'solve' }[solverKind] || 'iteration';
     this.acc = 0;
     this.finishing = false;
     this.holdUntil = 0;
@@ -441,12 +444,12 @@ class App {
     return true;
   }
 
-  /** Phase-1 units per second: RLS iterations (ITERATIONS_PER_STEP per herding step), two-opt rounds (one per
-   *  step), or the one exact solve at once. */
+  /** Phase-1 units per second: RLS iterations or two-opt rounds (ITERATIONS_PER_STEP or ROUNDS_PER_STEP per
+   *  herding step), or the one exact solve at once. */
   designRate() {
     const slot = this.controls.slotOf(this.settings.operator);
     if (slot === null) return Infinity;
-    return slot === 'two-opt' ? this.speed : this.speed * ITERATIONS_PER_STEP;
+    return this.speed * (slot === 'two-opt' ? ROUNDS_PER_STEP : ITERATIONS_PER_STEP);
   }
 
   advance(dt, now) {

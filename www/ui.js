@@ -18,13 +18,10 @@
 
 export const SPEEDS = [1, 2, 5, 10, 20, 30, 60, 120, 240, 480, 1000, 2000, 5000, Infinity];
 
-/** The page's own starting choices, where it differs from the core's defaults on purpose. */
+/** The page's own starting choices: the speed, and the method (where it differs from the core on purpose). */
 const PAGE_START = {
   // The page opens on the method the paper proposes (the CLI's default method is FAT, the baseline).
   method: 'proposed',
-  // Two-opt's restarts: 300 take about 5 s at the default speed (a round per herding step); the core's
-  // default budget (limits().default_restarts) would keep a class waiting half a minute.
-  restarts: 300,
   speed: 60,
 };
 
@@ -111,12 +108,14 @@ export class Controls {
     this.h = handlers;
     this.limits = core.limits();
     this.choices = core.choices();
+    /** Each solver's family (`rls`, `exact`, `two-opt`: the tag of its JSON form), by solver name. */
+    this.kinds = Object.fromEntries(this.choices.solver.names.map((s) => [s, core.solver_kind(s)]));
     const table1 = core.default_params();
     this.context = { limits: this.limits, stepCap: core.model_options('capped').step_cap };
     /** The settings a page without a query starts from. */
     this.defaults = Object.freeze({
       n: table1.n, rho: table1.density, method: PAGE_START.method, operator: this.choices.solver.default,
-      iterations: this.limits.default_iterations, restarts: PAGE_START.restarts, seed: '', speed: PAGE_START.speed,
+      iterations: this.limits.default_iterations, restarts: this.limits.default_restarts, seed: '', speed: PAGE_START.speed,
       compare: false, model: this.choices.model.default,
     });
     this.form = document.getElementById('controls');
@@ -156,25 +155,25 @@ export class Controls {
     rls.label = 'RLS mutation (the paper)';
     const strong = document.createElement('optgroup');
     strong.label = 'Stronger solvers';
-    for (const s of c.solver.names) (this.isRls(s) ? rls : strong).append(option(LABELS.solver, s));
+    for (const s of c.solver.names) (this.kinds[s] === 'rls' ? rls : strong).append(option(LABELS.solver, s));
     this.el.operator.replaceChildren(rls, strong);
   }
 
-  /** Whether the solver `name` is an RLS operator (its budget is iterations). */
-  isRls(name) {
-    return this.choices.operator.names.includes(name);
-  }
-
-  /** Which text the iterations box holds for a solver: RLS iterations, two-opt restarts, or none (exact). */
+  /**
+   * Which text the iterations box holds for a solver, by its family: RLS iterations ('rls'), two-opt restarts
+   * ('two-opt'), or none (null: exact has no budget).
+   */
   slotOf(name) {
-    return this.isRls(name) ? 'rls' : name === 'two-opt' ? 'two-opt' : null;
+    const kind = this.kinds[name];
+    return kind === 'rls' || kind === 'two-opt' ? kind : null;
   }
 
   /** The solver object of the core's JSON form for the settings. */
   solverOf(s) {
-    if (this.isRls(s.operator)) return { solver: 'rls', operator: s.operator, iterations: s.iterations };
-    if (s.operator === 'two-opt') return { solver: 'two-opt', restarts: s.restarts };
-    return { solver: s.operator };
+    const kind = this.kinds[s.operator];
+    if (kind === 'rls') return { solver: kind, operator: s.operator, iterations: s.iterations };
+    if (kind === 'two-opt') return { solver: kind, restarts: s.restarts };
+    return { solver: kind };
   }
 
   wire() {

@@ -106,7 +106,9 @@ impl<const N: usize> Serialize for Settings<N> {
     }
 }
 
-/// Every named setting, once: [`choices`] lists them and [`check_choice`] parses them.
+/// Every named setting, once: [`choices`] lists them and [`check_choice`] parses them. (The solver family,
+/// [`route::SolverKind`], is not a setting of its own: it is the JSON tag of a solver object, given by
+/// [`solver_kind`]; it shares the field name `solver`.)
 macro_rules! settings {
     ($($t:ty),+ $(,)?) => {
         fn settings() -> Settings<{ [$(stringify!($t)),+].len() }> {
@@ -159,6 +161,17 @@ pub fn check_choice(field: &str, name: &str) -> Result<String, FieldError> {
             settings().0.map(|(field, _)| field).join(", ")
         ))),
     }
+}
+
+/// The family of the solver named `name` (a value of `choices().solver`): `"rls"`, `"exact"` or `"two-opt"`,
+/// the `solver` tag of its JSON form (an RLS solver also takes `operator` and `iterations`, two-opt
+/// `restarts`).
+///
+/// # Errors
+/// The core's `invalid solver = …` (field `solver`) for an unknown name.
+#[wasm_bindgen]
+pub fn solver_kind(name: &str) -> Result<String, FieldError> {
+    Ok(name.parse::<Solver>()?.kind().name().to_string())
 }
 
 /// The core's limits, for the page's help texts and input ranges.

@@ -18,7 +18,8 @@
 //!   form, `{method: "fat"}` or `{method: "proposed", solver: {…}, options: {…}}`.
 //! * **Names, defaults and limits** come from the core: [`choices`] (every named option's values and default,
 //!   from [`Choice`](crate::Choice)), [`limits`] (the `MAX_*` constants), [`default_params`] (Table 1), [`phase_names`] and
-//!   [`outcome_names`]; [`check_choice`] validates a name as the core does.
+//!   [`outcome_names`]; [`check_choice`] validates a name as the core does, and [`solver_kind`] gives a
+//!   solver's family (its JSON tag).
 //! * **States** cross as exported C-style enums: [`Phase`] and [`Outcome`] (JS: `Phase.Gather`,
 //!   `Outcome.Success`), translations of the core's [`crate::guidance::Phase`] and [`crate::OutcomeKind`] whose values are the
 //!   core's [`Choice::index`](crate::Choice::index), so `phase_names()[Phase.Gather] === "gather"`.
@@ -51,7 +52,9 @@ mod design;
 mod simulation;
 mod strict;
 
-pub use choices::{check_choice, choices, limits, outcome_names, phase_names, Outcome, Phase};
+pub use choices::{
+    check_choice, choices, limits, outcome_names, phase_names, solver_kind, Outcome, Phase,
+};
 pub use convert::FieldError;
 pub use design::{DesignSlot, RouteDesign};
 pub use simulation::{Simulation, SimulationSlot};

@@ -273,6 +273,16 @@ test('the menus hold the core\'s names, each with a label, and the core\'s defau
   assert.equal(await page.inputValue('#method'), 'proposed');
   assert.equal(await page.inputValue('#n'), String(menus.defaults.n));
   assert.equal(await page.inputValue('#iterations'), '10000');
+  // Two-opt's box holds its restarts, the core's default; the run is the CLI's `--operator two-opt`.
+  await page.selectOption('#operator', 'two-opt');
+  assert.equal(await page.inputValue('#iterations'), '2000');
+  assert.equal(await page.textContent('#iterations-label'), 'Restarts (kicks after the first descent)');
+  await page.click('#finish');
+  await waitMetric(page, 'outcome', 'eq', 'success');
+  const cli = runCli(['--method', 'proposed', '--operator', 'two-opt', '--n', '20', '--rho', '0.0012', '--seed', '7']);
+  assert.equal(Number((await metric(page, 'cost')).value), cli.route_cost, 'W = CLI route_cost');
+  assert.equal(Number((await metric(page, 'distance')).value), cli.distance, 'J = CLI distance');
+  assert.equal((await metric(page, 'iteration')).text, '2001');
   // An unknown name in the URL gets the core's message at its menu.
   const bad = await open('?seed=7&model=lab&method=sheep');
   assert.match(await bad.textContent('#model-msg'), /invalid model = lab: must be one of paper, raw, capped, raw-capped/);
