@@ -14,15 +14,16 @@
 //! * **Parameters** are plain JS objects deserialised into [`Params`] (every field optional, Table 1 defaults,
 //!   unknown fields refused, then [`Params::validate`]); `undefined`/`null` means all defaults.
 //!   Solvers are the core's [`Solver`] JSON form, e.g. `{solver: "rls", operator: "reverse", iterations: 10000}`,
-//!   `{solver: "two-opt", restarts: 300}`, `{solver: "exact"}`; methods the core's [`crate::guidance::Method`]
-//!   form, `{method: "fat"}` or `{method: "proposed", solver: {…}, options: {…}}`.
+//!   `{solver: "two-opt", restarts: 2000}`, `{solver: "exact"}`; methods the core's
+//!   [`crate::guidance::Method`] form, `{method: "fat"}` or `{method: "proposed", solver: {…}, options: {…}}`.
 //! * **Names, defaults and limits** come from the core: [`choices`] (every named option's values and default,
-//!   from [`Choice`](crate::Choice)), [`limits`] (the `MAX_*` constants), [`default_params`] (Table 1), [`phase_names`] and
-//!   [`outcome_names`]; [`check_choice`] validates a name as the core does, and [`solver_kind`] gives a
-//!   solver's family (its JSON tag).
+//!   from [`Choice`](crate::Choice)), [`limits`] (the `MAX_*` constants), [`default_params`] (Table 1),
+//!   [`phase_names`] and [`outcome_names`]; [`check_choice`] validates a name as the core does, and
+//!   [`solver_kind`] gives a solver's family (its JSON tag).
 //! * **States** cross as exported C-style enums: [`Phase`] and [`Outcome`] (JS: `Phase.Gather`,
-//!   `Outcome.Success`), translations of the core's [`crate::guidance::Phase`] and [`crate::OutcomeKind`] whose values are the
-//!   core's [`Choice::index`](crate::Choice::index), so `phase_names()[Phase.Gather] === "gather"`.
+//!   `Outcome.Success`), translations of the core's [`crate::guidance::Phase`] and [`crate::OutcomeKind`]
+//!   whose values are the core's [`Choice::index`](crate::Choice::index), so
+//!   `phase_names()[Phase.Gather] === "gather"`.
 //! * **One snapshot per frame.** Each object keeps its per-frame scalars (counters, costs, the dog, and the
 //!   pointers and lengths of the per-frame arrays) in a small `f64` array, refreshed by every call that changes
 //!   the state (construction, `step`, `advance`, `finish`). JS reads it through one `Float64Array` view of
