@@ -64,6 +64,36 @@ pub fn goal_repulsion(dog: DVec2, push_point: DVec2) -> DVec2 {
     unit_or_zero(dog - push_point)
 }
 
+/// The three unweighted terms of eq. 11, \[v_d1, v_d2, v_d3\] (eqs. 12, 13 and 14 or 26), for a given target sheep
+/// position, nearest sheep position and push point.
+#[inline]
+#[must_use]
+pub fn unweighted_terms(
+    dog: DVec2,
+    target: DVec2,
+    nearest: DVec2,
+    push_point: DVec2,
+) -> [DVec2; 3] {
+    [
+        attraction(dog, target),
+        repulsion(dog, nearest),
+        goal_repulsion(dog, push_point),
+    ]
+}
+
+/// The three weighted terms of eq. 11, \[K_d1 v_d1, K_d2 v_d2, K_d3 v_d3\]: the summands [`control_velocity`] adds,
+/// in that order.
+#[inline]
+#[must_use]
+pub fn weighted_terms(gains: &DogGains, unweighted: [DVec2; 3]) -> [DVec2; 3] {
+    let [attraction, repulsion, push] = unweighted;
+    [
+        gains.k_attraction * attraction,
+        gains.k_repulsion * repulsion,
+        gains.k_goal_repulsion * push,
+    ]
+}
+
 /// The dog's velocity v_d (eq. 11) for a given target sheep position, nearest sheep position and push point.
 #[inline]
 #[must_use]
@@ -74,9 +104,9 @@ pub fn control_velocity(
     nearest: DVec2,
     push_point: DVec2,
 ) -> DVec2 {
-    gains.k_attraction * attraction(dog, target)
-        + gains.k_repulsion * repulsion(dog, nearest)
-        + gains.k_goal_repulsion * goal_repulsion(dog, push_point)
+    let [attraction, repulsion, push] =
+        weighted_terms(gains, unweighted_terms(dog, target, nearest, push_point));
+    attraction + repulsion + push
 }
 
 #[cfg(test)]

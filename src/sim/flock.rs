@@ -146,10 +146,17 @@ impl FlockDynamics {
         let law = &self.law;
         self.next
             .extend(flock.positions.iter().zip(&self.terms).map(|(&x, t)| {
-                let f = dog.map_or(DVec2::ZERO, |d| flight(x, d));
+                let f = dog.map_or(DVec2::ZERO, |d| law.flight(x, d));
                 sheep_velocity(law, t, f)
             }));
         &self.next
+    }
+
+    /// The Boids means (v_i,1, v_i,2, v_i,3 and |S_i|) of every sheep from the last [`Self::velocities`] call: the
+    /// very sums its velocities were made of (empty before the first call).
+    #[must_use]
+    pub fn boids_terms(&self) -> &[BoidsTerms] {
+        &self.terms
     }
 
     /// Moves every sheep by the velocities last computed by [`Self::velocities`] (eq. 2) and stores them as the
@@ -200,6 +207,14 @@ impl SheepLaw {
             alignment: params.model.alignment,
             step_cap: params.model.step_cap,
         }
+    }
+
+    /// Flight from the dog, eq. 7, as this law computes it (the one call [`FlockDynamics::velocities`] and the
+    /// terms of [`super::terms`] both make).
+    #[inline]
+    #[must_use]
+    pub fn flight(&self, sheep: DVec2, dog: DVec2) -> DVec2 {
+        flight(sheep, dog)
     }
 
     /// Whether η at offset `offset = x_η − x_i` is in S_i (eq. 1, closed disk).
@@ -312,11 +327,21 @@ impl BoidsTerms {
 #[inline]
 #[must_use]
 pub fn sheep_velocity(law: &SheepLaw, terms: &BoidsTerms, flight: DVec2) -> DVec2 {
-    let v = law.k_separation * terms.separation
-        + law.k_alignment * terms.alignment
-        + law.k_cohesion * terms.cohesion
-        + law.k_flight * flight;
-    cap_length(v, law.step_cap)
+    let [separation, alignment, cohesion, flight] = weighted_terms(law, terms, flight);
+    cap_length(separation + alignment + cohesion + flight, law.step_cap)
+}
+
+/// The four weighted terms of eq. 3, K_s1 v_i,1 … K_s4 v_i,4 (separation, alignment, cohesion, flight): the
+/// summands [`sheep_velocity`] adds, in that order, before the step cap.
+#[inline]
+#[must_use]
+pub fn weighted_terms(law: &SheepLaw, terms: &BoidsTerms, flight: DVec2) -> [DVec2; 4] {
+    [
+        law.k_separation * terms.separation,
+        law.k_alignment * terms.alignment,
+        law.k_cohesion * terms.cohesion,
+        law.k_flight * flight,
+    ]
 }
 
 /// Scales `v` down to length `cap` when it is longer (the `step_cap` model option).
