@@ -10,6 +10,8 @@
 //! * [`proposed`]: the route-based gathering of section 3.2 (eqs. 19–26): the capture test (eq. 19), the
 //!   I-updates (eqs. 20, 22), the gather test (eq. 21), the end of Operation A (eq. 23), t̃\[k\] and ñ\[k\]
 //!   (eqs. 24–25) and the push point x_πν of v_d3 (eq. 26).
+//! * [`Guidance::decide`]: what the next step will do (command, phase, ν, the join test and its distance),
+//!   without doing it, for the page's inspector and `sheepdog step --terms`.
 //! * [`farthest_from`] and [`nearest_to`] here: the arg max / arg min behind eqs. 15–16 and 24–25, over any
 //!   index set. **Ties** go to the **lowest sheep index**.
 
@@ -23,7 +25,7 @@ use crate::choice::{impl_choice, Choice};
 use crate::route::Solver;
 
 pub use fat::Fat;
-pub use proposed::{NearestScope, Proposed, ProposedOptions, SwitchRule};
+pub use proposed::{JoinKind, JoinTest, NearestScope, Proposed, ProposedOptions, SwitchRule};
 
 /// The arguments of the control law for one step.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -34,6 +36,22 @@ pub struct DogCommand {
     pub nearest: usize,
     /// The point the flock is pushed towards (x_g, or x_πν in Operation A).
     pub push_point: DVec2,
+}
+
+/// What a strategy does in step k, looked up on the state at k without changing anything ([`Guidance::decide`]):
+/// the command, the phase and, for the proposed method, ν and its join test.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Decision {
+    /// The command step k uses (after its join test).
+    pub command: DogCommand,
+    /// The phase step k runs in (after its join test).
+    pub phase: Phase,
+    /// ν in step k, 1-based, after its join test (N + 1 once every sheep has joined); `None` for FAT.
+    pub nu: Option<usize>,
+    /// π_ν, the sheep whose position is the push point, in the gather phase.
+    pub destination: Option<usize>,
+    /// The join test of step k, with its distance; `None` for FAT and once every sheep has joined.
+    pub join: Option<JoinTest>,
 }
 
 /// The index in `ids` of the sheep farthest from `point` (the arg max of eqs. 15 and 24); ties to the lowest
@@ -185,6 +203,27 @@ impl Guidance {
         match self {
             Guidance::Fat(f) => f.command(sheep, dog, goal),
             Guidance::Proposed(p) => p.command(k, sheep, dog, goal),
+        }
+    }
+
+    /// What [`Guidance::command`] will do for the state at k, without doing it: the command, the phase, ν and the
+    /// join test that step k will use (the proposed method's join test runs at the start of the step and may
+    /// advance ν, and with it the command). Pure and allocation-free; [`Guidance::command`] on the same state
+    /// then returns exactly this command.
+    ///
+    /// # Panics
+    /// If `sheep` is empty.
+    #[must_use]
+    pub fn decide(&self, sheep: &[DVec2], dog: DVec2, goal: DVec2) -> Decision {
+        match self {
+            Guidance::Fat(f) => Decision {
+                command: f.command(sheep, dog, goal),
+                phase: Phase::Fat,
+                nu: None,
+                destination: None,
+                join: None,
+            },
+            Guidance::Proposed(p) => p.decide(sheep, dog, goal),
         }
     }
 

@@ -12,7 +12,10 @@
 //! * **Operation B — drive.** Once U = I (eq. 23): plain FAT over all sheep towards x_g.
 //!
 //! The join test is evaluated once per step on the state at k, before the dog moves (as in Algorithm 1), so at
-//! most one sheep joins per step, and the dog's command at step k already uses the updated ν.
+//! most one sheep joins per step, and the dog's command at step k already uses the updated ν. So what step k
+//! does is only known once its join test has run: [`Proposed::decide`] runs that test on the state at k without
+//! acting on it ([`Proposed::join_test`], which also reports the distance behind it) and returns the command,
+//! phase and ν that step k will use, through the same functions [`Proposed::command`] calls.
 //!
 //! # Readings the paper leaves open (named options)
 //! * **When Operation B starts** ([`SwitchRule`]). The text says when U = I (eq. 23, every sheep joined):
@@ -31,7 +34,7 @@ use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
 use super::fat::fat_command;
-use super::{farthest_from, nearest_to, DogCommand, Phase};
+use super::{farthest_from, nearest_to, Decision, DogCommand, Phase};
 use crate::choice::{impl_choice, Choice};
 use crate::error::{Error, Result};
 
@@ -80,6 +83,7 @@ impl Choice for NearestScope {
 }
 
 impl_choice!(serde: SwitchRule, NearestScope);
+impl_choice!(JoinKind);
 
 /// The proposed method's named options.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
@@ -98,6 +102,57 @@ pub struct Join {
     pub sheep: usize,
     /// The step k at which it joined (the join test passed on the state at k).
     pub step: u32,
+}
+
+/// Which join test of Algorithm 1 a step runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum JoinKind {
+    /// ν = 1: the capture test ‖x_π1 − x_d‖ ≤ r_d (eq. 19).
+    Capture,
+    /// ν ≥ 2: the gather test ‖x_i − x_πν‖ ≤ g_r for every i ∈ I (eq. 21).
+    Gather,
+}
+
+impl Choice for JoinKind {
+    const FIELD: &'static str = "join-test";
+    const ALL: &'static [Self] = &[JoinKind::Capture, JoinKind::Gather];
+
+    fn name(self) -> &'static str {
+        match self {
+            JoinKind::Capture => "capture",
+            JoinKind::Gather => "gather",
+        }
+    }
+}
+
+impl JoinKind {
+    /// The test's equation number: 19 or 21.
+    #[must_use]
+    pub fn equation(self) -> u8 {
+        match self {
+            JoinKind::Capture => 19,
+            JoinKind::Gather => 21,
+        }
+    }
+}
+
+/// The join test of one step and the distance behind it ([`Proposed::join_test`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct JoinTest {
+    /// The capture test (eq. 19) or the gather test (eq. 21).
+    pub kind: JoinKind,
+    /// π_ν: the sheep that joins I if the test passes (0-based).
+    pub candidate: usize,
+    /// The sheep whose distance is tested: π_1 itself in the capture test; in the gather test the sheep of I
+    /// farthest from x_πν (ties to the lowest index), which attains max_{i∈I} ‖x_i − x_πν‖.
+    pub farthest: usize,
+    /// ‖x_π1 − x_d‖ (capture) or max_{i∈I} ‖x_i − x_πν‖ (gather).
+    pub distance: f64,
+    /// The radius it is tested against: r_d (capture) or g_r (gather).
+    pub radius: f64,
+    /// Whether the test passes, i.e. π_ν joins I in this step (the test compares squared distances, as the
+    /// step does).
+    pub passed: bool,
 }
 
 /// The state machine of Algorithm 1.
@@ -199,18 +254,78 @@ impl Proposed {
     /// The current phase.
     #[must_use]
     pub fn phase(&self) -> Phase {
+        self.phase_at(self.next)
+    }
+
+    /// The phase with ν − 1 = `next` sheep joined.
+    fn phase_at(&self, next: usize) -> Phase {
         let n = self.order.len();
         let driving = match self.options.switch {
-            SwitchRule::AllJoined => self.next >= n,
-            SwitchRule::Pseudocode => self.next + 1 >= n,
+            SwitchRule::AllJoined => next >= n,
+            SwitchRule::Pseudocode => next + 1 >= n,
         };
         if driving {
             Phase::Drive
-        } else if self.next == 0 {
+        } else if next == 0 {
             Phase::Approach
         } else {
             Phase::Gather
         }
+    }
+
+    /// Whether the join test of Algorithm 1 passes on the state at k: the capture test (eq. 19) while ν = 1, the
+    /// gather test (eq. 21) while ν ≤ N; `false` once every sheep has joined. The one test [`Proposed::command`]
+    /// acts on and [`Proposed::join_test`] reports.
+    fn join_passes(&self, sheep: &[DVec2], dog: DVec2) -> bool {
+        let n = self.order.len();
+        if self.next == 0 {
+            // The capture test, eq. 19.
+            sheep[self.order[0]].distance_squared(dog) <= self.capture_radius * self.capture_radius
+        } else if self.next < n {
+            // The gather test, eq. 21.
+            let dest = sheep[self.order[self.next]];
+            let r2 = self.goal_radius * self.goal_radius;
+            self.gathered
+                .iter()
+                .all(|&i| sheep[i].distance_squared(dest) <= r2)
+        } else {
+            false
+        }
+    }
+
+    /// The join test step k runs on the state at k, with the distance behind it, without running it; `None`
+    /// once every sheep has joined.
+    ///
+    /// In the approach (ν = 1) it is the capture test, eq. 19: ‖x_π1 − x_d‖ against r_d. Afterwards it is the
+    /// gather test, eq. 21: max_{i∈I} ‖x_i − x_πν‖ against g_r, attained by the gathered sheep farthest from x_πν
+    /// (ties to the lowest index; that is t̃\[k\] of eq. 24 before π_ν joins). `passed` is the very test
+    /// [`Proposed::command`] acts on.
+    #[must_use]
+    pub fn join_test(&self, sheep: &[DVec2], dog: DVec2) -> Option<JoinTest> {
+        let candidate = *self.order.get(self.next)?;
+        let passed = self.join_passes(sheep, dog);
+        Some(if self.next == 0 {
+            JoinTest {
+                kind: JoinKind::Capture,
+                candidate,
+                farthest: candidate,
+                distance: sheep[candidate].distance(dog),
+                radius: self.capture_radius,
+                passed,
+            }
+        } else {
+            let dest = sheep[candidate];
+            let farthest = farthest_from(sheep, self.gathered.iter().copied(), dest)
+                .expect("I is non-empty once ν ≥ 2");
+            JoinTest {
+                kind: JoinKind::Gather,
+                candidate,
+                farthest,
+                distance: sheep[farthest].distance(dest),
+                radius: self.goal_radius,
+                passed,
+            }
+        })
     }
 
     /// π_ν joins I: I\[k + 1\] = I\[k\] ∪ {π_ν} (eq. 20 for ν = 1, eq. 22 after).
@@ -224,27 +339,41 @@ impl Proposed {
 
     /// Runs the join test on the state at k, then returns the dog's command for step k.
     pub fn command(&mut self, k: u32, sheep: &[DVec2], dog: DVec2, goal: DVec2) -> DogCommand {
-        let n = self.order.len();
-        if self.next == 0 {
-            // The capture test, eq. 19.
-            if sheep[self.order[0]].distance_squared(dog)
-                <= self.capture_radius * self.capture_radius
-            {
-                self.join(k);
-            }
-        } else if self.next < n {
-            // The gather test, eq. 21.
-            let dest = sheep[self.order[self.next]];
-            let r2 = self.goal_radius * self.goal_radius;
-            if self
-                .gathered
-                .iter()
-                .all(|&i| sheep[i].distance_squared(dest) <= r2)
-            {
-                self.join(k);
-            }
+        if self.join_passes(sheep, dog) {
+            self.join(k);
         }
-        match self.phase() {
+        self.command_with(self.next, None, sheep, dog, goal)
+    }
+
+    /// What step k will do on the state at k, without doing it: the join test, then the phase, ν and the command
+    /// the step uses, exactly as [`Proposed::command`] will find them (it mutates nothing, allocates nothing).
+    #[must_use]
+    pub fn decide(&self, sheep: &[DVec2], dog: DVec2, goal: DVec2) -> Decision {
+        let join = self.join_test(sheep, dog);
+        let joining = join.filter(|t| t.passed).map(|t| t.candidate);
+        let next = self.next + usize::from(joining.is_some());
+        let phase = self.phase_at(next);
+        Decision {
+            command: self.command_with(next, joining, sheep, dog, goal),
+            phase,
+            nu: Some(next + 1),
+            destination: (phase == Phase::Gather).then(|| self.order[next]),
+            join,
+        }
+    }
+
+    /// The command with ν − 1 = `next` and I = the gathered sheep plus `joining` (the sheep joining in this
+    /// step, when [`Proposed::decide`] looks ahead; `None` once it has joined).
+    fn command_with(
+        &self,
+        next: usize,
+        joining: Option<usize>,
+        sheep: &[DVec2],
+        dog: DVec2,
+        goal: DVec2,
+    ) -> DogCommand {
+        let gathered = self.gathered.iter().copied().chain(joining);
+        match self.phase_at(next) {
             Phase::Drive | Phase::Fat => fat_command(sheep, 0..sheep.len(), dog, goal),
             Phase::Approach => {
                 let first = self.order[0];
@@ -262,11 +391,10 @@ impl Proposed {
             }
             Phase::Gather => {
                 // t̃[k] (eq. 24), ñ[k] (eq. 25) and the push point x_πν of v_d3 (eq. 26).
-                let dest = sheep[self.order[self.next]];
-                let target = farthest_from(sheep, self.gathered.iter().copied(), dest)
-                    .expect("I is non-empty");
+                let dest = sheep[self.order[next]];
+                let target = farthest_from(sheep, gathered.clone(), dest).expect("I is non-empty");
                 let nearest = match self.options.nearest {
-                    NearestScope::Gathered => nearest_to(sheep, self.gathered.iter().copied(), dog),
+                    NearestScope::Gathered => nearest_to(sheep, gathered, dog),
                     NearestScope::All => nearest_to(sheep, 0..sheep.len(), dog),
                 }
                 .expect("non-empty set");
@@ -415,5 +543,122 @@ mod tests {
         let mut q = strategy(vec![0, 1, 2], SwitchRule::AllJoined);
         let c = q.command(0, &sheep, DVec2::new(0.0, 50.0), DVec2::ZERO);
         assert_eq!(c.nearest, 0);
+    }
+
+    /// `decide` on a clone, then `command` on the original: the same command, phase and ν, and the join
+    /// happens exactly when the reported test passed.
+    fn decide_then_command(
+        p: &mut Proposed,
+        k: u32,
+        sheep: &[DVec2],
+        dog: DVec2,
+    ) -> (Decision, DogCommand) {
+        let before = p.clone();
+        let d = p.decide(sheep, dog, DVec2::ZERO);
+        assert_eq!(*p, before, "decide changes nothing");
+        let joined = p.joins().len();
+        let c = p.command(k, sheep, dog, DVec2::ZERO);
+        assert_eq!(d.command, c);
+        assert_eq!(d.phase, p.phase());
+        assert_eq!(d.nu, Some(p.nu()));
+        assert_eq!(d.destination, p.destination_sheep());
+        let passed = d.join.is_some_and(|t| t.passed);
+        assert_eq!(p.joins().len(), joined + usize::from(passed));
+        if passed {
+            assert_eq!(p.joins().last().unwrap().sheep, d.join.unwrap().candidate);
+        }
+        (d, c)
+    }
+
+    #[test]
+    fn join_tests_by_hand_and_decide_looks_ahead() {
+        // Route 2 → 0 → 1, as in approach_then_gather_then_drive.
+        let mut sheep = vec![
+            DVec2::new(100.0, 0.0),
+            DVec2::new(200.0, 0.0),
+            DVec2::new(0.0, 100.0),
+        ];
+        let mut p = strategy(vec![2, 0, 1], SwitchRule::AllJoined);
+        // Capture test (eq. 19): the dog 40 from π1 = 2, r_d = 30: not captured.
+        let (d, _) = decide_then_command(&mut p, 0, &sheep, DVec2::new(0.0, 140.0));
+        assert_eq!(
+            d.join,
+            Some(JoinTest {
+                kind: JoinKind::Capture,
+                candidate: 2,
+                farthest: 2,
+                distance: 40.0,
+                radius: 30.0,
+                passed: false
+            })
+        );
+        assert_eq!(
+            (d.phase, d.nu, d.destination),
+            (Phase::Approach, Some(1), None)
+        );
+        // Exactly r_d away: the closed test captures; the step's command is already the gather's (push x_π2).
+        let (d, c) = decide_then_command(&mut p, 1, &sheep, DVec2::new(0.0, 130.0));
+        let t = d.join.unwrap();
+        assert!(t.passed && t.distance == 30.0 && t.kind.equation() == 19);
+        assert_eq!(
+            (d.phase, d.nu, d.destination),
+            (Phase::Gather, Some(2), Some(0))
+        );
+        assert_eq!(
+            c.push_point, sheep[0],
+            "the command after the join, not before"
+        );
+        // Gather test (eq. 21): I = {2}, x_π2 = sheep 0: max distance ‖(0,100) − (100,0)‖ = 100√2 > g_r.
+        let (d, _) = decide_then_command(&mut p, 2, &sheep, DVec2::new(0.0, 130.0));
+        let t = d.join.unwrap();
+        assert_eq!(
+            (t.kind, t.candidate, t.farthest, t.radius),
+            (JoinKind::Gather, 0, 2, 20.0)
+        );
+        assert_eq!(t.distance, sheep[2].distance(sheep[0]));
+        assert!(!t.passed);
+        // Sheep 2 within g_r of sheep 0: sheep 0 joins; the command targets over I = {2, 0} towards sheep 1.
+        sheep[2] = DVec2::new(85.0, 5.0);
+        let (d, c) = decide_then_command(&mut p, 3, &sheep, DVec2::new(60.0, 10.0));
+        assert!(d.join.unwrap().passed);
+        assert_eq!(
+            (d.nu, d.destination, c.push_point),
+            (Some(3), Some(1), sheep[1])
+        );
+        // I = {2, 0}, x_π3 = sheep 1 at (200, 0): sheep 2 at (85, 5) is the farthest, 115.1… > 20.
+        let (d, _) = decide_then_command(&mut p, 4, &sheep, DVec2::new(60.0, 10.0));
+        let t = d.join.unwrap();
+        assert_eq!((t.candidate, t.farthest), (1, 2));
+        assert_eq!(t.distance, sheep[2].distance(sheep[1]));
+        // Both within g_r: the last join, and the step already drives (FAT towards the goal).
+        sheep[0] = DVec2::new(190.0, 0.0);
+        sheep[2] = DVec2::new(185.0, 5.0);
+        let (d, c) = decide_then_command(&mut p, 5, &sheep, DVec2::new(150.0, 10.0));
+        assert!(d.join.unwrap().passed);
+        assert_eq!(
+            (d.phase, d.nu, d.destination),
+            (Phase::Drive, Some(4), None)
+        );
+        assert_eq!(c.push_point, DVec2::ZERO);
+        // Every sheep joined: no test any more.
+        let (d, _) = decide_then_command(&mut p, 6, &sheep, DVec2::new(150.0, 10.0));
+        assert_eq!(d.join, None);
+    }
+
+    #[test]
+    fn the_pseudocode_switch_still_tests_the_last_sheep() {
+        let sheep = vec![DVec2::new(10.0, 0.0), DVec2::new(500.0, 0.0)];
+        let mut p = strategy(vec![0, 1], SwitchRule::Pseudocode);
+        let (d, _) = decide_then_command(&mut p, 0, &sheep, DVec2::ZERO);
+        assert_eq!(d.phase, Phase::Drive);
+        let (d, _) = decide_then_command(&mut p, 1, &sheep, DVec2::ZERO);
+        assert_eq!(d.phase, Phase::Drive);
+        let t = d.join.unwrap();
+        assert_eq!(
+            (t.kind, t.candidate, t.passed),
+            (JoinKind::Gather, 1, false)
+        );
+        crate::choice::assert_round_trip::<JoinKind>();
+        assert_eq!(JoinKind::Gather.equation(), 21);
     }
 }
