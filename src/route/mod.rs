@@ -42,7 +42,7 @@
 //!
 //! # Stepping, randomness, determinism
 //! [`RouteSearch`] is the single steppable front door over all three (the page runs a batch of
-//! [`RouteSearch::step`] per frame); it reports its own [`RouteSearch::budget`] and [`RouteSearch::plan`], and
+//! [`RouteSearch::step`] per frame, or [`RouteSearch::step_one`] to show each RLS move); it reports its own [`RouteSearch::budget`] and [`RouteSearch::plan`], and
 //! its bookkeeping lives once in a [`SearchState`] whichever solver runs. [`plan`] runs one to the end. A
 //! search with seed `s` draws its initial π and its RLS moves only from `rng::stream(s, Stream::Route)` and the
 //! local search's kicks only from `rng::stream(s, Stream::Restarts)`, so changing the operator never changes
@@ -65,7 +65,7 @@ pub mod state;
 pub use cost::{tour_to_order, Move, RouteProblem, MAX_ROUTE_N};
 pub use exact::{held_karp, ExactSearch, MAX_EXACT_N};
 pub use local::{improve, LocalSearch};
-pub use rls::Rls;
+pub use rls::{Candidate, Rls, SearchStep};
 pub use state::SearchState;
 
 /// The paper's number of RLS iterations (section 4.1).
@@ -383,6 +383,26 @@ impl RouteSearch {
         }
     }
 
+    /// Runs one iteration and reports it: for RLS the move it drew, with its ΔW and whether it was kept
+    /// ([`Rls::step_one`]); for two-opt one round and for exact the solve, without a move. `None` (and nothing
+    /// runs) once the budget is spent. Stepping one at a time is the same search as [`RouteSearch::step`].
+    pub fn step_one(&mut self) -> Option<SearchStep> {
+        if self.progress().done {
+            return None;
+        }
+        match &mut self.engine {
+            Engine::Rls(e) => e.step_one(),
+            Engine::Local(e) => Some(SearchStep {
+                progress: e.step(1),
+                candidate: None,
+            }),
+            Engine::Exact(e) => Some(SearchStep {
+                progress: e.step(1),
+                candidate: None,
+            }),
+        }
+    }
+
     /// Steps until the budget is spent.
     pub fn finish(&mut self) -> Progress {
         loop {
@@ -695,5 +715,26 @@ mod tests {
         .unwrap();
         assert_eq!(pl.order, pl.initial_order);
         assert_eq!(pl.cost, pl.initial_cost);
+    }
+
+    #[test]
+    fn step_one_reports_moves_and_rounds() {
+        let rls = Solver::Rls {
+            operator: Operator::Exchange,
+            iterations: 40,
+        };
+        for solver in [rls, Solver::TwoOpt { restarts: 3 }, Solver::Exact] {
+            let mut one = RouteSearch::new(instance(9), solver, 5).unwrap();
+            let mut batch = one.clone();
+            let mut steps = 0;
+            while let Some(s) = one.step_one() {
+                steps += 1;
+                assert_eq!(s.progress.iteration, steps);
+                assert_eq!(s.candidate.is_some(), solver.kind() == SolverKind::Rls);
+            }
+            assert_eq!(steps, solver.budget());
+            assert_eq!(batch.finish(), one.progress());
+            assert_eq!(batch.plan(), one.plan());
+        }
     }
 }

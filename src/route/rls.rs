@@ -5,6 +5,12 @@
 //! (ties accepted). The running W is updated by the same delta; in debug builds every accepted move is checked
 //! against a full recomputation of W (relative tolerance 1e-9). Accept/reject decisions never read the
 //! running W, so the tiny drift of the running sum cannot change the search.
+//!
+//! [`Rls::step`] runs its iterations in one monomorphised loop per operator. [`Rls::step_one`] runs a single
+//! iteration and reports it ([`Candidate`]: the operator, the positions i and j, the sheep there, ΔW and
+//! whether it was kept), for the page's phase-1 "Step"; it draws the pair with the same [`distinct_pair`] from
+//! the same stream, scores it with the same delta and applies the same accept test ([`accepts`]), so stepping one
+//! iteration at a time is the same search as batch stepping, bit for bit.
 
 use rand::RngCore;
 
@@ -44,6 +50,51 @@ fn distinct_pair(rng: &mut Rng, n: u32) -> (usize, usize) {
         let j = (b >> 32) as usize;
         return (i, if j >= i { j + 1 } else { j });
     }
+}
+
+/// RLS's accept test: keep a move that does not increase W (ties accepted).
+#[inline(always)]
+fn accepts(delta: f64) -> bool {
+    delta <= 0.0
+}
+
+/// One RLS iteration as drawn and decided ([`Rls::step_one`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Candidate {
+    /// The mutation operator.
+    pub operator: Operator,
+    /// The first drawn position in the order (0-based): the element moved by Jump; one end of the swap or of the
+    /// reversed stretch.
+    pub i: usize,
+    /// The second drawn position (0-based, ≠ `i`): where Jump's element ends; the other end of the swap or of
+    /// the stretch.
+    pub j: usize,
+    /// The sheep at position `i` before the move (0-based sheep index).
+    pub sheep_i: usize,
+    /// The sheep at position `j` before the move.
+    pub sheep_j: usize,
+    /// ΔW = W(π′) − W(π) from the touched edges: exactly the value the accept test compared with 0.
+    pub delta: f64,
+    /// Whether the move was kept (ΔW ≤ 0) and the order changed.
+    pub kept: bool,
+}
+
+impl Candidate {
+    /// The move, as [`Operator::mutation`] of the two positions.
+    #[must_use]
+    pub fn mv(&self) -> Move {
+        self.operator.mutation(self.i, self.j)
+    }
+}
+
+/// What one iteration did ([`Rls::step_one`], [`super::RouteSearch::step_one`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SearchStep {
+    /// The counters and costs after it (`accepted` is the running count of kept moves).
+    pub progress: Progress,
+    /// The RLS move it drew; `None` for a two-opt round, the exact solve, and RLS with fewer than two sheep (no
+    /// two distinct positions: the iteration only counts).
+    pub candidate: Option<Candidate>,
 }
 
 const EXCHANGE: u8 = 0;
@@ -153,7 +204,7 @@ impl Rls {
                 JUMP => problem.jump_delta(tour, i, j),
                 _ => problem.reverse_delta(tour, i, j),
             };
-            if d <= 0.0 {
+            if accepts(d) {
                 let mv = match OP {
                     EXCHANGE => Move::Exchange(i, j),
                     JUMP => Move::Jump(i, j),
@@ -177,6 +228,51 @@ impl Rls {
         state.current_cost = w;
         state.best_cost = w;
         state.accepted += acc;
+    }
+
+    /// Runs one iteration and reports its move; `None` (and nothing runs) once the budget is spent.
+    ///
+    /// The same iteration as one of [`Rls::step`]'s: any mix of `step_one` and `step` calls is the same search.
+    pub fn step_one(&mut self) -> Option<SearchStep> {
+        if self.state.remaining() == 0 {
+            return None;
+        }
+        let n = self.problem.n_sheep();
+        if n < 2 {
+            let progress = self.step(1);
+            return Some(SearchStep {
+                progress,
+                candidate: None,
+            });
+        }
+        let (i, j) = distinct_pair(&mut self.rng, n as u32);
+        let mv = self.operator.mutation(i, j);
+        let sheep = |p: usize| self.tour[p + 1] as usize - 1;
+        let (sheep_i, sheep_j) = (sheep(i), sheep(j));
+        let delta = self.problem.delta(&self.tour, mv);
+        let kept = accepts(delta);
+        let state = &mut self.state;
+        if kept {
+            mv.apply_to_tour(&mut self.tour);
+            state.current_cost += delta;
+            state.best_cost = state.current_cost;
+            state.accepted += 1;
+            state.set_order_from_tour(&self.tour);
+        }
+        state.iteration += 1;
+        state.record(state.current_cost);
+        Some(SearchStep {
+            progress: state.progress(),
+            candidate: Some(Candidate {
+                operator: self.operator,
+                i,
+                j,
+                sheep_i,
+                sheep_j,
+                delta,
+                kept,
+            }),
+        })
     }
 
     /// Where the search stands.
@@ -318,5 +414,81 @@ mod tests {
         let pr = rls.step(10);
         assert_eq!((pr.iteration, pr.accepted, pr.current_cost), (10, 0, 2.0));
         assert_eq!(rls.state().trace(), &[2.0; 11]);
+    }
+
+    #[test]
+    fn one_at_a_time_is_the_batch_search() {
+        for &op in Operator::ALL {
+            let start = Rls::new(instance(25, 3), op, 3000, 11);
+            let mut batch = start.clone();
+            batch.record_trace(true);
+            batch.step(1500);
+            batch.step(1500);
+            let mut single = start.clone();
+            single.record_trace(true);
+            let mut kept = 0;
+            let mut it = 0;
+            while let Some(s) = single.step_one() {
+                let c = s.candidate.expect("25 sheep: every iteration draws a move");
+                it += 1;
+                kept += u64::from(c.kept);
+                assert_eq!((s.progress.iteration, s.progress.accepted), (it, kept));
+                assert_eq!(c.operator, op);
+                assert_ne!(c.i, c.j);
+                // Mix in batches: still the same search.
+                if it % 500 == 0 && it < 3000 {
+                    let p = single.step(7);
+                    it += 7;
+                    kept = p.accepted;
+                }
+            }
+            assert_eq!(it, 3000);
+            assert_eq!(single.state(), batch.state(), "{op}");
+            assert_eq!(single.cost().to_bits(), batch.cost().to_bits());
+            assert_eq!(single.state().trace(), batch.state().trace());
+            assert_eq!(single.step_one(), None, "the budget is spent");
+        }
+    }
+
+    #[test]
+    fn a_candidate_is_the_move_the_accept_test_saw() {
+        for &op in Operator::ALL {
+            let mut rls = Rls::new(instance(12, 8), op, 400, 2);
+            let (mut kept, mut rejected) = (0, 0);
+            for _ in 0..400 {
+                let before = rls.order().to_vec();
+                let w = rls.problem().cost(&before);
+                let c = rls.step_one().unwrap().candidate.unwrap();
+                assert_eq!((before[c.i], before[c.j]), (c.sheep_i, c.sheep_j));
+                let mut moved = before.clone();
+                c.mv().apply(&mut moved);
+                // ΔW is W(π′) − W(π) (up to the rounding of the two full sums).
+                let full = rls.problem().cost(&moved) - w;
+                assert!((c.delta - full).abs() <= 1e-9 * w, "{c:?}: {full}");
+                assert_eq!(c.kept, c.delta <= 0.0);
+                if c.kept {
+                    kept += 1;
+                    assert_eq!(rls.order(), moved.as_slice());
+                } else {
+                    rejected += 1;
+                    assert_eq!(rls.order(), before.as_slice());
+                }
+            }
+            assert!(
+                kept > 0 && rejected > 0,
+                "{op}: {kept} kept, {rejected} rejected"
+            );
+        }
+    }
+
+    #[test]
+    fn one_sheep_steps_without_a_move() {
+        let p =
+            RouteProblem::new(DVec2::ZERO, &[DVec2::new(1.0, 0.0)], DVec2::new(2.0, 0.0)).unwrap();
+        let mut rls = Rls::new(p, Operator::Jump, 2, 0);
+        let s = rls.step_one().unwrap();
+        assert_eq!((s.candidate, s.progress.iteration), (None, 1));
+        assert!(rls.step_one().is_some());
+        assert_eq!(rls.step_one(), None);
     }
 }
