@@ -13,8 +13,8 @@
 //! * [`route`]: the path TSP of section 3.1 — W(π) (eqs. 17–18), steppable RLS (Exchange, Jump, Reverse),
 //!   Held–Karp, 2-opt + Or-opt, behind one [`route::RouteSearch`].
 //! * [`guidance`]: what the dog aims at — FAT (eqs. 15–16) and the proposed route-based gathering (eqs. 19–26).
-//! * [`world`]: one run — the state, the fixed step, success (eq. 8), J (eq. 9), censoring at T; and the
-//!   [`RouteDesign`] that precedes a run of the proposed method.
+//! * [`world`]: one run — the state, the fixed step, success (eq. 8), J (eq. 9), censoring at T; the terms of
+//!   the next step ([`StepTerms`]); and the [`RouteDesign`] that precedes a run of the proposed method.
 //! * [`experiment`]: sweeps, their CSV, summaries, the claims and (native only) the parallel runner and the
 //!   figures; `wasm` (wasm32 only): the browser bindings; `src/bin/sheepdog`: the command line.
 //!
@@ -36,4 +36,4 @@ pub use choice::Choice;
 pub use error::{Error, Result};
 pub use params::{ModelOptions, ModelPreset, Params};
 pub use sim::Flock;
-pub use world::{Outcome, OutcomeKind, RouteDesign, RunSummary, World};
+pub use world::{Outcome, OutcomeKind, RouteDesign, RunSummary, StepTerms, World};

@@ -14,6 +14,9 @@
 //! [`World::new`] is exactly those two stages run back to back, so a design stepped in any batches and then
 //! turned into a world is the same run, bit for bit.
 //!
+//! [`StepTerms`] ([`terms`]) shows what the next step will do: every term that moves each sheep and the dog from
+//! the state at k, the command and the join test, the very numbers [`World::step`] then uses.
+//!
 //! Same (parameters, method, seed) ⇒ bit-identical trajectory: every operation is IEEE-754 `+ − × ÷ √` in a fixed
 //! order, with no platform math function, no hashing of floats and no parallelism inside a run.
 
@@ -24,9 +27,13 @@ use crate::choice::{impl_choice, Choice};
 use crate::error::{Error, Result};
 use crate::guidance::{DogCommand, Fat, Guidance, Method, Phase, Proposed, ProposedOptions};
 use crate::params::Params;
-use crate::route::{Plan, Progress, RouteProblem, RouteSearch, Solver};
+use crate::route::{Plan, Progress, RouteProblem, RouteSearch, SearchStep, Solver};
 use crate::sim::dog::{control_velocity, DogGains};
 use crate::sim::{place, Flock, FlockDynamics};
+
+pub mod terms;
+
+pub use terms::StepTerms;
 
 /// How a run stands.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -138,6 +145,12 @@ impl RouteDesign {
     /// Runs up to `k` more iterations of the search (see [`RouteSearch::step`]).
     pub fn step(&mut self, k: u64) -> Progress {
         self.search.step(k)
+    }
+
+    /// Runs one iteration of the search and reports it (for RLS the candidate move, its ΔW and whether it was
+    /// kept; see [`RouteSearch::step_one`]); `None` once the search is done.
+    pub fn step_one(&mut self) -> Option<SearchStep> {
+        self.search.step_one()
     }
 
     /// Runs the search to the end of its budget.
