@@ -3,7 +3,10 @@
 
 use glam::DVec2;
 use serde_json::Value;
+use sheepdog::params::Params;
 use sheepdog::route::{held_karp, RouteProblem};
+use sheepdog::sim::terms::{DogTerm, SheepTerm};
+use sheepdog::{Choice, StepTerms, World};
 
 #[path = "common/cli.rs"]
 mod cli;
@@ -86,18 +89,170 @@ fn simulate_writes_a_trace() {
     let _ = std::fs::remove_dir_all(dir);
 }
 
+/// The keys of a JSON object, sorted.
+fn keys(v: &Value) -> Vec<&str> {
+    let mut k: Vec<&str> = v
+        .as_object()
+        .expect("a JSON object")
+        .keys()
+        .map(String::as_str)
+        .collect();
+    k.sort_unstable();
+    k
+}
+
+/// The f64 pair `[x, y]` of a JSON array.
+fn vec2(v: &Value) -> DVec2 {
+    let a = v.as_array().expect("[x, y]");
+    assert_eq!(a.len(), 2);
+    DVec2::new(a[0].as_f64().unwrap(), a[1].as_f64().unwrap())
+}
+
+/// The `[[x, y], …]` of a JSON array.
+fn vec2s(v: &Value) -> Vec<DVec2> {
+    v.as_array().expect("an array").iter().map(vec2).collect()
+}
+
+fn bits(v: &[DVec2]) -> Vec<[u64; 2]> {
+    v.iter().map(|p| p.to_array().map(f64::to_bits)).collect()
+}
+
 #[test]
-fn placement_prints_the_settled_flock() {
+fn placement_prints_the_settled_flock_as_step_input() {
     let v = json_of(&sheepdog(
-        &["placement", "--n", "15", "--rho", "0.001", "--seed", "3"],
+        &["placement", "--n", "2000", "--rho", "0.001", "--seed", "3"],
         "",
     ));
-    assert_eq!(v["sheep"].as_array().unwrap().len(), 15);
+    assert_eq!(
+        keys(&v),
+        ["dog", "origin", "params", "prev_velocity", "sheep"]
+    );
+    assert_eq!(keys(&v["origin"]), ["initial_radius", "seed"]);
+    assert_eq!(v["origin"]["seed"], 3);
     assert_eq!(v["dog"], serde_json::json!([-30.0, 50.0]));
-    assert!(
-        (v["initial_radius"].as_f64().unwrap() - (15.0 / (std::f64::consts::PI * 0.001)).sqrt())
-            .abs()
-            < 1e-12
+    let params: Params = serde_json::from_value(v["params"].clone()).unwrap();
+    assert_eq!(params, Params::with_flock(2000, 0.001));
+    assert_eq!(
+        v["origin"]["initial_radius"].as_f64().unwrap(),
+        params.initial_radius()
+    );
+    // Every number exactly: x_i[0] and v_i[−1] of the core's placement, bit for bit.
+    let flock = sheepdog::sim::place(&params, 3).unwrap();
+    assert_eq!(bits(&vec2s(&v["sheep"])), bits(&flock.positions));
+    assert_eq!(bits(&vec2s(&v["prev_velocity"])), bits(&flock.velocities));
+}
+
+#[test]
+fn step_reads_every_number_exactly() {
+    // With every sheep gain 0 the sheep stay put, so `step` prints back exactly the positions it read: here the
+    // core's settled flock, printed by serde_json (shortest round-trip form).
+    let params = Params::with_flock(2000, 0.001);
+    let flock = sheepdog::sim::place(&params, 5).unwrap();
+    let state = serde_json::json!({
+        "sheep": flock.positions,
+        "prev_velocity": flock.velocities,
+        "dog": params.dog_start,
+        "params": {"K_s1": 0, "K_s2": 0, "K_s3": 0, "K_s4": 0},
+    });
+    let out = json_of(&sheepdog(&["step"], &state.to_string()));
+    assert_eq!(bits(&vec2s(&out["sheep"])), bits(&flock.positions));
+}
+
+#[test]
+fn placement_into_step_terms_is_the_core_at_k0() {
+    // `sheepdog placement --n 20 --rho 0.0012 --seed 7 | sheepdog step --terms` shows what the page's inspector
+    // shows at k = 0 of a FAT run of seed 7: the core's StepTerms of that world, number for number.
+    let placement = sheepdog(
+        &["placement", "--n", "20", "--rho", "0.0012", "--seed", "7"],
+        "",
+    );
+    assert!(placement.status.success());
+    let out = json_of(&sheepdog(
+        &["step", "--terms"],
+        std::str::from_utf8(&placement.stdout).unwrap(),
+    ));
+    assert_eq!(keys(&out), ["dog", "sheep", "terms", "velocity"]);
+    let t = &out["terms"];
+    assert_eq!(
+        keys(t),
+        [
+            "alignment",
+            "cohesion",
+            "dog",
+            "flight",
+            "neighbours",
+            "separation"
+        ]
+    );
+    assert_eq!(
+        keys(&t["dog"]),
+        ["attraction", "nearest", "push", "repulsion", "target"]
+    );
+
+    let mut world = World::fat(Params::with_flock(20, 0.0012), 7).unwrap();
+    let mut terms = StepTerms::new();
+    terms.compute(&world);
+    let sheep = terms.sheep();
+    for &term in SheepTerm::ALL {
+        let cli = vec2s(&t[term.name()]);
+        assert_eq!(cli.len(), 20);
+        let core: Vec<DVec2> = sheep.column(term).collect();
+        assert_eq!(bits(&cli), bits(&core), "{term}");
+    }
+    let counts: Vec<u32> = t["neighbours"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| u32::try_from(c.as_u64().unwrap()).unwrap())
+        .collect();
+    assert_eq!(counts, sheep.neighbour_counts());
+    let dog = terms.dog();
+    for &term in DogTerm::ALL {
+        assert_eq!(
+            bits(&[vec2(&t["dog"][term.name()])]),
+            bits(&[dog.term(term)]),
+            "{term}"
+        );
+    }
+    let command = terms.command().unwrap();
+    assert_eq!(t["dog"]["target"], command.target);
+    assert_eq!(t["dog"]["nearest"], command.nearest);
+    // And the state it printed is the world's at k = 1.
+    world.step();
+    assert_eq!(bits(&vec2s(&out["sheep"])), bits(world.sheep()));
+    assert_eq!(
+        bits(&vec2s(&out["velocity"])),
+        bits(&world.flock().velocities)
+    );
+    assert_eq!(bits(&[vec2(&out["dog"])]), bits(&[world.dog()]));
+    // Without --terms, only the state.
+    let plain = json_of(&sheepdog(
+        &["step"],
+        std::str::from_utf8(&placement.stdout).unwrap(),
+    ));
+    assert_eq!(keys(&plain), ["dog", "sheep", "velocity"]);
+    assert_eq!(plain["sheep"], out["sheep"]);
+}
+
+#[test]
+fn step_terms_by_hand() {
+    // One sheep 10 below the dog: flight −(0,10)/10³ = (0, −0.01); the dog: attraction (0,−1), repulsion
+    // (0,10)/10³, push unit((−30,50)); target and nearest are sheep 0.
+    let v = json_of(&sheepdog(
+        &["step", "--terms"],
+        r#"{"sheep": [[-30, 40]], "dog": [-30, 50]}"#,
+    ));
+    let t = &v["terms"];
+    assert_eq!(t["flight"], serde_json::json!([[0.0, -0.01]]));
+    assert_eq!(t["separation"], serde_json::json!([[0.0, 0.0]]));
+    assert_eq!(t["neighbours"], serde_json::json!([0]));
+    assert_eq!(t["dog"]["attraction"], serde_json::json!([0.0, -1.0]));
+    assert_eq!(t["dog"]["repulsion"], serde_json::json!([0.0, 0.01]));
+    let u = DVec2::new(-30.0, 50.0).normalize();
+    assert!((vec2(&t["dog"]["push"]) - u).length() < 1e-15);
+    assert_eq!(
+        (&t["dog"]["target"], &t["dog"]["nearest"]),
+        (&serde_json::json!(0), &serde_json::json!(0))
     );
 }
 
@@ -530,8 +685,17 @@ fn step_rejects_malformed_states() {
             r#"{"sheep": [[0, 0]], "prev_velocity": [], "dog": [0, 0]}"#,
             "velocities",
         ),
+        (
+            r#"{"sheep": [[0, 0]], "dog": [0, 0], "origin": {"seed": 1, "radius": 3}}"#,
+            "unknown field `radius`",
+        ),
+        (
+            r#"{"sheep": [[0, 0]], "dog": [0, 0], "origin": {"seed": -1, "initial_radius": 3}}"#,
+            "invalid JSON",
+        ),
     ] {
         assert_clean_error(&sheepdog(&["step"], input), needle);
+        assert_clean_error(&sheepdog(&["step", "--terms"], input), needle);
     }
     assert_clean_error(
         &sheepdog(&["step", "/nonexistent/state.json"], ""),

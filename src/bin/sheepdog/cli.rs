@@ -18,9 +18,23 @@ struct Cli {
 enum Command {
     /// Run one guided simulation and print success, steps and the dog's distance J.
     Simulate(simulate::SimulateArgs),
-    /// Print the settled initial flock (placement + settling) as JSON.
+    /// Print the settled initial flock (placement + settling): the state at k = 0, as `step`'s input JSON.
+    ///
+    /// One JSON object {"sheep", "prev_velocity", "dog", "params", "origin"}: x_i[0], v_i[−1] (the velocities of
+    /// the last settling step), x_d[0], every parameter, and "origin": {"seed", "initial_radius"} (R_init, eq. 27),
+    /// where the state came from, which `step` accepts and does not use. So `sheepdog placement … | sheepdog step
+    /// --terms` prints the terms of step k = 0 of a FAT run of that seed. Arrays are 0-based (the page numbers
+    /// sheep 1…N, as the paper does).
     Placement(simulate::PlacementArgs),
-    /// Advance one state (JSON from a file or stdin) by one synchronous step under plain FAT.
+    /// Advance one state (JSON from a file or stdin) by one synchronous step under plain FAT; `--terms` also
+    /// prints what moved each agent.
+    ///
+    /// Input: {"sheep", "prev_velocity", "dog", "params", "origin"} (only "sheep" and "dog" are required;
+    /// `placement` prints exactly this). Output: {"sheep", "velocity", "dog"}, the state one step later, and
+    /// with --terms a "terms" object: per sheep arrays "separation", "alignment", "cohesion", "flight" (the
+    /// unweighted v_i,1 … v_i,4, eqs. 4–7) and "neighbours" (|S_i|, eq. 1), and "dog": {"attraction",
+    /// "repulsion", "push" (the unweighted v_d1 … v_d3, eqs. 12–14), "target", "nearest" (t[k], n[k];
+    /// 0-based)}. Numbers are printed in the shortest form that reads back as the same f64.
     Step(simulate::StepArgs),
     /// Run FAT and the proposed method (each route solver) on the same settled flock, one row each.
     Compare(simulate::CompareArgs),

@@ -11,8 +11,9 @@ use serde::{Deserialize, Serialize};
 use sheepdog::guidance::{Fat, Guidance, Method, MethodKind, Phase};
 use sheepdog::params::Params;
 use sheepdog::route::Solver;
+use sheepdog::sim::terms::{DogTerm, SheepTerm};
 use sheepdog::sim::{place, Flock};
-use sheepdog::{Choice, World};
+use sheepdog::{Choice, StepTerms, World};
 
 use crate::io::{
     self, choice, input_name, parse_json, read_input, CliResult, ParamArgs, ProposedArgs,
@@ -266,30 +267,18 @@ pub struct PlacementArgs {
     seed: u64,
 }
 
-/// Runs `placement`: prints {"sheep", "velocity", "dog", "goal", "initial_radius", "seed", "params"}.
-pub fn placement(a: PlacementArgs) -> CliResult {
-    let params = a.params.params()?;
-    let flock = place(&params, a.seed)?;
-    io::print_json(&serde_json::json!({
-        "seed": a.seed,
-        "initial_radius": params.initial_radius(),
-        "sheep": flock.positions,
-        "velocity": flock.velocities,
-        "dog": params.dog_start,
-        "goal": params.goal,
-        "params": params,
-    }))
+/// Where a state came from: printed by `placement`, accepted (and not used) by `step`.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Origin {
+    /// The seed of the placement.
+    seed: u64,
+    /// R_init = √(N / (π ρ)) (eq. 27), the radius of the placement disk around x_g.
+    initial_radius: f64,
 }
 
-/// `sheepdog step`.
-#[derive(Debug, Args)]
-pub struct StepArgs {
-    /// The state as JSON (a file, or `-`/absent for stdin).
-    input: Option<PathBuf>,
-}
-
-/// The input of `step`.
-#[derive(Debug, Deserialize)]
+/// The input of `step`, and the output of `placement`.
+#[derive(Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct StepInput {
     /// x_i[k].
@@ -302,6 +291,39 @@ struct StepInput {
     /// Parameter overrides (Table 1 otherwise); `n`, `density` and `dog_start` are ignored.
     #[serde(default)]
     params: Option<Params>,
+    /// Where the state came from (`placement`); not used by the step.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    origin: Option<Origin>,
+}
+
+/// Runs `placement`: prints the settled flock of (parameters, seed) as the state at k = 0 in `step`'s input
+/// format, `{"sheep", "prev_velocity", "dog", "params", "origin": {"seed", "initial_radius"}}`.
+pub fn placement(a: PlacementArgs) -> CliResult {
+    let params = a.params.params()?;
+    let flock = place(&params, a.seed)?;
+    io::print_json(&StepInput {
+        sheep: flock.positions,
+        prev_velocity: Some(flock.velocities),
+        dog: params.dog_start,
+        origin: Some(Origin {
+            seed: a.seed,
+            initial_radius: params.initial_radius(),
+        }),
+        params: Some(params),
+    })
+}
+
+/// `sheepdog step`.
+#[derive(Debug, Args)]
+pub struct StepArgs {
+    /// The state as JSON (a file, or `-`/absent for stdin).
+    input: Option<PathBuf>,
+    /// Also print the terms of this step, computed from the state at k: per sheep the unweighted separation,
+    /// alignment, cohesion and flight (v_i,1 … v_i,4, eqs. 4–7) and the neighbour count |S_i| (eq. 1); for the
+    /// dog the unweighted attraction, repulsion and push (v_d1 … v_d3, eqs. 12–14) and its target t[k] and nearest
+    /// sheep n[k] (eqs. 15–16; 0-based indices).
+    #[arg(long)]
+    terms: bool,
 }
 
 /// The output of `step`.
@@ -313,9 +335,72 @@ struct StepOutput<'a> {
     velocity: &'a [DVec2],
     /// x_d[k + 1].
     dog: DVec2,
+    /// With `--terms`: the terms that moved every agent from k to k + 1.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    terms: Option<TermsOutput>,
 }
 
-/// Runs `step`: one synchronous FAT step of an explicit state (the cross-implementation check).
+/// The `terms` of `step --terms`: the unweighted terms of every sheep (one array per term, in sheep order) and
+/// of the dog.
+#[derive(Debug, Serialize)]
+struct TermsOutput {
+    /// v_i,1 (eq. 4).
+    separation: Vec<DVec2>,
+    /// v_i,2 (eq. 5).
+    alignment: Vec<DVec2>,
+    /// v_i,3 (eq. 6).
+    cohesion: Vec<DVec2>,
+    /// v_i,4 (eq. 7).
+    flight: Vec<DVec2>,
+    /// |S_i| (eq. 1).
+    neighbours: Vec<u32>,
+    /// The dog's terms and command.
+    dog: DogTermsOutput,
+}
+
+/// The dog's part of `step --terms`.
+#[derive(Debug, Serialize)]
+struct DogTermsOutput {
+    /// v_d1 (eq. 12).
+    attraction: DVec2,
+    /// v_d2 (eq. 13).
+    repulsion: DVec2,
+    /// v_d3 (eq. 14).
+    push: DVec2,
+    /// t[k] (eq. 15), 0-based.
+    target: usize,
+    /// n[k] (eq. 16), 0-based.
+    nearest: usize,
+}
+
+impl TermsOutput {
+    /// The JSON form of `terms`.
+    fn of(terms: &StepTerms) -> Self {
+        let sheep = terms.sheep();
+        let column = |t: SheepTerm| sheep.column(t).collect();
+        let dog = terms.dog();
+        let command = terms
+            .command()
+            .expect("the terms are computed before they are printed");
+        TermsOutput {
+            separation: column(SheepTerm::Separation),
+            alignment: column(SheepTerm::Alignment),
+            cohesion: column(SheepTerm::Cohesion),
+            flight: column(SheepTerm::Flight),
+            neighbours: sheep.neighbour_counts().to_vec(),
+            dog: DogTermsOutput {
+                attraction: dog.term(DogTerm::Attraction),
+                repulsion: dog.term(DogTerm::Repulsion),
+                push: dog.term(DogTerm::Push),
+                target: command.target,
+                nearest: command.nearest,
+            },
+        }
+    }
+}
+
+/// Runs `step`: one synchronous FAT step of an explicit state (the cross-implementation check), with `--terms`
+/// also the terms of that step.
 pub fn step(a: StepArgs) -> CliResult {
     let source = input_name(a.input.as_deref());
     let input: StepInput = parse_json(&read_input(a.input.as_deref())?, &source)?;
@@ -329,12 +414,18 @@ pub fn step(a: StepArgs) -> CliResult {
         positions: input.sheep,
     };
     let mut world = World::from_flock(params, flock, Guidance::Fat(Fat))?;
+    let terms = a.terms.then(|| {
+        let mut terms = StepTerms::new();
+        terms.compute(&world);
+        TermsOutput::of(&terms)
+    });
     // A state already in the goal is still advanced: `step` is the bare dynamics, not a run.
     world.force_step();
     io::print_json(&StepOutput {
         sheep: world.sheep(),
         velocity: &world.flock().velocities,
         dog: world.dog(),
+        terms,
     })
 }
 
