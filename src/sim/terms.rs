@@ -446,24 +446,18 @@ mod tests {
     fn dog_terms_by_hand() {
         use crate::sim::dog::control_velocity;
         let g = DogGains::from_params(&Params::default());
-        let d = DogTerms::new(
-            &g,
-            DVec2::ZERO,
+        // The dog at the origin, its target at (3, 4), the nearest sheep at (0, 2), the push point at (−5, 0).
+        let (target, nearest, push) = (
             DVec2::new(3.0, 4.0),
             DVec2::new(0.0, 2.0),
             DVec2::new(-5.0, 0.0),
         );
+        let d = DogTerms::new(&g, DVec2::ZERO, target, nearest, push);
         assert_eq!(d.term(DogTerm::Attraction), DVec2::new(0.6, 0.8));
         assert_eq!(d.term(DogTerm::Repulsion), DVec2::new(0.0, -0.25));
         assert_eq!(d.term(DogTerm::Push), DVec2::new(1.0, 0.0));
         assert_eq!(d.weighted_term(DogTerm::Repulsion), DVec2::new(0.0, -250.0));
-        let v = control_velocity(
-            &g,
-            DVec2::ZERO,
-            DVec2::new(3.0, 4.0),
-            DVec2::new(0.0, 2.0),
-            DVec2::new(-5.0, 0.0),
-        );
+        let v = control_velocity(&g, DVec2::ZERO, target, nearest, push);
         assert_eq!(bits(d.velocity), bits(v));
     }
 
