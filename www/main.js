@@ -10,6 +10,11 @@
 // backlog is dropped rather than letting frames pile up), and "Run to end" / speed "max" run as many steps as
 // fit in the budget, so the page never freezes even at N = 2000.
 //
+// A frame is drawn only when something changed: a step, the camera (zoom, pan, follow), a stage's size, the theme,
+// or a drawing layer's own request (render.js' requestRedraw). While "Run to end" runs, the frame's time goes to
+// the steps (FINISH_BUDGET_MS a frame) and the stages are drawn at most every FINISH_DRAW_MS, with a progress
+// bar (k of T) in the toolbar.
+//
 // Per frame, the only calls into wasm are the work (RouteDesign.step, Simulation.advance): each object keeps its
 // per-frame scalars (counters, W, the dog, and the pointers and lengths of its arrays) in a snapshot that the
 // work refreshes, read here through one Float64Array view indexed by the core's slot enums (DesignSlot,
@@ -17,7 +22,8 @@
 
 import init, * as core from './pkg/sheepdog.js';
 import { View } from './views.js';
-import { StageRenderer, Bounds, readPalette } from './render.js';
+import { StageRenderer, readPalette, takeRedraw, requestRedraw } from './render.js';
+import { Camera, Bounds, flockCore, attachPointer } from './camera.js';
 import { LinePlot } from './plots.js';
 import { Controls, SPEEDS, speedLabel } from './ui.js';
 
@@ -29,15 +35,60 @@ const ITERATIONS_PER_STEP = 40;
 const ROUNDS_PER_STEP = 10;
 /** Milliseconds of simulation work allowed per frame. */
 const BUDGET_MS = 10;
+/** While running to the end: the work per frame, and the least time between two drawings of the stages. */
+const FINISH_BUDGET_MS = 40, FINISH_DRAW_MS = 250;
 /** How long the finished route stays on screen before herding starts (when playing in real time). */
 const HOLD_MS = 900;
+/**
+ * A sheep that moves farther than this per step between two drawn frames was "thrown": the dog moves about
+ * K_d1 = 10 units a step and the capped readings cap a sheep's step at 10, so no ordinary step comes near it;
+ * under the literal reading a 1/d² term (eqs. 4 and 7) at a tiny distance does.
+ */
+const KICK_PER_STEP = 100;
+
+/** Every user-visible string of this file. */
+const TEXT = {
+  title: { fat: 'FAT — farthest agent targeting', proposed: 'Proposed — TSP route, then gather' },
+  canvas: {
+    fat: 'Herding with the FAT method: sheep, dog, goal and the dog’s trail',
+    proposed: 'Route design and herding with the proposed method: sheep, dog, goal, the planned route and the dog’s trail',
+  },
+  unit: { 'two-opt': 'round', exact: 'solved', rls: 'iteration' },
+  wUnit: { 'two-opt': 'round', exact: 'solve', rls: 'iteration' },
+  success: (n, k) => `All ${n} sheep in the goal at k = ${k}`,
+  censored: (k) => `Censored at T = ${k}: not all sheep in the goal`,
+  waiting: 'Waiting for the route design (FAT plans none)',
+  kicked: (d, steps, k, following) => (steps === 0
+    ? `A sheep was thrown ${fmt.big(d)} units beyond the placement disk while the flock settled (before k = 0). `
+    : `A sheep was thrown ${fmt.big(d)} units ${steps === 1 ? 'in one step' : `within ${steps} steps`} (k = ${k}). `)
+    + 'Read literally, the sheep law’s inverse-square terms (separation, eq. 4; flight from the dog, eq. 7) have no cap: at a tiny distance one step throws a sheep far away. '
+    + (following ? 'The view follows the flock and leaves it out.' : 'The view grows to fit it: “Follow flock” stays on the flock.'),
+  outside: (n) => (n === 1 ? '1 sheep outside the view' : `${fmt.big(n)} sheep outside the view`),
+  speedHelp: (it, rounds) => `herding steps per second; the route search runs ${it} RLS iterations or ${rounds} two-opt rounds per step`,
+  wPlotEmpty: 'FAT plans no route',
+  jPlotEmpty: 'press Play',
+  jX: 'step k',
+  wNote: (w, w0) => `W = ${fmt.cost(w)} (start ${fmt.cost(w0)})`,
+  fatLabel: 'FAT',
+  proposedLabel: 'proposed',
+  phaseDesign: 'design',
+  outcomeDesign: 'designing',
+  progress: (k, t, secs) => `k = ${fmt.big(k)} of T = ${fmt.big(t)}${Number.isFinite(secs) ? `, about ${secs < 90 ? `${Math.max(1, Math.round(secs))} s` : `${Math.round(secs / 60)} min`} left` : ''}`,
+  line: (r) => `${r.kind === 'fat' ? 'FAT' : 'Proposed'}: ${r.success ? `success at k = ${r.steps}` : 'censored'}, dog travelled J = ${fmt.dist(r.distance)}`,
+  saving: (saving) => `${saving >= 0 ? 'The route saved' : 'The route cost'} <strong><span data-metric="saving" data-value="${saving}">${Math.abs(saving).toFixed(1)}</span> %</strong> of the FAT dog’s travel.`,
+  fatUnfinished: (t, kp, jp, jf) => `FAT did not gather the flock within T = ${t} steps. At k = ${kp}, when the proposed dog was done (J = ${fmt.dist(jp)}), the FAT dog had travelled J = ${fmt.dist(jf)}.`,
+  stopped: (m) => `Stopped: ${m}`,
+  noStart: (m) => `The simulation could not start: ${m}`,
+};
 
 const fmt = {
   int: (v) => String(v),
+  big: (v) => Math.round(v).toLocaleString('en-US').replace(/,/g, '\u2009'),
   dist: (v) => (Number.isFinite(v) ? v.toFixed(1) : '–'),
   cost: (v) => (Number.isFinite(v) ? v.toFixed(2) : '–'),
 };
 
+/** One run on screen: a proposed run (design, then simulation) or a FAT run (simulation only). */
 /** One run on screen: a proposed run (design, then simulation) or a FAT run (simulation only). */
 class Side {
   constructor(memory, kind, settings, controls) {
@@ -77,15 +128,23 @@ class Side {
     this.maskCount = 0;
     this.trailScanned = 0;
     this.trailBox = new Bounds();
+    this.all = new Bounds();
+    this.core = new Bounds();
+    this.coreScratch = {};
     this.bannerKey = -1;
+    this.banner = '';
+    this.bannerGood = true;
+    // Thrown sheep: the positions at the last drawn frame, and the biggest throw seen.
+    this.prevXY = new Float64Array(2 * this.n);
+    this.prevK = -1;
+    this.kick = null;
     this.traceSeries = { data: null, len: 0, color: '', label: undefined };
     this.jSeries = { data: null, len: 0, color: '', label: undefined };
-    this.target = new Bounds();
     this.scene = {
       params: this.params, rInit: this.rInit, stage: this.stage, sheep: null, sheepLen: 0, routeXY: null,
       order: null, orderLen: 0, trail: null, trailLen: 0, dogX: this.params.dog_start[0],
       dogY: this.params.dog_start[1], routeVersion: 0, target: -1, destination: -1, phase: -1, running: true,
-      gatheredMask: this.mask, banner: '', bannerGood: true,
+      gatheredMask: this.mask, kind, sim: null, design: this.design, k: 0, sheepRadius: 0,
     };
   }
 
@@ -115,6 +174,7 @@ class Side {
 
   get designing() { return this.stage === 'design'; }
   get running() { return this.stage === 'design' || (this.sim !== null && this.ss[S.Outcome] === Outcome.Running); }
+  get k() { return this.sim ? this.ss[S.K] : 0; }
 
   /** Ends phase 1: the simulation along the designed route (the CLI's run for this seed). */
   startHerding() {
@@ -166,8 +226,70 @@ class Side {
   }
 
   phaseName(names) {
-    if (this.stage === 'design') return 'design';
+    if (this.stage === 'design') return TEXT.phaseDesign;
     return names.phase[this.ss[S.Phase]];
+  }
+
+  /**
+   * What the camera should show of this side: `all` (fit mode: the goal disk, S, the placement disk, every
+   * sheep, the dog and its whole trail) and `core` (follow mode: the bulk of the flock and the dog).
+   */
+  bounds() {
+    const p = this.params, all = this.all, c = this.core;
+    all.reset();
+    all.addPoint(p.goal[0], p.goal[1], Math.max(p.goal_radius, this.rInit));
+    all.addPoint(p.dog_start[0], p.dog_start[1], 12);
+    const xy = this.sheepXY();
+    all.addPoints(xy, xy.length);
+    c.reset();
+    flockCore(xy, xy.length, 2 * p.interaction_radius, c, this.coreScratch);
+    if (this.sim) {
+      const ss = this.ss;
+      const tl = ss[S.TrailLen];
+      const trail = this.trail();
+      for (let j = this.trailScanned; j + 1 < tl; j += 2) this.trailBox.addPoint(trail[j], trail[j + 1]);
+      this.trailScanned = tl;
+      all.union(this.trailBox);
+      all.addPoint(ss[S.DogX], ss[S.DogY], 12);
+      c.addPoint(ss[S.DogX], ss[S.DogY], 12);
+    } else {
+      c.addPoint(p.dog_start[0], p.dog_start[1], 12);
+    }
+    c.atLeast(4 * p.goal_radius);
+    return this;
+  }
+
+  /**
+   * Compares the sheep with the last drawn frame: records the biggest throw (see KICK_PER_STEP). The first
+   * time, a sheep farther beyond the placement disk than the settling steps could carry it ordinarily was
+   * thrown while the flock settled (before k = 0).
+   */
+  checkKicks() {
+    const xy = this.sheepXY(), prev = this.prevXY;
+    if (this.prevK < 0) {
+      const p = this.params;
+      let far = 0;
+      for (let j = 0; j + 1 < xy.length; j += 2) far = Math.max(far, Math.hypot(xy[j] - p.goal[0], xy[j + 1] - p.goal[1]));
+      const beyond = far - this.rInit;
+      if (beyond > KICK_PER_STEP * p.settling_steps) this.kick = { d: beyond, steps: 0, k: 0 };
+    }
+    if (!this.sim) {
+      if (this.prevK < 0) { prev.set(xy.subarray(0, prev.length)); this.prevK = 0; }
+      return;
+    }
+    const k = this.ss[S.K];
+    const steps = k - this.prevK;
+    if (this.prevK >= 0 && steps > 0) {
+      let best = 0;
+      for (let j = 0; j + 1 < xy.length; j += 2) {
+        const dx = xy[j] - prev[j], dy = xy[j + 1] - prev[j + 1];
+        const d2 = dx * dx + dy * dy;
+        if (d2 > best) best = d2;
+      }
+      const d = Math.sqrt(best);
+      if (d > KICK_PER_STEP * steps && (!this.kick || d > this.kick.d)) this.kick = { d, steps, k };
+    }
+    if (steps !== 0) { prev.set(xy.subarray(0, prev.length)); this.prevK = k; }
   }
 
   /** Fills the reused scene object for the renderer (no allocation in steady state). */
@@ -176,6 +298,8 @@ class Side {
     s.stage = this.stage;
     s.sheep = this.sheepXY();
     s.sheepLen = s.sheep.length;
+    s.design = this.design;
+    s.sim = this.sim;
     if (this.design) {
       const ds = this.ds;
       s.routeXY = this.designSheepXY();
@@ -191,6 +315,7 @@ class Side {
       s.dogY = ss[S.DogY];
       s.target = ss[S.Target];
       s.destination = ss[S.Destination];
+      s.k = ss[S.K];
       const outcome = ss[S.Outcome];
       s.running = outcome === Outcome.Running;
       s.phase = ss[S.Phase];
@@ -206,44 +331,56 @@ class Side {
       if (key !== this.bannerKey) {   // build the text once per change, not every frame
         this.bannerKey = key;
         const k = ss[S.K];
-        if (outcome === Outcome.Success) { s.banner = `All ${this.n} sheep in the goal at k = ${k}`; s.bannerGood = true; }
-        else if (outcome === Outcome.Censored) { s.banner = `Censored at T = ${k}: not all sheep in the goal`; s.bannerGood = false; }
-        else if (waiting) { s.banner = 'Waiting for the route design (FAT plans none)'; s.bannerGood = true; }
-        else s.banner = '';
+        if (outcome === Outcome.Success) { this.banner = TEXT.success(this.n, k); this.bannerGood = true; }
+        else if (outcome === Outcome.Censored) { this.banner = TEXT.censored(k); this.bannerGood = false; }
+        else if (waiting) { this.banner = TEXT.waiting; this.bannerGood = true; }
+        else this.banner = '';
       }
     } else {
-      s.banner = '';
+      this.banner = '';
       s.phase = -1;
+      s.k = 0;
     }
     return s;
   }
 }
 
-/** One stage element (canvas + metrics) for a side. */
+/** Counts the sheep outside the world rectangle of `v`. */
+function countOutside(xy, v) {
+  let n = 0;
+  for (let j = 0; j + 1 < xy.length; j += 2) {
+    const x = xy[j], y = xy[j + 1];
+    if (!(x >= v.x0 && x <= v.x1 && y >= v.y0 && y <= v.y1)) n++;
+  }
+  return n;
+}
+
+/** One stage element (canvas, banners, metrics) for a side. */
 class Stage {
-  constructor(container, kind, palette, compare, solverKind) {
+  constructor(container, kind, palette, camera, compare, solverKind) {
     const tpl = document.getElementById('stage-template');
     this.root = tpl.content.firstElementChild.cloneNode(true);
     this.root.dataset.side = kind;
-    this.root.querySelector('.stage-title').textContent =
-      kind === 'fat' ? 'FAT — farthest agent targeting' : 'Proposed — TSP route, then gather';
+    this.root.querySelector('.stage-title').textContent = TEXT.title[kind];
     if (!compare) this.root.classList.add('single');
     container.appendChild(this.root);
     const canvas = this.root.querySelector('canvas');
-    canvas.setAttribute('aria-label', kind === 'fat'
-      ? 'Herding with the FAT method: sheep, dog, goal and the dog’s trail'
-      : 'Route design and herding with the proposed method: sheep, dog, goal, the planned route and the dog’s trail');
-    this.renderer = new StageRenderer(canvas, palette);
+    canvas.setAttribute('aria-label', TEXT.canvas[kind]);
+    this.renderer = new StageRenderer(canvas, palette, camera);
+    this.detach = attachPointer(canvas, camera, this.renderer.view);
+    this.bannerEl = this.root.querySelector('.stage-banner');
+    this.noticeEl = this.root.querySelector('.stage-notice');
+    this.outsideEl = this.root.querySelector('.stage-outside');
     this.metrics = {};
     for (const el of this.root.querySelectorAll('[data-metric]')) this.metrics[el.dataset.metric] = el;
     if (kind === 'fat') for (const el of this.root.querySelectorAll('.m-design')) el.hidden = true;
     // The unit of phase 1's progress, by solver family: RLS iterations, two-opt rounds, or the one exact solve.
-    const unit = { 'two-opt': 'round', exact: 'solved' }[solverKind] || 'iteration';
-    this.metrics.iteration.previousElementSibling.textContent = unit;
+    this.metrics.iteration.previousElementSibling.textContent = TEXT.unit[solverKind] || TEXT.unit.rls;
     this.last = {};
   }
 
   dispose() {
+    this.detach();
     this.renderer.dispose();
     this.root.remove();
   }
@@ -258,6 +395,15 @@ class Stage {
       if (el.dataset.value !== v) el.dataset.value = v;
     }
   }
+
+  /** Shows `text` in the element `el` (hidden when empty), with `cls` as its variant class. */
+  show(el, key, text, cls) {
+    if (this.last[key] === text + cls) return;
+    this.last[key] = text + cls;
+    el.textContent = text;
+    el.hidden = !text;
+    if (cls !== undefined) el.dataset.tone = cls;
+  }
 }
 
 class App {
@@ -265,6 +411,7 @@ class App {
     this.memory = memory;
     this.names = { phase: core.phase_names(), outcome: core.outcome_names() };
     this.palette = readPalette();
+    this.camera = new Camera();
     this.sides = [];
     this.stages = [];
     this.playing = false;
@@ -279,10 +426,11 @@ class App {
     this.wNoteCost = NaN;
     this.wNote = '';
     this.verdict = document.getElementById('verdict');
+    this.progress = { root: document.getElementById('finish-status'), bar: document.getElementById('finish-progress'), text: document.getElementById('finish-text'), t0: 0, k0: 0 };
     this.wPlot = new LinePlot(document.getElementById('plot-w'), this.palette,
-      { xLabel: 'iteration', empty: 'FAT plans no route' });
+      { xLabel: TEXT.wUnit.rls, empty: TEXT.wPlotEmpty });
     this.jPlot = new LinePlot(document.getElementById('plot-j'), this.palette,
-      { xLabel: 'step k', empty: 'press Play' });
+      { xLabel: TEXT.jX, empty: TEXT.jPlotEmpty, inset: 'proposed' });
     this.controls = new Controls(core, {
       apply: (s) => this.apply(s),
       play: () => this.togglePlay(),
@@ -290,10 +438,10 @@ class App {
       reset: () => this.reset(),
       finish: () => this.finish(),
       speed: (v) => { this.speed = v; this.acc = 0; },
+      camera: this.camera,
     });
     this.speed = this.controls.defaults.speed;
-    document.getElementById('speed-help').textContent =
-      `herding steps per second; the route search runs ${ITERATIONS_PER_STEP} RLS iterations or ${ROUNDS_PER_STEP} two-opt rounds per step`;
+    document.getElementById('speed-help').textContent = TEXT.speedHelp(ITERATIONS_PER_STEP, ROUNDS_PER_STEP);
     const media = window.matchMedia('(prefers-color-scheme: dark)');
     media.addEventListener('change', () => this.repaint());
     // Per-frame timings for the frame-time script (tests/e2e/perf.mjs, through window.__sheepdog):
@@ -302,6 +450,11 @@ class App {
     this.simTimes = new Float64Array(1200);
     this.workTimes = new Float64Array(1200);
     this.frameCount = 0;
+    /** Frames in which the stages were drawn (a frame in which nothing changed draws nothing). */
+    this.drawCount = 0;
+    this.dirty = true;
+    this.lastDraw = -Infinity;
+    this.drawnCamera = -1;
     this.stepTime = 0;
   }
 
@@ -309,6 +462,7 @@ class App {
     this.palette = readPalette();
     for (const st of this.stages) st.renderer.palette = this.palette;
     this.wPlot.palette = this.jPlot.palette = this.palette;
+    this.dirty = true;
   }
 
   /**
@@ -330,15 +484,17 @@ class App {
     this.settings = settings;
     this.stagesEl.classList.toggle('compare', settings.compare);
     const solverKind = this.controls.kinds[settings.operator];
-    this.stages = kinds.map((k) => new Stage(this.stagesEl, k, this.palette, settings.compare, solverKind));
-    this.wPlot.opts.xLabel = { 'two-opt': 'round', exact: 'solve' }[solverKind] || 'iteration';
+    this.stages = kinds.map((k) => new Stage(this.stagesEl, k, this.palette, this.camera, settings.compare, solverKind));
+    this.wPlot.opts.xLabel = TEXT.wUnit[solverKind] || TEXT.wUnit.rls;
     this.acc = 0;
     this.finishing = false;
     this.holdUntil = 0;
-    for (let i = 0; i < sides.length; i++) this.updateView(sides[i], this.stages[i].renderer, true);
+    this.camera.rect.reset();   // a new run: fit at once
     this.verdict.textContent = '';
     this.verdict.className = 'verdict';
+    this.progress.root.hidden = true;
     document.body.dataset.state = 'ready';
+    this.dirty = true;
     return null;
   }
 
@@ -350,8 +506,10 @@ class App {
     this.playing = !this.playing;
     if (this.playing && !this.anyRunning()) { this.reset(); this.playing = true; }
     this.finishing = false;
+    this.progress.root.hidden = true;
     this.acc = 0;
     this.controls.setPlaying(this.playing);
+    this.dirty = true;
   }
 
   finish() {
@@ -359,62 +517,31 @@ class App {
     this.finishing = true;
     this.playing = true;
     this.holdUntil = 0;
+    this.progress.t0 = performance.now();
+    this.progress.k0 = this.maxK();
+    this.progress.root.hidden = false;
     this.controls.setPlaying(true);
   }
 
   anyRunning() { return this.sides.some((s) => s.running); }
   designing() { return this.sides.some((s) => s.designing); }
+  maxK() { return this.sides.reduce((m, s) => Math.max(m, s.k), 0); }
 
   singleStep() {
     this.playing = false;
     this.finishing = false;
+    this.progress.root.hidden = true;
     this.controls.setPlaying(false);
     if (this.designing()) {
       for (const s of this.sides) if (s.designing) s.designStep(1);
     } else {
       for (const s of this.sides) if (s.sim && s.running) s.sim.step();
     }
+    this.dirty = true;
   }
 
-  /**
-   * Keeps each stage's world rectangle around what matters: the goal disk, S, the placement disk, the sheep,
-   * the dog and its whole trail. It grows at once when something would leave the view (with room to spare,
-   * so that a drifting flock does not re-fit every frame) and shrinks slowly when the view is much too big.
-   */
-  updateView(side, renderer, initial) {
-    const t = side.target;
-    t.reset();
-    const p = side.params;
-    t.addPoint(p.goal[0], p.goal[1], Math.max(p.goal_radius, side.rInit));
-    t.addPoint(p.dog_start[0], p.dog_start[1], 12);
-    const xy = side.sheepXY();
-    t.addPoints(xy, xy.length);
-    if (side.sim) {
-      const tl = side.ss[S.TrailLen];
-      const trail = side.trail();
-      for (let j = side.trailScanned; j + 1 < tl; j += 2) side.trailBox.addPoint(trail[j], trail[j + 1]);
-      side.trailScanned = tl;
-      if (side.trailBox.valid) t.union(side.trailBox);
-    }
-    t.grow(0.04);
-    const v = renderer.view;
-    if (initial || !v.valid) { renderer.setView(t); return; }
-    const inside = t.x0 >= v.x0 && t.x1 <= v.x1 && t.y0 >= v.y0 && t.y1 <= v.y1;
-    if (!inside) {
-      t.grow(0.08);
-      v.x0 = Math.min(v.x0, t.x0); v.y0 = Math.min(v.y0, t.y0);
-      v.x1 = Math.max(v.x1, t.x1); v.y1 = Math.max(v.y1, t.y1);
-      renderer.fit();
-    } else if ((v.x1 - v.x0) * (v.y1 - v.y0) > 2.5 * (t.x1 - t.x0) * (t.y1 - t.y0)) {
-      const a = 0.06;
-      v.x0 += (t.x0 - v.x0) * a; v.y0 += (t.y0 - v.y0) * a;
-      v.x1 += (t.x1 - v.x1) * a; v.y1 += (t.y1 - v.y1) * a;
-      renderer.fit();
-    }
-  }
-
-  /** Runs `units` of phase-1 work (iterations or rounds) within the frame budget; returns false if cut short. */
-  runDesign(units, t0) {
+  /** Runs `units` of phase-1 work (iterations or rounds) within `budget` ms; returns false if cut short. */
+  runDesign(units, t0, budget) {
     while (units > 0) {
       const c = Math.max(1, Math.min(units, Math.floor(this.chunk.design)));
       const t = performance.now();
@@ -423,13 +550,13 @@ class App {
       this.chunk.design = Math.min(1e6, Math.max(1, dt > 0 ? c * (1 / dt) : this.chunk.design * 2));
       units -= c;
       if (!this.designing()) return true;
-      if (performance.now() - t0 > BUDGET_MS) return units <= 0;
+      if (performance.now() - t0 > budget) return units <= 0;
     }
     return true;
   }
 
-  /** Runs `units` herding steps (each side in lockstep) within the frame budget. */
-  runHerd(units, t0) {
+  /** Runs `units` herding steps (each side in lockstep) within `budget` ms. */
+  runHerd(units, t0, budget) {
     while (units > 0) {
       const c = Math.max(1, Math.min(units, Math.floor(this.chunk.herd)));
       const t = performance.now();
@@ -439,7 +566,7 @@ class App {
       this.chunk.herd = Math.min(1e5, Math.max(1, dt > 0 ? c * (1 / dt) : this.chunk.herd * 2));
       units -= c;
       if (!this.anyRunning()) return true;
-      if (performance.now() - t0 > BUDGET_MS) return units <= 0;
+      if (performance.now() - t0 > budget) return units <= 0;
     }
     return true;
   }
@@ -452,28 +579,32 @@ class App {
     return this.speed * (slot === 'two-opt' ? ROUNDS_PER_STEP : ITERATIONS_PER_STEP);
   }
 
+  /** The work of one frame; returns whether anything changed. */
   advance(dt, now) {
     const t0 = performance.now();
     const max = this.finishing || this.speed === Infinity;
+    const budget = this.finishing ? FINISH_BUDGET_MS : BUDGET_MS;
     if (this.designing()) {
       const rate = max ? Infinity : this.designRate();
       let units;
       if (rate === Infinity) units = Number.MAX_SAFE_INTEGER;
       else { this.acc += dt * rate; units = Math.floor(this.acc); this.acc -= units; }
-      if (units > 0 && !this.runDesign(units, t0)) this.acc = 0;
+      if (units > 0 && !this.runDesign(units, t0, budget)) this.acc = 0;
       if (!this.designing()) { this.acc = 0; this.holdUntil = max ? 0 : now + HOLD_MS; }
-      return;
+      return units > 0;
     }
-    if (now < this.holdUntil) return;
+    if (now < this.holdUntil) return false;
     if (!this.anyRunning()) {
       this.playing = this.finishing = false;
       this.controls.setPlaying(false);
-      return;
+      this.progress.root.hidden = true;
+      return true;
     }
     let units;
     if (max) units = Number.MAX_SAFE_INTEGER;
     else { this.acc += dt * this.speed; units = Math.floor(this.acc); this.acc -= units; }
-    if (units > 0 && !this.runHerd(units, t0)) this.acc = 0;
+    if (units > 0 && !this.runHerd(units, t0, budget)) this.acc = 0;
+    return units > 0;
   }
 
   frame(now) {
@@ -482,25 +613,60 @@ class App {
     this.frameTimes[slot] = now - this.last;
     this.last = now;
     const t0 = performance.now();
-    if (this.playing && this.sides.length) this.advance(dt, now);
+    if (this.playing && this.sides.length && this.advance(dt, now)) this.dirty = true;
     const t1 = performance.now();
-    this.draw();
+    if (takeRedraw()) this.dirty = true;
+    if (this.camera.version !== this.drawnCamera) this.dirty = true;
+    for (const st of this.stages) if (st.renderer.dirtySize) this.dirty = true;
+    // While running to the end, the stages are drawn a few times a second (the steps get the time).
+    const throttled = this.finishing && this.anyRunning() && now - this.lastDraw < FINISH_DRAW_MS;
+    if (this.dirty && !throttled) {
+      this.dirty = false;
+      this.lastDraw = now;
+      this.draw(now);
+    }
     this.simTimes[slot] = t1 - t0;
     this.workTimes[slot] = performance.now() - t0;
     this.frameCount++;
   }
 
-  draw() {
+  draw(now) {
     if (!this.sides.length) return;
+    this.drawCount++;
+    for (const st of this.stages) st.renderer.syncSize();
+    // The camera looks at every side at once (compare: one world rectangle, one scale for both panels).
+    const all = this.viewAll || (this.viewAll = new Bounds()), coreB = this.viewCore || (this.viewCore = new Bounds());
+    all.reset(); coreB.reset();
+    for (const side of this.sides) { side.bounds(); all.union(side.all); coreB.union(side.core); }
+    // In follow mode the camera eases towards the flock: keep drawing until it has arrived.
+    if (this.camera.track(all, coreB, now) && this.camera.mode === 'follow') this.dirty = true;
+    this.drawnCamera = this.camera.version;
     const waiting = this.designing();
     for (let i = 0; i < this.sides.length; i++) {
       const side = this.sides[i], st = this.stages[i];
-      this.updateView(side, st.renderer, false);
+      side.checkKicks();
       st.renderer.draw(side.fillScene(waiting && side.kind === 'fat'));
+      st.show(st.bannerEl, 'banner', side.banner, side.bannerGood ? 'good' : 'bad');
+      const kick = side.kick;
+      st.show(st.noticeEl, 'notice', kick ? TEXT.kicked(kick.d, kick.steps, kick.k, this.camera.mode === 'follow') : '', 'warn');
+      const outside = countOutside(side.sheepXY(), st.renderer.view);
+      st.show(st.outsideEl, 'outside', outside ? TEXT.outside(outside) : '', '');
       this.writeMetrics(side, st);
     }
     this.drawPlots();
     this.writeState();
+    if (this.finishing) this.writeProgress(now);
+  }
+
+  /** The "Run to end" progress: k of T, and the time left at the rate so far. */
+  writeProgress(now) {
+    const p = this.progress;
+    const T = this.sides[0].params.max_steps;
+    const k = this.maxK();
+    const rate = (k - p.k0) / Math.max(1e-3, (now - p.t0) / 1000);
+    p.bar.max = T;
+    p.bar.value = k;
+    p.text.textContent = TEXT.progress(k, T, rate > 0 && !this.designing() ? (T - k) / rate : NaN);
   }
 
   writeMetrics(side, st) {
@@ -523,7 +689,7 @@ class App {
       st.set('distance', fmt.dist(0), 0);
       st.set('in-goal', '–');
       st.set('gathered', '0');
-      st.set('outcome', 'designing');
+      st.set('outcome', TEXT.outcomeDesign);
     }
   }
 
@@ -536,7 +702,7 @@ class App {
       t.color = c.dog;
       const dc = proposed.designConst;
       const w = proposed.ds[D.Cost];
-      if (w !== this.wNoteCost) { this.wNoteCost = w; this.wNote = `W = ${fmt.cost(w)} (start ${fmt.cost(dc.initialCost)})`; }
+      if (w !== this.wNoteCost) { this.wNoteCost = w; this.wNote = TEXT.wNote(w, dc.initialCost); }
       this.wSeries[0] = t;
       this.wSeries.length = 1;
       this.wPlot.draw(this.wSeries, dc.budget, this.wNote);
@@ -551,7 +717,9 @@ class App {
       const j = s.jTrail();
       if (!j) continue;
       j.color = s.kind === 'fat' ? c.sheep : c.dog;
-      j.label = this.sides.length > 1 ? (s.kind === 'fat' ? 'FAT' : 'proposed') : undefined;
+      j.label = this.sides.length > 1 ? (s.kind === 'fat' ? TEXT.fatLabel : TEXT.proposedLabel) : undefined;
+      j.key = s.kind;
+      j.done = !s.running;
       series.push(j);
       xMax = Math.max(xMax, j.len - 1);
     }
@@ -571,17 +739,16 @@ class App {
     }
     this.verdict.dataset.done = '1';
     const sums = this.sides.map((s) => ({ kind: s.kind, ...s.sim.summary() }));
-    const line = (r) => `${r.kind === 'fat' ? 'FAT' : 'Proposed'}: ${r.success ? `success at k = ${r.steps}` : 'censored'}, dog travelled J = ${fmt.dist(r.distance)}`;
-    let html = sums.map((r) => `<p>${line(r)}</p>`).join('');
+    let html = sums.map((r) => `<p>${TEXT.line(r)}</p>`).join('');
     const fat = sums.find((r) => r.kind === 'fat'), prop = sums.find((r) => r.kind === 'proposed');
     if (fat && prop && fat.success && prop.success) {
       const saving = (1 - prop.distance / fat.distance) * 100;
-      html += `<p class="saving">${saving >= 0 ? 'The route saved' : 'The route cost'} <strong><span data-metric="saving" data-value="${saving}">${Math.abs(saving).toFixed(1)}</span> %</strong> of the FAT dog’s travel.</p>`;
+      html += `<p class="saving">${TEXT.saving(saving)}</p>`;
     } else if (fat && prop && prop.success && !fat.success) {
       // FAT never finished: compare the two dogs at the moment the proposed one was done.
       const j = this.sides.find((s) => s.kind === 'fat').jTrail();
       const at = j.data[Math.min(prop.steps, j.len - 1)];
-      html += `<p class="note">FAT did not gather the flock within T = ${fat.steps} steps. At k = ${prop.steps}, when the proposed dog was done (J = ${fmt.dist(prop.distance)}), the FAT dog had travelled J = ${fmt.dist(at)}.</p>`;
+      html += `<p class="note">${TEXT.fatUnfinished(fat.steps, prop.steps, prop.distance, at)}</p>`;
     }
     this.verdict.innerHTML = html;
     this.verdict.className = 'verdict shown';
@@ -591,23 +758,7 @@ class App {
 async function main() {
   const wasm = await init();
   const app = new App(wasm.memory);
-  const { settings, messages, play } = app.controls.fromQuery(location.search);
-  if (settings.seed === '' || settings.seed === undefined) settings.seed = core.random_seed();
-  app.controls.fill(settings);
-  const ok = app.controls.apply();
-  if (!ok) {
-    // Invalid values in the URL: show why, and start from the defaults for the rest.
-    const bad = app.controls.read();
-    const shown = { ...(bad.errors || {}), ...messages };
-    let seed;
-    try { seed = core.check_seed(settings.seed); } catch { seed = core.random_seed(); }
-    app.apply({ ...app.controls.defaults, seed });
-    app.controls.showMessages(shown);
-  } else if (Object.keys(messages).length) {
-    app.controls.showMessages(messages);
-  }
-  app.speed = SPEEDS[Number(document.getElementById('speed').value)];
-  document.getElementById('speed-out').textContent = speedLabel(app.speed);
+  const { play } = app.controls.start(location.search);
   if (play) app.togglePlay();
   // The loop survives anything a frame throws: the run pauses and the message is shown (never a dead page).
   const loop = (t) => {
@@ -618,19 +769,24 @@ async function main() {
       console.error(e);
       app.playing = app.finishing = false;
       app.controls.setPlaying(false);
-      app.controls.showMessages({ _: `Stopped: ${e && e.message || e}` });
+      app.controls.showMessages({ _: TEXT.stopped(e && e.message || e) });
     }
   };
   requestAnimationFrame(loop);
+  requestRedraw();
   // For tests and the frame-time script: read-only handles (the page itself never uses them).
   window.__sheepdog = {
     version: core.version(),
     app,
+    /** The camera's mode, centre, zoom, visible rectangle and each stage's scale (CSS px per unit). */
+    camera: () => app.camera.state(),
+    /** How many times the stages were drawn (a frame in which nothing changed draws nothing). */
+    drawCount: () => app.drawCount,
     /** The timings of the last `count` frames (oldest first). */
     frameStats(count = 300) {
       const cap = app.frameTimes.length, n = Math.min(count, app.frameCount, cap);
       const pick = (a) => Array.from({ length: n }, (_, i) => a[(app.frameCount - n + i) % cap]);
-      return { frames: app.frameCount, deltas: pick(app.frameTimes), sim: pick(app.simTimes), work: pick(app.workTimes), stepMs: app.stepTime };
+      return { frames: app.frameCount, drawn: app.drawCount, deltas: pick(app.frameTimes), sim: pick(app.simTimes), work: pick(app.workTimes), stepMs: app.stepTime };
     },
   };
   document.body.dataset.ready = '1';
@@ -639,6 +795,6 @@ async function main() {
 main().catch((e) => {
   console.error(e);
   const msg = document.getElementById('form-msg');
-  if (msg) msg.textContent = `The simulation could not start: ${e && e.message || e}`;
+  if (msg) msg.textContent = TEXT.noStart(e && e.message || e);
   document.body.dataset.ready = 'error';
 });

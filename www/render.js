@@ -1,12 +1,74 @@
 // Canvas drawing of one stage (the flock, the dog, the goal, the route) from typed-array views.
 //
-// World coordinates have y up (the paper's figures); the transform fits a world rectangle into the canvas,
-// keeping the aspect ratio. The canvas backing store follows the element's CSS size times devicePixelRatio,
-// so lines stay crisp on high-DPI screens. Nothing here allocates per frame except what the Canvas API does.
+// World coordinates have y up (the paper's figures); the transform is the stage's Viewport of the shared
+// Camera (camera.js: zoom, pan, fit, follow). The canvas backing store follows the box's CSS size times
+// devicePixelRatio, so lines stay crisp on high-DPI screens. The flock is drawn as stamps (sheep-layer.js: the
+// vector look at a fraction of the cost), the route from a cached layer, the rest as a few batched paths.
+// Nothing here allocates per frame except what the Canvas API does.
+//
+// # Layers (the extension point for overlays)
+// Other modules draw on the stages through registered layers:
+//
+//   import { addLayer, requestRedraw } from './render.js';
+//   const remove = addLayer('forces', (ctx, camera, scene) => { … }, { order: 10 });
+//
+// * A layer is called for every stage, every time the stage is drawn, after the base scene: with `order < 0`
+//   after the goal, the route and the trail but below the sheep; with `order >= 0` above the sheep and the dog
+//   (lower orders first). Same name again replaces the layer; `remove()` / `removeLayer(name)` takes it off.
+// * `ctx` is the stage's 2D context with the identity transform (backing-store pixels); save/restore what you
+//   change (the renderer resets the transform, alpha, dash and composite mode after each layer anyway).
+// * `camera` is the stage's Viewport (camera.js): `sx(x)`, `sy(y)`, `toScreen(x, y)`, `toWorld(cssX, cssY)`,
+//   `scale` (px per world unit), `dpr`, `w`, `h`, and the visible world rectangle `x0, y0, x1, y1`.
+// * `scene` is the stage's scene object (documented at StageRenderer.draw): the sheep positions, the dog, the
+//   trail, the route, plus `kind` ('fat' | 'proposed'), `sim` (the wasm Simulation, or null while designing),
+//   `design` (the wasm RouteDesign or null), `k` and `sheepRadius` (px, as the sheep were drawn).
+// * The page draws only when something changed (a step, the camera, the size, the theme). A layer whose own
+//   state changed (a checkbox, a hovered sheep) calls `requestRedraw()`; the next animation frame redraws.
+// * Clicks on a stage that did not drag fire a `worldclick` event on its canvas (see camera.js).
 
 import { Phase } from './pkg/sheepdog.js';
+import { SheepLayer } from './sheep-layer.js';
+import { Viewport } from './camera.js';
+
+export { Bounds } from './camera.js';
+
+/** Every user-visible string of this file. */
+export const TEXT = {
+  goal: 'G',
+  start: 'S',
+  scale: (step) => `${step} units`,
+};
 
 const TAU = Math.PI * 2;
+/** The trail's last TRAIL_FADE steps are drawn in TRAIL_CHUNKS pieces, fading in; older parts are faint. */
+const TRAIL_FADE = 400, TRAIL_CHUNKS = 8, TRAIL_OLD_ALPHA = 0.28;
+
+const registry = [];
+let redrawWanted = true;
+
+/** Adds (or replaces) the drawing layer `name`; returns a function that removes it. See the top of this file. */
+export function addLayer(name, draw, { order = 0 } = {}) {
+  removeLayer(name);
+  registry.push({ name, draw, order });
+  registry.sort((a, b) => a.order - b.order);
+  redrawWanted = true;
+  return () => removeLayer(name);
+}
+
+export function removeLayer(name) {
+  const i = registry.findIndex((l) => l.name === name);
+  if (i >= 0) { registry.splice(i, 1); redrawWanted = true; }
+}
+
+/** Asks for a redraw of every stage at the next animation frame (for layers whose own state changed). */
+export function requestRedraw() { redrawWanted = true; }
+
+/** Whether a redraw was asked for since the last call (main.js' frame loop). */
+export function takeRedraw() {
+  const r = redrawWanted;
+  redrawWanted = false;
+  return r;
+}
 
 /** Reads the palette from CSS custom properties (so light/dark themes live in style.css). */
 export function readPalette(el = document.documentElement) {
@@ -42,51 +104,41 @@ export function niceStep(raw) {
   return (f < 1.5 ? 1 : f < 3.5 ? 2 : f < 7.5 ? 5 : 10) * p;
 }
 
-/** An axis-aligned world rectangle that only grows (so the view does not jitter while the flock moves). */
-export class Bounds {
-  constructor() { this.reset(); }
-  reset() { this.x0 = Infinity; this.y0 = Infinity; this.x1 = -Infinity; this.y1 = -Infinity; }
-  addPoint(x, y, r = 0) {
-    if (!Number.isFinite(x) || !Number.isFinite(y)) return;
-    if (x - r < this.x0) this.x0 = x - r;
-    if (y - r < this.y0) this.y0 = y - r;
-    if (x + r > this.x1) this.x1 = x + r;
-    if (y + r > this.y1) this.y1 = y + r;
-  }
-  /** Adds interleaved points xy[0..len). */
-  addPoints(xy, len) {
-    for (let i = 0; i + 1 < len; i += 2) this.addPoint(xy[i], xy[i + 1]);
-  }
-  union(b) { this.addPoint(b.x0, b.y0); this.addPoint(b.x1, b.y1); }
-  grow(f) {
-    const mx = (this.x1 - this.x0) * f, my = (this.y1 - this.y0) * f;
-    this.x0 -= mx; this.x1 += mx; this.y0 -= my; this.y1 += my;
-  }
-  get valid() { return this.x1 > this.x0 && this.y1 > this.y0; }
-}
-
 export class StageRenderer {
-  /** @param {HTMLCanvasElement} canvas */
-  constructor(canvas, palette) {
+  /**
+   * @param {HTMLCanvasElement} canvas
+   * @param {object} palette readPalette()
+   * @param {import('./camera.js').Camera} camera the camera shared by every stage
+   */
+  constructor(canvas, palette, camera) {
     this.canvas = canvas;
     this.ctx = canvas.getContext('2d', { alpha: false });
     this.palette = palette;
+    this.camera = camera;
+    this.view = new Viewport(canvas);
+    camera.viewports.push(this.view);
+    this.sheepLayer = new SheepLayer();
     this.dpr = 1;
-    this.w = 1; this.h = 1;        // backing-store pixels
-    this.scale = 1; this.ox = 0; this.oy = 0;
-    this.view = new Bounds();
     this.dirtySize = true;
+    this.drawn = 0;
     const box = canvas.parentElement;
-    this.resizeObserver = new ResizeObserver(() => { this.dirtySize = true; });
+    this.resizeObserver = new ResizeObserver(() => { this.dirtySize = true; redrawWanted = true; });
     this.resizeObserver.observe(box);
   }
 
-  dispose() { this.resizeObserver.disconnect(); }
+  dispose() {
+    this.resizeObserver.disconnect();
+    const i = this.camera.viewports.indexOf(this.view);
+    if (i >= 0) this.camera.viewports.splice(i, 1);
+  }
 
-  /** Matches the backing store to the box's CSS size × devicePixelRatio (called at the start of a frame). */
+  get w() { return this.view.w; }
+  get h() { return this.view.h; }
+
+  /** Matches the backing store to the box's CSS size × devicePixelRatio (called before the camera tracks). */
   syncSize() {
     const dpr = window.devicePixelRatio || 1;
-    if (!this.dirtySize && dpr === this.dpr) return;
+    if (!this.dirtySize && dpr === this.dpr) return false;
     this.dirtySize = false;
     const box = this.canvas.parentElement;
     const cssW = Math.max(1, box.clientWidth), cssH = Math.max(1, box.clientHeight);
@@ -96,38 +148,23 @@ export class StageRenderer {
       label: `600 ${13 * dpr}px system-ui, sans-serif`,
       scale: `${11 * dpr}px system-ui, sans-serif`,
     };
-    this.w = Math.round(cssW * dpr);
-    this.h = Math.round(cssH * dpr);
-    if (this.canvas.width !== this.w) this.canvas.width = this.w;
-    if (this.canvas.height !== this.h) this.canvas.height = this.h;
+    this.view.resize(cssW, cssH, dpr);
+    const { w, h } = this.view;
+    if (this.canvas.width !== w) this.canvas.width = w;
+    if (this.canvas.height !== h) this.canvas.height = h;
     this.canvas.style.width = cssW + 'px';
     this.canvas.style.height = cssH + 'px';
-    this.fit();
+    this.sheepLayer.resize(w, h);
+    return true;
   }
 
-  /** Sets the world rectangle to show. */
-  setView(b) {
-    this.view.reset();
-    this.view.union(b);
-    this.fit();
-  }
-
-  fit() {
-    const b = this.view;
-    if (!b.valid) return;
-    const pad = 14 * this.dpr;
-    const sw = (this.w - 2 * pad) / (b.x1 - b.x0), sh = (this.h - 2 * pad) / (b.y1 - b.y0);
-    this.scale = Math.max(1e-9, Math.min(sw, sh));
-    const cx = (b.x0 + b.x1) / 2, cy = (b.y0 + b.y1) / 2;
-    this.ox = this.w / 2 - cx * this.scale;
-    this.oy = this.h / 2 + cy * this.scale;
-  }
-
-  sx(x) { return this.ox + x * this.scale; }
-  sy(y) { return this.oy - y * this.scale; }
+  sx(x) { return this.view.sx(x); }
+  sy(y) { return this.view.sy(y); }
+  get scale() { return this.view.scale; }
 
   /**
-   * Draws one frame of a scene (main.js fills one reused scene object per side):
+   * Draws one frame of a scene (main.js fills one reused scene object per side), through the camera's
+   * current transform (call camera.track first):
    * * `stage`: 'design' (phase 1) or 'herd' (phase 2); `params`: the run's parameters; `rInit`: R_init (eq. 27);
    * * `sheep`, `sheepLen`: the sheep positions (interleaved x, y) and their count of values;
    * * `routeXY`, `order`, `orderLen`, `routeVersion`: the positions the route was planned on, the order π, its
@@ -135,15 +172,16 @@ export class StageRenderer {
    * * `trail`, `trailLen`: the dog's trail (interleaved x, y); `dogX`, `dogY`: the dog;
    * * `target`, `destination`: the target sheep of the last step and π_ν (−1: none); `phase`: a Phase value
    *   (−1 while designing); `running`: whether the run goes on;
-   * * `gatheredMask`: 1 for each sheep in I (null under FAT); `banner`, `bannerGood`: the caption, if any.
+   * * `gatheredMask`: 1 for each sheep in I (null under FAT);
+   * * for layers: `kind`, `sim`, `design`, `k`; `sheepRadius` is set here.
    */
   draw(s) {
-    this.syncSize();
-    const { ctx, palette: c, dpr } = this;
+    const { ctx, palette: c, dpr, view } = this;
+    this.drawn++;
     ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.globalAlpha = 1;
     ctx.fillStyle = c.bg;
-    ctx.fillRect(0, 0, this.w, this.h);
-    if (!this.view.valid) return;
+    ctx.fillRect(0, 0, view.w, view.h);
 
     this.drawGrid();
     const p = s.params;
@@ -166,14 +204,14 @@ export class StageRenderer {
     ctx.arc(gx, gy, Math.max(2 * dpr, p.goal_radius * this.scale), 0, TAU);
     ctx.fill();
     ctx.stroke();
-    this.label('G', gx, gy, c.goalEdge, 'center');
+    this.label(TEXT.goal, gx, gy, c.goalEdge, 'center');
 
     // Planned route S → π → G over the positions it was planned on (a cached layer: see routeLayer()).
     if (s.routeXY && s.orderLen > 0) {
       ctx.drawImage(this.routeLayer(s), 0, 0);
     }
 
-    // Dog's trail.
+    // Dog's trail: the recent part fading in, the older part faint.
     if (s.trail && s.trailLen >= 4) this.drawTrail(s.trail, s.trailLen);
 
     // Start S.
@@ -184,10 +222,12 @@ export class StageRenderer {
     ctx.lineWidth = 2 * dpr;
     ctx.fillRect(sxp - q, syp - q, 2 * q, 2 * q);
     ctx.strokeRect(sxp - q, syp - q, 2 * q, 2 * q);
-    this.label('S', sxp + 8 * dpr, syp - 8 * dpr, c.start, 'left');
+    this.label(TEXT.start, sxp + 8 * dpr, syp - 8 * dpr, c.start, 'left');
 
     const sheep = s.sheep, n2 = s.sheepLen;
-    const r = Math.min(6, Math.max(n2 <= 400 ? 2.6 : 1.5, 1.5 * this.scale / dpr)) * dpr;
+    // Quantised to 1/8 px so that zooming reuses a few stamp sets.
+    const r = Math.round(Math.min(6, Math.max(n2 <= 400 ? 2.6 : 1.5, 1.5 * this.scale / dpr)) * dpr * 8) / 8;
+    s.sheepRadius = r;
 
     // Proposed-method overlays: the provisional destination x_πν with its g_r disk (the gather test, eq. 21),
     // or, while approaching, the r_d disk around π₁ (the capture test, eq. 19).
@@ -215,24 +255,18 @@ export class StageRenderer {
       ctx.globalAlpha = 1;
     }
 
-    // Sheep: two batched paths (outside / inside I).
+    this.drawLayers(s, -Infinity, 0);
+
+    // Sheep: stamped, outside I first, then the gathered set I on top.
     const mask = s.gatheredMask;
-    for (let pass = 0; pass < (mask ? 2 : 1); pass++) {
-      ctx.beginPath();
-      for (let i = 0, j = 0; j + 1 < n2; i++, j += 2) {
-        if (mask && (mask[i] === 1) !== (pass === 1)) continue;
-        const x = this.sx(sheep[j]), y = this.sy(sheep[j + 1]);
-        ctx.moveTo(x + r, y);
-        ctx.arc(x, y, r, 0, TAU);
-      }
-      ctx.fillStyle = pass === 1 ? c.gathered : c.sheep;
-      ctx.fill();
-      if (r >= 2.5 * dpr) {
-        ctx.lineWidth = Math.max(0.8, 0.18 * r);
-        ctx.strokeStyle = pass === 1 ? c.gatheredEdge : c.sheepEdge;
-        ctx.stroke();
-      }
-    }
+    const edge = r >= 2.5 * dpr;
+    const lw = Math.max(0.8, 0.18 * r);
+    const L = this.sheepLayer;
+    L.begin();
+    L.stamp(sheep, n2, mask, 0, view, r, c.sheep, edge ? c.sheepEdge : null, lw);
+    if (mask) L.stamp(sheep, n2, mask, 1, view, r, c.gathered, edge ? c.gatheredEdge : null, lw);
+    L.end(ctx);
+
     // Route positions as numbers (phase 1, small flocks): π position of each sheep.
     if (s.stage === 'design' && s.orderLen > 0 && s.orderLen <= 40) {
       ctx.font = this.fonts.small;
@@ -257,8 +291,24 @@ export class StageRenderer {
       ctx.strokeStyle = c.bg;
       ctx.stroke();
     }
+    this.drawLayers(s, 0, Infinity);
     this.drawScaleBar();
-    if (s.banner) this.drawBanner(s.banner, s.bannerGood);
+  }
+
+  /** The registered layers with lo ≤ order < hi. */
+  drawLayers(scene, lo, hi) {
+    const { ctx } = this;
+    for (const l of registry) {
+      if (l.order < lo || l.order >= hi) continue;
+      try {
+        l.draw(ctx, this.view, scene);
+      } finally {
+        ctx.setTransform(1, 0, 0, 1, 0, 0);
+        ctx.globalAlpha = 1;
+        ctx.globalCompositeOperation = 'source-over';
+        ctx.setLineDash([]);
+      }
+    }
   }
 
   /**
@@ -271,23 +321,27 @@ export class StageRenderer {
     if (!L) {
       L = this.layer = { canvas: document.createElement('canvas'), w: 0, h: 0, scale: 0, ox: 0, oy: 0, stage: '', version: -1, palette: null, time: -Infinity, cost: 0 };
     }
-    const sameView = L.w === this.w && L.h === this.h && L.scale === this.scale && L.ox === this.ox && L.oy === this.oy
+    const v = this.view;
+    const sameView = L.w === v.w && L.h === v.h && L.scale === v.scale && L.ox === v.ox && L.oy === v.oy
       && L.stage === s.stage && L.palette === this.palette;
     if (sameView && L.version === s.routeVersion) return L.canvas;
     const now = performance.now();
     // A big route still changing (phase 1): redraw it at most every 120 ms, and rarely enough that redrawing
     // takes under a tenth of the time (a random 2000-sheep tour costs tens of ms to rasterise in software).
-    if (sameView && s.orderLen > 300 && now - L.time < Math.max(120, 10 * L.cost)) return L.canvas;
+    if (sameView && s.orderLen > 300 && now - L.time < Math.max(120, 10 * L.cost)) {
+      redrawWanted = true;   // come back for the newest route
+      return L.canvas;
+    }
     const cv = L.canvas;
-    if (cv.width !== this.w) cv.width = this.w;
-    if (cv.height !== this.h) cv.height = this.h;
+    if (cv.width !== v.w) cv.width = v.w;
+    if (cv.height !== v.h) cv.height = v.h;
     const ctx = cv.getContext('2d');
     ctx.clearRect(0, 0, cv.width, cv.height);
     const c = this.palette;
     const design = s.stage === 'design';
     this.drawRoute(ctx, s.routeXY, s.order, s.orderLen, s.params, design ? c.route : c.routeFaint, design ? 1.6 : 1.2);
     ctx.getImageData(0, 0, 1, 1); // rasterise now, so that the cost below is the real one
-    Object.assign(L, { w: this.w, h: this.h, scale: this.scale, ox: this.ox, oy: this.oy, stage: s.stage, version: s.routeVersion, palette: this.palette, time: now, cost: performance.now() - now });
+    Object.assign(L, { w: v.w, h: v.h, scale: v.scale, ox: v.ox, oy: v.oy, stage: s.stage, version: s.routeVersion, palette: this.palette, time: now, cost: performance.now() - now });
     return cv;
   }
 
@@ -315,20 +369,18 @@ export class StageRenderer {
   }
 
   drawGrid() {
-    const { ctx, dpr } = this;
-    const step = niceStep(110 * dpr / this.scale);
+    const { ctx, dpr, view: v } = this;
+    const step = niceStep(110 * dpr / v.scale);
     ctx.strokeStyle = this.palette.grid;
     ctx.lineWidth = 1;
     ctx.beginPath();
-    const wx0 = (0 - this.ox) / this.scale, wx1 = (this.w - this.ox) / this.scale;
-    const wy1 = (this.oy - 0) / this.scale, wy0 = (this.oy - this.h) / this.scale;
-    for (let x = Math.ceil(wx0 / step) * step; x <= wx1; x += step) {
-      const px = Math.round(this.sx(x)) + 0.5;
-      ctx.moveTo(px, 0); ctx.lineTo(px, this.h);
+    for (let x = Math.ceil(v.x0 / step) * step; x <= v.x1; x += step) {
+      const px = Math.round(v.sx(x)) + 0.5;
+      ctx.moveTo(px, 0); ctx.lineTo(px, v.h);
     }
-    for (let y = Math.ceil(wy0 / step) * step; y <= wy1; y += step) {
-      const py = Math.round(this.sy(y)) + 0.5;
-      ctx.moveTo(0, py); ctx.lineTo(this.w, py);
+    for (let y = Math.ceil(v.y0 / step) * step; y <= v.y1; y += step) {
+      const py = Math.round(v.sy(y)) + 0.5;
+      ctx.moveTo(0, py); ctx.lineTo(v.w, py);
     }
     ctx.stroke();
     this.gridStep = step;
@@ -348,7 +400,7 @@ export class StageRenderer {
     ctx.fillStyle = this.palette.text;
     ctx.textAlign = 'left';
     ctx.textBaseline = 'bottom';
-    if (this.scaleStep !== step) { this.scaleStep = step; this.scaleText = `${step} units`; }
+    if (this.scaleStep !== step) { this.scaleStep = step; this.scaleText = TEXT.scale(step); }
     ctx.fillText(this.scaleText, x + len + 6 * dpr, y + 2 * dpr);
   }
 
@@ -371,46 +423,47 @@ export class StageRenderer {
     ctx.setLineDash([]);
   }
 
-  /** The trail as one polyline, skipping points closer than ~0.7 px to the last drawn one. */
+  /**
+   * The trail x_d[0..=k] (interleaved, `len` values): the points before the last TRAIL_FADE steps as one faint
+   * polyline, the last TRAIL_FADE steps in TRAIL_CHUNKS pieces of rising opacity (the newest at full colour).
+   * Points closer than ~0.7 px to the last drawn one are skipped.
+   */
   drawTrail(xy, len) {
     const { ctx, dpr } = this;
     ctx.strokeStyle = this.palette.trail;
     ctx.lineWidth = 1.6 * dpr;
-    ctx.lineJoin = 'miter';
+    ctx.lineJoin = 'round';
+    const points = len >> 1;
+    const fadeFrom = Math.max(0, points - 1 - TRAIL_FADE);
+    if (fadeFrom > 0) {
+      ctx.globalAlpha = TRAIL_OLD_ALPHA;
+      this.polyline(xy, 0, fadeFrom);
+    }
+    const chunk = Math.max(1, Math.ceil((points - 1 - fadeFrom) / TRAIL_CHUNKS));
+    for (let a = fadeFrom, piece = 0; a < points - 1; a += chunk, piece++) {
+      const b = Math.min(points - 1, a + chunk);
+      // The newest piece is piece TRAIL_CHUNKS − 1 when the trail is long; a short trail is all newest.
+      const age = (points - 1 - b) / Math.max(1, TRAIL_FADE);
+      ctx.globalAlpha = TRAIL_OLD_ALPHA + (1 - TRAIL_OLD_ALPHA) * (1 - age);
+      this.polyline(xy, a, b);
+    }
+    ctx.globalAlpha = 1;
+  }
+
+  /** Strokes the trail's points a..=b. */
+  polyline(xy, a, b) {
+    const { ctx, dpr } = this;
     ctx.beginPath();
-    let lx = this.sx(xy[0]), ly = this.sy(xy[1]);
+    let lx = this.sx(xy[2 * a]), ly = this.sy(xy[2 * a + 1]);
     ctx.moveTo(lx, ly);
     const eps = 0.7 * dpr;
-    for (let j = 2; j + 1 < len; j += 2) {
-      const x = this.sx(xy[j]), y = this.sy(xy[j + 1]);
-      if (Math.abs(x - lx) + Math.abs(y - ly) >= eps || j + 2 >= len) {
+    for (let i = a + 1; i <= b; i++) {
+      const x = this.sx(xy[2 * i]), y = this.sy(xy[2 * i + 1]);
+      if (Math.abs(x - lx) + Math.abs(y - ly) >= eps || i === b) {
         ctx.lineTo(x, y);
         lx = x; ly = y;
       }
     }
     ctx.stroke();
-  }
-
-  drawBanner(text, good) {
-    const { ctx, dpr } = this;
-    let size = 14 * dpr;
-    ctx.font = `600 ${size}px system-ui, sans-serif`;
-    const room = this.w - 28 * dpr, tw = ctx.measureText(text).width;
-    if (tw > room) {
-      size = Math.max(9 * dpr, size * room / tw);
-      ctx.font = `600 ${size}px system-ui, sans-serif`;
-    }
-    const w = Math.min(this.w - 8 * dpr, ctx.measureText(text).width + 24 * dpr), h = size + 14 * dpr;
-    const x = (this.w - w) / 2, y = 12 * dpr;
-    ctx.fillStyle = good ? this.palette.goalEdge : this.palette.sheep;
-    ctx.globalAlpha = 0.92;
-    ctx.beginPath();
-    if (ctx.roundRect) ctx.roundRect(x, y, w, h, 6 * dpr); else ctx.rect(x, y, w, h);
-    ctx.fill();
-    ctx.globalAlpha = 1;
-    ctx.fillStyle = '#fff';
-    ctx.textAlign = 'center';
-    ctx.textBaseline = 'middle';
-    ctx.fillText(text, this.w / 2, y + h / 2);
   }
 }

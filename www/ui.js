@@ -15,8 +15,63 @@
 // then the wasm module checks ranges (`check_params`, `check_solver`, `check_seed`, `check_choice`) and its
 // message is shown next to the field (aria-invalid + an aria-live message). An error raised while building a
 // run carries the core field it concerns (`error.field`), which FORM_FIELD maps to the form control.
+//
+// Nothing is replaced silently. A typed value that is refused stays in its field, marked invalid with the
+// message, and the run on screen stays the last valid one. A value from the URL that is refused (at start-up,
+// `start()`) gets the same message at the same field, followed by what runs instead (the default for that
+// field, a fresh seed for a bad seed), and the field shows what runs; the address is rewritten to the run on
+// screen. That covers every key: an unknown name or number, a combination the core refuses while building the
+// run (`?n=21&operator=exact`, `?n=5000&method=proposed`), a speed that is not one of the slider's, a `compare`
+// or `play` that is not 1/0/true/false, a key given twice, and a key the page does not know.
 
 export const SPEEDS = [1, 2, 5, 10, 20, 30, 60, 120, 240, 480, 1000, 2000, 5000, Infinity];
+
+/** The URL keys of this form. */
+const FORM_KEYS = ['n', 'rho', 'seed', 'method', 'operator', 'iterations', 'restarts', 'model', 'speed', 'compare', 'play'];
+/** URL keys read (and checked) by other parts of the page: the teaching layer and the sweep view. */
+const OTHER_KEYS = ['overlay', 'inspect', 'lesson', 'view'];
+
+/** Every user-visible string of this file but the option labels below. */
+const TEXT = {
+  nHelp: (c) => `a whole number, 1 to ${c.limits.n_max} (proposed method: up to ${c.limits.route_max_sheep})`,
+  nSyntax: (c) => `N must be a whole number (1 to ${c.limits.n_max})`,
+  rhoSyntax: (d) => `ρ must be a positive decimal number, e.g. ${d}`,
+  seedEmpty: 'a seed is needed: type a whole number or press “New seed”',
+  budgetSyntax: (label, max) => `${label} must be a whole number from 0 to ${max}`,
+  rlsBudget: 'RLS iterations',
+  restarts: 'Restarts (kicks after the first descent)',
+  restartsShort: 'Restarts',
+  rlsGroup: 'RLS mutation (the paper)',
+  strongGroup: 'Stronger solvers',
+  speed: (v) => (v === Infinity ? 'max' : `${v} steps/s`),
+  play: '▶ Play',
+  pause: '❚❚ Pause',
+  preset: (p) => `Paper example: N = ${p.n}, ρ = ${p.rho}, compare`,
+  presetHelp: {
+    lab: 'Table 1 and section 4: FAT beside the proposed method, RLS Reverse, 10 000 iterations; your seed is kept (the paper’s flock was its own draw). Model reading “lab”, the sheep law of a public implementation of the model: it gives the paper’s success figures most closely (read literally, the FAT dog rarely finishes).',
+    'raw-capped': 'Table 1 and section 4: FAT beside the proposed method, RLS Reverse, 10 000 iterations; your seed is kept (the paper’s flock was its own draw). Model reading “raw + capped”: read literally, the FAT dog finishes 0 of 50 such runs, the paper reports nearly all; raw + capped gives 50 of 50.',
+  },
+  // A value from the link that was refused: the same message as typed, then what runs instead.
+  refused: (why, used) => `${why} — from the link; ${used} runs instead.`,
+  used: {
+    n: (v) => `N = ${v} (the default)`,
+    rho: (v) => `ρ = ${v} (the default)`,
+    seed: (v) => `a fresh random seed (${v})`,
+    iterations: (v, label) => `${label}: ${v} (the default)`,
+    choice: (label) => `“${label}” (the default)`,
+    speed: (v) => `${v === Infinity ? 'max' : `${v} steps/s`} (the default)`,
+    compare: 'one method (the default)',
+    all: 'the default settings',
+  },
+  badChoice: (why) => why,
+  badSpeed: (raw) => `speed = “${raw}” is not one of the slider’s speeds (${SPEEDS.slice(0, -1).join(', ')} steps/s or max)`,
+  badFlag: (key, raw) => `${key} = “${raw}” must be 1 or 0 (true or false)`,
+  badPlay: (raw) => `play = “${raw}” must be 1 or 0 (true or false) — from the link; the page starts paused.`,
+  twice: (key, values) => `the link gives ${key} ${values.length} times (${values.join(', ')}); the first is used.`,
+  unknown: (keys) => `The link has ${keys.length === 1 ? 'a setting' : 'settings'} this page does not know, ignored: ${keys.join(', ')}.`,
+  copied: 'Link copied',
+  copyFallback: 'Copy the link below (Ctrl+C)',
+};
 
 /** The page's own starting choices: the speed, and the method (where it differs from the core on purpose). */
 const PAGE_START = {
@@ -61,6 +116,9 @@ const FORM_FIELD = {
   solver: 'operator', operator: 'operator', method: 'method', model: 'model',
 };
 
+/** The form field that shows a message about a URL key. */
+const FIELD_OF_KEY = { n: 'n', rho: 'rho', seed: 'seed', method: 'method', operator: 'operator', iterations: 'iterations', restarts: 'iterations', model: 'model', speed: 'speed', compare: 'compare' };
+
 const INT = /^\s*\+?\d+\s*$/;
 const DEC = /^\s*\+?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?\s*$/;
 
@@ -74,7 +132,13 @@ function nearestSpeedIndex(v) {
 }
 
 export function speedLabel(v) {
-  return v === Infinity ? 'max' : `${v} steps/s`;
+  return TEXT.speed(v);
+}
+
+/** A URL flag: true, false, or null (not a flag). */
+function flag(text) {
+  const t = text.trim().toLowerCase();
+  return t === '1' || t === 'true' ? true : t === '0' || t === 'false' ? false : null;
 }
 
 /** The text of `table[name]` (a string, or a function of `context`), or null. */
@@ -101,7 +165,8 @@ function sameRun(a, b) {
 export class Controls {
   /**
    * @param {object} core the wasm module's exports
-   * @param {object} handlers {apply(settings) → null | Error, play(), step(), reset(), finish(), speed(v)}
+   * @param {object} handlers {apply(settings) → null | Error, play(), step(), reset(), finish(), speed(v),
+   *   camera (the stages' Camera: the view buttons and keys drive it)}
    */
   constructor(core, handlers) {
     this.core = core;
@@ -121,15 +186,22 @@ export class Controls {
     this.form = document.getElementById('controls');
     this.el = {};
     for (const id of ['n', 'rho', 'seed', 'method', 'model', 'compare', 'operator', 'iterations', 'speed', 'speed-out',
-      'r-init', 'play', 'step', 'reset', 'finish', 'new-seed', 'preset-paper', 'form-msg', 'share',
-      'iterations-label', 'operator-help', 'n-help']) {
+      'r-init', 'play', 'step', 'reset', 'finish', 'new-seed', 'preset-paper', 'preset-help', 'form-msg', 'share',
+      'share-status', 'share-url', 'iterations-label', 'operator-help', 'n-help', 'zoom-in', 'zoom-out', 'fit', 'follow']) {
       this.el[id] = document.getElementById(id);
     }
     this.buildMenus();
     this.el.speed.max = String(SPEEDS.length - 1);
-    this.el['n-help'].textContent =
-      `a whole number, 1 to ${this.limits.n_max} (proposed method: up to ${this.limits.route_max_sheep})`;
-    this.el['preset-paper'].textContent = `Paper example: N = ${table1.n}, ρ = ${table1.density}`;
+    this.el['n-help'].textContent = TEXT.nHelp(this.context);
+    // The paper's example (Table 1, section 4): both methods on one flock, RLS Reverse, the default budget, under
+    // the model reading that reproduces the paper's success figures best (lab when the core has it).
+    const presetModel = this.choices.model.names.includes('lab') ? 'lab' : 'raw-capped';
+    this.preset = {
+      n: table1.n, rho: table1.density, compare: true, operator: 'reverse', iterations: this.limits.default_iterations,
+      model: presetModel,
+    };
+    this.el['preset-paper'].textContent = TEXT.preset(this.preset);
+    this.el['preset-help'].textContent = TEXT.presetHelp[presetModel];
     this.applied = null;     // the settings of the run on screen
     this.slots = { rls: String(this.defaults.iterations), 'two-opt': String(this.defaults.restarts) };
     this.wire();
@@ -152,9 +224,9 @@ export class Controls {
     this.el.method.replaceChildren(...c.method.names.map((m) => option(LABELS.method, m)));
     // The solvers in two groups: the paper's RLS operators, then the stronger solvers.
     const rls = document.createElement('optgroup');
-    rls.label = 'RLS mutation (the paper)';
+    rls.label = TEXT.rlsGroup;
     const strong = document.createElement('optgroup');
-    strong.label = 'Stronger solvers';
+    strong.label = TEXT.strongGroup;
     for (const s of c.solver.names) (this.kinds[s] === 'rls' ? rls : strong).append(option(LABELS.solver, s));
     this.el.operator.replaceChildren(rls, strong);
   }
@@ -198,8 +270,15 @@ export class Controls {
     });
     this.form.addEventListener('submit', (e) => { e.preventDefault(); apply(); });
     el['preset-paper'].addEventListener('click', () => {
-      el.n.value = String(this.defaults.n);
-      el.rho.value = String(this.defaults.rho);
+      const p = this.preset;
+      el.n.value = String(p.n);
+      el.rho.value = String(p.rho);
+      el.compare.checked = p.compare;
+      el.operator.value = p.operator;
+      this.previousOperator = p.operator;
+      this.slots.rls = String(p.iterations);
+      el.iterations.value = this.slots.rls;
+      el.model.value = p.model;
       apply();
     });
     el['new-seed'].addEventListener('click', () => {
@@ -217,7 +296,37 @@ export class Controls {
     el.step.addEventListener('click', () => this.h.step());
     el.reset.addEventListener('click', () => this.h.reset());
     el.finish.addEventListener('click', () => this.h.finish());
+    el.share.addEventListener('click', () => this.share());
+    const cam = this.h.camera;
+    if (cam) {
+      el['zoom-in'].addEventListener('click', () => cam.zoomIn());
+      el['zoom-out'].addEventListener('click', () => cam.zoomOut());
+      el.fit.addEventListener('click', () => cam.setMode('fit'));
+      el.follow.addEventListener('click', () => cam.setMode(cam.mode === 'follow' ? 'fit' : 'follow'));
+      cam.onMode((c) => {
+        el.fit.setAttribute('aria-pressed', String(c.mode === 'fit'));
+        el.follow.setAttribute('aria-pressed', String(c.mode === 'follow'));
+      });
+    }
     document.addEventListener('keydown', (e) => this.key(e));
+  }
+
+  /** Copies the address of the run on screen (no reload); without clipboard access, shows it selected. */
+  async share() {
+    const url = location.href;
+    const { el } = this;
+    try {
+      await navigator.clipboard.writeText(url);
+      el['share-url'].hidden = true;
+      el['share-status'].textContent = TEXT.copied;
+    } catch {
+      el['share-url'].value = url;
+      el['share-url'].hidden = false;
+      el['share-url'].select();
+      el['share-status'].textContent = TEXT.copyFallback;
+    }
+    clearTimeout(this.shareTimer);
+    this.shareTimer = setTimeout(() => { el['share-status'].textContent = ''; }, 4000);
   }
 
   key(e) {
@@ -226,6 +335,13 @@ export class Controls {
     const tag = t && t.tagName;
     if (tag === 'INPUT' || tag === 'SELECT' || tag === 'TEXTAREA' || (t && t.isContentEditable)) return;
     if (tag === 'BUTTON' && (e.key === ' ' || e.key === 'Enter')) return; // the button handles it
+    const cam = this.h.camera;
+    const pan = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1] }[e.key];
+    if (cam && e.shiftKey && pan) { e.preventDefault(); cam.panStep(pan[0], pan[1]); return; }
+    if (cam && (e.key === '+' || e.key === '=')) { e.preventDefault(); cam.zoomIn(); return; }
+    if (cam && (e.key === '-' || e.key === '_')) { e.preventDefault(); cam.zoomOut(); return; }
+    if (cam && e.key === '0') { cam.setMode('fit'); return; }
+    if (cam && (e.key === 'f' || e.key === 'F')) { cam.setMode(cam.mode === 'follow' ? 'fit' : 'follow'); return; }
     if (e.key === ' ' || e.key === 'k') { e.preventDefault(); this.h.play(); }
     else if (e.key === 'ArrowRight' || e.key === '.') { e.preventDefault(); this.h.step(); }
     else if (e.key === 'r' || e.key === 'R') { this.h.reset(); }
@@ -234,8 +350,8 @@ export class Controls {
 
   /** The label of the iterations box for solver `op` (`short`: its name in messages). */
   budgetLabel(op, short = false) {
-    if (this.slotOf(op) !== 'two-opt') return 'RLS iterations';
-    return short ? 'Restarts' : 'Restarts (kicks after the first descent)';
+    if (this.slotOf(op) !== 'two-opt') return TEXT.rlsBudget;
+    return short ? TEXT.restartsShort : TEXT.restarts;
   }
 
   syncEnabled() {
@@ -270,30 +386,127 @@ export class Controls {
   }
 
   /**
-   * Reads settings from a URL query string. Unknown numbers are kept raw so that validation reports them; an
-   * unknown name is replaced by the default and the core's message for it is returned in `messages`.
+   * Reads settings from a URL query string. Numbers and the seed are kept raw, so that `read()` checks them
+   * exactly as typed ones; every other refused value is replaced by its default here and its message (the
+   * same as for a typed value, then what runs instead) is returned in `messages`, by form field (`_`: the
+   * form's line).
    */
   fromQuery(search) {
     const q = new URLSearchParams(search);
     const s = { ...this.defaults };
     const messages = {};
-    if (q.has('n')) s.n = q.get('n');
-    if (q.has('rho')) s.rho = q.get('rho');
-    if (q.has('seed')) s.seed = q.get('seed');
+    const note = (field, text) => { messages[field] = messages[field] ? `${messages[field]} ${text}` : text; };
+    const unknown = [];
+    for (const key of new Set(q.keys())) {
+      if (!FORM_KEYS.includes(key) && !OTHER_KEYS.includes(key)) unknown.push(key);
+      const all = q.getAll(key);
+      if (FORM_KEYS.includes(key) && all.length > 1) note(FIELD_OF_KEY[key] || '_', TEXT.twice(key, all));
+    }
+    if (unknown.length) note('_', TEXT.unknown(unknown));
+    for (const key of ['n', 'rho', 'seed']) if (q.has(key)) s[key] = q.get(key);
     // Each named setting: [URL key, core field].
     for (const [key, field] of [['method', 'method'], ['operator', 'solver'], ['model', 'model']]) {
       if (!q.has(key)) continue;
-      try { s[key] = this.core.check_choice(field, q.get(key)); } catch (e) { messages[key] = e.message; }
+      try { s[key] = this.core.check_choice(field, q.get(key)); } catch (e) {
+        note(key, TEXT.refused(e.message, TEXT.used.choice(this.choiceLabel(key, this.defaults[key]))));
+      }
     }
-    if (q.has('iterations')) s.iterations = q.get('iterations');
-    if (q.has('restarts')) s.restarts = q.get('restarts');
-    if (q.has('compare')) s.compare = q.get('compare') === '1' || q.get('compare') === 'true';
+    // The two budgets: the one the solver uses is checked by read() as if typed; the other is checked here.
+    const active = this.slotOf(s.operator);
+    for (const [key, slot] of [['iterations', 'rls'], ['restarts', 'two-opt']]) {
+      if (!q.has(key)) continue;
+      s[key] = q.get(key);
+      if (slot === active && (s.method === 'proposed' || q.has('compare'))) continue;
+      const max = slot === 'two-opt' ? this.limits.max_restarts : this.limits.max_iterations;
+      const label = slot === 'two-opt' ? TEXT.restartsShort : TEXT.rlsBudget;
+      if (!INT.test(s[key]) || Number(s[key]) > max) {
+        note('_', TEXT.refused(TEXT.budgetSyntax(label, max), TEXT.used.iterations(this.defaults[key], label)));
+        s[key] = this.defaults[key];
+      } else s[key] = parseInt(s[key], 10);
+    }
+    if (q.has('compare')) {
+      const v = flag(q.get('compare'));
+      if (v === null) note('compare', TEXT.refused(TEXT.badFlag('compare', q.get('compare')), TEXT.used.compare));
+      else s.compare = v;
+    }
     if (q.has('speed')) {
-      const v = q.get('speed');
-      const x = v === 'max' ? Infinity : Number(v);
-      if (x > 0) s.speed = x;
+      const raw = q.get('speed').trim();
+      const x = raw === 'max' ? Infinity : DEC.test(raw) ? Number(raw) : NaN;
+      if (SPEEDS.includes(x)) s.speed = x;
+      else note('speed', TEXT.refused(TEXT.badSpeed(q.get('speed')), TEXT.used.speed(this.defaults.speed)));
     }
-    return { settings: s, messages, play: q.get('play') === '1' };
+    let play = false;
+    if (q.has('play')) {
+      const v = flag(q.get('play'));
+      if (v === null) note('_', TEXT.badPlay(q.get('play')));
+      else play = v;
+    }
+    return { settings: s, messages, play };
+  }
+
+  /** The human label of a named setting's value (`key`: method, operator or model). */
+  choiceLabel(key, name) {
+    const table = { method: LABELS.method, operator: LABELS.solver, model: LABELS.model }[key];
+    return textOf(table, name, this.context) ?? name;
+  }
+
+  /**
+   * Start-up: fills the form from the URL query, builds the run, and reports every refused value at its field
+   * (see the top of this file). Returns {play} (whether the URL asked to start playing).
+   */
+  start(search) {
+    const { settings, messages, play } = this.fromQuery(search);
+    const note = (field, text) => { messages[field] = messages[field] ? `${messages[field]} ${text}` : text; };
+    let s = settings;
+    if (s.seed === '' || s.seed === undefined) s.seed = this.core.random_seed();
+    this.fill(s);
+    for (let attempt = 0; ; attempt++) {
+      const r = this.read();
+      let bad = r.errors;
+      if (!bad) {
+        const err = this.h.apply(r.settings);
+        if (!err) { this.applied = r.settings; break; }
+        bad = { [FORM_FIELD[err.field] || '_']: String(err.message || err) };
+      }
+      if (attempt >= 8 || bad._) {
+        // Not one field's fault (or the defaults would not do either): everything from the defaults.
+        const why = Object.values(bad).join(' ');
+        note('_', TEXT.refused(why, TEXT.used.all));
+        s = { ...this.defaults, seed: this.core.random_seed() };
+        this.fill(s);
+        const again = this.read();
+        const err = again.errors ? new Error(Object.values(again.errors).join(' ')) : this.h.apply(again.settings);
+        if (err) throw err;
+        this.applied = again.settings;
+        break;
+      }
+      for (const [field, why] of Object.entries(bad)) note(field, TEXT.refused(why, this.substitute(s, field)));
+      this.fill(s);
+    }
+    this.fill(this.applied);
+    this.h.speed(this.applied.speed);
+    this.writeUrl();
+    this.live();
+    this.showMessages(messages, true);
+    return { play };
+  }
+
+  /** Puts the default of form field `field` into settings `s` (a fresh seed for the seed); returns its text. */
+  substitute(s, field) {
+    const d = this.defaults;
+    switch (field) {
+      case 'n': s.n = d.n; return TEXT.used.n(d.n);
+      case 'rho': s.rho = d.rho; return TEXT.used.rho(d.rho);
+      case 'seed': s.seed = this.core.random_seed(); return TEXT.used.seed(s.seed);
+      case 'iterations': {
+        const key = this.slotOf(s.operator) === 'two-opt' ? 'restarts' : 'iterations';
+        s[key] = d[key];
+        return TEXT.used.iterations(d[key], this.budgetLabel(s.operator, true));
+      }
+      default:   // method, operator, model
+        s[field] = d[field];
+        return TEXT.used.choice(this.choiceLabel(field, d[field]));
+    }
   }
 
   /** Parses and validates the form. Returns {settings} or {errors: {field: message}}. */
@@ -304,21 +517,21 @@ export class Controls {
     const tryCore = (f) => { try { f(); return null; } catch (e) { return String(e.message || e); } };
 
     const nText = el.n.value;
-    if (!INT.test(nText)) errors.n = `N must be a whole number (1 to ${limits.n_max})`;
+    if (!INT.test(nText)) errors.n = TEXT.nSyntax(this.context);
     else {
       s.n = parseInt(nText, 10);
       const m = tryCore(() => core.check_params({ n: s.n }));
       if (m) errors.n = m;
     }
     const rText = el.rho.value;
-    if (!DEC.test(rText)) errors.rho = `ρ must be a positive decimal number, e.g. ${this.defaults.rho}`;
+    if (!DEC.test(rText)) errors.rho = TEXT.rhoSyntax(this.defaults.rho);
     else {
       s.rho = Number(rText);
       const m = tryCore(() => core.check_params({ density: s.rho }));
       if (m) errors.rho = m;
     }
     try { s.seed = core.check_seed(el.seed.value); } catch (e) {
-      errors.seed = el.seed.value.trim() === '' ? 'a seed is needed: type a whole number or press “New seed”' : e.message;
+      errors.seed = el.seed.value.trim() === '' ? TEXT.seedEmpty : e.message;
     }
     s.method = el.method.value;
     s.model = el.model.value;
@@ -334,7 +547,7 @@ export class Controls {
       const max = slot === 'two-opt' ? limits.max_restarts : limits.max_iterations;
       const text = this.slots[slot];
       if (!INT.test(text) || Number(text) > max) {
-        errors.iterations = `${this.budgetLabel(s.operator, true)} must be a whole number from 0 to ${max}`;
+        errors.iterations = TEXT.budgetSyntax(this.budgetLabel(s.operator, true), max);
       } else {
         const m = tryCore(() => core.check_solver(this.solverOf(s)));
         if (m) errors.iterations = m;
@@ -344,15 +557,23 @@ export class Controls {
     return Object.keys(errors).length ? { errors } : { settings: s };
   }
 
-  /** Shows `messages` ({field: text}); fields not named are cleared. */
-  showMessages(messages) {
-    for (const field of ['n', 'rho', 'seed', 'model', 'method', 'operator', 'iterations']) {
+  /**
+   * Shows `messages` ({field: text}); fields not named are cleared. `refused`: the messages are about link
+   * values that were replaced by what runs (the fields hold valid values, so they are not marked invalid).
+   */
+  showMessages(messages, refused = false) {
+    for (const field of ['n', 'rho', 'seed', 'model', 'method', 'operator', 'iterations', 'compare', 'speed']) {
       const input = this.el[field];
       const msg = document.getElementById(`${field}-msg`);
       const text = messages[field] || '';
       if (msg.textContent !== text) msg.textContent = text;
-      if (text) input.setAttribute('aria-invalid', 'true'); else input.removeAttribute('aria-invalid');
-      input.closest('.field').classList.toggle('invalid', !!text);
+      // A refused link value has been replaced by what runs: the field holds a valid value, so it is not
+      // marked invalid; its message says what was refused.
+      const invalid = !!text && !refused;
+      if (invalid) input.setAttribute('aria-invalid', 'true'); else input.removeAttribute('aria-invalid');
+      const box = input.closest('.field, .speed');
+      box.classList.toggle('invalid', invalid);
+      box.classList.toggle('refused', !!text && refused);
     }
     const general = messages._ || '';
     if (this.el['form-msg'].textContent !== general) this.el['form-msg'].textContent = general;
@@ -418,14 +639,17 @@ export class Controls {
   writeUrl() {
     const q = this.query();
     if (!q) return;
-    const url = location.pathname + q + location.hash;
-    if (location.search !== q) history.replaceState(null, '', url);
-    this.el.share.href = url;
+    // Keys of other parts of the page (the teaching layer, the sweep view) stay as they are.
+    const keep = new URLSearchParams(location.search);
+    const query = new URLSearchParams(q);
+    for (const key of OTHER_KEYS) for (const v of keep.getAll(key)) query.append(key, v);
+    const full = '?' + query.toString();
+    if (location.search !== full) history.replaceState(history.state, '', location.pathname + full + location.hash);
   }
 
   setPlaying(playing) {
     const b = this.el.play;
     b.setAttribute('aria-pressed', playing ? 'true' : 'false');
-    b.textContent = playing ? '❚❚ Pause' : '▶ Play';
+    b.textContent = playing ? TEXT.pause : TEXT.play;
   }
 }
