@@ -29,6 +29,11 @@ const SCENARIOS = [
   { name: 'N=2000 proposed, route design (2400 it/s)', q: 'n=2000&rho=0.0012&method=proposed&operator=reverse&iterations=1000000&seed=7&speed=60', phase: 'design' },
   { name: 'N=2000 proposed, herding, 60 steps/s', q: 'n=2000&rho=0.0012&method=proposed&operator=reverse&iterations=2000&seed=7&speed=60', phase: 'herd' },
   { name: 'N=2000 FAT, speed max (10 ms budget)', q: 'n=2000&rho=0.0012&method=fat&seed=7&speed=max', phase: 'herd' },
+  { name: 'N=10000 FAT, herding, 60 steps/s', q: 'n=10000&rho=0.0012&method=fat&seed=7&speed=60', phase: 'herd' },
+  { name: 'N=10000 FAT, paused', q: 'n=10000&rho=0.0012&method=fat&seed=7&speed=60', phase: 'ready', paused: true },
+  { name: 'N=20000 FAT, herding, 60 steps/s', q: 'n=20000&rho=0.0012&method=fat&seed=7&speed=60', phase: 'herd' },
+  { name: 'N=20000 FAT, paused', q: 'n=20000&rho=0.0012&method=fat&seed=7&speed=60', phase: 'ready', paused: true },
+  { name: 'N=20000 FAT, Run to end', q: 'n=20000&rho=0.0012&method=fat&seed=7&speed=60', phase: 'herd', finish: true },
 ];
 
 function stats(xs) {
@@ -80,11 +85,13 @@ const browser = await launch();
 const ua = await (await browser.newPage()).evaluate(() => navigator.userAgent);
 console.log(`frame times over ${FRAMES} frames, 1280×800 viewport at devicePixelRatio 1; ${ua}`);
 console.log('scenario'.padEnd(44) + ' | rAF Δ ms mean  med  p95  max |   fps | sim ms mean  p95 | work ms mean   p95   max | steps/s | calls/frame: reads work');
-for (const sc of SCENARIOS) {
+const only = process.env.ONLY ? new RegExp(process.env.ONLY) : null;
+for (const sc of SCENARIOS.filter((x) => !only || only.test(x.name))) {
   const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
   page.on('pageerror', (e) => console.error('pageerror', e.message));
-  await page.goto(`${server.base}?${sc.q}&play=1`);
+  await page.goto(`${server.base}?${sc.q}${sc.paused || sc.finish ? '' : '&play=1'}`);
   await page.waitForFunction(() => document.body.dataset.ready === '1');
+  if (sc.finish) await page.click('#finish');
   await page.waitForFunction((ph) => document.body.dataset.state === ph, sc.phase, { timeout: 120_000 });
   await page.waitForFunction(() => window.__sheepdog.app.frameCount > 30);
   const k0 = await page.evaluate(() => window.__sheepdog.app.sides[0].sim?.k() ?? 0);
