@@ -68,26 +68,36 @@ export class Bounds {
 
 /**
  * The bulk of a flock: the sheep within a robust radius of the flock's median point (4 × the median distance
- * to it, at least `minRadius`), sampled to at most ~2000 sheep so it costs little at N = 20 000. Adds them to
+ * to it, at least `minRadius`), sampled to at most ~1000 sheep so it costs little at N = 20 000. Adds them to
  * `out`; returns the number of sheep left out (far from the flock), counted over all sheep.
  */
 export function flockCore(xy, len, minRadius, out, scratch) {
   const n = len >> 1;
   if (n === 0) return 0;
-  const stride = Math.max(1, Math.floor(n / 2000));
+  const stride = Math.max(1, Math.floor(n / 1000));
   const m = Math.ceil(n / stride);
   if (!scratch.xs || scratch.xs.length < m) { scratch.xs = new Float64Array(m); scratch.ys = new Float64Array(m); scratch.ds = new Float64Array(m); }
   const xs = scratch.xs.subarray(0, m), ys = scratch.ys.subarray(0, m), ds = scratch.ds.subarray(0, m);
   for (let i = 0, t = 0; t < m; i += stride, t++) { xs[t] = xy[2 * i]; ys[t] = xy[2 * i + 1]; }
   const mx = median(xs), my = median(ys);
-  for (let i = 0, t = 0; t < m; i += stride, t++) ds[t] = Math.hypot(xy[2 * i] - mx, xy[2 * i + 1] - my);
-  const limit = Math.max(minRadius, 4 * median(ds));
-  let outside = 0;
-  for (let j = 0; j + 1 < len; j += 2) {
-    const x = xy[j], y = xy[j + 1];
-    if (Math.abs(x - mx) <= limit && Math.abs(y - my) <= limit && Math.hypot(x - mx, y - my) <= limit) out.addPoint(x, y);
-    else outside++;
+  for (let i = 0, t = 0; t < m; i += stride, t++) {
+    const dx = xy[2 * i] - mx, dy = xy[2 * i + 1] - my;
+    ds[t] = dx * dx + dy * dy;
   }
+  const limit = Math.max(minRadius, 4 * Math.sqrt(median(ds)));
+  const l2 = limit * limit;
+  let outside = 0;
+  let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+  for (let j = 0; j + 1 < len; j += 2) {
+    const x = xy[j], y = xy[j + 1], dx = x - mx, dy = y - my;
+    if (dx * dx + dy * dy <= l2) {
+      if (x < x0) x0 = x;
+      if (x > x1) x1 = x;
+      if (y < y0) y0 = y;
+      if (y > y1) y1 = y;
+    } else outside++;
+  }
+  if (x1 >= x0) { out.addPoint(x0, y0); out.addPoint(x1, y1); }
   return outside;
 }
 
@@ -145,6 +155,9 @@ export class Camera {
     this.viewports = [];
     this.listeners = new Set();
     this.lastEase = 0;
+    this.tmp = new Bounds();
+    // Follow mode glides towards the flock, unless the user asked for less motion (then it jumps).
+    this.reducedMotion = typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;
   }
 
   /** Calls `fn(camera)` after each change of mode (for the view buttons' pressed state). */
@@ -202,7 +215,7 @@ export class Camera {
     const r = this.rect;
     if (this.mode === 'fit' && all.valid) {
       if (!r.valid) { r.copy(all); r.grow(0.04); }
-      else if (!r.contains(all)) { const g = new Bounds().copy(all); g.grow(0.08); r.union(g); }
+      else if (!r.contains(all)) { const g = this.tmp.copy(all); g.grow(0.08); r.union(g); }
       else if (r.area > 2.5 * all.area) {
         const a = 0.06;
         r.x0 += (all.x0 - r.x0) * a; r.y0 += (all.y0 - r.y0) * a;
@@ -210,9 +223,9 @@ export class Camera {
       }
       this.show(r);
     } else if (this.mode === 'follow' && core.valid) {
-      const t = new Bounds().copy(core);
+      const t = this.tmp.copy(core);
       t.grow(0.15);
-      if (!r.valid) r.copy(t);
+      if (!r.valid || this.reducedMotion) r.copy(t);
       else {
         const dt = this.lastEase ? Math.min(0.25, (now - this.lastEase) / 1000) : 1 / 60;
         const a = 1 - (1 - FOLLOW_EASE) ** (dt * 60);

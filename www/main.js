@@ -83,7 +83,8 @@ const TEXT = {
 
 const fmt = {
   int: (v) => String(v),
-  big: (v) => Math.round(v).toLocaleString('en-US').replace(/,/g, '\u2009'),
+  /** A whole number with thin spaces between thousands (12 345). */
+  big: (v) => String(Math.round(v)).replace(/\B(?=(\d{3})+(?!\d))/g, '\u2009'),
   dist: (v) => (Number.isFinite(v) ? v.toFixed(1) : '–'),
   cost: (v) => (Number.isFinite(v) ? v.toFixed(2) : '–'),
 };
@@ -647,10 +648,13 @@ class App {
       side.checkKicks();
       st.renderer.draw(side.fillScene(waiting && side.kind === 'fat'));
       st.show(st.bannerEl, 'banner', side.banner, side.bannerGood ? 'good' : 'bad');
-      const kick = side.kick;
-      st.show(st.noticeEl, 'notice', kick ? TEXT.kicked(kick.d, kick.steps, kick.k, this.camera.mode === 'follow') : '', 'warn');
+      const kick = side.kick, following = this.camera.mode === 'follow';
+      if (st.kick !== kick || st.following !== following) {
+        st.kick = kick; st.following = following;
+        st.show(st.noticeEl, 'notice', kick ? TEXT.kicked(kick.d, kick.steps, kick.k, following) : '', 'warn');
+      }
       const outside = countOutside(side.sheepXY(), st.renderer.view);
-      st.show(st.outsideEl, 'outside', outside ? TEXT.outside(outside) : '', '');
+      if (st.outside !== outside) { st.outside = outside; st.show(st.outsideEl, 'outside', outside ? TEXT.outside(outside) : '', ''); }
       this.writeMetrics(side, st);
     }
     this.drawPlots();

@@ -21,6 +21,12 @@ function buildStamps(r, fill, edge, lineWidth) {
   const cv = document.createElement('canvas');
   cv.width = size; cv.height = size;
   const g = cv.getContext('2d', { willReadFrequently: true });
+  // The fill's exact colour: without an edge every pixel of the disk is the fill at some coverage, so it gets
+  // exactly this colour (the canvas' unpremultiplied read-back would vary it by rounding at low coverage,
+  // and then overlapping sheep would need a full blend instead of a coverage update).
+  g.fillStyle = fill;
+  g.fillRect(0, 0, 1, 1);
+  const rgb = new Uint32Array(g.getImageData(0, 0, 1, 1).data.buffer)[0] & 0xffffff;
   const stamps = [];
   for (let qy = 0; qy < SUB; qy++) {
     for (let qx = 0; qx < SUB; qx++) {
@@ -36,7 +42,10 @@ function buildStamps(r, fill, edge, lineWidth) {
       const dx = new Int16Array(m), dy = new Int16Array(m), col = new Uint32Array(m), alpha = new Uint8Array(m);
       for (let i = 0, t = 0; i < d.length; i++) {
         if (!(d[i] >>> 24)) continue;
-        dx[t] = (i % size) - reach; dy[t] = Math.floor(i / size) - reach; col[t] = d[i]; alpha[t] = d[i] >>> 24; t++;
+        const a = d[i] >>> 24;
+        dx[t] = (i % size) - reach; dy[t] = Math.floor(i / size) - reach; alpha[t] = a;
+        col[t] = edge ? d[i] : ((a << 24) | rgb) >>> 0;
+        t++;
       }
       stamps.push({ dx, dy, col, alpha, off: null, offW: 0 });
     }
@@ -49,10 +58,10 @@ function over(s, d) {
   const sa = s >>> 24;
   const k = ((d >>> 24) * (255 - sa)) / 255;     // the destination's weight, in alpha units
   const oa = sa + k;
-  const r = ((s & 255) * sa + (d & 255) * k) / oa;
-  const g = (((s >>> 8) & 255) * sa + ((d >>> 8) & 255) * k) / oa;
-  const b = (((s >>> 16) & 255) * sa + ((d >>> 16) & 255) * k) / oa;
-  return ((Math.round(oa) << 24) | (Math.round(b) << 16) | (Math.round(g) << 8) | Math.round(r)) >>> 0;
+  const r = (((s & 255) * sa + (d & 255) * k) / oa + 0.5) | 0;
+  const g = ((((s >>> 8) & 255) * sa + ((d >>> 8) & 255) * k) / oa + 0.5) | 0;
+  const b = ((((s >>> 16) & 255) * sa + ((d >>> 16) & 255) * k) / oa + 0.5) | 0;
+  return (((oa + 0.5) | 0) << 24) | (b << 16) | (g << 8) | r;
 }
 
 export class SheepLayer {
@@ -116,9 +125,14 @@ export class SheepLayer {
       if (ix - reach >= 0 && iy - reach >= 0 && ix + reach < w && iy + reach < h) {
         const base = iy * w + ix;
         for (let t = 0; t < m; t++) {
-          const p = base + off[t];
-          if (alpha[t] === 255) px[p] = col[t];
-          else { const d = px[p]; px[p] = d >>> 24 ? over(col[t], d) : col[t]; }
+          const p = base + off[t], a = alpha[t];
+          if (a === 255) { px[p] = col[t]; continue; }
+          const d = px[p], da = d >>> 24;
+          if (da === 0) px[p] = col[t];
+          else if (((d ^ col[t]) & 0xffffff) === 0) {
+            // The same colour (a sheep's edge over another sheep of its kind): only the coverage grows.
+            if (da !== 255) px[p] = ((a + ((da * (255 - a) + 127) / 255 | 0)) << 24) | (d & 0xffffff);
+          } else px[p] = over(col[t], d);
         }
       } else {
         const { dx, dy } = s;
@@ -127,7 +141,7 @@ export class SheepLayer {
           if (x < 0 || y < 0 || x >= w || y >= h) continue;
           const p = y * w + x;
           if (alpha[t] === 255) px[p] = col[t];
-          else { const d = px[p]; px[p] = d >>> 24 ? over(col[t], d) : col[t]; }
+          else { const d = px[p]; px[p] = d >>> 24 ? over(col[t], d) : col[t]; }   // (rare: near an edge)
         }
       }
       if (ix < bx0) bx0 = ix;

@@ -12,10 +12,17 @@
 // rAF delta shows whether frames were dropped, and the work time shows the headroom: a frame fits in 60 fps
 // when its work stays well under 16.7 ms.
 //
+// A frame in which nothing changed draws nothing (paused, or between steps at a low speed): the "drawn" column is
+// the share of frames in which the stages were drawn (the page's own count, window.__sheepdog.drawCount()).
+// "Run to end" spends its frames on steps and draws a few times a second; its steps/s give the time a whole
+// run of T = 10 000 steps takes. The machine's load average is printed before and after (other builds share
+// the 2 cores: figures under load are upper bounds). ONLY=regex runs the matching scenarios only.
+//
 // Then it counts the page's calls into the wasm module over another CALL_FRAMES frames (default 120): every
 // method of the running Simulation / RouteDesign objects is wrapped in a counter, and the counts are split into
 // the work (step, advance, finish) and everything else (reads: getters, pointers, summaries), per frame.
 
+import os from 'node:os';
 import { serve } from './server.mjs';
 import { launch, ROOT } from './browser.mjs';
 
@@ -83,8 +90,10 @@ async function countCalls(frames) {
 const server = await serve(ROOT, '/perf/');
 const browser = await launch();
 const ua = await (await browser.newPage()).evaluate(() => navigator.userAgent);
+const load = () => os.loadavg().map((v) => v.toFixed(2)).join(' ');
 console.log(`frame times over ${FRAMES} frames, 1280×800 viewport at devicePixelRatio 1; ${ua}`);
-console.log('scenario'.padEnd(44) + ' | rAF Δ ms mean  med  p95  max |   fps | sim ms mean  p95 | work ms mean   p95   max | steps/s | calls/frame: reads work');
+console.log(`load average (1, 5, 15 min) before: ${load()}`);
+console.log('scenario'.padEnd(44) + ' | rAF Δ ms mean  med  p95  max |   fps | sim ms mean  p95 | work ms mean   p95   max | drawn | steps/s | calls/frame: reads work');
 const only = process.env.ONLY ? new RegExp(process.env.ONLY) : null;
 for (const sc of SCENARIOS.filter((x) => !only || only.test(x.name))) {
   const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
@@ -95,17 +104,20 @@ for (const sc of SCENARIOS.filter((x) => !only || only.test(x.name))) {
   await page.waitForFunction((ph) => document.body.dataset.state === ph, sc.phase, { timeout: 120_000 });
   await page.waitForFunction(() => window.__sheepdog.app.frameCount > 30);
   const k0 = await page.evaluate(() => window.__sheepdog.app.sides[0].sim?.k() ?? 0);
-  const start = await page.evaluate(() => [window.__sheepdog.app.frameCount, performance.now()]);
+  const start = await page.evaluate(() => [window.__sheepdog.app.frameCount, performance.now(), window.__sheepdog.app.drawCount ?? NaN]);
   await page.waitForFunction((n) => window.__sheepdog.app.frameCount >= n, start[0] + FRAMES, { timeout: 300_000 });
-  const r = await page.evaluate((n) => ({ ...window.__sheepdog.frameStats(n), now: performance.now(), state: document.body.dataset.state, k: window.__sheepdog.app.sides[0].sim?.k() ?? 0 }), FRAMES);
+  const r = await page.evaluate((n) => ({ ...window.__sheepdog.frameStats(n), now: performance.now(), state: document.body.dataset.state, k: window.__sheepdog.app.sides[0].sim?.k() ?? 0, drawCount: window.__sheepdog.app.drawCount ?? NaN }), FRAMES);
   const d = stats(r.deltas), s = stats(r.sim), w = stats(r.work);
   const secs = (r.now - start[1]) / 1000;
   const sps = sc.phase === 'herd' ? ((r.k - k0) / secs).toFixed(0) : '–';
+  // Before frame skipping existed every frame was drawn (the page had no count).
+  const drawn = Number.isFinite(r.drawCount) ? `${Math.round((100 * (r.drawCount - start[2])) / (r.frames - start[0]))} %` : '100 %';
   const calls = await page.evaluate(countCalls, CALL_FRAMES);
   const c = `${(calls.reads / calls.frames).toFixed(1).padStart(6)} ${(calls.work / calls.frames).toFixed(1).padStart(5)}`;
-  console.log(`${sc.name.padEnd(44)} | ${f(d.mean)} ${f(d.median)} ${f(d.p95)} ${f(d.max)} | ${(1000 / d.mean).toFixed(1).padStart(5)} | ${f(s.mean)} ${f(s.p95)} | ${f(w.mean)} ${f(w.p95)} ${f(w.max)} | ${sps.padStart(7)} | ${c}${r.state !== sc.phase ? ` (ended in ${r.state})` : ''}`);
+  console.log(`${sc.name.padEnd(44)} | ${f(d.mean)} ${f(d.median)} ${f(d.p95)} ${f(d.max)} | ${(1000 / d.mean).toFixed(1).padStart(5)} | ${f(s.mean)} ${f(s.p95)} | ${f(w.mean)} ${f(w.p95)} ${f(w.max)} | ${drawn.padStart(5)} | ${sps.padStart(7)} | ${c}${r.state !== sc.phase ? ` (ended in ${r.state})` : ''}`);
   if (process.env.CALLS_DETAIL) console.log('   ', JSON.stringify(calls.byName));
   await page.close();
 }
+console.log(`load average (1, 5, 15 min) after: ${load()}`);
 await browser.close();
 await server.close();
