@@ -710,17 +710,27 @@ fn report_rejects_what_is_not_a_runs_csv() {
     let text = dir.file("notes.txt", b"a,b\n1,2\n");
     let binary = dir.file("binary.csv", &[0xff, 0xfe, 0x00, 0x01, b'\n', 0x80]);
     let empty = dir.file("empty.csv", b"");
-    let header = "model,switch,nearest,max_steps,iterations,base_seed,n,rho,method,trial,seed,success,k_end,distance,route_cost,initial_route_cost\n";
+    let old_header = "model,switch,nearest,max_steps,iterations,base_seed,n,rho,method,trial,seed,success,k_end,distance,route_cost,initial_route_cost\n";
+    let header = sheepdog::experiment::record::header_line();
     let short_row = dir.file(
         "short.csv",
         format!("{header}paper,all-joined\n").as_bytes(),
+    );
+    let old = dir.file(
+        "old.csv",
+        format!("{old_header}paper,all-joined,gathered,10000,10000,1,10,0.001,fat,0,11,true,300,100,,\n")
+            .as_bytes(),
     );
     for (input, needle) in [
         (dir.path("missing.csv"), "cannot read"),
         (text, "not a runs CSV"),
         (binary, "binary.csv"),
-        (short_row, "short.csv:2"),
+        (short_row, "short.csv:2: 2 fields, expected 18"),
         (empty, "no rows"),
+        (
+            old,
+            "old.csv:1: a runs CSV without the producer columns version and config_hash",
+        ),
     ] {
         assert_clean_error(&sheepdog(&["report", "--out", &out, &input], ""), needle);
     }
@@ -835,4 +845,137 @@ fn sweep_streams_the_runs_csv_to_a_pipe() {
     let written = std::fs::read(&file).unwrap();
     assert_eq!(written.iter().filter(|&&b| b == b'\n').count(), 1 + 4);
     assert_eq!(to_stdout.stdout, written);
+}
+
+/// The flags of a small sweep (what `SWEEP_ARGS` holds for sweep.sbatch): 2 × 2 cells, FAT and Reverse, 3 trials,
+/// T = 60, 30 RLS iterations; 24 runs. The N and ρ lists as given (not ascending by default, so the single-machine
+/// order differs from the canonical one).
+fn spec(n: &str, rho: &str, extra: &[&str]) -> Vec<String> {
+    let mut v: Vec<String> = [
+        "--n",
+        n,
+        "--rho",
+        rho,
+        "--methods",
+        "fat,reverse",
+        "--trials",
+        "3",
+        "--max-steps",
+        "60",
+        "--iterations",
+        "30",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    // A later flag of the same name replaces the earlier one (value_delimiter lists would append).
+    for pair in extra.chunks(2) {
+        match v.iter().position(|a| a == pair[0]) {
+            Some(i) => v[i + 1] = pair[1].to_string(),
+            None => v.extend(pair.iter().map(|s| s.to_string())),
+        }
+    }
+    v
+}
+
+/// The small sweep's default flags.
+fn small(extra: &[&str]) -> Vec<String> {
+    spec("6,5", "0.002,0.001", extra)
+}
+
+fn run(args: &[String]) -> std::process::Output {
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    sheepdog(&args, "")
+}
+
+/// `sheepdog sweep FLAGS [--shard i/n] --quiet --out OUT`, which must succeed.
+fn sweep_into(out: &str, flags: &[String], shard: Option<&str>) {
+    let mut args = vec!["sweep".to_string()];
+    args.extend(flags.iter().cloned());
+    if let Some(s) = shard {
+        args.extend(["--shard".to_string(), s.to_string()]);
+    }
+    args.extend(["--quiet", "--out", out].map(String::from));
+    let done = run(&args);
+    assert!(
+        done.status.success(),
+        "{}",
+        String::from_utf8_lossy(&done.stderr)
+    );
+}
+
+#[test]
+fn sweep_resumes_only_a_file_of_its_own_configuration_and_version() {
+    let dir = TempDir::new("resume-identity");
+    let runs = dir.path("runs.csv");
+    sweep_into(&runs, &small(&["--trials", "2"]), None);
+    let before = std::fs::read(&runs).unwrap();
+    let mut args = vec!["sweep".to_string()];
+    args.extend(small(&["--max-steps", "61"]));
+    args.extend(["--quiet", "--out", &runs].map(String::from));
+    assert_clean_error(
+        &run(&args),
+        &format!("{runs}:2: the file holds runs of another configuration: max_steps 60 (this sweep: 61); sweep into another file, or remove this one"),
+    );
+    assert_eq!(std::fs::read(&runs).unwrap(), before, "nothing appended");
+    // The same configuration with more trials resumes: only the new trials run.
+    sweep_into(&runs, &small(&[]), None);
+    let all = dir.path("all.csv");
+    sweep_into(&all, &small(&[]), None);
+    let grown = std::fs::read_to_string(&runs).unwrap();
+    assert_eq!(
+        grown.lines().count(),
+        std::fs::read_to_string(&all).unwrap().lines().count()
+    );
+    // Rows of another version are refused, even when nothing would be left to run.
+    let version = format!(",{},", sheepdog::experiment::VERSION);
+    std::fs::write(&runs, grown.replacen(&version, ",0.0.1,", 1)).unwrap();
+    let mut args = vec!["sweep".to_string()];
+    args.extend(small(&[]));
+    args.extend(["--quiet", "--out", &runs].map(String::from));
+    assert_clean_error(
+        &run(&args),
+        &format!("{runs}:2: the file holds runs of another version of sheepdog: version 0.0.1 (this sweep: {})", sheepdog::experiment::VERSION),
+    );
+}
+
+#[test]
+fn report_names_the_settings_that_differ() {
+    let dir = TempDir::new("report-mix");
+    let a = dir.path("a.csv");
+    let b = dir.path("b.csv");
+    sweep_into(&a, &small(&["--trials", "1"]), None);
+    sweep_into(&b, &small(&["--trials", "1", "--max-steps", "61"]), None);
+    let out = dir.path("report");
+    assert_clean_error(
+        &sheepdog(&["report", "--out", &out, &a, &b], ""),
+        "the rows hold 2 configurations, differing in max_steps (60, 61); pick one with",
+    );
+    // The same run from another version: refused as such.
+    let version = format!(",{},", sheepdog::experiment::VERSION);
+    let same_runs = dir.file(
+        "same-runs.csv",
+        std::fs::read_to_string(&a)
+            .unwrap()
+            .replace(&version, ",0.0.1,")
+            .as_bytes(),
+    );
+    assert_clean_error(
+        &sheepdog(&["report", "--out", &out, &a, &same_runs], ""),
+        "from two producers, version ",
+    );
+    // Other runs of the same configuration by another version: the version is what differs.
+    let c = dir.path("c.csv");
+    sweep_into(&c, &small(&["--trials", "2"]), None);
+    let trial_1: String = std::fs::read_to_string(&c)
+        .unwrap()
+        .lines()
+        .filter(|l| l.split(',').nth(9) != Some("0"))
+        .map(|l| l.replace(&version, ",0.0.1,") + "\n")
+        .collect();
+    let old = dir.file("old.csv", trial_1.as_bytes());
+    assert_clean_error(
+        &sheepdog(&["report", "--out", &out, &a, &old], ""),
+        &format!("the rows hold 2 configurations, differing in version (0.0.1, {}); report each producer's files on their own", sheepdog::experiment::VERSION),
+    );
 }

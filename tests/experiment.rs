@@ -6,11 +6,12 @@ use std::ops::ControlFlow;
 use std::path::PathBuf;
 
 use sheepdog::experiment::grid::{Config, Shard, Sweep, SweepMethod};
+use sheepdog::experiment::identity::Producer;
 use sheepdog::experiment::plot::{self, Metric};
 use sheepdog::experiment::record::{self, RunRow};
 use sheepdog::experiment::summary::{self, dedupe};
 use sheepdog::experiment::{
-    claims, pending_jobs, run_job, run_sweep, trial_seed, Event, SingleCase, Verdict,
+    claims, pending_jobs, run_job, run_sweep, trial_seed, Event, SingleCase, Verdict, VERSION,
 };
 use sheepdog::guidance::ProposedOptions;
 use sheepdog::params::{ModelPreset, Params};
@@ -275,9 +276,9 @@ fn resume_skips_only_exact_key_matches() {
 }
 
 /// A hand-made runs file: one cell (N = 10, ρ = 0.001), FAT 3 runs (one censored), Reverse 2 runs; and one
-/// cell (N = 20, ρ = 0.001) with FAT 1 run and Reverse 1 run.
-const HAND_MADE: &str = "\
-model,switch,nearest,max_steps,iterations,base_seed,n,rho,method,trial,seed,success,k_end,distance,route_cost,initial_route_cost
+/// cell (N = 20, ρ = 0.001) with FAT 1 run and Reverse 1 run. Each row ends with this code's producer columns
+/// for the paper's configuration.
+const HAND_MADE_ROWS: &str = "\
 paper,all-joined,gathered,10000,10000,1,10,0.001,fat,0,11,true,300,100,,
 paper,all-joined,gathered,10000,10000,1,10,0.001,fat,1,12,true,500,200,,
 paper,all-joined,gathered,10000,10000,1,10,0.001,fat,2,13,false,10000,5000,,
@@ -287,9 +288,27 @@ paper,all-joined,gathered,10000,10000,1,20,0.001,reverse,0,21,true,400,300,100,2
 paper,all-joined,gathered,10000,10000,1,20,0.001,fat,0,21,true,800,1000,,
 ";
 
+/// Rows of the paper's configuration without their producer columns (`rows`, one a line) as a runs CSV: the
+/// header, and each row with this code's producer columns.
+fn runs_csv(rows: &str) -> String {
+    let producer = format!(",{VERSION},{}", Config::default().hash());
+    let mut text = record::header_line();
+    for line in rows.lines() {
+        text.push_str(line);
+        text.push_str(&producer);
+        text.push('\n');
+    }
+    text
+}
+
+/// [`HAND_MADE_ROWS`] as a runs CSV.
+fn hand_made() -> String {
+    runs_csv(HAND_MADE_ROWS)
+}
+
 #[test]
 fn summary_statistics_on_a_hand_made_csv() {
-    let rows = record::read_rows_from(HAND_MADE.as_bytes(), "hand").unwrap();
+    let rows = record::read_rows_from(hand_made().as_bytes(), "hand").unwrap();
     let s = summary::summarize(&rows);
     assert_eq!(s.cells().len(), 4);
     let names: Vec<(usize, &str)> = s.cells().iter().map(|c| (c.n, c.method.name())).collect();
@@ -407,14 +426,12 @@ fn claim_2a_depends_on_the_statistic_when_the_paired_ratio_disagrees() {
     // One cell, two trials: FAT J = 100 and 1000, the proposed method J = 105 and 400. The ratio of means
     // (252.5 / 550 = 0.46) is far from 1, the mean paired ratio ((1.05 + 0.4) / 2 = 0.725) too; make the pairs
     // agree with "about equal" (1.05 and 0.95) while the means do not.
-    let text = format!(
-        "{}\
-         paper,all-joined,gathered,10000,10000,1,10,0.001,fat,0,11,true,300,100,,\n\
+    let text = runs_csv(
+        "paper,all-joined,gathered,10000,10000,1,10,0.001,fat,0,11,true,300,100,,\n\
          paper,all-joined,gathered,10000,10000,1,10,0.001,fat,1,12,true,300,1000,,\n\
          paper,all-joined,gathered,10000,10000,1,10,0.001,reverse,0,11,true,100,105,40,90\n\
          paper,all-joined,gathered,10000,10000,1,10,0.001,reverse,1,12,true,100,950,40,90\n\
          paper,all-joined,gathered,10000,10000,1,10,0.001,reverse,2,13,true,100,50,40,90\n",
-        record::header_line()
     );
     let rows = record::read_rows_from(text.as_bytes(), "mem").unwrap();
     let c = claims(&rows).unwrap();
@@ -435,7 +452,7 @@ fn claim_2a_depends_on_the_statistic_when_the_paired_ratio_disagrees() {
 
 #[test]
 fn a_method_cannot_fail_less_often_than_a_fat_that_never_fails() {
-    let text = HAND_MADE.replace(",fat,2,13,false,10000,5000,,", ",fat,2,13,true,700,300,,");
+    let text = hand_made().replace(",fat,2,13,false,10000,5000,,", ",fat,2,13,true,700,300,,");
     let rows = record::read_rows_from(text.as_bytes(), "hand").unwrap();
     let c = claims(&rows).unwrap();
     assert_eq!(c.fat_success().unwrap().failures(), 0);
@@ -454,7 +471,7 @@ fn a_method_cannot_fail_less_often_than_a_fat_that_never_fails() {
 
 #[test]
 fn duplicates_and_conflicts() {
-    let rows = record::read_rows_from(HAND_MADE.as_bytes(), "hand").unwrap();
+    let rows = record::read_rows_from(hand_made().as_bytes(), "hand").unwrap();
     let twice: Vec<RunRow> = rows.iter().chain(&rows).cloned().collect();
     let (once, dropped) = dedupe(twice).unwrap();
     assert_eq!((once.len(), dropped), (rows.len(), rows.len()));
@@ -477,11 +494,42 @@ fn duplicates_and_conflicts() {
         "the claims refuse to mix model readings"
     );
     assert_eq!(summary::configs(&mixed).len(), 2);
+    let ids = summary::identities(&mixed);
+    assert_eq!(ids.len(), 2);
+    assert!(summary::describe_mix(&ids).starts_with("model (paper, raw)"));
+    // The same run from another producer: refused as such, and a mix of producers is named by its version.
+    let old = Producer {
+        version: "0.0.1".into(),
+        ..rows[0].producer.clone()
+    };
+    let mut two = rows.clone();
+    two.push(RunRow {
+        producer: old.clone(),
+        ..rows[0].clone()
+    });
+    let e = dedupe(two).unwrap_err().to_string();
+    assert!(
+        e.contains(&format!(
+            "from two producers, version {VERSION} config_hash "
+        )) && e.contains("and version 0.0.1 config_hash "),
+        "{e}"
+    );
+    let mut later = rows.clone();
+    later.push(RunRow {
+        producer: old,
+        trial: 9,
+        ..rows[0].clone()
+    });
+    let ids = summary::identities(&later);
+    assert_eq!(
+        summary::describe_mix(&ids),
+        format!("version (0.0.1, {VERSION})")
+    );
 }
 
 #[test]
 fn report_figures_are_svg() {
-    let rows = record::read_rows_from(HAND_MADE.as_bytes(), "hand").unwrap();
+    let rows = record::read_rows_from(hand_made().as_bytes(), "hand").unwrap();
     let s = summary::summarize(&rows);
     for m in [Metric::Success, Metric::Distance] {
         let svg = plot::heatmaps(&s, m, "test").unwrap();
@@ -543,13 +591,33 @@ fn figures_dir(model: ModelPreset) -> PathBuf {
         .join(model.name())
 }
 
+/// Every committed runs file reads and rewrites to the same bytes, and was written by this code: its rows
+/// carry this version and the hash of this code's settings for the reading (a change of either means the
+/// figures no longer say what this code computes: re-run the sweep).
 #[test]
 fn committed_runs_files_read_and_rewrite_to_the_same_bytes() {
     for &model in ModelPreset::ALL {
         let text = std::fs::read_to_string(figures_dir(model).join("runs.csv")).unwrap();
         let rows = record::read_rows_from(text.as_bytes(), model.name()).unwrap();
         assert_eq!(rows.len(), 10_000, "{model}");
-        assert!(rows.iter().all(|r| r.config.model == model));
+        let config = Config {
+            model,
+            ..Config::default()
+        };
+        let ours = Producer::of(&config);
+        for r in &rows {
+            assert_eq!(r.config, config, "{model}");
+            assert!(
+                r.producer == ours,
+                "www/figures/{model}/runs.csv holds a run of version {} with config_hash {}, but this code is \
+                 version {} with config_hash {} for it: re-run `sheepdog sweep --model {model} --quiet --out \
+                 www/figures/{model}/runs.csv` (into a new file) and check that only the producer columns change",
+                r.producer.version,
+                r.producer.config_hash,
+                ours.version,
+                ours.config_hash
+            );
+        }
         assert!(
             record::to_csv_string(&rows) == text,
             "{model}: runs.csv does not round-trip byte for byte"

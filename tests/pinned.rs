@@ -59,3 +59,63 @@ fn proposed_reverse_pinned_on_the_papers_case() {
         assert_close(w.plan().unwrap().cost, w_route);
     }
 }
+
+/// The results of the probe sweep per producer: (crate version, `config_hash` of `Config::default()`, FNV-1a
+/// 64 of the probe's result columns). A change of code that changes any result must come with a new version
+/// (Cargo.toml) or, if it changes a setting, a new hash; either way a new line here (see `src/experiment/
+/// record.rs`, "The producer identity"). The probe runs every method under every model reading, so a change of
+/// the dynamics, the guidance or a solver shows here as well as in the pinned runs above.
+const RESULTS: &[(&str, u64, u64)] = &[("0.1.0", 0x113d_2d28_14f2_1cde, 0x1111_0e5b_71af_388f)];
+
+/// The probe: N = 10, ρ = 0.001, every method (by name, so adding one to the list does not change it), 2
+/// trials, T = 300, 200 RLS iterations, under each model reading; the digest covers every column but the
+/// producer's.
+fn probe_digest() -> u64 {
+    use sheepdog::experiment::grid::{Config, Shard, Sweep, SweepMethod};
+    use sheepdog::experiment::identity::fnv1a64;
+    use sheepdog::experiment::run_job;
+    use sheepdog::params::ModelPreset;
+    use sheepdog::Choice;
+    let mut text = String::new();
+    for &model in ModelPreset::ALL {
+        let config = Config {
+            model,
+            max_steps: 300,
+            iterations: 200,
+            ..Config::default()
+        };
+        let methods = ["fat", "reverse", "exchange", "jump", "two-opt", "exact"]
+            .iter()
+            .map(|m| SweepMethod::parse_with_iterations(m, 200).unwrap())
+            .collect();
+        let sweep = Sweep::new(config, vec![10], vec![0.001], methods, 2).unwrap();
+        for job in sweep.jobs(Shard::WHOLE) {
+            let fields = run_job(&config, &job).unwrap().fields();
+            text.push_str(&fields[..16].join(","));
+            text.push('\n');
+        }
+    }
+    assert_eq!(text.lines().count(), 4 * 6 * 2);
+    fnv1a64(text.as_bytes())
+}
+
+#[test]
+fn a_change_of_results_comes_with_a_new_version_or_config_hash() {
+    use sheepdog::experiment::grid::Config;
+    use sheepdog::experiment::VERSION;
+    let digest = probe_digest();
+    let hash = Config::default().hash().0;
+    let line = format!("(\"{VERSION}\", {hash:#018x}, {digest:#018x})");
+    match RESULTS.iter().find(|(v, h, _)| *v == VERSION && *h == hash) {
+        Some(&(_, _, pinned)) => assert_eq!(
+            digest, pinned,
+            "the probe's results changed under the same version {VERSION} and config_hash {hash:016x}: rows of \
+             different results would carry the same producer. Bump `version` in Cargo.toml, then add the line \
+             this test prints for it to RESULTS and regenerate www/figures/*/runs.csv (now: {line})"
+        ),
+        None => panic!(
+            "version {VERSION} with config_hash {hash:016x} has no pinned results: add {line} to RESULTS in \
+             tests/pinned.rs"
+        ),
+    }
+}

@@ -112,3 +112,25 @@ fn the_reported_order_changes_only_with_the_accepted_count() {
         }
     }
 }
+
+/// The producer identity is the same on both targets: the pinned `config_hash` of each reading, and the bytes of
+/// a tiny sweep's runs CSV (which `tests/web.rs` writes in the browser).
+#[test]
+fn config_hashes_and_a_runs_csv_equal_the_constants_pinned_for_wasm() {
+    use pinned::{paper_config, tiny_sweep_csv, CONFIG_HASHES, TINY_SWEEP_CSV_DIGEST};
+    use sheepdog::experiment::identity::fnv1a64;
+    for (model, hash) in CONFIG_HASHES {
+        let got = paper_config(model).hash();
+        assert_eq!(
+            got.0, hash,
+            "{model}: config_hash {got}; update CONFIG_HASHES in tests/common/pinned.rs only if the settings \
+             changed on purpose (and regenerate www/figures/*/runs.csv)"
+        );
+    }
+    let csv = tiny_sweep_csv();
+    assert_eq!(
+        fnv1a64(csv.as_bytes()),
+        TINY_SWEEP_CSV_DIGEST,
+        "the tiny sweep's CSV changed:\n{csv}"
+    );
+}

@@ -758,3 +758,15 @@ fn views_survive_memory_growth() {
     assert_eq!(big.sheep_len(), 4000);
     assert_eq!(block[block.len() - 1], 1);
 }
+
+/// The producer identity in the browser: each reading's `config_hash` and a tiny sweep's runs CSV, byte for byte
+/// as natively (`tests/wasm_parity.rs` asserts the same constants there).
+#[wasm_bindgen_test]
+fn config_hashes_and_a_runs_csv_equal_the_native_ones() {
+    use pinned::{paper_config, tiny_sweep_csv, CONFIG_HASHES, TINY_SWEEP_CSV_DIGEST};
+    use sheepdog::experiment::identity::fnv1a64;
+    for (model, hash) in CONFIG_HASHES {
+        assert_eq!(paper_config(model).hash().0, hash, "{model}");
+    }
+    assert_eq!(fnv1a64(tiny_sweep_csv().as_bytes()), TINY_SWEEP_CSV_DIGEST);
+}

@@ -5,6 +5,8 @@
 
 use std::cmp::Ordering;
 
+use serde::Serialize;
+
 use crate::choice::{self, impl_choice, Choice};
 use crate::guidance::{Method, MethodKind, ProposedOptions};
 use crate::params::{self, ModelOptions, ModelPreset, Params};
@@ -115,8 +117,9 @@ impl SweepMethod {
 /// The settings shared by every run of a sweep (written into every row, so readings never mix silently).
 ///
 /// Configurations are ordered as the rows of a sorted runs file: by the names of the model, the switch rule and
-/// the nearest-sheep scope, then by T, the RLS iterations and the base seed.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+/// the nearest-sheep scope, then by T, the RLS iterations and the base seed. Serialised whole into the
+/// [`super::identity::Settings`] that `config_hash` hashes, so a field added here joins every row's identity.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
 pub struct Config {
     /// The model reading.
     pub model: ModelPreset,

@@ -4,7 +4,9 @@
 //! * [`grid`]: what a sweep is — the configuration ([`Config`]), the methods ([`SweepMethod`]), the grid
 //!   ([`Sweep`]), the trial seeds ([`trial_seed`]), the jobs in grid order and the deterministic shards
 //!   ([`Shard`]).
-//! * [`record`]: one CSV row per run ([`RunRow`]), its resume key ([`RunKey`]), writing and reading the runs CSV.
+//! * [`record`]: one CSV row per run ([`RunRow`]), its resume key ([`RunKey`]), writing and reading the runs CSV;
+//!   [`identity`]: who wrote a row ([`Producer`]: the crate version and [`ConfigHash`], the hash of the
+//!   configuration's [`identity::Settings`]).
 //! * [`runner`]: running one job ([`run_job`]), the jobs still to run, and putting finished rows back in grid
 //!   order ([`GridOrder`]); `parallel` (native): a whole sweep on the rayon pool ([`run_sweep`]), appending the
 //!   rows cell by cell in grid order and flushing after each cell.
@@ -35,10 +37,12 @@
 //! one (a kill in the middle of writing a row leaves a partial last line, which [`record::repair_tail`] removes
 //! before appending). A shard `i/n` keeps the trials whose seed is `≡ i − 1 (mod n)`; the shards' files
 //! concatenate (repeated header lines are skipped by the reader) into the same rows as a whole run, equal to it
-//! after [`record::sort_canonical`].
+//! after [`record::sort_canonical`]. A resume refuses a
+//! file of another producer or configuration.
 
 pub mod claims;
 pub mod grid;
+pub mod identity;
 pub mod markdown;
 #[cfg(not(target_arch = "wasm32"))]
 mod parallel;
@@ -55,6 +59,7 @@ pub mod table2;
 
 pub use claims::{claims, Claims, Verdict};
 pub use grid::{trial_seed, Cell, Config, Job, Shard, Sweep, SweepMethod};
+pub use identity::{ConfigHash, Producer, VERSION};
 #[cfg(not(target_arch = "wasm32"))]
 pub use parallel::{run_sweep, Event, SweepStats};
 pub use record::{RunKey, RunRow};

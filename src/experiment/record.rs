@@ -1,8 +1,8 @@
 //! One CSV row per run, its resume key, and reading and appending the runs file.
 //!
-//! Everything but the file functions ([`read_rows`], [`repair_tail`], [`open_append`], native only) compiles
-//! for `wasm32`: a page that runs a sweep writes its rows with [`to_csv_string`] / [`write_rows`] and gets the
-//! bytes `sheepdog sweep` writes, and reads a runs file from a string with [`read_rows_from`].
+//! Everything but the file functions ([`read_rows`], [`read_located`], [`repair_tail`], [`open_append`], native
+//! only) compiles for `wasm32`: a page that runs a sweep writes its rows with [`to_csv_string`] / [`write_rows`]
+//! and gets the bytes `sheepdog sweep` writes, and reads a runs file from a string with [`read_rows_from`].
 //!
 //! # The runs CSV
 //! A header line, then one row per run, columns in this order ([`HEADER`]):
@@ -24,16 +24,67 @@
 //! | `distance` | J (eq. 9) over those steps |
 //! | `route_cost` | W(π_opt) of the planned route (empty for FAT) |
 //! | `initial_route_cost` | W(π_ini) of the random initial route (empty for FAT) |
+//! | `version` | the producer: the crate version that ran it ([`VERSION`], e.g. `0.1.0`) |
+//! | `config_hash` | the producer: the hash of every setting the run depends on besides its cell and trial (below), 16 lowercase hex digits |
 //!
 //! Names are the options' [`Choice`] names, written and read through the one list of each option (a name that is
 //! not one of them is refused, naming the line and the column). Floats are written with Rust's `Display` for
 //! `f64` (the shortest string that reads back to the same bits), so a file round-trips exactly. The resume key
-//! ([`RunKey`]) is every column up to and including `seed`.
+//! ([`RunKey`]) is every column up to and including `seed`. The producer columns come last, so every column
+//! before them keeps the place it had before they were added.
+//!
+//! # The producer identity: `version` and `config_hash`
+//! A run is a pure function of its cell, its trial and its sweep's settings, under one version of the code.
+//! The configuration columns name what a user chooses, not what the code fixes (Table 1's gains and radii, the
+//! settling steps, the model reading's options, a solver's default budget), and nothing names the code; so
+//! every row carries both ([`Producer`]):
+//!
+//! * **`version`** is `CARGO_PKG_VERSION` ([`VERSION`]). A change of the code that changes a result (a number in
+//!   any row) must bump it, unless the change is one of the settings below and so changes `config_hash`
+//!   instead. The tests hold this: `tests/pinned.rs` keeps, per version and hash, a digest of the results of a
+//!   probe sweep over every method and fails when those results change under the same version and hash; and
+//!   the committed `www/figures/*/runs.csv` must carry this code's version and hash.
+//! * **`config_hash`** is [`ConfigHash`]: **FNV-1a 64** ([`fnv1a64`]; offset basis `0xcbf29ce484222325`, prime
+//!   `0x100000001b3`, over bytes) of `serde_json::to_string` of [`Settings`]`::of(config)` ([`Config::hash`]),
+//!   written as 16 lowercase hex digits. `serde_json` writes a struct's fields in declaration order without
+//!   whitespace, floats in their shortest round-trip form and integers exactly, on every target, so the hash is
+//!   the same natively and in wasm32 (a browser test asserts the pinned value). [`Settings`] holds
+//!   1. `config`: the whole [`Config`] (`model`, `options` {`switch`, `nearest`}, `max_steps`, `iterations`,
+//!      `base_seed`);
+//!   2. `params`: the resolved [`crate::params::Params`] every run starts from ([`Config::params`]: all gains,
+//!      radii, goal, dog start, T, settling steps and the model reading's `ModelOptions`), with `n` and
+//!      `density` set to 0: they are the row's cell and stand in its own columns;
+//!   3. `methods`: the [`crate::guidance::Method`] each method of [`SweepMethod::ALL`] gets under the
+//!      configuration ([`Config::method`]): every solver with its budget (RLS iterations, two-opt restarts)
+//!      and the proposed method's options.
+//!
+//!   All three are derived from the configuration by the code that runs it and serialised whole, so a setting
+//!   added later (a field of `Config`, `Params`, `ModelOptions`, a solver or a method, or a method added to
+//!   `SweepMethod::ALL`) joins the hash without a change here; it changes every configuration's hash, and the
+//!   committed runs files are then regenerated (the tests say so). `Config::default()`'s hash is pinned in `tests/common/pinned.rs` (checked natively and in
+//!   the browser), so an accidental change of the serialisation shows.
+//!
+//!   **Not hashed: the grid** (the N, ρ and method lists and the number of trials). It is the sweep's extent,
+//!   not a setting of its runs: a run's row is the same bytes whatever grid it ran in, which is what lets a
+//!   sweep be resumed with more trials or another N, shards be merged, and the single-machine file equal the
+//!   merged shards byte for byte; the row's cell, method and trial are in its own columns. `sheepdog merge`
+//!   checks the extent against the sweep's flags instead.
+//!
+//! `sheepdog sweep` refuses to resume a file holding rows of another producer or configuration, `sheepdog
+//! merge` refuses shards that disagree on either, and `sheepdog report` refuses to mix them, naming the settings
+//! that differ ([`super::identity::differences`]). A file written before the producer columns existed (its header
+//! ends at `initial_route_cost`) is refused by name: its producer cannot be known.
+//!
+//! [`VERSION`]: super::identity::VERSION
+//! [`Settings`]: super::identity::Settings
+//! [`fnv1a64`]: super::identity::fnv1a64
+//! [`Config::hash`]: super::grid::Config::hash
 
 use std::collections::HashSet;
 use std::io::{Read, Write};
 
 use super::grid::{Config, Job, SweepMethod};
+use super::identity::{ConfigHash, Producer};
 use super::{ExperimentError, Result};
 use crate::choice::{self, Choice};
 use crate::guidance::ProposedOptions;
@@ -41,7 +92,7 @@ use crate::route::Plan;
 use crate::world::RunSummary;
 
 /// The column names of the runs CSV, in order.
-pub const HEADER: [&str; 16] = [
+pub const HEADER: [&str; 18] = [
     "model",
     "switch",
     "nearest",
@@ -58,7 +109,13 @@ pub const HEADER: [&str; 16] = [
     "distance",
     "route_cost",
     "initial_route_cost",
+    "version",
+    "config_hash",
 ];
+
+/// The header of runs files written before the producer columns (`version`, `config_hash`) existed: refused by
+/// name, since their producer cannot be known.
+const HEADER_WITHOUT_PRODUCER: &[&str] = HEADER.split_at(16).0;
 
 /// What identifies a run: the configuration, the cell, the method, the trial and its seed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -117,10 +174,12 @@ pub struct RunRow {
     pub route_cost: Option<f64>,
     /// W(π_ini) (proposed only).
     pub initial_route_cost: Option<f64>,
+    /// Who ran it: the crate version and the configuration's hash.
+    pub producer: Producer,
 }
 
 impl RunRow {
-    /// The row of a finished run of `job`.
+    /// The row of a finished run of `job`, by this code ([`Producer::of`] `config`).
     #[must_use]
     pub fn from_run(config: &Config, job: &Job, summary: &RunSummary, plan: Option<&Plan>) -> Self {
         Self {
@@ -135,6 +194,7 @@ impl RunRow {
             distance: summary.distance,
             route_cost: plan.map(|p| p.cost),
             initial_route_cost: plan.map(|p| p.initial_cost),
+            producer: Producer::of(config),
         }
     }
 
@@ -154,7 +214,7 @@ impl RunRow {
     /// The row's fields as strings, in [`HEADER`] order: choices by their [`Choice`] names, numbers with
     /// `Display`, missing costs empty.
     #[must_use]
-    pub fn fields(&self) -> [String; 16] {
+    pub fn fields(&self) -> [String; 18] {
         let opt = |v: Option<f64>| v.map_or_else(String::new, |x| x.to_string());
         let [model, switch, nearest, max_steps, iterations, base_seed] =
             config_fields(&self.config);
@@ -175,6 +235,8 @@ impl RunRow {
             self.distance.to_string(),
             opt(self.route_cost),
             opt(self.initial_route_cost),
+            self.producer.version.clone(),
+            self.producer.config_hash.to_string(),
         ]
     }
 
@@ -217,6 +279,10 @@ impl RunRow {
             distance: field.number(13)?,
             route_cost: field.optional(14)?,
             initial_route_cost: field.optional(15)?,
+            producer: Producer {
+                version: field.version(16)?,
+                config_hash: field.parsed::<ConfigHash>(17)?,
+            },
         })
     }
 }
@@ -261,6 +327,21 @@ impl Field<'_> {
 
     fn choice<T: Choice>(&self, column: usize) -> Result<T> {
         choice::parse(&self.record[column]).map_err(|e| self.invalid(column, e))
+    }
+
+    fn parsed<T: std::str::FromStr<Err = String>>(&self, column: usize) -> Result<T> {
+        self.record[column]
+            .parse()
+            .map_err(|e| self.invalid(column, e))
+    }
+
+    /// A version: non-empty, without spaces.
+    fn version(&self, column: usize) -> Result<String> {
+        let s = &self.record[column];
+        if s.is_empty() || s.chars().any(char::is_whitespace) {
+            return Err(self.invalid(column, format_args!("invalid version {s:?}")));
+        }
+        Ok(s.to_string())
     }
 }
 
@@ -319,9 +400,20 @@ pub(crate) fn into_string(w: csv::Writer<Vec<u8>>) -> String {
 /// skipped wherever they occur, so concatenated files (`cat shard*.csv`) read as one.
 ///
 /// # Errors
-/// [`ExperimentError::Input`] if the first line is not the header or a row is malformed (naming the line and
-/// the column).
+/// [`ExperimentError::Input`] if the first line is not the header (naming a file written before the producer
+/// columns existed as such) or a row is malformed (naming the line and the column).
 pub fn read_rows_from<R: Read>(reader: R, source: &str) -> Result<Vec<RunRow>> {
+    Ok(read_located_from(reader, source)?
+        .into_iter()
+        .map(|(_, row)| row)
+        .collect())
+}
+
+/// As [`read_rows_from`], each row with its line number (1-based; the header is line 1).
+///
+/// # Errors
+/// As [`read_rows_from`].
+pub fn read_located_from<R: Read>(reader: R, source: &str) -> Result<Vec<(u64, RunRow)>> {
     let mut rdr = csv::ReaderBuilder::new()
         .has_headers(false)
         .flexible(true)
@@ -341,13 +433,19 @@ pub fn read_rows_from<R: Read>(reader: R, source: &str) -> Result<Vec<RunRow>> {
             saw_header = true;
             continue;
         }
+        if record.iter().eq(HEADER_WITHOUT_PRODUCER.iter().copied()) {
+            return Err(ExperimentError::Input(format!(
+                "{at}: a runs CSV without the producer columns version and config_hash (written by an older \
+                 sheepdog): which code and settings produced its runs cannot be known; run the sweep again"
+            )));
+        }
         if !saw_header {
             return Err(ExperimentError::Input(format!(
                 "{source}: not a runs CSV: the first line must be the header {}",
                 HEADER.join(",")
             )));
         }
-        rows.push(RunRow::parse(&record, &at)?);
+        rows.push((line, RunRow::parse(&record, &at)?));
     }
     Ok(rows)
 }
@@ -359,7 +457,7 @@ pub fn keys(rows: &[RunRow]) -> HashSet<RunKey> {
 }
 
 #[cfg(not(target_arch = "wasm32"))]
-pub use files::{open_append, read_rows, repair_tail};
+pub use files::{open_append, read_located, read_rows, repair_tail};
 
 /// The runs file on disk (native only).
 #[cfg(not(target_arch = "wasm32"))]
@@ -368,17 +466,29 @@ mod files {
     use std::io::{Read, Seek, SeekFrom, Write};
     use std::path::Path;
 
-    use super::{header_line, read_rows_from, RunRow, HEADER};
+    use super::{header_line, read_located_from, read_rows_from, RunRow, HEADER};
     use crate::experiment::{ExperimentError, Result};
+
+    fn open(path: &Path) -> Result<std::io::BufReader<File>> {
+        File::open(path)
+            .map(std::io::BufReader::new)
+            .map_err(|e| ExperimentError::Io(format!("cannot read {}: {e}", path.display())))
+    }
 
     /// Reads the rows of the runs CSV at `path` (see [`read_rows_from`]).
     ///
     /// # Errors
     /// [`ExperimentError::Io`] if the file cannot be opened; as [`read_rows_from`] otherwise.
     pub fn read_rows(path: &Path) -> Result<Vec<RunRow>> {
-        let file = File::open(path)
-            .map_err(|e| ExperimentError::Io(format!("cannot read {}: {e}", path.display())))?;
-        read_rows_from(std::io::BufReader::new(file), &path.display().to_string())
+        read_rows_from(open(path)?, &path.display().to_string())
+    }
+
+    /// Reads the rows of the runs CSV at `path` with their line numbers (see [`read_located_from`]).
+    ///
+    /// # Errors
+    /// As [`read_rows`].
+    pub fn read_located(path: &Path) -> Result<Vec<(u64, RunRow)>> {
+        read_located_from(open(path)?, &path.display().to_string())
     }
 
     /// Removes a partial last line (one without its newline, left by a kill in the middle of a write) from the file
@@ -475,6 +585,7 @@ mod tests {
             distance: 1_234.567_890_123_456_7,
             route_cost: Some(459.197),
             initial_route_cost: Some(1619.3436),
+            producer: Producer::of(&Config::default()),
         }
     }
 
@@ -491,6 +602,12 @@ mod tests {
         let text = to_csv_string(&[r.clone(), fat.clone()]);
         assert!(text.starts_with("model,switch,nearest,"));
         assert!(text.contains(",0.0012,reverse,3,"));
+        let hash = Config::default().hash();
+        assert!(text.contains(&format!(
+            ",1619.3436,{},{hash}\n",
+            super::super::identity::VERSION
+        )));
+        assert!(text.contains(&format!(",,,{},{hash}\n", super::super::identity::VERSION)));
         let back = read_rows_from(text.as_bytes(), "mem").unwrap();
         assert_eq!(back, vec![r, fat]);
         assert_eq!(back[0].distance.to_bits(), (0.1f64 + 0.2).to_bits());
@@ -523,6 +640,60 @@ mod tests {
         assert_eq!(err, "mem:2: column success: invalid value \"yes\"");
         let short = format!("{}paper,all-joined\n", header_line());
         assert!(read_rows_from(short.as_bytes(), "mem").is_err());
+    }
+
+    #[test]
+    fn producer_columns_are_parsed_and_checked() {
+        let mut lines: Vec<String> = to_csv_string(&[row()])
+            .lines()
+            .map(str::to_string)
+            .collect();
+        let with_last = |lines: &[String], version: &str, hash: &str| {
+            let mut l = lines.to_vec();
+            let mut fields: Vec<&str> = l[1].split(',').collect();
+            let n = fields.len();
+            fields[n - 2] = version;
+            fields[n - 1] = hash;
+            l[1] = fields.join(",");
+            l.join("\n") + "\n"
+        };
+        let other = with_last(&lines, "9.8.7-rc.1", "00000000000000ff");
+        let back = read_rows_from(other.as_bytes(), "mem").unwrap();
+        assert_eq!(back[0].producer.version, "9.8.7-rc.1");
+        assert_eq!(back[0].producer.config_hash, ConfigHash(255));
+        assert_eq!(
+            to_csv_string(&back),
+            other,
+            "another producer round-trips too"
+        );
+        let err = |text: String| {
+            read_rows_from(text.as_bytes(), "mem")
+                .unwrap_err()
+                .to_string()
+        };
+        assert_eq!(
+            err(with_last(&lines, "", "00000000000000ff")),
+            "mem:2: column version: invalid version \"\""
+        );
+        assert!(err(with_last(&lines, "0.1.0", "ff")).starts_with(
+            "mem:2: column config_hash: invalid config_hash \"ff\": expected 16 lowercase hex digits"
+        ));
+        // A file from before the producer columns: its header ends at initial_route_cost.
+        lines[0] = HEADER[..16].join(",");
+        assert!(err(lines.join("\n"))
+            .starts_with("mem:1: a runs CSV without the producer columns version and config_hash"));
+    }
+
+    #[test]
+    fn rows_are_located_by_line() {
+        let one = to_csv_string(&[row(), row()]);
+        let text = format!("{one}{one}");
+        let lines: Vec<u64> = read_located_from(text.as_bytes(), "mem")
+            .unwrap()
+            .into_iter()
+            .map(|(line, _)| line)
+            .collect();
+        assert_eq!(lines, [2, 3, 5, 6], "the repeated header is line 4");
     }
 
     #[test]

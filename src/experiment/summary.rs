@@ -4,6 +4,7 @@
 use std::collections::HashMap;
 
 use super::grid::{Config, SweepMethod};
+use super::identity::{differences, Producer};
 use super::record::{config_fields, into_string, RunKey, RunRow, HEADER};
 use super::stats::{mean, sample_sd};
 use super::{ExperimentError, Result};
@@ -123,6 +124,14 @@ pub fn dedupe(rows: Vec<RunRow>) -> Result<(Vec<RunRow>, usize)> {
     for r in rows {
         let key = r.key();
         if let Some(&i) = seen.get(&key) {
+            if out[i].producer != r.producer {
+                let (a, b) = (&out[i].producer, &r.producer);
+                return Err(ExperimentError::Input(format!(
+                    "the same run ({}, N = {}, ρ = {}, {} trial {}) from two producers, version {} config_hash {} \
+                     and version {} config_hash {}: report each producer's runs on their own",
+                    r.config, r.n, r.rho, r.method, r.trial, a.version, a.config_hash, b.version, b.config_hash
+                )));
+            }
             if out[i] != r {
                 return Err(ExperimentError::Input(format!(
                     "two different results for the same run ({}, N = {}, ρ = {}, {} trial {}): the files mix \
@@ -249,4 +258,50 @@ pub fn configs(rows: &[RunRow]) -> Vec<Config> {
     c.sort();
     c.dedup();
     c
+}
+
+/// The distinct identities (configuration and producer) among `rows`, sorted.
+#[must_use]
+pub fn identities(rows: &[RunRow]) -> Vec<(Config, Producer)> {
+    let mut c: Vec<(Config, Producer)> = rows
+        .iter()
+        .map(|r| (r.config, r.producer.clone()))
+        .collect();
+    c.sort();
+    c.dedup();
+    c
+}
+
+/// How the `identities` of a set of rows differ, for a refusal: `model (paper, raw), version (0.1.0, 0.2.0)`:
+/// each configuration column and `version` that takes more than one value, with its values; `config_hash`
+/// only when nothing else differs (see [`super::identity::differences`]).
+#[must_use]
+pub fn describe_mix(identities: &[(Config, Producer)]) -> String {
+    let mut settings: Vec<(&'static str, Vec<String>)> = Vec::new();
+    for (a, b) in identities
+        .iter()
+        .flat_map(|x| identities.iter().map(move |y| (x, y)))
+    {
+        for d in differences((&a.0, &a.1), (&b.0, &b.1)) {
+            let i = match settings.iter().position(|(s, _)| *s == d.setting) {
+                Some(i) => i,
+                None => {
+                    settings.push((d.setting, Vec::new()));
+                    settings.len() - 1
+                }
+            };
+            for v in [d.this, d.other] {
+                if !settings[i].1.contains(&v) {
+                    settings[i].1.push(v);
+                }
+            }
+        }
+    }
+    let order = |s: &str| HEADER.iter().position(|h| *h == s).unwrap_or(HEADER.len());
+    settings.sort_by_key(|(s, _)| order(s));
+    settings
+        .into_iter()
+        .map(|(s, v)| format!("{s} ({})", v.join(", ")))
+        .collect::<Vec<_>>()
+        .join(", ")
 }

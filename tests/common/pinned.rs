@@ -42,3 +42,54 @@ pub const PINNED: [Pinned; 3] = [
         route_cost: None,
     },
 ];
+
+/// The `config_hash` of each model reading's sweep under the paper's protocol (`Config { model, ..default }`):
+/// what the committed `www/figures/<model>/runs.csv` rows carry. FNV-1a 64 of the settings' JSON (see
+/// `src/experiment/record.rs`); asserted natively (`tests/experiment.rs`) and in the browser (`tests/web.rs`),
+/// so an accidental change of the hashed settings, or a target that serialises them differently, fails.
+#[allow(dead_code)]
+pub const CONFIG_HASHES: [(&str, u64); 4] = [
+    ("paper", 0x113d_2d28_14f2_1cde),
+    ("raw", 0xc0d7_6c42_590b_6876),
+    ("capped", 0x48f6_9a8e_414f_ce8f),
+    ("raw-capped", 0x5131_2df1_0fa3_ba06),
+];
+
+/// A tiny sweep written as a runs CSV, natively and in the browser: its bytes' FNV-1a 64 digest is pinned, so
+/// the browser writes exactly the CSV `sheepdog sweep --n 10 --rho 0.001 --methods fat,reverse --trials 2
+/// --max-steps 200 --iterations 100` writes (producer columns included).
+#[allow(dead_code)]
+pub const TINY_SWEEP_CSV_DIGEST: u64 = 0x02e6_451c_f274_3dff;
+
+/// The runs CSV of the tiny sweep of [`TINY_SWEEP_CSV_DIGEST`], written through the library as a page would
+/// (the jobs in grid order, `run_job`, `to_csv_string`).
+#[allow(dead_code)]
+pub fn tiny_sweep_csv() -> String {
+    use sheepdog::experiment::grid::{Config, Shard, Sweep, SweepMethod};
+    use sheepdog::experiment::{record, run_job};
+    let config = Config {
+        max_steps: 200,
+        iterations: 100,
+        ..Config::default()
+    };
+    let methods = ["fat", "reverse"]
+        .iter()
+        .map(|m| SweepMethod::parse_with_iterations(m, 100).unwrap())
+        .collect();
+    let sweep = Sweep::new(config, vec![10], vec![0.001], methods, 2).unwrap();
+    let rows: Vec<_> = sweep
+        .jobs(Shard::WHOLE)
+        .iter()
+        .map(|j| run_job(&config, j).unwrap())
+        .collect();
+    record::to_csv_string(&rows)
+}
+
+/// The model reading of `name` under the paper's protocol.
+#[allow(dead_code)]
+pub fn paper_config(model: &str) -> sheepdog::experiment::grid::Config {
+    sheepdog::experiment::grid::Config {
+        model: model.parse().unwrap(),
+        ..Default::default()
+    }
+}

@@ -18,6 +18,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use sheepdog::experiment::grid::{
     Config, Shard, Sweep, SweepMethod, DEFAULT_MAX_STEPS, DEFAULT_TRIALS,
 };
+use sheepdog::experiment::identity::{self, Producer};
 use sheepdog::experiment::record::{self, RunKey};
 use sheepdog::experiment::report::{report_files, single_case_files, ReportFile};
 use sheepdog::experiment::summary::{self, dedupe};
@@ -29,9 +30,10 @@ use sheepdog::Choice;
 
 use crate::io::{self, choice, note, write_file, CliResult, ProposedArgs, Sink, Stop};
 
-/// `sheepdog sweep`.
+/// The flags that define a sweep: its grid and its configuration (what `SWEEP_ARGS` holds in
+/// examples/slurm/sweep.sbatch).
 #[derive(Debug, Args)]
-pub struct SweepArgs {
+pub struct SweepSpec {
     /// N values (comma-separated).
     #[arg(long, value_delimiter = ',', default_value = "10,20,30,40,50")]
     n: Vec<usize>,
@@ -55,13 +57,6 @@ pub struct SweepArgs {
     /// The base seed; trial t of cell (N, ρ) uses derive_seed(seed, [N, ρ bits, t]).
     #[arg(long, default_value_t = 1)]
     seed: u64,
-    /// Run only shard i of n (1-based): the trials whose seed ≡ i − 1 (mod n).
-    #[arg(long, value_name = "i/n")]
-    shard: Option<Shard>,
-    /// The runs CSV to append to (created if absent; rows already there are skipped), or a pipe to stream the
-    /// whole CSV to (e.g. /dev/stdout).
-    #[arg(long, value_name = "FILE")]
-    out: PathBuf,
     /// The model reading.
     #[arg(long, default_value_t = ModelPreset::Paper, value_parser = choice::<ModelPreset>())]
     model: ModelPreset,
@@ -70,6 +65,45 @@ pub struct SweepArgs {
     /// T: the censoring time.
     #[arg(long, default_value_t = DEFAULT_MAX_STEPS)]
     max_steps: u32,
+}
+
+impl SweepSpec {
+    /// The sweep these flags describe.
+    fn sweep(&self) -> CliResult<Sweep> {
+        let config = Config {
+            model: self.model,
+            options: self.proposed.options(),
+            max_steps: self.max_steps,
+            iterations: self.proposed.iterations,
+            base_seed: self.seed,
+        };
+        let methods = self
+            .methods
+            .iter()
+            .map(|m| SweepMethod::parse_with_iterations(m.trim(), self.proposed.iterations))
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(Sweep::new(
+            config,
+            self.n.clone(),
+            self.rho.clone(),
+            methods,
+            self.trials,
+        )?)
+    }
+}
+
+/// `sheepdog sweep`.
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    #[command(flatten)]
+    spec: SweepSpec,
+    /// Run only shard i of n (1-based): the trials whose seed ≡ i − 1 (mod n).
+    #[arg(long, value_name = "i/n")]
+    shard: Option<Shard>,
+    /// The runs CSV to append to (created if absent; rows already there are skipped; a file of another
+    /// configuration or sheepdog version is refused), or a pipe to stream the whole CSV to (e.g. /dev/stdout).
+    #[arg(long, value_name = "FILE")]
+    out: PathBuf,
     /// Worker threads (default: one per core).
     #[arg(long)]
     threads: Option<usize>,
@@ -83,8 +117,10 @@ fn is_stream(path: &Path) -> bool {
     std::fs::metadata(path).is_ok_and(|m| !m.is_file() && !m.is_dir())
 }
 
-/// The runs already in the runs CSV at `path` (none if it is absent), after removing a partial last line.
-fn runs_done(path: &Path) -> CliResult<HashSet<RunKey>> {
+/// The runs already in the runs CSV at `path` (none if it is absent), after removing a partial last line. Every
+/// row must be a run of `config` by this code: a file of another configuration or producer is refused (a resume
+/// would otherwise mix them, or run everything again beside them).
+fn runs_done(path: &Path, config: &Config) -> CliResult<HashSet<RunKey>> {
     let removed = record::repair_tail(path)?;
     if removed > 0 {
         note(format!(
@@ -95,7 +131,20 @@ fn runs_done(path: &Path) -> CliResult<HashSet<RunKey>> {
     if !path.exists() {
         return Ok(HashSet::new());
     }
-    Ok(record::keys(&record::read_rows(path)?))
+    let rows = record::read_located(path)?;
+    let ours = Producer::of(config);
+    for (line, r) in &rows {
+        let d = identity::differences((&r.config, &r.producer), (config, &ours));
+        if !d.is_empty() {
+            return Err(Stop::Failed(format!(
+                "{}:{line}: the file holds runs of {}: {}; sweep into another file, or remove this one",
+                path.display(),
+                identity::kind(&d),
+                identity::describe(&d, "this sweep")
+            )));
+        }
+    }
+    Ok(rows.iter().map(|(_, r)| r.key()).collect())
 }
 
 /// The output of the rows: the runs CSV at `path` to append to, or a stream, which gets the header first.
@@ -111,25 +160,14 @@ fn open_rows(path: &Path, stream: bool) -> CliResult<Sink<BufWriter<File>>> {
 
 /// Runs `sweep`.
 pub fn sweep(a: SweepArgs) -> CliResult {
-    let config = Config {
-        model: a.model,
-        options: a.proposed.options(),
-        max_steps: a.max_steps,
-        iterations: a.proposed.iterations,
-        base_seed: a.seed,
-    };
-    let methods = a
-        .methods
-        .iter()
-        .map(|m| SweepMethod::parse_with_iterations(m.trim(), a.proposed.iterations))
-        .collect::<Result<Vec<_>, _>>()?;
-    let sweep = Sweep::new(config, a.n.clone(), a.rho.clone(), methods, a.trials)?;
+    let sweep = a.spec.sweep()?;
+    let config = *sweep.config();
     let shard = a.shard.unwrap_or(Shard::WHOLE);
     let stream = is_stream(&a.out);
     let done = if stream {
         HashSet::new()
     } else {
-        runs_done(&a.out)?
+        runs_done(&a.out, &config)?
     };
     let all = sweep.jobs(shard);
     let pending = pending_jobs(&sweep, shard, &done);
@@ -154,10 +192,10 @@ pub fn sweep(a: SweepArgs) -> CliResult {
     note(format!(
         "sweep: model {}, {} cells × {} methods × {} trials, shard {shard}: {} runs, {} already in {}, {} to run on {} \
          threads",
-        a.model,
+        config.model,
         sweep.cells().len(),
         sweep.methods().len(),
-        a.trials,
+        sweep.trials(),
         all.len(),
         all.len() - pending.len(),
         a.out.display(),
@@ -257,22 +295,28 @@ pub fn report(a: ReportArgs) -> CliResult {
         .filter(|r| a.nearest.map_or(true, |n| r.config.options.nearest == n))
         .filter(|r| a.seed.map_or(true, |s| r.config.base_seed == s))
         .collect();
-    let configs = summary::configs(&rows);
-    match configs.len() {
-        0 => {
-            return Err(Stop::Failed(
-                "no rows left to report (check the files and the filters)".into(),
-            ))
-        }
-        1 => {}
-        _ => {
-            let list: Vec<String> = configs.iter().map(|c| format!("[{c}]")).collect();
-            return Err(Stop::Failed(format!(
-                "the rows hold {} configurations; pick one with --model/--switch/--nearest/--seed: {}",
-                configs.len(),
+    let identities = summary::identities(&rows);
+    if identities.is_empty() {
+        return Err(Stop::Failed(
+            "no rows left to report (check the files and the filters)".into(),
+        ));
+    }
+    if identities.len() > 1 {
+        let configs = summary::configs(&rows);
+        let list: Vec<String> = configs.iter().map(|c| format!("[{c}]")).collect();
+        let hint = if configs.len() > 1 {
+            format!(
+                "pick one with --model/--switch/--nearest/--seed, or report the files one by one: {}",
                 list.join(", ")
-            )));
-        }
+            )
+        } else {
+            "report each producer's files on their own".to_string()
+        };
+        return Err(Stop::Failed(format!(
+            "the rows hold {} configurations, differing in {}; {hint}",
+            identities.len(),
+            summary::describe_mix(&identities),
+        )));
     }
     std::fs::create_dir_all(&a.out)
         .map_err(|e| format!("cannot create {}: {e}", a.out.display()))?;
