@@ -904,6 +904,163 @@ fn sweep_into(out: &str, flags: &[String], shard: Option<&str>) {
     );
 }
 
+/// `sheepdog merge INPUTS --out OUT FLAGS`.
+fn merge(inputs: &[&str], out: &str, flags: &[String]) -> std::process::Output {
+    let mut args = vec!["merge".to_string()];
+    args.extend(inputs.iter().map(|s| s.to_string()));
+    args.extend(["--out".to_string(), out.to_string()]);
+    args.extend(flags.iter().cloned());
+    run(&args)
+}
+
+/// The three shards of the small sweep, in `dir`.
+fn three_shards(dir: &TempDir) -> Vec<String> {
+    (1..=3)
+        .map(|i| {
+            let p = dir.path(&format!("shard-{i}-of-3.csv"));
+            sweep_into(&p, &small(&[]), Some(&format!("{i}/3")));
+            p
+        })
+        .collect()
+}
+
+#[test]
+fn merge_puts_the_shards_of_a_sweep_back_into_its_single_machine_file() {
+    let dir = TempDir::new("merge");
+    let single = dir.path("single.csv");
+    sweep_into(&single, &small(&[]), None);
+    let shards = three_shards(&dir);
+    let merged = dir.path("merged.csv");
+    // Any order of the files; with the sweep's flags, the single-machine bytes.
+    let done = merge(&[&shards[2], &shards[0], &shards[1]], &merged, &small(&[]));
+    assert!(
+        done.status.success(),
+        "{}",
+        String::from_utf8_lossy(&done.stderr)
+    );
+    let note = String::from_utf8_lossy(&done.stderr);
+    assert!(
+        note.starts_with("merge: 24 runs from 3 files → ")
+            && note
+                .contains("the sweep of the flags: N 6,5 × ρ 0.002,0.001 × fat,reverse × 3 trials"),
+        "{note}"
+    );
+    assert_eq!(
+        std::fs::read(&merged).unwrap(),
+        std::fs::read(&single).unwrap()
+    );
+    // To a pipe as well.
+    let mut args = vec!["merge".to_string()];
+    args.extend(shards.iter().cloned());
+    args.extend(["--out".to_string(), "/dev/stdout".to_string()]);
+    args.extend(small(&[]));
+    let piped = run(&args);
+    assert!(piped.status.success());
+    assert_eq!(piped.stdout, std::fs::read(&single).unwrap());
+    // Without the flags the grid is inferred from the rows and the order is canonical (N and ρ ascending): the
+    // single-machine file of the same sweep over ascending lists. The rows are the same runs, so the same shards do.
+    let ascending = dir.path("ascending.csv");
+    sweep_into(&ascending, &spec("5,6", "0.001,0.002", &[]), None);
+    let inferred = dir.path("inferred.csv");
+    let done = merge(&[&shards[1], &shards[2], &shards[0]], &inferred, &[]);
+    assert!(done.status.success());
+    assert!(String::from_utf8_lossy(&done.stderr)
+        .contains("the grid the rows span: N 5,6 × ρ 0.001,0.002"));
+    assert_eq!(
+        std::fs::read(&inferred).unwrap(),
+        std::fs::read(&ascending).unwrap()
+    );
+    // An existing --out is replaced.
+    std::fs::write(&merged, "old").unwrap();
+    assert!(
+        merge(&[&shards[0], &shards[1], &shards[2]], &merged, &small(&[]))
+            .status
+            .success()
+    );
+    assert_eq!(
+        std::fs::read(&merged).unwrap(),
+        std::fs::read(&single).unwrap()
+    );
+}
+
+#[test]
+fn merge_refuses_what_is_not_one_complete_sweep() {
+    let dir = TempDir::new("merge-refusals");
+    let shards = three_shards(&dir);
+    let [s1, s2, s3] = [&shards[0], &shards[1], &shards[2]].map(String::as_str);
+    let text = |p: &str| std::fs::read_to_string(p).unwrap();
+    let edited = |name: &str, from: &str, to: &str, line: usize| {
+        let mut lines: Vec<String> = text(s3).lines().map(String::from).collect();
+        assert!(
+            lines[line - 1].contains(from),
+            "{from} in {}",
+            lines[line - 1]
+        );
+        lines[line - 1] = lines[line - 1].replacen(from, to, 1);
+        dir.file(name, (lines.join("\n") + "\n").as_bytes())
+    };
+    let s3_rows = text(s3).lines().count() - 1;
+    let version = format!(",{},", sheepdog::experiment::VERSION);
+    let copy = dir.file("copy-of-2.csv", text(s2).as_bytes());
+    let other_config = dir.path("other-config.csv");
+    sweep_into(&other_config, &small(&["--max-steps", "61"]), Some("3/3"));
+    let other_version = edited("other-version.csv", &version, ",0.0.1,", 2);
+    let bad_seed = {
+        let mut lines: Vec<String> = text(s3).lines().map(String::from).collect();
+        let mut f: Vec<String> = lines[1].split(',').map(String::from).collect();
+        f[10] = "12345".into();
+        lines[1] = f.join(",");
+        dir.file("bad-seed.csv", (lines.join("\n") + "\n").as_bytes())
+    };
+    let malformed = dir.file(
+        "malformed.csv",
+        format!("{}paper,all-joined\n", text(s3)).as_bytes(),
+    );
+    let empty = dir.file("empty.csv", b"");
+    let header_only = dir.file(
+        "header-only.csv",
+        sheepdog::experiment::record::header_line().as_bytes(),
+    );
+    let out = dir.file("merged.csv", b"old");
+    let flags = small(&[]);
+    let none: Vec<String> = Vec::new();
+    let lost = dir.path("lost.csv");
+    let cases: Vec<(Vec<&str>, Vec<String>, String)> = vec![
+        (vec![s1, s2], flags.clone(), format!("missing {s3_rows} of the 24 runs of the sweep (N 6,5 × ρ 0.002,0.001 × fat,reverse × 3 trials), e.g. N = ")),
+        (vec![s1, s2], none.clone(), format!("missing {s3_rows} of the 24 runs of the sweep (N 5,6 × ρ 0.001,0.002 × fat,reverse × 3 trials), e.g. N = ")),
+        (vec![s1, s2, s3, &copy], flags.clone(), format!("{copy}:2: duplicate run N = ")),
+        (vec![s1, s2, s3, &copy], flags.clone(), format!(" (also in {s2}:2)")),
+        (vec![s1, s2, &other_config], none.clone(), format!("{other_config}:2: a run of another configuration than {s1}:2: max_steps 61 ({s1}:2: 60)")),
+        (vec![s1, s2, s3], small(&["--max-steps", "61"]), format!("{s1}:2: not a run of the sweep the flags describe, but of another configuration: max_steps 60 (the flags: 61)")),
+        (vec![&other_version, s1, s2], flags.clone(), format!("{other_version}:2: not a run of the sweep the flags describe, but of another version of sheepdog: version 0.0.1 (this sheepdog: {})", sheepdog::experiment::VERSION)),
+        (vec![s1, s2, &other_version], none.clone(), format!("{other_version}:2: a run of another version of sheepdog than {s1}:2: version 0.0.1 ({s1}:2: {})", sheepdog::experiment::VERSION)),
+        (vec![s1, s2, &bad_seed], flags.clone(), format!("{bad_seed}:2: run N = ")),
+        (vec![s1, s2, &bad_seed], flags.clone(), "has seed 12345, but its trial seed under base seed 1 is ".to_string()),
+        (vec![s1, s2, s3], small(&["--n", "6"]), " is not part of the sweep (N 6 × ρ 0.002,0.001 × fat,reverse × 3 trials)".to_string()),
+        (vec![s1, s2, &malformed], flags.clone(), format!("{malformed}:{}: 2 fields, expected 18", s3_rows + 2)),
+        (vec![s1, &empty], flags.clone(), format!("{empty}: empty file, not a runs CSV")),
+        (vec![&header_only], none.clone(), format!("no runs in {header_only}: only header lines")),
+        (vec![s1, &out], flags.clone(), format!("--out {out} is also an input")),
+        (vec![s1, s2, s3, s2], flags.clone(), format!("{s2} is given twice (also as {s2}): each shard once")),
+        (vec![s1, &lost], flags.clone(), "cannot read".to_string()),
+    ];
+    for (inputs, flags, needle) in cases {
+        let done = merge(&inputs, &out, &flags);
+        assert_clean_error(&done, &needle);
+        assert_eq!(
+            text(&out),
+            "old",
+            "{needle}: a refused merge leaves --out as it was"
+        );
+    }
+    let leftovers: Vec<_> = std::fs::read_dir(&dir.0)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .filter(|n| n.contains(".tmp"))
+        .collect();
+    assert!(leftovers.is_empty(), "{leftovers:?}");
+}
+
 #[test]
 fn sweep_resumes_only_a_file_of_its_own_configuration_and_version() {
     let dir = TempDir::new("resume-identity");

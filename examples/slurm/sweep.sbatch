@@ -3,7 +3,7 @@
 #
 #   sbatch examples/slurm/sweep.sbatch                   # submit, from the folder that is to hold shards/
 #   squeue --me                                          # watch
-#   sheepdog merge shards/*.csv --out runs.csv           # merge, once every task has finished
+#   sheepdog merge shards/*.csv --out runs.csv $SWEEP_ARGS   # merge and check, once every task has finished
 #   sheepdog report runs.csv --out report                # heatmaps, Table 2, the paper's claims
 #
 # Task i runs
@@ -42,9 +42,10 @@ set -euo pipefail
 
 # ---------------------------------------------------------------------------------------------- the sweep
 # The sweep's arguments: everything but --shard, --threads, --out and --quiet, which this script sets.
-# Every shard of one sweep must use the same SWEEP_ARGS (each row records its model reading, proposed-method
-# options, T, RLS iterations and base seed; `sheepdog report` refuses rows that mix them). Default: the paper's
-# grid (25 cells × 4 methods × 100 trials), literal model reading.
+# Every shard of one sweep must use the same SWEEP_ARGS, and `sheepdog merge` gets them too: each row records its
+# configuration and producer (sheepdog version, config_hash), and merge refuses shards that mix them, or that miss
+# or repeat a run of the sweep SWEEP_ARGS describes. Default: the paper's grid (25 cells × 4 methods × 100
+# trials), literal model reading.
 SWEEP_ARGS=${SWEEP_ARGS:---model paper --n 10,20,30,40,50 --rho 0.0006,0.0008,0.001,0.0012,0.0014 --methods fat,reverse,exchange,jump --trials 100 --seed 1}
 
 # The binary. Build it once on a login node, on the shared file system:

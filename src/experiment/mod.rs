@@ -7,6 +7,8 @@
 //! * [`record`]: one CSV row per run ([`RunRow`]), its resume key ([`RunKey`]), writing and reading the runs CSV;
 //!   [`identity`]: who wrote a row ([`Producer`]: the crate version and [`ConfigHash`], the hash of the
 //!   configuration's [`identity::Settings`]).
+//! * [`merge`](mod@merge): the shards of one sweep back into the single-machine file, refusing anything that is
+//!   not one complete sweep ([`merge()`]).
 //! * [`runner`]: running one job ([`run_job`]), the jobs still to run, and putting finished rows back in grid
 //!   order ([`GridOrder`]); `parallel` (native): a whole sweep on the rayon pool ([`run_sweep`]), appending the
 //!   rows cell by cell in grid order and flushing after each cell.
@@ -37,13 +39,14 @@
 //! one (a kill in the middle of writing a row leaves a partial last line, which [`record::repair_tail`] removes
 //! before appending). A shard `i/n` keeps the trials whose seed is `≡ i − 1 (mod n)`; the shards' files
 //! concatenate (repeated header lines are skipped by the reader) into the same rows as a whole run, equal to it
-//! after [`record::sort_canonical`]. A resume refuses a
-//! file of another producer or configuration.
+//! after [`record::sort_canonical`]; [`merge()`] checks they are one complete sweep and puts them in the
+//! single-machine order. A resume refuses a file of another producer or configuration.
 
 pub mod claims;
 pub mod grid;
 pub mod identity;
 pub mod markdown;
+pub mod merge;
 #[cfg(not(target_arch = "wasm32"))]
 mod parallel;
 #[cfg(not(target_arch = "wasm32"))]
@@ -60,6 +63,7 @@ pub mod table2;
 pub use claims::{claims, Claims, Verdict};
 pub use grid::{trial_seed, Cell, Config, Job, Shard, Sweep, SweepMethod};
 pub use identity::{ConfigHash, Producer, VERSION};
+pub use merge::merge;
 #[cfg(not(target_arch = "wasm32"))]
 pub use parallel::{run_sweep, Event, SweepStats};
 pub use record::{RunKey, RunRow};

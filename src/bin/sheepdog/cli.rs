@@ -42,6 +42,15 @@ enum Command {
     Route(route::RouteArgs),
     /// Run the N × ρ sweep of section 4 into a runs CSV (parallel, resumable, shardable).
     Sweep(sweep::SweepArgs),
+    /// Merge the shards of one sweep into its single-machine runs CSV, refusing anything that is not one complete
+    /// sweep (runs missing or twice, another configuration or version).
+    ///
+    /// With the sweep's own flags (--n, --rho, --methods, --trials, --seed, --model, …: what $SWEEP_ARGS holds),
+    /// the shards must be exactly that sweep, and the merged file is byte for byte what `sheepdog sweep` with
+    /// those flags writes. Without them, the grid is the one the rows span (N and ρ ascending, the methods in the
+    /// order fat, reverse, exchange, jump, two-opt, exact): an N, ρ, method or the last trials lost from every
+    /// shard cannot be seen then. On any refusal nothing is written, and the exit code is 2.
+    Merge(sweep::MergeArgs),
     /// Summarise runs CSVs: summary.csv, heatmaps (Figures 12, 13), Table 2 and the claims.
     Report(sweep::ReportArgs),
     /// Write the single-case figures of section 4.2 (routes, convergence, trajectories).
@@ -78,9 +87,13 @@ fn one_line(e: &clap::Error) -> String {
 /// Parses the arguments, runs the subcommand and returns the process exit code: 0 on success (and when a
 /// reader closed stdout early), 2 for bad input with one line on stderr.
 pub fn main() -> i32 {
-    let parsed = command()
-        .try_get_matches()
-        .and_then(|matches| Cli::from_arg_matches(&matches));
+    let parsed = command().try_get_matches().and_then(|matches| {
+        let mut cli = Cli::from_arg_matches(&matches)?;
+        if let (Command::Merge(a), Some(("merge", m))) = (&mut cli.command, matches.subcommand()) {
+            a.spec_given = sweep::SweepSpec::given_in(m);
+        }
+        Ok(cli)
+    });
     let cli = match parsed {
         Ok(cli) => cli,
         Err(e) if !e.use_stderr() => {
@@ -105,6 +118,7 @@ pub fn main() -> i32 {
         Command::Route(a) => route::run(a),
         Command::Compare(a) => simulate::compare(a),
         Command::Sweep(a) => sweep::sweep(a),
+        Command::Merge(a) => sweep::merge(a),
         Command::Report(a) => sweep::report(a),
         Command::Figures(a) => sweep::figures(a),
     };

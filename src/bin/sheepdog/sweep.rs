@@ -1,7 +1,9 @@
-//! `sweep`, `report` and `figures`: the paper's evaluation (section 4) from the command line.
+//! `sweep`, `merge`, `report` and `figures`: the paper's evaluation (section 4) from the command line.
 //!
 //! * `sheepdog sweep --out runs.csv` runs the N × ρ grid (resumable, shardable, parallel) into a runs CSV;
 //!   `--out` may also be a pipe or `/dev/stdout`, which gets the whole CSV (nothing to resume there);
+//! * `sheepdog merge shards/*.csv --out runs.csv [SWEEP FLAGS]` checks that shards are one complete sweep and
+//!   writes them as the single-machine file;
 //! * `sheepdog report runs.csv --out DIR` writes the summary, the heatmaps, Table 2 and the claims;
 //! * `sheepdog figures --out DIR` writes the single-case figures of section 4.2.
 
@@ -19,6 +21,7 @@ use sheepdog::experiment::grid::{
     Config, Shard, Sweep, SweepMethod, DEFAULT_MAX_STEPS, DEFAULT_TRIALS,
 };
 use sheepdog::experiment::identity::{self, Producer};
+use sheepdog::experiment::merge::{describe_grid, Extent, Input};
 use sheepdog::experiment::record::{self, RunKey};
 use sheepdog::experiment::report::{report_files, single_case_files, ReportFile};
 use sheepdog::experiment::summary::{self, dedupe};
@@ -30,7 +33,8 @@ use sheepdog::Choice;
 
 use crate::io::{self, choice, note, write_file, CliResult, ProposedArgs, Sink, Stop};
 
-/// The flags that define a sweep: its grid and its configuration (what `SWEEP_ARGS` holds in
+/// The flags that define a sweep: its grid and its configuration. `sheepdog sweep` takes them, and so does
+/// `sheepdog merge`, to check the shards against the sweep they came from (what `SWEEP_ARGS` holds in
 /// examples/slurm/sweep.sbatch).
 #[derive(Debug, Args)]
 pub struct SweepSpec {
@@ -89,6 +93,16 @@ impl SweepSpec {
             methods,
             self.trials,
         )?)
+    }
+
+    /// Whether any of these flags is on the command line that `matches` parsed (not only at its default).
+    pub fn given_in(matches: &clap::ArgMatches) -> bool {
+        SweepSpec::augment_args(clap::Command::new("spec"))
+            .get_arguments()
+            .any(|a| {
+                matches.value_source(a.get_id().as_str())
+                    == Some(clap::parser::ValueSource::CommandLine)
+            })
     }
 }
 
@@ -326,6 +340,117 @@ pub fn report(a: ReportArgs) -> CliResult {
         rows.len(),
         summary::summarize(&rows).cells().len(),
         a.out.display()
+    ));
+    Ok(())
+}
+
+/// `sheepdog merge`.
+#[derive(Debug, Args)]
+pub struct MergeArgs {
+    /// The shards' runs CSVs, in any order (e.g. shards/*.csv).
+    #[arg(required = true, value_name = "SHARD_CSV")]
+    inputs: Vec<PathBuf>,
+    /// The merged runs CSV, written only if the shards are one complete sweep (replaced if it exists; never one
+    /// of the inputs), or a pipe (e.g. /dev/stdout).
+    #[arg(long, value_name = "FILE")]
+    out: PathBuf,
+    /// The sweep's own flags (its grid and configuration, as given to `sheepdog sweep`): with any of them, the
+    /// shards must be exactly that sweep (the flags not given at sweep's defaults).
+    #[command(
+        flatten,
+        next_help_heading = "The sweep's flags (as given to sweep; without any, the grid is inferred from the rows)"
+    )]
+    spec: SweepSpec,
+    /// Whether any flag of `spec` was given (set by the caller from the parsed matches).
+    #[arg(skip)]
+    pub spec_given: bool,
+}
+
+/// Whether `out` names the same file as `input` (both exist, and resolve to one path).
+fn same_file(out: &Path, input: &Path) -> bool {
+    match (std::fs::canonicalize(out), std::fs::canonicalize(input)) {
+        (Ok(a), Ok(b)) => a == b,
+        _ => false,
+    }
+}
+
+/// Writes `text` to the file `path` whole or not at all: into a new file beside it, renamed over `path` once
+/// written and flushed (a failure removes the new file and leaves `path` as it was).
+fn write_whole(path: &Path, text: &str) -> CliResult {
+    let name = path
+        .file_name()
+        .ok_or_else(|| format!("--out {}: not a file name", path.display()))?;
+    let mut tmp_name = std::ffi::OsString::from(".");
+    tmp_name.push(name);
+    tmp_name.push(format!(".merge-{}.tmp", std::process::id()));
+    let tmp = path.with_file_name(tmp_name);
+    let result = File::options()
+        .write(true)
+        .create_new(true)
+        .open(&tmp)
+        .and_then(|mut f| {
+            use std::io::Write;
+            f.write_all(text.as_bytes())?;
+            f.sync_all()
+        })
+        .and_then(|()| std::fs::rename(&tmp, path));
+    result.map_err(|e| {
+        let _ = std::fs::remove_file(&tmp);
+        Stop::Failed(format!("cannot write {}: {e}", path.display()))
+    })
+}
+
+/// Runs `merge`.
+pub fn merge(a: MergeArgs) -> CliResult {
+    for (i, p) in a.inputs.iter().enumerate() {
+        if let Some(q) = a.inputs[..i].iter().find(|q| same_file(p, q)) {
+            return Err(Stop::Failed(format!(
+                "{} is given twice (also as {}): each shard once",
+                p.display(),
+                q.display()
+            )));
+        }
+    }
+    if let Some(input) = a.inputs.iter().find(|i| same_file(&a.out, i)) {
+        return Err(Stop::Failed(format!(
+            "--out {} is also an input ({}): merge writes a new file; give another --out",
+            a.out.display(),
+            input.display()
+        )));
+    }
+    let expected = if a.spec_given {
+        Some(a.spec.sweep()?)
+    } else {
+        None
+    };
+    let mut inputs = Vec::with_capacity(a.inputs.len());
+    for p in &a.inputs {
+        let text =
+            std::fs::read_to_string(p).map_err(|e| format!("cannot read {}: {e}", p.display()))?;
+        inputs.push(Input::parse(&p.display().to_string(), &text)?);
+    }
+    let extent = expected.as_ref().map_or(Extent::Inferred, Extent::Given);
+    let merged = sheepdog::experiment::merge(&inputs, extent)?;
+    let text = record::to_csv_string(&merged.rows);
+    if is_stream(&a.out) {
+        io::open(&a.out, File::options().write(true))?.write_all_and_flush(text.as_bytes())?;
+    } else {
+        write_whole(&a.out, &text)?;
+    }
+    let grid = describe_grid(&merged.sweep);
+    note(format!(
+        "merge: {} runs from {} files → {} ({})",
+        merged.rows.len(),
+        inputs.len(),
+        a.out.display(),
+        if expected.is_some() {
+            format!("the sweep of the flags: {grid}")
+        } else {
+            format!(
+                "the grid the rows span: {grid}; give the sweep's flags to also catch an N, ρ, method or \
+                 trials lost from every shard"
+            )
+        }
     ));
     Ok(())
 }
