@@ -13,8 +13,9 @@
 #    checks the requeued task repaired the line, ran only the missing runs and wrote the same file again;
 #    deletes another shard and re-runs that task alone, as a user would after a failure (with SHARDS set; the
 #    script must refuse without it);
-# 5. merges the shards (merge_shards below) and checks the rows are exactly those of the single-machine
-#    `sheepdog sweep` with the same SWEEP_ARGS (same_runs below);
+# 5. merges the shards with `sheepdog merge … $SWEEP_ARGS` and checks the file is byte for byte the
+#    single-machine `sheepdog sweep $SWEEP_ARGS`; and that a merge without one shard is refused (exit 2) and
+#    writes nothing;
 # 6. shuts the cluster down (also on failure or Ctrl-C) and removes the folder.
 #
 # Environment: SHEEPDOG (required), SHARDS (4), SWEEP_ARGS (a small sweep), JOB_TIMEOUT (300 s),
@@ -74,43 +75,6 @@ trap cleanup EXIT
 trap 'failure="interrupted (SIGINT)"; exit 130' INT
 trap 'failure="terminated (SIGTERM)"; exit 143' TERM
 
-# ------------------------------------------------------------------------- the merge step (one place)
-# Merges the shard CSVs "$@" into $1… as one runs CSV: the header once, then every shard's rows.
-merge_shards() {
-  local out=$1
-  shift
-  { head -n 1 "$1" && for f in "$@"; do tail -n +2 "$f"; done; } >"$out"
-}
-
-# Succeeds if the merged CSV $1 holds exactly the rows of the single-machine CSV $2 (each as often), and $2 is
-# in the canonical order (record::sort_canonical: configuration, N, ρ, trial, then method in
-# grid::SweepMethod::ALL), so that a merge that sorts canonically reproduces the single-machine file byte for byte.
-same_runs() {
-  local merged=$1 single=$2
-  cmp -s <(head -n 1 "$merged") <(head -n 1 "$single") || { say "headers differ"; return 1; }
-  if ! diff <(tail -n +2 "$merged" | LC_ALL=C sort) <(tail -n +2 "$single" | LC_ALL=C sort) >"$dir/rows.diff"; then
-    say "rows differ (< merged shards, > single machine):"
-    head -n 20 "$dir/rows.diff" >&2
-    return 1
-  fi
-  if ! tail -n +2 "$single" | canonical_sort | cmp -s - <(tail -n +2 "$single"); then
-    say "the single-machine CSV is not in canonical order"
-    return 1
-  fi
-}
-
-# Sorts runs-CSV rows (stdin, no header) canonically. Columns: 1-6 configuration, 7 n, 8 rho, 9 method, 10 trial.
-canonical_sort() {
-  awk -F, -v OFS=, 'BEGIN { split("fat reverse exchange jump two-opt exact", m, " "); for (i in m) rank[m[i]] = i }
-    { r = ($9 in rank) ? rank[$9] : 99; print r, $0 }' |
-    LC_ALL=C sort -t, -s -k2,2 -k3,3 -k4,4 -k5,5n -k6,6n -k7,7n -k8,8n -k9,9g -k11,11n -k1,1n -k10,10 |
-    cut -d, -f2-
-}
-
-# The whole merge-and-check, in one line: when `sheepdog merge` lands this becomes
-#   "$SHEEPDOG" merge "${shard_files[@]}" --out "$merged" && cmp "$merged" "$single"
-merge_and_check() { merge_shards "$merged" "${shard_files[@]}" && same_runs "$merged" "$single"; }
-
 # ------------------------------------------------------------------------- job helpers
 # Waits until no task of job $1 is pending or running.
 wait_job() {
@@ -123,6 +87,20 @@ wait_job() {
     cluster_check_alive
     sleep 0.2
   done
+}
+
+# Returns once the wall-clock second has changed: call it after wait_job, before starting a job id again. When a
+# job ends, slurmd revokes its credential, stamped with the second slurmctld asked for the end, and refuses any
+# later launch of that job id whose credential is not newer (slurm 22.05 cred_revoked(): ctime <= revoked, both
+# whole seconds): "error: Job N already killed, do not launch batch job" in slurmd.log, and the task ends FAILED
+# 1:0. Slurm itself delays a requeued job by ~cred_expire seconds (its BeginTime) for this; this test starts it
+# at once (StartTime=now), so a task that ended less than a second earlier (it finished last, as happens under
+# load) was refused. wait_job has returned, so that second is at most now's: after the next tick, a new
+# credential is newer.
+next_second() {
+  local t
+  t=$(date +%s)
+  while (($(date +%s) <= t)); do sleep 0.05; done
 }
 
 # "task state exit-code" per task of job $1, e.g. "2 COMPLETED 0:0".
@@ -192,9 +170,10 @@ rows=$(($(wc -l <"$victim") - 1))
 cp "$victim" "$dir/victim.orig"
 keep=$(head -n "$rows" "$victim" | wc -c) # the header and all rows but the last
 head -c "$((keep - 10))" "$dir/victim.orig" >"$victim"    # …and the row before loses its last 10 bytes
-scontrol requeue "${jobid}_$REQUEUED_TASK" || fail "scontrol requeue failed"
 # A requeued job waits for a begin time ~20 s ahead (a margin for the old credential to expire); our one node
-# has nothing else to do, so start it now.
+# has nothing else to do, so start it now, once its first run's second has passed (next_second).
+next_second
+scontrol requeue "${jobid}_$REQUEUED_TASK" || fail "scontrol requeue failed"
 scontrol update JobId="${jobid}_$REQUEUED_TASK" StartTime=now || fail "scontrol update StartTime failed"
 wait_job "$jobid"
 check_tasks "$jobid"
@@ -229,8 +208,17 @@ merged=$dir/merged.csv
 "$SHEEPDOG" sweep "${sweep_args[@]}" --quiet --out "$single" 2>"$dir/single.err" ||
   { cat "$dir/single.err" >&2; fail "the single-machine sweep failed"; }
 total=$(($(wc -l <"$single") - 1))
-merge_and_check || fail "the merged shards differ from the single-machine sweep"
-say "merged $SHARDS shards: the same $total runs as the single-machine sweep ($(sed -n 's/.* to run on \([0-9]*\) threads$/\1/p' "$dir/single.err") threads)"
+"$SHEEPDOG" merge "${shard_files[@]}" --out "$merged" "${sweep_args[@]}" 2>"$dir/merge.err" ||
+  { cat "$dir/merge.err" >&2; fail "sheepdog merge refused the shards"; }
+cmp "$merged" "$single" || fail "the merged shards differ from the single-machine sweep"
+say "merged $SHARDS shards: byte for byte the single-machine sweep's $total runs ($(sed -n 's/.* to run on \([0-9]*\) threads$/\1/p' "$dir/single.err") threads)"
+rc=0
+"$SHEEPDOG" merge "${shard_files[@]:1}" --out "$dir/incomplete.csv" "${sweep_args[@]}" 2>"$dir/incomplete.err" || rc=$?
+if ((rc != 2)) || ! grep -q '^sheepdog: error: missing ' "$dir/incomplete.err" || [[ -e $dir/incomplete.csv ]]; then
+  cat "$dir/incomplete.err" >&2
+  fail "a merge without shard 1 should be refused (exit 2, 'missing …', nothing written), got exit $rc"
+fi
+say "a merge without shard 1 is refused: $(sed 's/^sheepdog: error: //' "$dir/incomplete.err")"
 
 status=0
 say "passed in $((SECONDS - start)) s"
