@@ -32,11 +32,14 @@ fn small_sweep() -> Sweep {
         base_seed: 42,
         ..Config::default()
     };
-    let methods = ["fat", "reverse", "jump"]
-        .iter()
-        .map(|m| SweepMethod::parse_with_iterations(m, 300).unwrap())
-        .collect();
-    Sweep::new(config, vec![10, 20], vec![0.0012, 0.0014], methods, 3).unwrap()
+    Sweep::with_method_names(
+        config,
+        vec![10, 20],
+        vec![0.0012, 0.0014],
+        &["fat", "reverse", "jump"],
+        3,
+    )
+    .unwrap()
 }
 
 fn run_to_bytes(sweep: &Sweep, shard: Shard) -> Vec<u8> {

@@ -71,7 +71,7 @@ const RESULTS: &[(&str, u64, u64)] = &[("0.1.0", 0x113d_2d28_14f2_1cde, 0x1111_0
 /// trials, T = 300, 200 RLS iterations, under each model reading; the digest covers every column but the
 /// producer's.
 fn probe_digest() -> u64 {
-    use sheepdog::experiment::grid::{Config, Shard, Sweep, SweepMethod};
+    use sheepdog::experiment::grid::{Config, Shard, Sweep};
     use sheepdog::experiment::identity::fnv1a64;
     use sheepdog::experiment::run_job;
     use sheepdog::params::ModelPreset;
@@ -84,11 +84,8 @@ fn probe_digest() -> u64 {
             iterations: 200,
             ..Config::default()
         };
-        let methods = ["fat", "reverse", "exchange", "jump", "two-opt", "exact"]
-            .iter()
-            .map(|m| SweepMethod::parse_with_iterations(m, 200).unwrap())
-            .collect();
-        let sweep = Sweep::new(config, vec![10], vec![0.001], methods, 2).unwrap();
+        let methods = ["fat", "reverse", "exchange", "jump", "two-opt", "exact"];
+        let sweep = Sweep::with_method_names(config, vec![10], vec![0.001], &methods, 2).unwrap();
         for job in sweep.jobs(Shard::WHOLE) {
             let fields = run_job(&config, &job).unwrap().fields();
             text.push_str(&fields[..16].join(","));

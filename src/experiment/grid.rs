@@ -381,6 +381,25 @@ impl Sweep {
         })
     }
 
+    /// A sweep over the given lists, its methods by name ([`SweepMethod`]'s [`Choice`] names, RLS with the
+    /// configuration's iterations): what `sheepdog sweep --methods fat,reverse` runs.
+    ///
+    /// # Errors
+    /// [`ExperimentError::Model`] naming `method` for an unknown name; otherwise as [`Sweep::new`].
+    pub fn with_method_names(
+        config: Config,
+        ns: Vec<usize>,
+        rhos: Vec<f64>,
+        methods: &[&str],
+        trials: u32,
+    ) -> Result<Self> {
+        let methods = methods
+            .iter()
+            .map(|m| SweepMethod::parse_with_iterations(m.trim(), config.iterations))
+            .collect::<crate::Result<Vec<_>>>()?;
+        Self::new(config, ns, rhos, methods, trials)
+    }
+
     /// The configuration.
     #[must_use]
     pub fn config(&self) -> &Config {
@@ -572,5 +591,27 @@ mod tests {
         .is_err());
         let other = SweepMethod::parse_with_iterations("reverse", 5).unwrap();
         assert!(Sweep::new(c, vec![10], vec![0.001], vec![other], 1).is_err());
+    }
+
+    #[test]
+    fn methods_by_name_get_the_configurations_iterations() {
+        let c = Config {
+            iterations: 77,
+            ..Config::default()
+        };
+        let s = Sweep::with_method_names(c, vec![10], vec![0.001], &["fat", " jump"], 1).unwrap();
+        assert_eq!(
+            s.methods(),
+            [
+                SweepMethod::Fat,
+                SweepMethod::parse_with_iterations("jump", 77).unwrap()
+            ]
+        );
+        let e = Sweep::with_method_names(c, vec![10], vec![0.001], &["fat", "greedy"], 1);
+        match e.unwrap_err() {
+            ExperimentError::Model(e) => assert_eq!(e.field(), Some("method")),
+            other => panic!("{other}"),
+        }
+        assert!(Sweep::with_method_names(c, vec![10], vec![0.001], &["fat", "fat"], 1).is_err());
     }
 }

@@ -259,11 +259,14 @@ mod tests {
             iterations: 30,
             ..Config::default()
         };
-        let methods = ["fat", "reverse"]
-            .iter()
-            .map(|m| SweepMethod::parse_with_iterations(m, 30).unwrap())
-            .collect();
-        Sweep::new(config, vec![6, 5], vec![0.002, 0.001], methods, 3).unwrap()
+        Sweep::with_method_names(
+            config,
+            vec![6, 5],
+            vec![0.002, 0.001],
+            &["fat", "reverse"],
+            3,
+        )
+        .unwrap()
     }
 
     fn shards(sweep: &Sweep, count: u64) -> Vec<Input> {

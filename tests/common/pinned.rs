@@ -65,18 +65,15 @@ pub const TINY_SWEEP_CSV_DIGEST: u64 = 0x02e6_451c_f274_3dff;
 /// (the jobs in grid order, `run_job`, `to_csv_string`).
 #[allow(dead_code)]
 pub fn tiny_sweep_csv() -> String {
-    use sheepdog::experiment::grid::{Config, Shard, Sweep, SweepMethod};
+    use sheepdog::experiment::grid::{Config, Shard, Sweep};
     use sheepdog::experiment::{record, run_job};
     let config = Config {
         max_steps: 200,
         iterations: 100,
         ..Config::default()
     };
-    let methods = ["fat", "reverse"]
-        .iter()
-        .map(|m| SweepMethod::parse_with_iterations(m, 100).unwrap())
-        .collect();
-    let sweep = Sweep::new(config, vec![10], vec![0.001], methods, 2).unwrap();
+    let sweep =
+        Sweep::with_method_names(config, vec![10], vec![0.001], &["fat", "reverse"], 2).unwrap();
     let rows: Vec<_> = sweep
         .jobs(Shard::WHOLE)
         .iter()

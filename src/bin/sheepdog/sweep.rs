@@ -17,9 +17,7 @@ use std::time::Instant;
 
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
-use sheepdog::experiment::grid::{
-    Config, Shard, Sweep, SweepMethod, DEFAULT_MAX_STEPS, DEFAULT_TRIALS,
-};
+use sheepdog::experiment::grid::{Config, Shard, Sweep, DEFAULT_MAX_STEPS, DEFAULT_TRIALS};
 use sheepdog::experiment::identity::{self, Producer};
 use sheepdog::experiment::merge::{describe_grid, Extent, Input};
 use sheepdog::experiment::record::{self, RunKey};
@@ -81,16 +79,12 @@ impl SweepSpec {
             iterations: self.proposed.iterations,
             base_seed: self.seed,
         };
-        let methods = self
-            .methods
-            .iter()
-            .map(|m| SweepMethod::parse_with_iterations(m.trim(), self.proposed.iterations))
-            .collect::<Result<Vec<_>, _>>()?;
-        Ok(Sweep::new(
+        let methods: Vec<&str> = self.methods.iter().map(String::as_str).collect();
+        Ok(Sweep::with_method_names(
             config,
             self.n.clone(),
             self.rho.clone(),
-            methods,
+            &methods,
             self.trials,
         )?)
     }
