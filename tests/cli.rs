@@ -1012,6 +1012,27 @@ fn merge_refuses_what_is_not_one_complete_sweep() {
         lines[1] = f.join(",");
         dir.file("bad-seed.csv", (lines.join("\n") + "\n").as_bytes())
     };
+    // The same configuration columns and version, another hash: code with other defaults (say, Table 1's gains).
+    let hash = text(s3)
+        .lines()
+        .nth(1)
+        .unwrap()
+        .rsplit(',')
+        .next()
+        .unwrap()
+        .to_string();
+    let other_hash = edited(
+        "other-hash.csv",
+        &format!(",{hash}"),
+        ",0123456789abcdef",
+        2,
+    );
+    // A shard written before the producer columns existed.
+    let pre_producer: String = text(s3)
+        .lines()
+        .map(|l| l.rsplitn(3, ',').nth(2).unwrap().to_string() + "\n")
+        .collect();
+    let pre_producer = dir.file("pre-producer.csv", pre_producer.as_bytes());
     let malformed = dir.file(
         "malformed.csv",
         format!("{}paper,all-joined\n", text(s3)).as_bytes(),
@@ -1034,6 +1055,9 @@ fn merge_refuses_what_is_not_one_complete_sweep() {
         (vec![s1, s2, s3], small(&["--max-steps", "61"]), format!("{s1}:2: not a run of the sweep the flags describe, but of another configuration: max_steps 60 (the flags: 61)")),
         (vec![&other_version, s1, s2], flags.clone(), format!("{other_version}:2: not a run of the sweep the flags describe, but of another version of sheepdog: version 0.0.1 (this sheepdog: {})", sheepdog::experiment::VERSION)),
         (vec![s1, s2, &other_version], none.clone(), format!("{other_version}:2: a run of another version of sheepdog than {s1}:2: version 0.0.1 ({s1}:2: {})", sheepdog::experiment::VERSION)),
+        (vec![&other_hash, s1, s2], flags.clone(), format!("{other_hash}:2: not a run of the sweep the flags describe, but of another configuration: config_hash 0123456789abcdef (the flags: {hash}), the configuration columns agree, so a setting outside them differs (code with other defaults)")),
+        (vec![s1, s2, &other_hash], none.clone(), format!("{other_hash}:2: a run of another configuration than {s1}:2: config_hash 0123456789abcdef ({s1}:2: {hash})")),
+        (vec![s1, s2, &pre_producer], flags.clone(), format!("{pre_producer}:1: a runs CSV without the producer columns version and config_hash")),
         (vec![s1, s2, &bad_seed], flags.clone(), format!("{bad_seed}:2: run N = ")),
         (vec![s1, s2, &bad_seed], flags.clone(), "has seed 12345, but its trial seed under base seed 1 is ".to_string()),
         (vec![s1, s2, s3], small(&["--n", "6"]), " is not part of the sweep (N 6 × ρ 0.002,0.001 × fat,reverse × 3 trials)".to_string()),
@@ -1093,6 +1117,32 @@ fn sweep_resumes_only_a_file_of_its_own_configuration_and_version() {
     assert_clean_error(
         &run(&args),
         &format!("{runs}:2: the file holds runs of another version of sheepdog: version 0.0.1 (this sweep: {})", sheepdog::experiment::VERSION),
+    );
+    // The same columns and version but another config_hash (code with other defaults): refused too.
+    let hash = grown.lines().nth(1).unwrap().rsplit(',').next().unwrap();
+    std::fs::write(
+        &runs,
+        grown.replacen(&format!(",{hash}\n"), ",0123456789abcdef\n", 1),
+    )
+    .unwrap();
+    assert_clean_error(
+        &run(&args),
+        &format!("{runs}:2: the file holds runs of another configuration: config_hash 0123456789abcdef (this sweep: {hash}), the configuration columns agree, so a setting outside them differs (code with other defaults)"),
+    );
+    // A file from before the producer columns: its producer cannot be known, so it is not resumed.
+    let pre_producer: String = grown
+        .lines()
+        .map(|l| l.rsplitn(3, ',').nth(2).unwrap().to_string() + "\n")
+        .collect();
+    std::fs::write(&runs, &pre_producer).unwrap();
+    assert_clean_error(
+        &run(&args),
+        &format!("{runs}:1: a runs CSV without the producer columns version and config_hash"),
+    );
+    assert_eq!(
+        std::fs::read_to_string(&runs).unwrap(),
+        pre_producer,
+        "nothing appended"
     );
 }
 
