@@ -92,6 +92,10 @@ use crate::route::Plan;
 use crate::world::RunSummary;
 
 /// The column names of the runs CSV, in order.
+///
+/// A new configuration column (a setting of [`Config`]) is added in three places: here, in [`config_fields`]
+/// (which writes it, and through which [`super::identity::differences`] names it) and in [`RunRow::parse`]. The
+/// hash needs no change: `config_hash` serialises the whole [`Config`] ([`super::identity::Settings`]).
 pub const HEADER: [&str; 18] = [
     "model",
     "switch",
@@ -114,8 +118,10 @@ pub const HEADER: [&str; 18] = [
 ];
 
 /// The header of runs files written before the producer columns (`version`, `config_hash`) existed: refused by
-/// name, since their producer cannot be known.
-const HEADER_WITHOUT_PRODUCER: &[&str] = HEADER.split_at(16).0;
+/// name, since their producer cannot be known. A past format, spelt out (not derived from [`HEADER`]), so that it
+/// stays recognised when columns are added.
+const HEADER_WITHOUT_PRODUCER: &str =
+    "model,switch,nearest,max_steps,iterations,base_seed,n,rho,method,trial,seed,success,k_end,distance,route_cost,initial_route_cost";
 
 /// What identifies a run: the configuration, the cell, the method, the trial and its seed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -214,7 +220,7 @@ impl RunRow {
     /// The row's fields as strings, in [`HEADER`] order: choices by their [`Choice`] names, numbers with
     /// `Display`, missing costs empty.
     #[must_use]
-    pub fn fields(&self) -> [String; 18] {
+    pub fn fields(&self) -> [String; HEADER.len()] {
         let opt = |v: Option<f64>| v.map_or_else(String::new, |x| x.to_string());
         let [model, switch, nearest, max_steps, iterations, base_seed] =
             config_fields(&self.config);
@@ -433,7 +439,7 @@ pub fn read_located_from<R: Read>(reader: R, source: &str) -> Result<Vec<(u64, R
             saw_header = true;
             continue;
         }
-        if record.iter().eq(HEADER_WITHOUT_PRODUCER.iter().copied()) {
+        if record.iter().eq(HEADER_WITHOUT_PRODUCER.split(',')) {
             return Err(ExperimentError::Input(format!(
                 "{at}: a runs CSV without the producer columns version and config_hash (written by an older \
                  sheepdog): which code and settings produced its runs cannot be known; run the sweep again"
@@ -679,7 +685,7 @@ mod tests {
             "mem:2: column config_hash: invalid config_hash \"ff\": expected 16 lowercase hex digits"
         ));
         // A file from before the producer columns: its header ends at initial_route_cost.
-        lines[0] = HEADER[..16].join(",");
+        lines[0] = super::HEADER_WITHOUT_PRODUCER.to_string();
         assert!(err(lines.join("\n"))
             .starts_with("mem:1: a runs CSV without the producer columns version and config_hash"));
     }
