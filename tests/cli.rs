@@ -984,6 +984,51 @@ fn merge_puts_the_shards_of_a_sweep_back_into_its_single_machine_file() {
 }
 
 #[test]
+fn a_shard_without_runs_still_writes_its_csv_and_merges() {
+    // 8 trials of one cell and one method in 4 shards by trial seed: shard 2 gets none of them.
+    let dir = TempDir::new("empty-shard");
+    let flags = spec(
+        "10",
+        "0.0006",
+        &["--methods", "fat", "--trials", "8", "--max-steps", "1"],
+    );
+    let single = dir.path("single.csv");
+    sweep_into(&single, &flags, None);
+    let shards: Vec<String> = (1..=4)
+        .map(|i| {
+            let p = dir.path(&format!("shard-{i}-of-4.csv"));
+            sweep_into(&p, &flags, Some(&format!("{i}/4")));
+            p
+        })
+        .collect();
+    let header = sheepdog::experiment::record::header_line();
+    assert_eq!(
+        std::fs::read_to_string(&shards[1]).unwrap(),
+        header,
+        "the empty shard: its header"
+    );
+    let merged = dir.path("merged.csv");
+    let inputs: Vec<&str> = shards.iter().map(String::as_str).collect();
+    let done = merge(&inputs, &merged, &flags);
+    assert!(
+        done.status.success(),
+        "{}",
+        String::from_utf8_lossy(&done.stderr)
+    );
+    assert_eq!(
+        std::fs::read(&merged).unwrap(),
+        std::fs::read(&single).unwrap()
+    );
+    // Run again, the empty shard's file is left as it is (nothing to run, nothing to write).
+    let before = std::fs::metadata(&shards[1]).unwrap().modified().unwrap();
+    sweep_into(&shards[1], &flags, Some("2/4"));
+    assert_eq!(
+        std::fs::metadata(&shards[1]).unwrap().modified().unwrap(),
+        before
+    );
+}
+
+#[test]
 fn merge_refuses_what_is_not_one_complete_sweep() {
     let dir = TempDir::new("merge-refusals");
     let shards = three_shards(&dir);

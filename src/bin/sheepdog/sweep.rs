@@ -187,8 +187,10 @@ pub fn sweep(a: SweepArgs) -> CliResult {
             cell.rho
         ));
     }
-    // Opened before the plan is announced, so an output that cannot be written is the only message.
-    let out = if pending.is_empty() && !stream {
+    // Opened before the plan is announced, so an output that cannot be written is the only message. A file with
+    // every run already in it is left alone; a new one is created even with nothing to run (a shard with no
+    // trials of its own, say), so every task of a job array leaves its CSV, with at least the header.
+    let out = if pending.is_empty() && !stream && a.out.exists() {
         None
     } else {
         Some(open_rows(&a.out, stream)?)
