@@ -136,10 +136,10 @@ test-e2e: wasm tools-node tools-chromium
 # The sweep on a real Slurm (tests/cluster/run.sh): a one-node cluster started here (munged, slurmctld and
 # slurmd on localhost, free ports, everything in a temporary folder that is removed again) runs
 # examples/slurm/sweep.sbatch as a 4-task job array of 1 CPU each; one task is requeued after its CSV is cut
-# back to a partial line; the merged shards must hold exactly the rows of the single-machine `sheepdog sweep`.
-# Needs root (sudo is used if you are not); Debian's slurm-wlm and munge are installed when missing (~30 s
-# with apt-get update). Takes ~11 s. Own build of the CLI, so under `make -k test` a failing unit test does
-# not skip it.
+# back to a partial line; `sheepdog merge` of the shards must be byte for byte the single-machine
+# `sheepdog sweep`, and a merge without one shard refused. Needs root (sudo is used if you are not); Debian's
+# slurm-wlm and munge are installed when missing (~30 s with apt-get update). Takes 14-29 s under load 10-13
+# (the CLI built). Own build of the CLI, so under `make -k test` a failing unit test does not skip it.
 test-cluster: tools-slurm
 	$(CARGO) build $(CARGO_LOCKED) $(CARGO_TEST_FLAGS) --bin sheepdog
 	SHEEPDOG=$(TARGET_DIR)/$(CLI_PROFILE_DIR)/sheepdog tests/cluster/run.sh
