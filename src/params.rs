@@ -50,6 +50,9 @@ pub const MAX_COORDINATE: f64 = 1e9;
 pub const MAX_GAIN: f64 = 1e9;
 /// The step-length cap of the `capped` model variants (units per step).
 pub const DEFAULT_STEP_CAP: f64 = 10.0;
+/// The distance floor of the `lab` reading: `limit = 3` in `shepherding/model/sheep.py` of the public
+/// implementation `argyili/shepherding-public` (see [`ModelOptions::distance_floor`]).
+pub const LAB_DISTANCE_FLOOR: f64 = 3.0;
 
 /// How the alignment term v_i,2 (eq. 5) averages the neighbours' previous velocities.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
@@ -76,6 +79,11 @@ impl Choice for Alignment {
 impl_choice!(serde: Alignment);
 
 /// Which reading of the model the simulation uses.
+///
+/// Two conventions come from a public implementation of the same sheep law, `argyili/shepherding-public` on
+/// GitHub (MIT licence; a multi-shepherd FAT program whose sheep gains 100, 0.5, 2 are Table 1's), file
+/// `shepherding/model/sheep.py` at commit 224ed3b. **Whether it is the paper's authors' own code is not known.**
+/// The paper states neither convention; both are off by default.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct ModelOptions {
@@ -86,6 +94,115 @@ pub struct ModelOptions {
     /// Whether the (stationary) dog repels the sheep during the settling steps. The paper's eq. 2 contains the
     /// flight term, and the dog stands at x_d\[0\] from the start, so the literal reading is `true`.
     pub settle_with_dog: bool,
+    /// Optional distance floor D of the inverse-square terms, separation (eq. 4) and flight (eq. 7): a pair
+    /// closer than D counts as at distance D, so its summand is u/‖u‖ / D² for 0 < ‖u‖ ≤ D and exactly the
+    /// paper's u/‖u‖³ beyond (0 for coincident points, as without the floor). `None` (the paper) has no floor.
+    ///
+    /// Source: `argyili/shepherding-public`, `shepherding/model/sheep.py` (commit 224ed3b), functions
+    /// `separation` and `repulsion_from_shepherds`: `u/‖u‖³ if ‖u‖ > limit else unit(u)·limit/‖unit(u)·limit‖³`
+    /// with `limit = 3` (provenance not confirmed, see the type's docs). JSON: `"distance_floor": 3` or `null`.
+    #[serde(deserialize_with = "de_distance_floor")]
+    pub distance_floor: Option<f64>,
+    /// +1 (the paper's eq. 5) or −1: the sign that multiplies the alignment term v_i,2.
+    ///
+    /// Source: `argyili/shepherding-public`, `shepherding/model/sheep.py` (commit 224ed3b), function
+    /// `alignment`, which returns −(1/|S_i|) Σ v_η/‖v_η‖, the negative of eq. 5 (provenance not confirmed, see
+    /// the type's docs). Any other value is an error on `alignment_sign`.
+    #[serde(deserialize_with = "de_alignment_sign")]
+    pub alignment_sign: f64,
+}
+
+/// A number checked as it is read, so that a JSON error names the field and its allowed values.
+struct CheckedNumber {
+    field: &'static str,
+    allowed: &'static str,
+    check: fn(f64) -> Result<f64>,
+}
+
+impl serde::de::Visitor<'_> for CheckedNumber {
+    type Value = f64;
+
+    fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{} {}", self.field, self.allowed)
+    }
+
+    fn visit_f64<E: serde::de::Error>(self, v: f64) -> std::result::Result<f64, E> {
+        (self.check)(v).map_err(E::custom)
+    }
+
+    fn visit_i64<E: serde::de::Error>(self, v: i64) -> std::result::Result<f64, E> {
+        self.visit_f64(v as f64)
+    }
+
+    fn visit_u64<E: serde::de::Error>(self, v: u64) -> std::result::Result<f64, E> {
+        self.visit_f64(v as f64)
+    }
+}
+
+const ALIGNMENT_SIGN_ALLOWED: &str =
+    "+1 (eq. 5) or -1 (the negated alignment of the `lab` reading)";
+const DISTANCE_FLOOR_ALLOWED: &str = "a finite number in (0, 1e9], or null for no floor";
+
+fn check_alignment_sign(v: f64) -> Result<f64> {
+    if v == 1.0 || v == -1.0 {
+        Ok(v)
+    } else {
+        Err(Error::out_of_range(
+            "alignment_sign",
+            v,
+            ALIGNMENT_SIGN_ALLOWED,
+        ))
+    }
+}
+
+fn check_distance_floor(v: f64) -> Result<f64> {
+    if v.is_finite() && v > 0.0 && v <= MAX_GAIN {
+        Ok(v)
+    } else {
+        Err(Error::out_of_range(
+            "distance_floor",
+            v,
+            DISTANCE_FLOOR_ALLOWED,
+        ))
+    }
+}
+
+fn de_alignment_sign<'de, D: serde::Deserializer<'de>>(d: D) -> std::result::Result<f64, D::Error> {
+    d.deserialize_f64(CheckedNumber {
+        field: "alignment_sign",
+        allowed: ALIGNMENT_SIGN_ALLOWED,
+        check: check_alignment_sign,
+    })
+}
+
+fn de_distance_floor<'de, D: serde::Deserializer<'de>>(
+    d: D,
+) -> std::result::Result<Option<f64>, D::Error> {
+    struct Floor;
+    impl<'de> serde::de::Visitor<'de> for Floor {
+        type Value = Option<f64>;
+        fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+            write!(f, "distance_floor {DISTANCE_FLOOR_ALLOWED}")
+        }
+        fn visit_none<E: serde::de::Error>(self) -> std::result::Result<Self::Value, E> {
+            Ok(None)
+        }
+        fn visit_unit<E: serde::de::Error>(self) -> std::result::Result<Self::Value, E> {
+            Ok(None)
+        }
+        fn visit_some<D: serde::Deserializer<'de>>(
+            self,
+            d: D,
+        ) -> std::result::Result<Self::Value, D::Error> {
+            d.deserialize_f64(CheckedNumber {
+                field: "distance_floor",
+                allowed: DISTANCE_FLOOR_ALLOWED,
+                check: check_distance_floor,
+            })
+            .map(Some)
+        }
+    }
+    d.deserialize_option(Floor)
 }
 
 impl Default for ModelOptions {
@@ -95,13 +212,16 @@ impl Default for ModelOptions {
 }
 
 impl ModelOptions {
-    /// Eqs. 1–7 literally: unit alignment, no step cap, the stationary dog present while the flock settles.
+    /// Eqs. 1–7 literally: unit alignment, no step cap, the stationary dog present while the flock settles, no
+    /// distance floor, alignment sign +1.
     #[must_use]
     pub const fn paper() -> Self {
         Self {
             alignment: Alignment::Unit,
             step_cap: None,
             settle_with_dog: true,
+            distance_floor: None,
+            alignment_sign: 1.0,
         }
     }
 
@@ -124,7 +244,26 @@ impl ModelOptions {
                 step_cap: Some(DEFAULT_STEP_CAP),
                 ..paper
             },
+            ModelPreset::Lab => Self {
+                distance_floor: Some(LAB_DISTANCE_FLOOR),
+                alignment_sign: -1.0,
+                ..paper
+            },
         }
+    }
+
+    /// Checks the numeric options: `step_cap` and `distance_floor` finite and positive, `alignment_sign` ±1.
+    ///
+    /// # Errors
+    /// [`Error::OutOfRange`] naming the offending field.
+    pub fn validate(&self) -> Result<()> {
+        if let Some(cap) = self.step_cap {
+            check_positive("step_cap", cap)?;
+        }
+        if let Some(floor) = self.distance_floor {
+            check_distance_floor(floor)?;
+        }
+        check_alignment_sign(self.alignment_sign).map(|_| ())
     }
 
     /// The preset this option set equals, if any.
@@ -149,6 +288,9 @@ pub enum ModelPreset {
     Capped,
     /// Raw alignment and the step cap together.
     RawCapped,
+    /// Two conventions of the public implementation `argyili/shepherding-public` (whether it is the paper's
+    /// authors' code is not known): distance floor [`LAB_DISTANCE_FLOOR`] and alignment sign −1; the rest literal.
+    Lab,
 }
 
 impl Choice for ModelPreset {
@@ -158,6 +300,7 @@ impl Choice for ModelPreset {
         ModelPreset::Raw,
         ModelPreset::Capped,
         ModelPreset::RawCapped,
+        ModelPreset::Lab,
     ];
 
     fn name(self) -> &'static str {
@@ -166,6 +309,7 @@ impl Choice for ModelPreset {
             ModelPreset::Raw => "raw",
             ModelPreset::Capped => "capped",
             ModelPreset::RawCapped => "raw-capped",
+            ModelPreset::Lab => "lab",
         }
     }
 }
@@ -378,10 +522,7 @@ impl Params {
                 format!("an integer in 0..={MAX_SETTLING_STEPS}"),
             ));
         }
-        if let Some(cap) = self.model.step_cap {
-            check_positive("step_cap", cap)?;
-        }
-        Ok(())
+        self.model.validate()
     }
 }
 
@@ -470,6 +611,49 @@ mod tests {
         bad(|p| p.max_steps = MAX_T + 1, "max_steps");
         bad(|p| p.dog_start = DVec2::new(f64::NAN, 0.0), "dog_start");
         bad(|p| p.model.step_cap = Some(0.0), "step_cap");
+        bad(|p| p.model.distance_floor = Some(0.0), "distance_floor");
+        bad(|p| p.model.distance_floor = Some(-3.0), "distance_floor");
+        bad(
+            |p| p.model.distance_floor = Some(f64::NAN),
+            "distance_floor",
+        );
+        bad(
+            |p| p.model.distance_floor = Some(f64::INFINITY),
+            "distance_floor",
+        );
+        bad(|p| p.model.alignment_sign = 0.0, "alignment_sign");
+        bad(|p| p.model.alignment_sign = 0.5, "alignment_sign");
+        bad(|p| p.model.alignment_sign = f64::NAN, "alignment_sign");
+    }
+
+    #[test]
+    fn lab_options_in_json() {
+        let m: ModelOptions =
+            serde_json::from_str(r#"{"distance_floor": 3, "alignment_sign": -1}"#).unwrap();
+        assert_eq!(m, ModelOptions::preset(ModelPreset::Lab));
+        assert_eq!(m.as_preset(), Some(ModelPreset::Lab));
+        let m: ModelOptions =
+            serde_json::from_str(r#"{"distance_floor": null, "alignment_sign": 1.0}"#).unwrap();
+        assert_eq!(m, ModelOptions::paper());
+        let m: ModelOptions = serde_json::from_str(r#"{"distance_floor": 0.25}"#).unwrap();
+        assert_eq!(m.distance_floor, Some(0.25));
+        for (json, field) in [
+            (r#"{"alignment_sign": 0}"#, "alignment_sign"),
+            (r#"{"alignment_sign": 2}"#, "alignment_sign"),
+            (r#"{"alignment_sign": "minus"}"#, "alignment_sign"),
+            (r#"{"alignment_sign": null}"#, "alignment_sign"),
+            (r#"{"distance_floor": 0}"#, "distance_floor"),
+            (r#"{"distance_floor": -1}"#, "distance_floor"),
+            (r#"{"distance_floor": "3"}"#, "distance_floor"),
+        ] {
+            let e = serde_json::from_str::<ModelOptions>(json).unwrap_err();
+            assert!(e.to_string().contains(field), "{json}: {e}");
+        }
+        let round: ModelOptions = serde_json::from_str(
+            &serde_json::to_string(&ModelOptions::preset(ModelPreset::Lab)).unwrap(),
+        )
+        .unwrap();
+        assert_eq!(round, ModelOptions::preset(ModelPreset::Lab));
     }
 
     #[test]
@@ -497,7 +681,7 @@ mod tests {
         let e = "literal".parse::<ModelPreset>().unwrap_err();
         assert_eq!(
             e.to_string(),
-            "invalid model = literal: must be one of paper, raw, capped, raw-capped"
+            "invalid model = literal: must be one of paper, raw, capped, raw-capped, lab"
         );
     }
 }
