@@ -21,6 +21,21 @@
 //!
 //! Near-coincident pairs are *not* softened in the paper reading: two sheep 0.1 apart get a separation kick of
 //! K_s1 / 0.01 = 10⁴. The model option `step_cap` bounds ‖v_i\[k\]‖ (a documented variant, not the paper's).
+//!
+//! # Options from a public implementation (off by default)
+//! The public program `argyili/shepherding-public` (MIT; `shepherding/model/sheep.py`, commit 224ed3b; whether
+//! it is the paper's authors' code is **not known**) implements the same sheep law with two conventions the
+//! paper never states; the `lab` reading ([`crate::params::ModelPreset::Lab`]) takes both:
+//! * **Distance floor D** ([`crate::params::ModelOptions::distance_floor`]; its functions `separation` and
+//!   `repulsion_from_shepherds`, `limit = 3`): in separation (eq. 4) and flight (eq. 7) a pair at 0 < ‖u‖ ≤ D
+//!   counts as at distance D, summand u/‖u‖ / D² ([`separation_summand_floored`]); beyond D the summand is
+//!   exactly u/‖u‖³, the same operations as without the floor; coincident points still give 0.
+//! * **Alignment sign** ([`crate::params::ModelOptions::alignment_sign`]; its function `alignment` returns the
+//!   negative of eq. 5): v_i,2 is multiplied by ±1 in eq. 3 ([`sheep_velocity`]). Multiplying by +1 is exact, so
+//!   the default changes no bit.
+//!
+//! Both options cost nothing when off: the floor is a separate monomorphisation of the pair loops
+//! ([`super::grid`]), the sign one exact multiplication per sheep.
 
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
@@ -192,6 +207,10 @@ pub struct SheepLaw {
     pub alignment: Alignment,
     /// Optional cap on ‖v_i\[k\]‖.
     pub step_cap: Option<f64>,
+    /// Optional distance floor D of separation (eq. 4) and flight (eq. 7).
+    pub distance_floor: Option<f64>,
+    /// ±1, multiplying v_i,2 (eq. 5) in eq. 3.
+    pub alignment_sign: f64,
 }
 
 impl SheepLaw {
@@ -206,15 +225,35 @@ impl SheepLaw {
             k_flight: params.k_flight,
             alignment: params.model.alignment,
             step_cap: params.model.step_cap,
+            distance_floor: params.model.distance_floor,
+            alignment_sign: params.model.alignment_sign,
         }
     }
 
-    /// Flight from the dog, eq. 7, as this law computes it (the one call [`FlockDynamics::velocities`] and the
-    /// terms of [`super::terms`] both make).
+    /// One neighbour's separation summand of eq. 4 under this law's distance floor (if any).
+    #[inline]
+    #[must_use]
+    pub fn separation_summand(&self, offset: DVec2) -> DVec2 {
+        match self.distance_floor {
+            None => separation_summand(offset),
+            Some(floor) => separation_summand_floored(offset, floor),
+        }
+    }
+
+    /// Flight from the dog, eq. 7, under this law's distance floor (if any): the one call
+    /// [`FlockDynamics::velocities`] and the terms of [`super::terms`] both make.
     #[inline]
     #[must_use]
     pub fn flight(&self, sheep: DVec2, dog: DVec2) -> DVec2 {
-        flight(sheep, dog)
+        -self.separation_summand(dog - sheep)
+    }
+
+    /// The alignment term v_i,2 of eq. 3 from the mean of eq. 5: `mean` times [`SheepLaw::alignment_sign`] (an
+    /// exact multiplication by ±1), as [`weighted_terms`] weights it and [`super::terms`] shows it.
+    #[inline]
+    #[must_use]
+    pub fn alignment_term(&self, mean: DVec2) -> DVec2 {
+        self.alignment_sign * mean
     }
 
     /// Whether η at offset `offset = x_η − x_i` is in S_i (eq. 1, closed disk).
@@ -232,6 +271,27 @@ pub fn separation_summand(offset: DVec2) -> DVec2 {
     let d2 = offset.length_squared();
     if d2 > 0.0 {
         offset / (d2 * d2.sqrt())
+    } else {
+        DVec2::ZERO
+    }
+}
+
+/// The separation summand of eq. 4 with the distance floor `floor` = D: (u/‖u‖) / D² for 0 < ‖u‖ ≤ D, exactly
+/// [`separation_summand`]'s u/‖u‖³ for ‖u‖ > D, 0 for u = 0.
+///
+/// Source: `argyili/shepherding-public`, `shepherding/model/sheep.py` (commit 224ed3b), `separation` and
+/// `repulsion_from_shepherds` with `limit` = D (provenance not confirmed; see the module docs).
+#[inline]
+#[must_use]
+pub fn separation_summand_floored(offset: DVec2, floor: f64) -> DVec2 {
+    let d2 = offset.length_squared();
+    if d2 > 0.0 {
+        let d = d2.sqrt();
+        if d > floor {
+            offset / (d2 * d)
+        } else {
+            (offset / d) / (floor * floor)
+        }
     } else {
         DVec2::ZERO
     }
@@ -255,7 +315,8 @@ pub fn cohesion_summand(offset: DVec2) -> DVec2 {
     unit_or_zero(offset)
 }
 
-/// Flight from the dog, eq. 7: v_i,4 = −(x_d − x_i) / ‖x_d − x_i‖³ (0 when the dog is on the sheep).
+/// Flight from the dog, eq. 7: v_i,4 = −(x_d − x_i) / ‖x_d − x_i‖³ (0 when the dog is on the sheep), without a
+/// distance floor (see [`SheepLaw::flight`]).
 #[inline]
 #[must_use]
 pub fn flight(sheep: DVec2, dog: DVec2) -> DVec2 {
@@ -288,21 +349,12 @@ pub struct BoidsTerms {
 }
 
 impl BoidsTerms {
-    /// Adds neighbour η, at `offset = x_η − x_i` with previous velocity `previous_velocity`, to the sums.
+    /// Adds neighbour η, at `offset = x_η − x_i` with previous velocity `previous_velocity`, to the sums of
+    /// `law` (its alignment reading and distance floor).
     #[inline]
-    pub fn add(&mut self, offset: DVec2, previous_velocity: DVec2, alignment: Alignment) {
-        self.separation -= separation_summand(offset);
-        self.alignment += alignment_summand(previous_velocity, alignment);
-        self.cohesion += cohesion_summand(offset);
-        self.neighbours += 1;
-    }
-
-    /// As [`BoidsTerms::add`], with the neighbour's alignment summand already computed ([`alignment_summand`]
-    /// of its previous velocity): the same sums, bit for bit.
-    #[inline]
-    pub fn add_aligned(&mut self, offset: DVec2, aligned: DVec2) {
-        self.separation -= separation_summand(offset);
-        self.alignment += aligned;
+    pub fn add(&mut self, law: &SheepLaw, offset: DVec2, previous_velocity: DVec2) {
+        self.separation -= law.separation_summand(offset);
+        self.alignment += alignment_summand(previous_velocity, law.alignment);
         self.cohesion += cohesion_summand(offset);
         self.neighbours += 1;
     }
@@ -321,9 +373,11 @@ impl BoidsTerms {
     }
 }
 
-/// The sheep's velocity of eq. 3 from its Boids means and its flight term, with the optional step cap.
+/// The sheep's velocity of eq. 3 from its Boids means and its flight term, with the alignment sign and the
+/// optional step cap.
 ///
-/// `flight` is v_i,4, or 0 when the dog is absent (settling without a dog).
+/// `flight` is v_i,4, or 0 when the dog is absent (settling without a dog). `terms.alignment` is the mean of
+/// eq. 5; v_i,2 is it times [`SheepLaw::alignment_sign`] (an exact multiplication by ±1).
 #[inline]
 #[must_use]
 pub fn sheep_velocity(law: &SheepLaw, terms: &BoidsTerms, flight: DVec2) -> DVec2 {
@@ -332,13 +386,14 @@ pub fn sheep_velocity(law: &SheepLaw, terms: &BoidsTerms, flight: DVec2) -> DVec
 }
 
 /// The four weighted terms of eq. 3, K_s1 v_i,1 … K_s4 v_i,4 (separation, alignment, cohesion, flight): the
-/// summands [`sheep_velocity`] adds, in that order, before the step cap.
+/// summands [`sheep_velocity`] adds, in that order, before the step cap. v_i,2 is
+/// [`SheepLaw::alignment_term`] of the mean of eq. 5 (its sign applied).
 #[inline]
 #[must_use]
 pub fn weighted_terms(law: &SheepLaw, terms: &BoidsTerms, flight: DVec2) -> [DVec2; 4] {
     [
         law.k_separation * terms.separation,
-        law.k_alignment * terms.alignment,
+        law.k_alignment * law.alignment_term(terms.alignment),
         law.k_cohesion * terms.cohesion,
         law.k_flight * flight,
     ]
@@ -374,7 +429,7 @@ pub fn boids_terms_all_pairs(
     for (j, (&xj, &vj)) in positions.iter().zip(previous).enumerate() {
         let offset = xj - xi;
         if j != i && law.is_neighbour(offset) {
-            terms.add(offset, vj, law.alignment);
+            terms.add(law, offset, vj);
         }
     }
     terms.finish()
@@ -505,6 +560,172 @@ mod tests {
         let v = sheep_velocity(&l, &t, DVec2::new(-1.0, 0.0));
         // 100*(1,0) + 0.5*(0,1) + 2*(1,1) + 500*(-1,0) = (-398, 2.5)
         assert!(close(v, DVec2::new(-398.0, 2.5)));
+    }
+
+    fn bits(v: DVec2) -> [u64; 2] {
+        v.to_array().map(f64::to_bits)
+    }
+
+    #[test]
+    fn separation_with_a_distance_floor_by_hand() {
+        let floor = 3.0;
+        // Beyond the floor: exactly the literal summand, (3,4)/125.
+        let u = DVec2::new(3.0, 4.0);
+        assert_eq!(
+            bits(separation_summand_floored(u, floor)),
+            bits(separation_summand(u))
+        );
+        assert!(close(
+            separation_summand_floored(u, floor),
+            DVec2::new(0.024, 0.032)
+        ));
+        // Just above D: still the literal 1/‖u‖², 1/3.1² along x.
+        let above = DVec2::new(3.1, 0.0);
+        assert_eq!(
+            bits(separation_summand_floored(above, floor)),
+            bits(separation_summand(above))
+        );
+        assert!(close(
+            separation_summand_floored(above, floor),
+            DVec2::new(1.0 / 9.61, 0.0)
+        ));
+        // At D (‖u‖ = D is not beyond it) and just below: the unit vector over D² = 1/9.
+        for u in [
+            DVec2::new(3.0, 0.0),
+            DVec2::new(2.9, 0.0),
+            DVec2::new(0.0, 2.999_999),
+        ] {
+            let want = u.normalize() / 9.0;
+            assert_eq!(
+                bits(separation_summand_floored(u, floor)),
+                bits(want),
+                "{u}"
+            );
+        }
+        assert_ne!(
+            separation_summand_floored(DVec2::new(2.9, 0.0), floor),
+            separation_summand(DVec2::new(2.9, 0.0)),
+            "below the floor the literal kick 1/2.9² is softened"
+        );
+        // Well inside: (1,1) at √2 counts as at distance 3: (1/√2, 1/√2) / 9.
+        let h = std::f64::consts::FRAC_1_SQRT_2 / 9.0;
+        assert!(close(
+            separation_summand_floored(DVec2::ONE, floor),
+            DVec2::splat(h)
+        ));
+        // A pair 0.1 apart gets 1/9 instead of 100.
+        assert!(close(
+            separation_summand_floored(DVec2::new(0.0, -0.1), floor),
+            DVec2::new(0.0, -1.0 / 9.0)
+        ));
+        // Coincident points: 0, as without the floor.
+        assert_eq!(separation_summand_floored(DVec2::ZERO, floor), DVec2::ZERO);
+    }
+
+    #[test]
+    fn flight_with_a_distance_floor_by_hand() {
+        let floored = SheepLaw {
+            distance_floor: Some(3.0),
+            ..law()
+        };
+        // Dog 2 above the sheep: literal -(0,2)/8 = (0,-0.25); floored -(0,1)/9.
+        let (sheep, dog) = (DVec2::ZERO, DVec2::new(0.0, 2.0));
+        assert_eq!(law().flight(sheep, dog), flight(sheep, dog));
+        assert!(close(
+            floored.flight(sheep, dog),
+            DVec2::new(0.0, -1.0 / 9.0)
+        ));
+        // Beyond the floor, bit-identical to eq. 7; on the sheep, 0.
+        let far = DVec2::new(-30.0, 40.0);
+        assert_eq!(bits(floored.flight(sheep, far)), bits(flight(sheep, far)));
+        assert!(close(
+            floored.flight(sheep, far),
+            DVec2::new(30.0, -40.0) / 125_000.0
+        ));
+        assert_eq!(floored.flight(dog, dog), DVec2::ZERO);
+        // Through the Boids sums: neighbours at (2,0) and (0,-5): v1 = -((1,0)/9 + (0,-5)/125)/2 = (-1/18, 0.02).
+        let pos = [DVec2::ZERO, DVec2::new(2.0, 0.0), DVec2::new(0.0, -5.0)];
+        let t = boids_terms_all_pairs(&floored, &pos, &[DVec2::ZERO; 3], 0);
+        assert!(close(t.separation, DVec2::new(-1.0 / 18.0, 0.02)));
+        assert!(
+            close(t.cohesion, DVec2::new(0.5, -0.5)),
+            "cohesion has no floor"
+        );
+    }
+
+    #[test]
+    fn alignment_sign_negates_v2_only() {
+        let t = BoidsTerms {
+            separation: DVec2::new(1.0, 0.0),
+            alignment: DVec2::new(0.0, 1.0),
+            cohesion: DVec2::new(1.0, 1.0),
+            neighbours: 1,
+        };
+        let negated = SheepLaw {
+            alignment_sign: -1.0,
+            ..law()
+        };
+        // 100*(1,0) + 0.5*(-(0,1)) + 2*(1,1) + 500*(-1,0) = (-398, 1.5)
+        let v = sheep_velocity(&negated, &t, DVec2::new(-1.0, 0.0));
+        assert!(close(v, DVec2::new(-398.0, 1.5)));
+        // Through eq. 5: neighbours moving (0,3) and (-2,0): mean unit (-1/2, 1/2); v_2 = (1/2, -1/2).
+        let pos = [DVec2::ZERO, DVec2::new(2.0, 0.0), DVec2::new(0.0, -1.0)];
+        let prev = [DVec2::ZERO, DVec2::new(0.0, 3.0), DVec2::new(-2.0, 0.0)];
+        let terms = boids_terms_all_pairs(&negated, &pos, &prev, 0);
+        let zero_gains = SheepLaw {
+            k_separation: 0.0,
+            k_cohesion: 0.0,
+            k_alignment: 1.0,
+            ..negated
+        };
+        assert!(close(
+            sheep_velocity(&zero_gains, &terms, DVec2::ZERO),
+            DVec2::new(0.5, -0.5)
+        ));
+        // With raw alignment: -((0,3) + (-2,0))/2 = (1, -1.5).
+        let raw = SheepLaw {
+            alignment: Alignment::Raw,
+            ..zero_gains
+        };
+        let terms = boids_terms_all_pairs(&raw, &pos, &prev, 0);
+        assert!(close(
+            sheep_velocity(&raw, &terms, DVec2::ZERO),
+            DVec2::new(1.0, -1.5)
+        ));
+        // +1 changes no bit.
+        let plus = SheepLaw {
+            alignment_sign: 1.0,
+            ..zero_gains
+        };
+        let unsigned = sheep_velocity(&plus, &terms, DVec2::ZERO);
+        let literal = 0.0 * terms.separation
+            + 1.0 * terms.alignment
+            + 0.0 * terms.cohesion
+            + 0.0 * DVec2::ZERO;
+        assert_eq!(bits(unsigned), bits(literal));
+    }
+
+    #[test]
+    fn a_floor_below_every_distance_changes_no_bit() {
+        // Options off, or a floor no pair ever comes within: the literal trajectory, bit for bit; the lab reading
+        // differs.
+        let paper = Params::with_flock(30, 0.001);
+        let run = |params: &Params| {
+            let mut flock = crate::sim::place(params, 3).unwrap();
+            let mut dynamics = FlockDynamics::new(params);
+            for _ in 0..200 {
+                dynamics.step(&mut flock, Some(params.dog_start));
+            }
+            flock
+        };
+        let literal = run(&paper);
+        let mut tiny = paper.clone();
+        tiny.model.distance_floor = Some(1e-9);
+        tiny.model.alignment_sign = 1.0;
+        assert_eq!(run(&tiny), literal);
+        let mut lab = paper.clone();
+        lab.model = crate::params::ModelOptions::preset(crate::params::ModelPreset::Lab);
+        assert_ne!(run(&lab), literal);
     }
 
     #[test]

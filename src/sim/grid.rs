@@ -13,7 +13,21 @@
 
 use glam::DVec2;
 
-use super::flock::{alignment_summand, cohesion_summand, separation_summand, BoidsTerms, SheepLaw};
+use super::flock::{
+    alignment_summand, cohesion_summand, separation_summand, separation_summand_floored,
+    BoidsTerms, SheepLaw,
+};
+
+/// The separation summand of eq. 4 under the distance floor `floor` when `FLOOR` (the `lab` reading), else the
+/// literal one: the floor is a compile-time branch, so the paper's pair loop carries no test for it.
+#[inline(always)]
+fn separation<const FLOOR: bool>(offset: DVec2, floor: f64) -> DVec2 {
+    if FLOOR {
+        separation_summand_floored(offset, floor)
+    } else {
+        separation_summand(offset)
+    }
+}
 
 /// Flocks up to this size use the all-pairs loop (faster than binning for small N).
 pub const MAX_ALL_PAIRS_N: usize = 64;
@@ -97,6 +111,20 @@ impl NeighbourGrid {
             return;
         }
         self.bin(law.radius, positions);
+        match law.distance_floor {
+            None => self.grid_terms::<false>(law, positions, 0.0, out),
+            Some(floor) => self.grid_terms::<true>(law, positions, floor, out),
+        }
+    }
+
+    fn grid_terms<const FLOOR: bool>(
+        &mut self,
+        law: &SheepLaw,
+        positions: &[DVec2],
+        floor: f64,
+        out: &mut Vec<BoidsTerms>,
+    ) {
+        let n = positions.len();
         let mask = self.mask;
         for i in 0..n {
             let (cx, cy) = self.cell_of[i];
@@ -122,7 +150,11 @@ impl NeighbourGrid {
             let mut terms = BoidsTerms::default();
             for &j in &self.candidates {
                 let j = j as usize;
-                terms.add_aligned(positions[j] - xi, self.aligned[j]);
+                let offset = positions[j] - xi;
+                terms.separation -= separation::<FLOOR>(offset, floor);
+                terms.alignment += self.aligned[j];
+                terms.cohesion += cohesion_summand(offset);
+                terms.neighbours += 1;
             }
             out.push(terms.finish());
         }
@@ -190,6 +222,19 @@ pub fn all_pairs_symmetric_aligned(
     aligned: &[DVec2],
     out: &mut Vec<BoidsTerms>,
 ) {
+    match law.distance_floor {
+        None => all_pairs_with::<false>(law, positions, aligned, 0.0, out),
+        Some(floor) => all_pairs_with::<true>(law, positions, aligned, floor, out),
+    }
+}
+
+fn all_pairs_with<const FLOOR: bool>(
+    law: &SheepLaw,
+    positions: &[DVec2],
+    aligned: &[DVec2],
+    floor: f64,
+    out: &mut Vec<BoidsTerms>,
+) {
     let n = positions.len();
     out.clear();
     out.resize(n, BoidsTerms::default());
@@ -199,7 +244,7 @@ pub fn all_pairs_symmetric_aligned(
         for j in i + 1..n {
             let offset = positions[j] - xi;
             if law.is_neighbour(offset) {
-                let sep = separation_summand(offset);
+                let sep = separation::<FLOOR>(offset, floor);
                 let coh = cohesion_summand(offset);
                 let (a, b) = out.split_at_mut(j);
                 let (ti, tj) = (&mut a[i], &mut b[0]);
@@ -222,53 +267,80 @@ pub fn all_pairs_symmetric_aligned(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::params::Params;
+    use crate::params::{Alignment, Params};
     use rand::{Rng, SeedableRng};
+
+    /// Every law variant the loops monomorphise: unit/raw alignment, with and without the distance floor.
+    fn laws() -> Vec<SheepLaw> {
+        let paper = SheepLaw::from_params(&Params::default());
+        let mut v = Vec::new();
+        for alignment in [Alignment::Unit, Alignment::Raw] {
+            for distance_floor in [None, Some(3.0), Some(40.0)] {
+                v.push(SheepLaw {
+                    alignment,
+                    distance_floor,
+                    ..paper
+                });
+            }
+        }
+        v
+    }
 
     #[test]
     fn symmetric_all_pairs_equals_the_per_sheep_reference_bitwise() {
         let mut rng = rand_pcg::Pcg64::seed_from_u64(5);
-        let law = SheepLaw::from_params(&Params::default());
-        let pos: Vec<DVec2> = (0..60)
-            .map(|_| DVec2::new(rng.random_range(-40.0..40.0), rng.random_range(-40.0..40.0)))
-            .collect();
-        let prev: Vec<DVec2> = (0..60)
-            .map(|_| DVec2::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0)))
-            .collect();
-        let mut a = Vec::new();
-        all_pairs_symmetric(&law, &pos, &prev, &mut a);
-        let b: Vec<BoidsTerms> = (0..60)
-            .map(|i| crate::sim::flock::boids_terms_all_pairs(&law, &pos, &prev, i))
-            .collect();
-        assert_eq!(a, b);
+        for law in laws() {
+            for n in [1usize, 2, 3, 7, 60, 64] {
+                let mut pos: Vec<DVec2> = (0..n)
+                    .map(|_| {
+                        DVec2::new(rng.random_range(-40.0..40.0), rng.random_range(-40.0..40.0))
+                    })
+                    .collect();
+                if n > 3 {
+                    // Coincident sheep and a pair at exactly r_s.
+                    pos[1] = pos[0];
+                    pos[3] = pos[2] + DVec2::new(law.radius, 0.0);
+                }
+                let prev: Vec<DVec2> = (0..n)
+                    .map(|_| DVec2::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0)))
+                    .collect();
+                let mut a = Vec::new();
+                all_pairs_symmetric(&law, &pos, &prev, &mut a);
+                let b: Vec<BoidsTerms> = (0..n)
+                    .map(|i| crate::sim::flock::boids_terms_all_pairs(&law, &pos, &prev, i))
+                    .collect();
+                assert_eq!(a, b, "n = {n}, {law:?}");
+            }
+        }
     }
 
     #[test]
     fn grid_equals_all_pairs_bitwise() {
         let mut rng = rand_pcg::Pcg64::seed_from_u64(3);
-        let law = SheepLaw::from_params(&Params::default());
-        for &(n, spread) in &[
-            (100usize, 60.0),
-            (500, 200.0),
-            (300, 20.0),
-            (1, 5.0),
-            (2, 0.0),
-        ] {
-            let pos: Vec<DVec2> = (0..n)
-                .map(|_| {
-                    DVec2::new(
-                        rng.random_range(-spread..=spread),
-                        rng.random_range(-spread..=spread),
-                    )
-                })
-                .collect();
-            let prev: Vec<DVec2> = (0..n)
-                .map(|_| DVec2::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0)))
-                .collect();
-            let (mut a, mut b) = (Vec::new(), Vec::new());
-            NeighbourGrid::new(SearchMode::AllPairs).boids_terms(&law, &pos, &prev, &mut a);
-            NeighbourGrid::new(SearchMode::Grid).boids_terms(&law, &pos, &prev, &mut b);
-            assert_eq!(a, b, "n = {n}");
+        for law in laws() {
+            for &(n, spread) in &[
+                (100usize, 60.0),
+                (500, 200.0),
+                (300, 20.0),
+                (1, 5.0),
+                (2, 0.0),
+            ] {
+                let pos: Vec<DVec2> = (0..n)
+                    .map(|_| {
+                        DVec2::new(
+                            rng.random_range(-spread..=spread),
+                            rng.random_range(-spread..=spread),
+                        )
+                    })
+                    .collect();
+                let prev: Vec<DVec2> = (0..n)
+                    .map(|_| DVec2::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0)))
+                    .collect();
+                let (mut a, mut b) = (Vec::new(), Vec::new());
+                NeighbourGrid::new(SearchMode::AllPairs).boids_terms(&law, &pos, &prev, &mut a);
+                NeighbourGrid::new(SearchMode::Grid).boids_terms(&law, &pos, &prev, &mut b);
+                assert_eq!(a, b, "n = {n}, {law:?}");
+            }
         }
     }
 }

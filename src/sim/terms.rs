@@ -286,7 +286,7 @@ impl SheepTerms {
         for (&x, t) in flock.positions.iter().zip(dynamics.boids_terms()) {
             let flight = dog.map_or(DVec2::ZERO, |d| law.flight(x, d));
             self.unweighted
-                .extend_from_slice(&[t.separation, t.alignment, t.cohesion, flight]);
+                .extend_from_slice(&[t.separation, law.alignment_term(t.alignment), t.cohesion, flight]);
             self.weighted
                 .extend_from_slice(&weighted_terms(law, t, flight));
             // N ≤ MAX_N, so a count fits in u32 (the wasm32 usize).
@@ -495,9 +495,12 @@ mod tests {
     #[test]
     fn terms_are_the_laws_terms_under_every_reading() {
         let flock = awkward_flock();
-        let dog = DVec2::new(2.0, 9.0);
         let mut terms = SheepTerms::new();
-        for &preset in ModelPreset::ALL {
+        // The second dog is within the `lab` floor (3) of sheep 0, so flight's floor is exercised too.
+        let readings = [DVec2::new(2.0, 9.0), DVec2::new(1.5, 1.0)]
+            .into_iter()
+            .flat_map(|dog| ModelPreset::ALL.iter().map(move |&p| (dog, p)));
+        for (dog, preset) in readings {
             let params = Params {
                 model: ModelOptions::preset(preset),
                 ..Params::default()
@@ -510,7 +513,7 @@ mod tests {
             for (i, &stepped) in stepped.iter().enumerate() {
                 let reference: BoidsTerms =
                     boids_terms_all_pairs(&law, &flock.positions, &flock.velocities, i);
-                let f = flight(flock.positions[i], dog);
+                let f = law.flight(flock.positions[i], dog);
                 assert_eq!(
                     [
                         terms.term(i, SheepTerm::Separation),
@@ -521,7 +524,7 @@ mod tests {
                     .map(bits),
                     [
                         reference.separation,
-                        reference.alignment,
+                        law.alignment_term(reference.alignment),
                         reference.cohesion,
                         f
                     ]
