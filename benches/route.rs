@@ -1,6 +1,7 @@
 //! Route-design benchmarks (criterion): RLS per operator, Held–Karp, and the restarted 2-opt + Or-opt.
 //!
-//! `cargo bench --bench route -- --warm-up-time 1 --measurement-time 3`
+//! `cargo bench --bench route -- --warm-up-time 1 --measurement-time 3` (`plan_large` alone:
+//! `cargo bench --bench route -- plan_large`)
 
 use criterion::{criterion_group, criterion_main, BatchSize, BenchmarkId, Criterion};
 use sheepdog::rng::{stream, Stream};
@@ -66,5 +67,24 @@ fn local(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, rls, exact, local);
+/// The proposed method's route at scale: 10 000 RLS iterations (Reverse) and two-opt with its default restarts,
+/// each from building the instance (matrix up to `MATRIX_MAX_N` sheep, distances on the fly beyond).
+fn large(c: &mut Criterion) {
+    let mut g = c.benchmark_group("plan_large");
+    g.sample_size(10);
+    for n in [1_000usize, 5_000, 20_000] {
+        let params = sheepdog::Params::with_flock(n, 0.001);
+        let sheep = sheepdog::sim::placement::scatter(&params, &mut stream(7, Stream::Placement));
+        let build = || RouteProblem::new(params.dog_start, &sheep, params.goal).unwrap();
+        g.bench_with_input(BenchmarkId::new("rls_reverse_10k", n), &n, |b, _| {
+            b.iter(|| plan(&build(), &Solver::paper(Operator::Reverse), 7).unwrap())
+        });
+        g.bench_with_input(BenchmarkId::new("two_opt_default", n), &n, |b, _| {
+            b.iter(|| plan(&build(), &Solver::TwoOpt { restarts: 2000 }, 7).unwrap())
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, rls, exact, local, large);
 criterion_main!(benches);

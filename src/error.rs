@@ -11,9 +11,9 @@ use thiserror::Error as ThisError;
 #[derive(Debug, Clone, PartialEq, ThisError)]
 pub enum Error {
     /// A named input lies outside its allowed range, or a named choice is unknown. This includes the limits
-    /// of the route planner: more than [`crate::route::MAX_ROUTE_N`] sheep is an error on `n`, and the exact
-    /// solver beyond [`crate::route::MAX_EXACT_N`] sheep an error on `solver` (the choice to change, as the
-    /// page shows it next to the solver menu).
+    /// of the route planner: more than [`crate::route::MAX_ROUTE_N`] (= [`crate::params::MAX_N`]) sheep is an
+    /// error on `n`, and the exact solver beyond [`crate::route::MAX_EXACT_N`] sheep an error on `solver` (the
+    /// choice to change, as the page shows it next to the solver menu).
     #[error("invalid {field} = {value}: must be {allowed}")]
     OutOfRange {
         /// The field's name as it appears in JSON, the CLI and the page.

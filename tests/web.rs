@@ -653,13 +653,13 @@ fn errors_name_their_field() {
         "invalid solver",
     );
     let (m, f) = error(RouteDesign::new(
-        obj(&[("n", 5000.into())]),
+        obj(&[("n", 20001.into())]),
         rls("reverse", 10),
         SEED,
     ));
     assert_eq!(f.as_deref(), Some("n"));
     assert!(
-        m.starts_with("invalid n = 5000") && m.contains("1..=4000 for the route planner"),
+        m.starts_with("invalid n = 20001") && m.contains("1..=20000"),
         "{m}"
     );
     assert!(wasm::check_solver(rls("exchange", 0)).is_ok());

@@ -1,9 +1,11 @@
 //! The guidance cost W(π) of section 3.1 and the O(1) change in W of each RLS mutation.
 //!
 //! A [`RouteProblem`] numbers its points as *nodes* (`u32`): node 0 is the dog's start x_d\[0\], nodes 1..=N are
-//! the sheep (sheep `s`, 0-based, is node `s + 1`) and node N + 1 is the goal x_g. It stores the (N + 2)²
-//! Euclidean distances once, in one flat row-major matrix, so that every cost evaluation afterwards is table
-//! look-ups and additions.
+//! the sheep (sheep `s`, 0-based, is node `s + 1`) and node N + 1 is the goal x_g. Up to [`MATRIX_MAX_N`] sheep it
+//! stores the (N + 2)² Euclidean distances once, in one flat row-major matrix, so that every cost evaluation
+//! afterwards is table look-ups and additions; beyond, where the matrix would not fit (20 000 sheep would take
+//! 3.2 GB), it computes each distance when asked. Both are `points[a].distance(points[b])`, the operation that
+//! fills the matrix (and ‖a − b‖ = ‖b − a‖ bit for bit), so a route is the same with or without the matrix.
 //!
 //! An *order* π is a permutation of the 0-based sheep indices `0..N`. Its *tour* is the node sequence
 //! `[0, π₁ + 1, …, π_N + 1, N + 1]`: the order with the two fixed endpoints as sentinels, which lets every
@@ -13,20 +15,25 @@
 use glam::DVec2;
 
 use crate::error::{Error, Result};
-use crate::params::{Params, MAX_COORDINATE};
+use crate::params::{Params, MAX_COORDINATE, MAX_N};
 use crate::sim::Flock;
 
-/// The largest number of sheep N a [`RouteProblem`] accepts (its distance matrix then takes about 128 MB).
-pub const MAX_ROUTE_N: usize = 4000;
+/// The largest number of sheep N a [`RouteProblem`] accepts: every flock the crate simulates ([`MAX_N`]).
+pub const MAX_ROUTE_N: usize = MAX_N;
 
-/// One instance of the path TSP of section 3.1: start, sheep and goal, with all pairwise distances.
+/// Up to this many sheep a [`RouteProblem`] keeps the distance matrix (32 MB at 2 000); beyond, distances are
+/// computed when asked (bit-identical).
+pub const MATRIX_MAX_N: usize = 2000;
+
+/// One instance of the path TSP of section 3.1: start, sheep and goal, with all pairwise distances (stored or
+/// computed when asked).
 #[derive(Debug, Clone, PartialEq)]
 pub struct RouteProblem {
     /// N, the number of sheep.
     n: usize,
     /// The node positions: start, the sheep in input order, goal.
     points: Vec<DVec2>,
-    /// The (N + 2)² distances, row-major: `dist[a * (N + 2) + b]`.
+    /// The (N + 2)² distances, row-major: `dist[a * (N + 2) + b]`; empty beyond [`MATRIX_MAX_N`] sheep.
     dist: Vec<f64>,
 }
 
@@ -50,6 +57,15 @@ impl RouteProblem {
     /// [`Error::OutOfRange`] naming `n` if there are no sheep or more than [`MAX_ROUTE_N`]; naming `start`,
     /// `goal` or `sheep` for a coordinate that is not finite or lies outside ±[`MAX_COORDINATE`].
     pub fn new(start: DVec2, sheep: &[DVec2], goal: DVec2) -> Result<Self> {
+        Self::with_matrix(start, sheep, goal, sheep.len() <= MATRIX_MAX_N)
+    }
+
+    /// As [`RouteProblem::new`], keeping the distance matrix or not as asked (`matrix = false` computes every
+    /// distance when asked: the same values, bit for bit, in O(N) memory).
+    ///
+    /// # Errors
+    /// As [`RouteProblem::new`].
+    pub fn with_matrix(start: DVec2, sheep: &[DVec2], goal: DVec2, matrix: bool) -> Result<Self> {
         if !(1..=MAX_ROUTE_N).contains(&sheep.len()) {
             return Err(Error::out_of_range(
                 "n",
@@ -70,12 +86,15 @@ impl RouteProblem {
         points.push(start);
         points.extend_from_slice(sheep);
         points.push(goal);
-        let mut dist = vec![0.0; m * m];
-        for a in 0..m {
-            for b in a + 1..m {
-                let d = points[a].distance(points[b]);
-                dist[a * m + b] = d;
-                dist[b * m + a] = d;
+        let mut dist = Vec::new();
+        if matrix {
+            dist.resize(m * m, 0.0);
+            for a in 0..m {
+                for b in a + 1..m {
+                    let d = points[a].distance(points[b]);
+                    dist[a * m + b] = d;
+                    dist[b * m + a] = d;
+                }
             }
         }
         Ok(Self { n, points, dist })
@@ -120,14 +139,31 @@ impl RouteProblem {
         self.points[node as usize]
     }
 
-    /// The distance between nodes `a` and `b` (a table look-up).
+    /// Whether the distances are stored (N ≤ [`MATRIX_MAX_N`], or as asked by [`RouteProblem::with_matrix`]).
+    #[must_use]
+    pub fn has_matrix(&self) -> bool {
+        !self.dist.is_empty()
+    }
+
+    /// The node positions: start, the sheep in input order, goal.
+    #[must_use]
+    pub fn points(&self) -> &[DVec2] {
+        &self.points
+    }
+
+    /// The distance between nodes `a` and `b`: a table look-up, or `points[a].distance(points[b])` without the
+    /// matrix (the same value).
     ///
     /// # Panics
     /// If either node is greater than N + 1.
     #[inline(always)]
     #[must_use]
     pub fn dist(&self, a: u32, b: u32) -> f64 {
-        self.dist[a as usize * (self.n + 2) + b as usize]
+        if self.dist.is_empty() {
+            self.points[a as usize].distance(self.points[b as usize])
+        } else {
+            self.dist[a as usize * (self.n + 2) + b as usize]
+        }
     }
 
     /// W(π) for the order `order` (0-based sheep indices):
@@ -380,6 +416,28 @@ mod tests {
     }
 
     #[test]
+    fn distances_on_the_fly_equal_the_matrix_bitwise() {
+        let stored = random_instance(60, 4);
+        assert!(stored.has_matrix());
+        let sheep = &stored.points()[1..=60];
+        let fly =
+            RouteProblem::with_matrix(DVec2::new(-30.0, 50.0), sheep, DVec2::ZERO, false).unwrap();
+        assert!(!fly.has_matrix());
+        for a in 0..62 {
+            for b in 0..62 {
+                assert_eq!(stored.dist(a, b).to_bits(), fly.dist(a, b).to_bits());
+            }
+        }
+        let big = RouteProblem::new(
+            DVec2::ZERO,
+            &vec![DVec2::ONE; MATRIX_MAX_N + 1],
+            DVec2::ZERO,
+        )
+        .unwrap();
+        assert!(!big.has_matrix(), "no matrix beyond MATRIX_MAX_N");
+    }
+
+    #[test]
     fn every_move_delta_matches_recomputation() {
         let p = RouteProblem::new(
             DVec2::new(-30.0, 50.0),
@@ -457,7 +515,7 @@ mod tests {
         assert_eq!(e.field(), Some("n"));
         assert_eq!(
             e.to_string(),
-            "invalid n = 4001: must be an integer in 1..=4000 for the route planner (the proposed method)"
+            "invalid n = 20001: must be an integer in 1..=20000 for the route planner (the proposed method)"
         );
         let p = square();
         assert!(p.check_order(&[0, 1, 2]).is_ok());

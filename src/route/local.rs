@@ -3,7 +3,10 @@
 //! [`improve`] runs first-improvement 2-opt and Or-opt (segments of 1–3 sheep, moved in either orientation)
 //! on the path with fixed endpoints until neither finds an improving move. Candidate moves come from each
 //! node's nearest neighbours (the 10 nearest, or all nodes when there are fewer) and a queue of "dirty" nodes
-//! (don't-look bits), so a local optimum after a small change costs only a few microseconds.
+//! (don't-look bits), so a local optimum after a small change costs only a few microseconds. The lists are
+//! ordered by (distance, index); beyond 1 024 nodes they come from a uniform grid of about two nodes a cell,
+//! searched ring by ring until nothing outside can be nearer, which gives the same lists as scanning every node
+//! (tested), in O(N) instead of O(N²).
 //!
 //! [`LocalSearch`] is the steppable solver behind [`Solver::TwoOpt`](super::Solver::TwoOpt), an iterated local
 //! search. Round 0 is [`improve`] from the initial order. Each further round ("restart") either
@@ -43,26 +46,126 @@ struct Opt {
     eps: f64,
 }
 
+/// Above this many nodes the neighbour lists come from a uniform grid instead of a scan of every node.
+const SCAN_MAX_NODES: usize = 1024;
+
+/// The `k` nearest other nodes of `a` by (distance, index) among `candidates` (which must contain them), in
+/// that order, replacing `candidates`.
+fn k_nearest(p: &RouteProblem, a: u32, k: usize, candidates: &mut Vec<u32>) {
+    let key = |&b: &u32| (p.dist(a, b), b);
+    let cmp = |x: &u32, y: &u32| key(x).partial_cmp(&key(y)).expect("finite distances");
+    if candidates.len() > k {
+        candidates.select_nth_unstable_by(k, cmp);
+        candidates.truncate(k);
+    }
+    candidates.sort_unstable_by(cmp);
+}
+
+/// Every node's `k` nearest other nodes, ordered by (distance, index), as one flat list (`k` per node).
+///
+/// Up to `scan_max` nodes each node scans all others (O(N²)); beyond, the nodes are binned into a uniform grid of
+/// about two per cell, and each node examines rings of cells around its own until its k-th nearest is closer
+/// than anything outside the rings can be. The candidates then hold every node that can be among the k nearest,
+/// and the same selection by (distance, index) gives the same lists, in the same order, as the scan.
+fn neighbour_lists(p: &RouteProblem, k: usize, scan_max: usize) -> Vec<u32> {
+    let m = p.n_nodes();
+    let mut neigh = Vec::with_capacity(m * k);
+    let mut candidates: Vec<u32> = Vec::with_capacity(m);
+    if m <= scan_max {
+        for a in 0..m as u32 {
+            candidates.clear();
+            candidates.extend((0..m as u32).filter(|&b| b != a));
+            k_nearest(p, a, k, &mut candidates);
+            neigh.extend_from_slice(&candidates);
+        }
+        return neigh;
+    }
+    let points = p.points();
+    let (lo, hi) = points.iter().fold((points[0], points[0]), |(lo, hi), &q| {
+        (lo.min(q), hi.max(q))
+    });
+    let side = (m as f64 / 2.0).sqrt().ceil().max(1.0) as usize;
+    let extent = (hi - lo).max_element();
+    let cell = if extent > 0.0 {
+        extent / side as f64
+    } else {
+        1.0
+    };
+    let cell_of = |q: glam::DVec2| {
+        let c = ((q - lo) / cell).floor();
+        let clamp = |v: f64| (v.max(0.0) as usize).min(side - 1);
+        (clamp(c.x), clamp(c.y))
+    };
+    // Counting sort of the nodes into the side × side cells.
+    let mut start = vec![0u32; side * side + 1];
+    let cells: Vec<usize> = points
+        .iter()
+        .map(|&q| {
+            let (cx, cy) = cell_of(q);
+            cy * side + cx
+        })
+        .collect();
+    for &c in &cells {
+        start[c + 1] += 1;
+    }
+    for c in 1..start.len() {
+        start[c] += start[c - 1];
+    }
+    let mut fill = start.clone();
+    let mut entries = vec![0u32; m];
+    for (node, &c) in cells.iter().enumerate() {
+        entries[fill[c] as usize] = node as u32;
+        fill[c] += 1;
+    }
+    let mut best: Vec<u32> = Vec::with_capacity(m);
+    for a in 0..m as u32 {
+        let (ax, ay) = cell_of(points[a as usize]);
+        candidates.clear();
+        for r in 0..=side {
+            // The cells at Chebyshev distance exactly r from (ax, ay), inside the grid.
+            let (x0, x1) = (ax.saturating_sub(r), (ax + r).min(side - 1));
+            let (y0, y1) = (ay.saturating_sub(r), (ay + r).min(side - 1));
+            for cy in y0..=y1 {
+                let edge_row = cy + r == ay || cy == ay + r;
+                for cx in x0..=x1 {
+                    if edge_row || cx + r == ax || cx == ax + r {
+                        let c = cy * side + cx;
+                        let bucket = &entries[start[c] as usize..start[c + 1] as usize];
+                        candidates.extend(bucket.iter().copied().filter(|&b| b != a));
+                    }
+                }
+            }
+            let covered = x0 == 0 && y0 == 0 && x1 == side - 1 && y1 == side - 1;
+            if covered {
+                break;
+            }
+            if candidates.len() >= k {
+                // Every node outside the rings is at least r cells away along one axis, so farther than
+                // (r − ½) cells (half a cell of margin for the rounding of the binning).
+                best.clear();
+                best.extend_from_slice(&candidates);
+                k_nearest(p, a, k, &mut best);
+                if p.dist(a, best[k - 1]) < (r as f64 - 0.5) * cell {
+                    break;
+                }
+            }
+        }
+        k_nearest(p, a, k, &mut candidates);
+        neigh.extend_from_slice(&candidates);
+    }
+    neigh
+}
+
 impl Opt {
     fn new(p: &RouteProblem) -> Self {
         let m = p.n_nodes();
         let k = NEIGHBOURS.min(m - 1);
-        let mut neigh = Vec::with_capacity(m * k);
-        let mut others: Vec<u32> = Vec::with_capacity(m - 1);
-        let mut max_d = 0.0f64;
-        for a in 0..m as u32 {
-            others.clear();
-            others.extend((0..m as u32).filter(|&b| b != a));
-            let key = |&b: &u32| (p.dist(a, b), b);
-            let cmp = |x: &u32, y: &u32| key(x).partial_cmp(&key(y)).expect("finite distances");
-            if others.len() > k {
-                others.select_nth_unstable_by(k, cmp);
-                others.truncate(k);
-            }
-            others.sort_unstable_by(cmp);
-            neigh.extend_from_slice(&others);
-            max_d = others.iter().fold(max_d, |acc, &b| acc.max(p.dist(a, b)));
-        }
+        let neigh = neighbour_lists(p, k, SCAN_MAX_NODES);
+        let max_d = neigh
+            .chunks(k.max(1))
+            .enumerate()
+            .flat_map(|(a, list)| list.iter().map(move |&b| p.dist(a as u32, b)))
+            .fold(0.0f64, f64::max);
         // The largest nearest-neighbour distance sets the scale; improvements below 1e-12 of it are noise.
         let eps = max_d * 1e-12;
         Self {
@@ -484,6 +587,63 @@ mod tests {
                     }
                 }
             }
+        }
+    }
+
+    #[test]
+    fn grid_neighbour_lists_equal_the_scan() {
+        // Spread, clustered and tied (duplicate points, equal distances on a lattice) instances.
+        let lattice: Vec<glam::DVec2> = (0..300)
+            .map(|i| glam::DVec2::new((i % 17) as f64, (i / 17) as f64))
+            .collect();
+        let mut dup = lattice.clone();
+        dup.extend_from_slice(&lattice[..40]);
+        let instances = [
+            instance(500, 1),
+            instance(40, 2),
+            RouteProblem::new(glam::DVec2::new(-30.0, 50.0), &lattice, glam::DVec2::ZERO).unwrap(),
+            RouteProblem::new(glam::DVec2::new(-3e3, 5e3), &dup, glam::DVec2::ZERO).unwrap(),
+            RouteProblem::new(
+                glam::DVec2::ZERO,
+                &[glam::DVec2::ONE; 30],
+                glam::DVec2::ZERO,
+            )
+            .unwrap(),
+        ];
+        for p in &instances {
+            let k = NEIGHBOURS.min(p.n_nodes() - 1);
+            assert_eq!(
+                neighbour_lists(p, k, 0),
+                neighbour_lists(p, k, usize::MAX),
+                "{} nodes",
+                p.n_nodes()
+            );
+        }
+    }
+
+    #[test]
+    fn the_same_tours_with_and_without_the_matrix() {
+        use crate::route::{plan, Operator, Solver};
+        let stored = instance(80, 6);
+        let fly = RouteProblem::with_matrix(
+            stored.point(0),
+            &stored.points()[1..=80],
+            stored.point(81),
+            false,
+        )
+        .unwrap();
+        for solver in [
+            Solver::TwoOpt { restarts: 200 },
+            Solver::paper(Operator::Reverse),
+            Solver::paper(Operator::Jump),
+            Solver::paper(Operator::Exchange),
+        ] {
+            let (a, b) = (
+                plan(&stored, &solver, 3).unwrap(),
+                plan(&fly, &solver, 3).unwrap(),
+            );
+            assert_eq!(a, b, "{solver:?}");
+            assert_eq!(a.cost.to_bits(), b.cost.to_bits());
         }
     }
 

@@ -15,7 +15,9 @@
 //! literal W would not even reach the goal). The formula above adds the missing edge π₁ → π₂, which is the
 //! reading that matches the text ("a path passing through each of the N + 1 locations only once") and
 //! Figure 2; the literal one would let the route jump from π₁ to π₂ for free.
-//! [`RouteProblem`] precomputes the (N + 2)² distances once per instance; orders are 0-based sheep indices.
+//! [`RouteProblem`] precomputes the (N + 2)² distances once per instance up to [`MATRIX_MAX_N`] sheep and computes
+//! them when asked beyond (the same values, bit for bit), so RLS and two-opt plan up to [`MAX_ROUTE_N`] = 20 000
+//! sheep in O(N) memory; orders are 0-based sheep indices.
 //!
 //! # Randomized Local Search, as the paper runs it
 //! [`Rls`] starts from a uniformly random π (Fisher–Yates) and, each iteration, applies one mutation with two
@@ -39,6 +41,8 @@
 //!   instances are an [`Error::OutOfRange`] on the field `solver`.
 //! * [`Solver::TwoOpt`]: 2-opt + Or-opt to a local optimum, then `restarts` further rounds of iterated local
 //!   search (double-bridge kicks, and a fresh random order after a stagnation limit; [`LocalSearch`]); any N.
+//!   Its candidate moves come from each node's 10 nearest neighbours, found through a uniform grid beyond 1 024
+//!   nodes (the same lists, in the same order, as scanning every node).
 //!
 //! # Stepping, randomness, determinism
 //! [`RouteSearch`] is the single steppable front door over all three (the page runs a batch of
@@ -62,7 +66,7 @@ pub mod local;
 pub mod rls;
 pub mod state;
 
-pub use cost::{tour_to_order, Move, RouteProblem, MAX_ROUTE_N};
+pub use cost::{tour_to_order, Move, RouteProblem, MATRIX_MAX_N, MAX_ROUTE_N};
 pub use exact::{held_karp, ExactSearch, MAX_EXACT_N};
 pub use local::{improve, LocalSearch};
 pub use rls::{Candidate, Rls, SearchStep};

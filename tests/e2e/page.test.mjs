@@ -188,8 +188,8 @@ test('invalid inputs are refused with an inline message and nothing breaks', asy
   await setField(page, 'n', 30);
   assert.match(await page.textContent('#operator-msg'), /Held–Karp/);
   await page.selectOption('#operator', 'reverse');
-  await setField(page, 'n', 5000);
-  assert.match(await page.textContent('#n-msg'), /1\.\.=4000 for the route planner/);
+  await setField(page, 'n', 20001);
+  assert.match(await page.textContent('#n-msg'), /1\.\.=20000/);
   await setField(page, 'n', '1e3x');
   assert.match(await page.textContent('#n-msg'), /whole number/);
   await setField(page, 'n', 20);
