@@ -6,7 +6,7 @@
 #               one-node Slurm cluster (tests/cluster)
 #
 # Both are idempotent: tools already installed at the right version are skipped in
-# seconds (see .ci/tools). Other targets: tools, wasm, bench, clean, help.
+# seconds (see .ci/tools). Other targets: tools, wasm, bench, bench-browser, clean, help.
 
 SHELL := /bin/bash
 .SHELLFLAGS := -eu -o pipefail -c
@@ -43,7 +43,7 @@ export WASM_PACK_VERSION WASM_TARGET E2E_DIR
 
 .PHONY: help tools tools-rust tools-wasm-pack tools-wasm-bindgen tools-chromium tools-node \
         tools-slurm wasm demo serve test fmt-check clippy test-native clippy-wasm test-web test-e2e \
-        test-cluster bench clean
+        test-cluster bench bench-browser clean
 
 help:
 	@echo 'make demo    build the WebAssembly page and serve it on http://127.0.0.1:$(PORT)/ (PORT=...)'
@@ -52,6 +52,7 @@ help:
 	@echo 'make tools   install what is missing (rust wasm target, wasm-pack, wasm-bindgen-cli, chromium, node deps, slurm)'
 	@echo 'make wasm    wasm-pack build into $(WASM_OUT) + wasm-opt'
 	@echo 'make bench   cargo bench'
+	@echo 'make bench-browser   one step natively (criterion) and in headless Chromium (wasm), side by side'
 	@echo 'make clean   remove build outputs'
 
 # ---------------------------------------------------------------- tools
@@ -147,6 +148,11 @@ test-cluster: tools-slurm
 # ---------------------------------------------------------------- misc
 bench: tools-rust
 	$(CARGO) bench $(CARGO_LOCKED)
+
+# One step natively (criterion, tests/bench/sim.rs) and in headless Chromium (the wasm build), side by side.
+bench-browser: wasm tools-chromium
+	$(CARGO) bench $(CARGO_LOCKED) --bench sim -- 'step/'
+	CHROMIUM_PATH=$(CHROMIUM) CRITERION_DIR=$(TARGET_DIR)/criterion npm --prefix $(E2E_DIR) run --silent bench-step
 
 clean:
 	$(CARGO) clean

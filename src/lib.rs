@@ -30,6 +30,8 @@ pub mod route;
 pub mod sim;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
+#[cfg(target_arch = "wasm32")]
+pub mod wasm_bench;
 pub mod world;
 
 pub use choice::Choice;
