@@ -20,7 +20,9 @@ use clap::Args;
 use serde::Serialize;
 use sheepdog::experiment::ExperimentError;
 use sheepdog::guidance::{Method, MethodKind, NearestScope, ProposedOptions, SwitchRule};
-use sheepdog::params::{Alignment, ModelOptions, ModelPreset, Params, DEFAULT_STEP_CAP};
+use sheepdog::params::{
+    Alignment, ModelOptions, ModelPreset, Params, DEFAULT_STEP_CAP, LAB_DISTANCE_FLOOR,
+};
 use sheepdog::route::{
     Operator, Solver, SolverKind, DEFAULT_ITERATIONS, MAX_EXACT_N, MAX_ITERATIONS,
 };
@@ -207,6 +209,10 @@ impl Described for ModelPreset {
                 format!("the paper's model with each step capped at {DEFAULT_STEP_CAP}")
             }
             ModelPreset::RawCapped => "raw alignment and the step cap together".into(),
+            ModelPreset::Lab => format!(
+                "distance floor {LAB_DISTANCE_FLOOR} and negated alignment, as argyili/shepherding-public \
+                 (authorship not confirmed)"
+            ),
         }
     }
 }
