@@ -149,7 +149,7 @@ test-cluster: tools-slurm
 bench: tools-rust
 	$(CARGO) bench $(CARGO_LOCKED)
 
-# One step natively (criterion, tests/bench/sim.rs) and in headless Chromium (the wasm build), side by side.
+# One step natively (criterion, benches/sim.rs) and in headless Chromium (the wasm build), side by side.
 bench-browser: wasm tools-chromium
 	$(CARGO) bench $(CARGO_LOCKED) --bench sim -- 'step/'
 	CHROMIUM_PATH=$(CHROMIUM) CRITERION_DIR=$(TARGET_DIR)/criterion npm --prefix $(E2E_DIR) run --silent bench-step

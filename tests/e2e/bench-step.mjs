@@ -4,7 +4,7 @@
 //   make bench-browser                    (builds the wasm page, runs the native criterion bench, then this)
 //   npm --prefix tests/e2e run bench-step (after `make wasm` and `cargo bench --bench sim -- step/`)
 //
-// The step is the native `one step` benchmark's (tests/bench/sim.rs): step k = 21 of a FAT run, seed 7,
+// The step is the native `one step` benchmark's (benches/sim.rs): step k = 21 of a FAT run, seed 7,
 // ρ = 0.001, on a fresh clone whose first, untimed step reserved its trails. In the browser the wasm export
 // StepBench (src/wasm_bench.rs) prepares CLONES fresh clones (untimed), then one call steps each once; that call
 // is timed with performance.now() (coarse in a page that is not cross-origin isolated, hence many clones per
