@@ -21,9 +21,11 @@ use crate::sim::Flock;
 /// The largest number of sheep N a [`RouteProblem`] accepts: every flock the crate simulates ([`MAX_N`]).
 pub const MAX_ROUTE_N: usize = MAX_N;
 
-/// Up to this many sheep a [`RouteProblem`] keeps the distance matrix (32 MB at 2 000); beyond, distances are
-/// computed when asked (bit-identical).
-pub const MATRIX_MAX_N: usize = 2000;
+/// Up to this many sheep a [`RouteProblem`] keeps the distance matrix (2 MB at 500); beyond, distances are
+/// computed when asked (bit-identical). The matrix pays only while it is small: at N = 1 000 building it takes
+/// longer than 10 000 RLS iterations computing their distances, and it no longer fits the caches
+/// (`cargo bench --bench route -- plan_large`).
+pub const MATRIX_MAX_N: usize = 500;
 
 /// One instance of the path TSP of section 3.1: start, sheep and goal, with all pairwise distances (stored or
 /// computed when asked).
