@@ -406,8 +406,8 @@ fn bad_flags_are_one_line_and_exit_2() {
             "'--restarts <RESTARTS>'",
         ),
         (
-            &["route", "--from-placement", "--n", "5000"],
-            "invalid n = 5000",
+            &["route", "--from-placement", "--n", "20001"],
+            "invalid n = 20001",
         ),
         (
             &["compare", "--iterations", "5000000000"],

@@ -556,7 +556,7 @@ mod tests {
             .collect();
         all.sort();
         let names: Vec<_> = all.iter().map(|c| c.model.name()).collect();
-        assert_eq!(names, ["capped", "paper", "raw", "raw-capped"]);
+        assert_eq!(names, ["capped", "lab", "paper", "raw", "raw-capped"]);
     }
 
     #[test]

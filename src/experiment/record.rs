@@ -715,7 +715,7 @@ mod tests {
         };
         assert_eq!(
             at_line_3("paper,", "literal,"),
-            "runs.csv:3: column model: invalid model = literal: must be one of paper, raw, capped, raw-capped"
+            "runs.csv:3: column model: invalid model = literal: must be one of paper, raw, capped, raw-capped, lab"
         );
         assert_eq!(
             at_line_3(",reverse,", ",greedy,"),
