@@ -3,7 +3,8 @@
 //! [`SheepTerms`] holds, for the flock at k and the dog at x_d\[k\], per sheep i:
 //! * the four **unweighted** terms of eq. 3: v_i,1 separation (eq. 4), v_i,2 alignment (eq. 5), v_i,3 cohesion
 //!   (eq. 6) and v_i,4 flight from the dog (eq. 7) ([`SheepTerm`] names them, with their equation, symbol and
-//!   Table 1 gain);
+//!   Table 1 gain), each as the model reading computes it: separation and flight with its distance floor, v_i,2
+//!   as the alignment sign times the mean of eq. 5 ([`SheepLaw::alignment_term`]; under `lab`, −mean);
 //! * the four **weighted** terms K_s1 v_i,1 … K_s4 v_i,4 ([`weighted_terms`]);
 //! * their sum v_i\[k\] (eq. 3), after the model's step cap if it has one: the velocity the step moves sheep i by
 //!   (eq. 2);
@@ -285,8 +286,12 @@ impl SheepTerms {
         let law = dynamics.law();
         for (&x, t) in flock.positions.iter().zip(dynamics.boids_terms()) {
             let flight = dog.map_or(DVec2::ZERO, |d| law.flight(x, d));
-            self.unweighted
-                .extend_from_slice(&[t.separation, law.alignment_term(t.alignment), t.cohesion, flight]);
+            self.unweighted.extend_from_slice(&[
+                t.separation,
+                law.alignment_term(t.alignment),
+                t.cohesion,
+                flight,
+            ]);
             self.weighted
                 .extend_from_slice(&weighted_terms(law, t, flight));
             // N ≤ MAX_N, so a count fits in u32 (the wasm32 usize).
@@ -386,9 +391,7 @@ pub fn neighbours_of(law: &SheepLaw, positions: &[DVec2], i: usize, out: &mut Ve
 mod tests {
     use super::*;
     use crate::params::{ModelOptions, ModelPreset};
-    use crate::sim::flock::{
-        boids_terms_all_pairs, cap_length, flight, sheep_velocity, BoidsTerms,
-    };
+    use crate::sim::flock::{boids_terms_all_pairs, cap_length, sheep_velocity, BoidsTerms};
 
     fn bits(v: DVec2) -> [u64; 2] {
         v.to_array().map(f64::to_bits)
@@ -440,6 +443,42 @@ mod tests {
         // Without the dog: no flight.
         t.compute(&Params::default(), &flock, None);
         assert_eq!(t.velocities(), &[DVec2::ZERO]);
+    }
+
+    #[test]
+    fn lab_terms_by_hand() {
+        // Sheep 0 at the origin; sheep 1 at (2, 0) moving (0, 3); the dog at (0, 1). Under `lab` (floor 3, sign −1):
+        // v_0,1 = −(1, 0)/9 (2 < 3 counts as 3), v_0,2 = −(0, 1) (the unit mean, negated), v_0,3 = (1, 0),
+        // v_0,4 = −(0, 1)/9 (the dog 1 away counts as 3).
+        let flock = Flock {
+            positions: vec![DVec2::ZERO, DVec2::new(2.0, 0.0)],
+            velocities: vec![DVec2::ZERO, DVec2::new(0.0, 3.0)],
+        };
+        let params = Params {
+            model: ModelOptions::preset(ModelPreset::Lab),
+            ..Params::default()
+        };
+        let mut t = SheepTerms::new();
+        t.compute(&params, &flock, Some(DVec2::new(0.0, 1.0)));
+        assert_eq!(
+            t.term(0, SheepTerm::Separation),
+            DVec2::new(-1.0 / 9.0, 0.0)
+        );
+        assert_eq!(t.term(0, SheepTerm::Alignment), DVec2::new(0.0, -1.0));
+        assert_eq!(t.term(0, SheepTerm::Cohesion), DVec2::new(1.0, 0.0));
+        assert_eq!(t.term(0, SheepTerm::Flight), DVec2::new(0.0, -1.0 / 9.0));
+        assert_eq!(
+            t.weighted_term(0, SheepTerm::Alignment),
+            DVec2::new(0.0, -0.5)
+        );
+        // v_0 = 100·(−1/9, 0) + 0.5·(0, −1) + 2·(1, 0) + 500·(0, −1/9).
+        let want = DVec2::new(-100.0 / 9.0 + 2.0, -0.5 - 500.0 / 9.0);
+        assert!((t.velocities()[0] - want).length() < 1e-12);
+        // The literal reading of the same state: 1/4 instead of 1/9, +(0, 1), and the dog's 1/1.
+        t.compute(&Params::default(), &flock, Some(DVec2::new(0.0, 1.0)));
+        assert_eq!(t.term(0, SheepTerm::Separation), DVec2::new(-0.25, 0.0));
+        assert_eq!(t.term(0, SheepTerm::Alignment), DVec2::new(0.0, 1.0));
+        assert_eq!(t.term(0, SheepTerm::Flight), DVec2::new(0.0, -1.0));
     }
 
     #[test]
