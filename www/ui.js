@@ -87,6 +87,7 @@ const LABELS = {
     raw: 'raw: alignment averages raw velocities',
     capped: (c) => `capped: a sheep steps at most ${c.stepCap}`,
     'raw-capped': 'raw + capped',
+    lab: 'lab: distance floor 3, alignment reversed (a public program’s conventions)',
   },
   method: {
     fat: 'FAT: farthest agent targeting',

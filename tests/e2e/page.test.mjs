@@ -284,8 +284,8 @@ test('the menus hold the core\'s names, each with a label, and the core\'s defau
   assert.equal(Number((await metric(page, 'distance')).value), cli.distance, 'J = CLI distance');
   assert.equal((await metric(page, 'iteration')).text, '2001');
   // An unknown name in the URL gets the core's message at its menu.
-  const bad = await open('?seed=7&model=lab&method=sheep');
-  assert.match(await bad.textContent('#model-msg'), /invalid model = lab: must be one of paper, raw, capped, raw-capped/);
+  const bad = await open('?seed=7&model=literal&method=sheep');
+  assert.match(await bad.textContent('#model-msg'), /invalid model = literal: must be one of paper, raw, capped, raw-capped, lab/);
   assert.match(await bad.textContent('#method-msg'), /invalid method = sheep: must be one of fat, proposed/);
   assert.equal(await bad.inputValue('#model'), 'paper');
   await bad.context().close();
