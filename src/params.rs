@@ -84,7 +84,7 @@ impl_choice!(serde: Alignment);
 /// GitHub (MIT licence; a multi-shepherd FAT program whose sheep gains 100, 0.5, 2 are Table 1's), file
 /// `shepherding/model/sheep.py` at commit 224ed3b. **Whether it is the paper's authors' own code is not known.**
 /// The paper states neither convention; both are off by default.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct ModelOptions {
     /// Unit (paper) or raw alignment.
@@ -110,6 +110,30 @@ pub struct ModelOptions {
     /// the type's docs). Any other value is an error on `alignment_sign`.
     #[serde(deserialize_with = "de_alignment_sign")]
     pub alignment_sign: f64,
+    /// Optional flight range R: the dog repels a sheep (eq. 7) only while ‖x_d − x_i‖ < R (an open disk), and not
+    /// at all beyond. `None` (the paper) has no range: eq. 7 acts at every distance.
+    ///
+    /// Source: `argyili/shepherding-public`, `shepherding/model/sheep.py` (commit 224ed3b), `agents_in_region`
+    /// applied to the shepherds with `R = 20` (provenance not confirmed, see the type's docs). Not part of the
+    /// `lab` reading: with it FAT fails again (README, model section). JSON: `"flight_range": 20` or `null`.
+    #[serde(deserialize_with = "de_flight_range")]
+    pub flight_range: Option<f64>,
+}
+
+/// Equal when every option is equal bit for bit (valid options hold no NaN and no −0, so this is `==` on them,
+/// and an equivalence, which lets a sweep's configuration be a key).
+impl PartialEq for ModelOptions {
+    fn eq(&self, other: &Self) -> bool {
+        self.bits() == other.bits()
+    }
+}
+
+impl Eq for ModelOptions {}
+
+impl std::hash::Hash for ModelOptions {
+    fn hash<H: std::hash::Hasher>(&self, state: &mut H) {
+        self.bits().hash(state);
+    }
 }
 
 /// A number checked as it is read, so that a JSON error names the field and its allowed values.
@@ -142,6 +166,7 @@ impl serde::de::Visitor<'_> for CheckedNumber {
 const ALIGNMENT_SIGN_ALLOWED: &str =
     "+1 (eq. 5) or -1 (the negated alignment of the `lab` reading)";
 const DISTANCE_FLOOR_ALLOWED: &str = "a finite number in (0, 1e9], or null for no floor";
+const FLIGHT_RANGE_ALLOWED: &str = "a finite number in (0, 1e9], or null for no range";
 
 fn check_alignment_sign(v: f64) -> Result<f64> {
     if v == 1.0 || v == -1.0 {
@@ -167,6 +192,14 @@ fn check_distance_floor(v: f64) -> Result<f64> {
     }
 }
 
+fn check_flight_range(v: f64) -> Result<f64> {
+    if v.is_finite() && v > 0.0 && v <= MAX_GAIN {
+        Ok(v)
+    } else {
+        Err(Error::out_of_range("flight_range", v, FLIGHT_RANGE_ALLOWED))
+    }
+}
+
 fn de_alignment_sign<'de, D: serde::Deserializer<'de>>(d: D) -> std::result::Result<f64, D::Error> {
     d.deserialize_f64(CheckedNumber {
         field: "alignment_sign",
@@ -175,34 +208,50 @@ fn de_alignment_sign<'de, D: serde::Deserializer<'de>>(d: D) -> std::result::Res
     })
 }
 
+/// An optional positive length read as a number or `null`, checked as it is read.
+struct OptionalLength(CheckedNumber);
+
+impl<'de> serde::de::Visitor<'de> for OptionalLength {
+    type Value = Option<f64>;
+
+    fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{} {}", self.0.field, self.0.allowed)
+    }
+
+    fn visit_none<E: serde::de::Error>(self) -> std::result::Result<Self::Value, E> {
+        Ok(None)
+    }
+
+    fn visit_unit<E: serde::de::Error>(self) -> std::result::Result<Self::Value, E> {
+        Ok(None)
+    }
+
+    fn visit_some<D: serde::Deserializer<'de>>(
+        self,
+        d: D,
+    ) -> std::result::Result<Self::Value, D::Error> {
+        d.deserialize_f64(self.0).map(Some)
+    }
+}
+
 fn de_distance_floor<'de, D: serde::Deserializer<'de>>(
     d: D,
 ) -> std::result::Result<Option<f64>, D::Error> {
-    struct Floor;
-    impl<'de> serde::de::Visitor<'de> for Floor {
-        type Value = Option<f64>;
-        fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-            write!(f, "distance_floor {DISTANCE_FLOOR_ALLOWED}")
-        }
-        fn visit_none<E: serde::de::Error>(self) -> std::result::Result<Self::Value, E> {
-            Ok(None)
-        }
-        fn visit_unit<E: serde::de::Error>(self) -> std::result::Result<Self::Value, E> {
-            Ok(None)
-        }
-        fn visit_some<D: serde::Deserializer<'de>>(
-            self,
-            d: D,
-        ) -> std::result::Result<Self::Value, D::Error> {
-            d.deserialize_f64(CheckedNumber {
-                field: "distance_floor",
-                allowed: DISTANCE_FLOOR_ALLOWED,
-                check: check_distance_floor,
-            })
-            .map(Some)
-        }
-    }
-    d.deserialize_option(Floor)
+    d.deserialize_option(OptionalLength(CheckedNumber {
+        field: "distance_floor",
+        allowed: DISTANCE_FLOOR_ALLOWED,
+        check: check_distance_floor,
+    }))
+}
+
+fn de_flight_range<'de, D: serde::Deserializer<'de>>(
+    d: D,
+) -> std::result::Result<Option<f64>, D::Error> {
+    d.deserialize_option(OptionalLength(CheckedNumber {
+        field: "flight_range",
+        allowed: FLIGHT_RANGE_ALLOWED,
+        check: check_flight_range,
+    }))
 }
 
 impl Default for ModelOptions {
@@ -213,7 +262,7 @@ impl Default for ModelOptions {
 
 impl ModelOptions {
     /// Eqs. 1–7 literally: unit alignment, no step cap, the stationary dog present while the flock settles, no
-    /// distance floor, alignment sign +1.
+    /// distance floor, alignment sign +1, no flight range.
     #[must_use]
     pub const fn paper() -> Self {
         Self {
@@ -222,6 +271,7 @@ impl ModelOptions {
             settle_with_dog: true,
             distance_floor: None,
             alignment_sign: 1.0,
+            flight_range: None,
         }
     }
 
@@ -263,7 +313,113 @@ impl ModelOptions {
         if let Some(floor) = self.distance_floor {
             check_distance_floor(floor)?;
         }
+        if let Some(range) = self.flight_range {
+            check_flight_range(range)?;
+        }
         check_alignment_sign(self.alignment_sign).map(|_| ())
+    }
+
+    /// Every option as bits, for equality and hashing.
+    fn bits(&self) -> (Alignment, Option<u64>, bool, Option<u64>, u64, Option<u64>) {
+        (
+            self.alignment,
+            self.step_cap.map(f64::to_bits),
+            self.settle_with_dog,
+            self.distance_floor.map(f64::to_bits),
+            self.alignment_sign.to_bits(),
+            self.flight_range.map(f64::to_bits),
+        )
+    }
+
+    /// The options' name: the preset's name (`paper`, `lab`, …) when they are one, else the nearest preset and
+    /// what differs from it, joined by `+` (see [`ModelOptions::from_name`]), e.g. `lab+range=20` or
+    /// `paper+floor=3`. No commas or spaces, so it is one CSV field (the runs CSV's `model` column) and one
+    /// word of a configuration line.
+    #[must_use]
+    pub fn name(&self) -> String {
+        if let Some(p) = self.as_preset() {
+            return p.name().to_string();
+        }
+        // The preset that needs the fewest changes (the first in ModelPreset::ALL on a tie).
+        let (base, changes) = ModelPreset::ALL
+            .iter()
+            .map(|&p| (p, self.changes_from(&Self::preset(p))))
+            .min_by_key(|(_, c)| c.len())
+            .expect("ModelPreset::ALL is not empty");
+        std::iter::once(base.name().to_string())
+            .chain(changes)
+            .collect::<Vec<_>>()
+            .join("+")
+    }
+
+    /// The `key=value` words that turn `base` into these options, in [`MODEL_CHANGES`] order.
+    fn changes_from(&self, base: &Self) -> Vec<String> {
+        let length = |v: Option<f64>| v.map_or_else(|| "none".to_string(), |x| x.to_string());
+        let mut out = Vec::new();
+        if self.alignment != base.alignment {
+            out.push(format!("alignment={}", self.alignment.name()));
+        }
+        if self.step_cap.map(f64::to_bits) != base.step_cap.map(f64::to_bits) {
+            out.push(format!("cap={}", length(self.step_cap)));
+        }
+        if self.settle_with_dog != base.settle_with_dog {
+            out.push(format!("settle-with-dog={}", self.settle_with_dog));
+        }
+        if self.distance_floor.map(f64::to_bits) != base.distance_floor.map(f64::to_bits) {
+            out.push(format!("floor={}", length(self.distance_floor)));
+        }
+        if self.alignment_sign.to_bits() != base.alignment_sign.to_bits() {
+            out.push(format!("sign={}", self.alignment_sign));
+        }
+        if self.flight_range.map(f64::to_bits) != base.flight_range.map(f64::to_bits) {
+            out.push(format!("range={}", length(self.flight_range)));
+        }
+        out
+    }
+
+    /// Reads a name of [`ModelOptions::name`]'s form: a preset's name, then any `+key=value` changes, with keys
+    /// [`MODEL_CHANGES`] (`alignment=unit|raw`, `cap=LEN|none`, `settle-with-dog=true|false`, `floor=D|none`,
+    /// `sign=1|-1`, `range=R|none`). The options are validated.
+    ///
+    /// # Errors
+    /// [`Error::OutOfRange`] on `model` for an unknown preset or key or a malformed value, or on the option's
+    /// field for a value out of its range.
+    pub fn from_name(name: &str) -> Result<Self> {
+        let mut words = name.split('+');
+        let preset = words.next().unwrap_or_default();
+        let mut m = Self::preset(crate::choice::parse::<ModelPreset>(preset)?);
+        for word in words {
+            let bad = || {
+                Error::out_of_range(
+                    "model",
+                    name,
+                    format!(
+                        "a preset ({}) and +key=value changes, keys {}",
+                        ModelPreset::names().collect::<Vec<_>>().join(", "),
+                        MODEL_CHANGES.join(", ")
+                    ),
+                )
+            };
+            let (key, value) = word.split_once('=').ok_or_else(bad)?;
+            let length = |v: &str| -> Result<Option<f64>> {
+                if v == "none" {
+                    Ok(None)
+                } else {
+                    v.parse().map(Some).map_err(|_| bad())
+                }
+            };
+            match key {
+                "alignment" => m.alignment = crate::choice::parse(value)?,
+                "cap" => m.step_cap = length(value)?,
+                "settle-with-dog" => m.settle_with_dog = value.parse().map_err(|_| bad())?,
+                "floor" => m.distance_floor = length(value)?,
+                "sign" => m.alignment_sign = value.parse().map_err(|_| bad())?,
+                "range" => m.flight_range = length(value)?,
+                _ => return Err(bad()),
+            }
+        }
+        m.validate()?;
+        Ok(m)
     }
 
     /// The preset this option set equals, if any.
@@ -273,6 +429,31 @@ impl ModelOptions {
             .iter()
             .copied()
             .find(|&p| Self::preset(p) == *self)
+    }
+}
+
+/// The keys of the changes in a model name ([`ModelOptions::name`]), in the order it writes them.
+pub const MODEL_CHANGES: [&str; 6] = [
+    "alignment",
+    "cap",
+    "settle-with-dog",
+    "floor",
+    "sign",
+    "range",
+];
+
+/// The options' name ([`ModelOptions::name`]).
+impl std::fmt::Display for ModelOptions {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.name())
+    }
+}
+
+impl std::str::FromStr for ModelOptions {
+    type Err = Error;
+
+    fn from_str(s: &str) -> Result<Self> {
+        Self::from_name(s)
     }
 }
 
@@ -624,6 +805,101 @@ mod tests {
         bad(|p| p.model.alignment_sign = 0.0, "alignment_sign");
         bad(|p| p.model.alignment_sign = 0.5, "alignment_sign");
         bad(|p| p.model.alignment_sign = f64::NAN, "alignment_sign");
+        bad(|p| p.model.flight_range = Some(0.0), "flight_range");
+        bad(|p| p.model.flight_range = Some(f64::NAN), "flight_range");
+    }
+
+    #[test]
+    fn model_names_round_trip() {
+        for &p in ModelPreset::ALL {
+            assert_eq!(ModelOptions::preset(p).name(), p.name());
+            assert_eq!(
+                ModelOptions::from_name(p.name()).unwrap(),
+                ModelOptions::preset(p)
+            );
+        }
+        let lab = ModelOptions::preset(ModelPreset::Lab);
+        let cases = [
+            (
+                ModelOptions {
+                    flight_range: Some(20.0),
+                    ..lab
+                },
+                "lab+range=20",
+            ),
+            (
+                ModelOptions {
+                    alignment_sign: 1.0,
+                    ..lab
+                },
+                "paper+floor=3",
+            ),
+            (
+                ModelOptions {
+                    distance_floor: Some(0.5),
+                    step_cap: Some(2.5),
+                    settle_with_dog: false,
+                    ..lab
+                },
+                "lab+cap=2.5+settle-with-dog=false+floor=0.5",
+            ),
+            (
+                ModelOptions {
+                    distance_floor: None,
+                    ..lab
+                },
+                "paper+sign=-1",
+            ),
+        ];
+        for (m, name) in cases {
+            assert_eq!(m.name(), name);
+            assert_eq!(m.to_string(), name);
+            assert_eq!(name.parse::<ModelOptions>().unwrap(), m);
+        }
+        // Any spelling of the same options reads back to them (and to the canonical name).
+        let m: ModelOptions = "paper+floor=3+sign=-1".parse().unwrap();
+        assert_eq!(m, lab);
+        assert_eq!(m.name(), "lab");
+        let m: ModelOptions = "lab+floor=none+floor=3".parse().unwrap();
+        assert_eq!(m, lab);
+        for (bad, field) in [
+            ("literal", "invalid model = literal: must be one of paper"),
+            ("lab+floor", "invalid model = lab+floor"),
+            ("lab+wind=3", "invalid model = lab+wind=3"),
+            ("lab+floor=x", "invalid model = lab+floor=x"),
+            ("lab+floor=0", "invalid distance_floor = 0"),
+            ("lab+sign=2", "invalid alignment_sign = 2"),
+            ("lab+range=-1", "invalid flight_range = -1"),
+            ("lab+alignment=up", "invalid alignment = up"),
+        ] {
+            let e = ModelOptions::from_name(bad).unwrap_err().to_string();
+            assert!(e.starts_with(field), "{bad}: {e}");
+        }
+        // Equality is by bits, so options are a key.
+        use std::collections::HashSet;
+        let set: HashSet<ModelOptions> = ModelPreset::ALL
+            .iter()
+            .map(|&p| ModelOptions::preset(p))
+            .chain([lab])
+            .collect();
+        assert_eq!(set.len(), ModelPreset::ALL.len());
+    }
+
+    #[test]
+    fn flight_range_in_json() {
+        let m: ModelOptions = serde_json::from_str(r#"{"flight_range": 20}"#).unwrap();
+        assert_eq!(m.flight_range, Some(20.0));
+        let m: ModelOptions = serde_json::from_str(r#"{"flight_range": null}"#).unwrap();
+        assert_eq!(m, ModelOptions::paper());
+        for json in [
+            r#"{"flight_range": 0}"#,
+            r#"{"flight_range": -20}"#,
+            r#"{"flight_range": "20"}"#,
+            r#"{"flight_range": 1e10}"#,
+        ] {
+            let e = serde_json::from_str::<ModelOptions>(json).unwrap_err();
+            assert!(e.to_string().contains("flight_range"), "{json}: {e}");
+        }
     }
 
     #[test]

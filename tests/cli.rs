@@ -280,6 +280,155 @@ fn step_is_one_synchronous_fat_step() {
 }
 
 #[test]
+fn step_honours_the_floor_and_the_sign_in_params_model() {
+    // Sheep 0 at the origin, sheep 1 at (2, 0) moving (0, 3), the dog at (0, 1).
+    let state = |model: &str| {
+        format!(
+            r#"{{"sheep": [[0, 0], [2, 0]], "prev_velocity": [[0, 0], [0, 3]], "dog": [0, 1],
+                "params": {{"model": {model}}}}}"#
+        )
+    };
+    let v0 = |model: &str| vec2s(&json_of(&sheepdog(&["step"], &state(model)))["velocity"])[0];
+    // Literal: 100·(−(1,0)/4) + 0.5·(0,1) + 2·(1,0) + 500·(−(0,1)/1) = (−23, −499.5).
+    let literal = v0("{}");
+    assert!(
+        (literal - DVec2::new(-23.0, -499.5)).length() < 1e-12,
+        "{literal}"
+    );
+    // Floor 3 and sign −1: 100·(−(1,0)/9) + 0.5·(0,−1) + 2·(1,0) + 500·(−(0,1)/9).
+    let lab = DVec2::new(-100.0 / 9.0 + 2.0, -0.5 - 500.0 / 9.0);
+    let both = v0(r#"{"distance_floor": 3, "alignment_sign": -1}"#);
+    assert!((both - lab).length() < 1e-12, "{both}");
+    assert_eq!(
+        bits(&[both]),
+        bits(&[v0(r#"{"distance_floor": 3.0, "alignment_sign": -1.0}"#)])
+    );
+    // Each alone.
+    let floor = v0(r#"{"distance_floor": 3}"#);
+    assert!((floor - DVec2::new(-100.0 / 9.0 + 2.0, 0.5 - 500.0 / 9.0)).length() < 1e-12);
+    let sign = v0(r#"{"alignment_sign": -1}"#);
+    assert!((sign - DVec2::new(-23.0, -500.5)).length() < 1e-12);
+    // With a flight range of 1 the dog at distance 1 is outside the open disk: no flight.
+    let ranged = v0(r#"{"distance_floor": 3, "alignment_sign": -1, "flight_range": 1}"#);
+    assert!((ranged - DVec2::new(-100.0 / 9.0 + 2.0, -0.5)).length() < 1e-12);
+    for (model, needle) in [
+        (r#"{"alignment_sign": 0}"#, "alignment_sign"),
+        (r#"{"distance_floor": -3}"#, "distance_floor"),
+        (r#"{"flight_range": 0}"#, "flight_range"),
+    ] {
+        assert_clean_error(&sheepdog(&["step"], &state(model)), needle);
+    }
+}
+
+#[test]
+fn model_flags_combine_and_name_the_reading() {
+    let run = |extra: &[&str]| {
+        let mut args = vec![
+            "simulate", "--n", "10", "--rho", "0.001", "--seed", "3", "--json",
+        ];
+        args.extend_from_slice(extra);
+        json_of(&sheepdog(&args, ""))
+    };
+    // The flags build the lab preset exactly: the same run, named lab.
+    let lab = run(&["--model", "lab"]);
+    let flags = run(&["--distance-floor", "3", "--alignment-sign", "-1"]);
+    assert_eq!(flags["model"], "lab");
+    assert_eq!(lab, flags);
+    // Combined with the older options, and a reading with no preset gets its full name.
+    let v = run(&[
+        "--model",
+        "lab",
+        "--flight-range",
+        "20",
+        "--alignment",
+        "raw",
+        "--step-cap",
+        "10",
+    ]);
+    assert_eq!(v["model"], "raw-capped+floor=3+sign=-1+range=20");
+    let v = run(&["--model", "lab", "--alignment-sign", "1"]);
+    assert_eq!(v["model"], "paper+floor=3");
+    let v = run(&["--alignment-sign", "-1", "--distance-floor", "none"]);
+    assert_eq!(v["model"], "paper+sign=-1");
+    // A sweep writes the reading into its model column, and report reads it back.
+    let dir = TempDir::new("model-flags");
+    let out = dir.path("runs.csv");
+    let sweep = sheepdog(
+        &[
+            "sweep",
+            "--n",
+            "10",
+            "--rho",
+            "0.001",
+            "--methods",
+            "fat",
+            "--trials",
+            "2",
+            "--quiet",
+            "--model",
+            "lab",
+            "--flight-range",
+            "20",
+            "--out",
+            &out,
+        ],
+        "",
+    );
+    assert!(
+        sweep.status.success(),
+        "{}",
+        String::from_utf8_lossy(&sweep.stderr)
+    );
+    let csv = std::fs::read_to_string(&out).unwrap();
+    let rows: Vec<&str> = csv.lines().skip(1).collect();
+    assert_eq!(rows.len(), 2);
+    assert!(
+        rows.iter()
+            .all(|r| r.starts_with("lab+range=20,all-joined,")),
+        "{csv}"
+    );
+    let report = sheepdog(
+        &[
+            "report",
+            &out,
+            "--out",
+            &dir.path("report"),
+            "--model",
+            "lab+range=20",
+        ],
+        "",
+    );
+    assert!(
+        report.status.success(),
+        "{}",
+        String::from_utf8_lossy(&report.stderr)
+    );
+    let index = std::fs::read_to_string(dir.path("report/README.md")).unwrap();
+    assert!(index.contains("lab+range=20"), "{index}");
+    // The same trial of a sweep and of simulate is the same run.
+    let seed: u64 = rows[0].split(',').nth(10).unwrap().parse().unwrap();
+    let k_end: u32 = rows[0].split(',').nth(12).unwrap().parse().unwrap();
+    let sim = json_of(&sheepdog(
+        &[
+            "simulate",
+            "--n",
+            "10",
+            "--rho",
+            "0.001",
+            "--model",
+            "lab",
+            "--flight-range",
+            "20",
+            "--seed",
+            &seed.to_string(),
+            "--json",
+        ],
+        "",
+    ));
+    assert_eq!(sim["steps"], k_end);
+}
+
+#[test]
 fn compare_rows_share_one_flock() {
     let v = json_of(&sheepdog(
         &[
@@ -376,6 +525,58 @@ fn bad_flags_are_one_line_and_exit_2() {
         (
             &["simulate", "--settle-with-dog", "maybe"],
             "'--settle-with-dog <BOOL>'",
+        ),
+        (
+            &["simulate", "--distance-floor", "0"],
+            "invalid distance_floor = 0",
+        ),
+        (
+            &["simulate", "--distance-floor", "-3"],
+            "invalid distance_floor = -3",
+        ),
+        (
+            &["simulate", "--distance-floor", "nan"],
+            "invalid distance_floor = NaN",
+        ),
+        (
+            &["compare", "--distance-floor", "inf"],
+            "invalid distance_floor = inf",
+        ),
+        (
+            &["simulate", "--distance-floor", "near"],
+            "'--distance-floor <D|none>'",
+        ),
+        (
+            &["simulate", "--alignment-sign", "0"],
+            "invalid alignment_sign = 0",
+        ),
+        (
+            &["simulate", "--alignment-sign", "-2"],
+            "invalid alignment_sign = -2",
+        ),
+        (
+            &["compare", "--alignment-sign", "nan"],
+            "invalid alignment_sign = NaN",
+        ),
+        (
+            &["simulate", "--alignment-sign", "minus"],
+            "'--alignment-sign <1|-1>'",
+        ),
+        (
+            &["simulate", "--flight-range", "0"],
+            "invalid flight_range = 0",
+        ),
+        (
+            &["sweep", "--out", &out, "--distance-floor", "0"],
+            "invalid distance_floor = 0",
+        ),
+        (
+            &["sweep", "--out", &out, "--alignment-sign", "0.5"],
+            "invalid alignment_sign = 0.5",
+        ),
+        (
+            &["sweep", "--out", &out, "--flight-range", "-20"],
+            "invalid flight_range = -20",
         ),
         (&["simulate", "--params", &missing], "cannot read"),
         (&["simulate", "--params", &bad_json], "invalid JSON"),

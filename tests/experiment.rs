@@ -14,7 +14,7 @@ use sheepdog::experiment::{
     claims, pending_jobs, run_job, run_sweep, trial_seed, Event, SingleCase, Verdict, VERSION,
 };
 use sheepdog::guidance::ProposedOptions;
-use sheepdog::params::{ModelPreset, Params};
+use sheepdog::params::{ModelOptions, ModelPreset, Params};
 use sheepdog::rng::derive_seed;
 use sheepdog::route::Operator;
 use sheepdog::sim::placement::place;
@@ -242,7 +242,7 @@ fn resume_skips_only_exact_key_matches() {
     let c = *s.config();
     assert_eq!(
         other(Config {
-            model: ModelPreset::Raw,
+            model: ModelOptions::preset(ModelPreset::Raw),
             ..c
         }),
         36
@@ -487,7 +487,7 @@ fn duplicates_and_conflicts() {
     let mut mixed = rows.clone();
     mixed.push(RunRow {
         config: Config {
-            model: ModelPreset::Raw,
+            model: ModelOptions::preset(ModelPreset::Raw),
             ..rows[0].config
         },
         ..rows[0].clone()
@@ -604,7 +604,7 @@ fn committed_runs_files_read_and_rewrite_to_the_same_bytes() {
         let rows = record::read_rows_from(text.as_bytes(), model.name()).unwrap();
         assert_eq!(rows.len(), 10_000, "{model}");
         let config = Config {
-            model,
+            model: ModelOptions::preset(model),
             ..Config::default()
         };
         let ours = Producer::of(&config);

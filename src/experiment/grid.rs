@@ -9,7 +9,7 @@ use serde::Serialize;
 
 use crate::choice::{self, impl_choice, Choice};
 use crate::guidance::{Method, MethodKind, ProposedOptions};
-use crate::params::{self, ModelOptions, ModelPreset, Params};
+use crate::params::{self, ModelOptions, Params};
 use crate::rng::derive_seed;
 use crate::route::{Operator, Solver, DEFAULT_ITERATIONS, DEFAULT_RESTARTS, MAX_EXACT_N};
 
@@ -121,8 +121,8 @@ impl SweepMethod {
 /// [`super::identity::Settings`] that `config_hash` hashes, so a field added here joins every row's identity.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
 pub struct Config {
-    /// The model reading.
-    pub model: ModelPreset,
+    /// The model reading: a preset or any options (written as [`ModelOptions::name`], e.g. `lab+range=20`).
+    pub model: ModelOptions,
     /// The proposed method's options (recorded in FAT rows too, where they have no effect).
     pub options: ProposedOptions,
     /// T: the censoring time.
@@ -137,7 +137,7 @@ impl Default for Config {
     /// The paper's protocol: literal model, default options, T = 10 000, 10 000 RLS iterations, base seed 1.
     fn default() -> Self {
         Self {
-            model: ModelPreset::Paper,
+            model: ModelOptions::paper(),
             options: ProposedOptions::default(),
             max_steps: DEFAULT_MAX_STEPS,
             iterations: DEFAULT_ITERATIONS,
@@ -152,7 +152,7 @@ impl Config {
     pub fn params(&self, n: usize, rho: f64) -> Params {
         Params {
             max_steps: self.max_steps,
-            model: ModelOptions::preset(self.model),
+            model: self.model,
             ..Params::with_flock(n, rho)
         }
     }
@@ -178,7 +178,7 @@ impl Config {
         )
     }
 
-    fn sort_key(&self) -> (&'static str, &'static str, &'static str, u32, u32, u64) {
+    fn sort_key(&self) -> (String, &'static str, &'static str, u32, u32, u64) {
         (
             self.model.name(),
             self.options.switch.name(),
@@ -491,6 +491,7 @@ impl Sweep {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::params::ModelPreset;
 
     #[test]
     fn shard_parsing() {
@@ -552,11 +553,34 @@ mod tests {
         );
         let mut all: Vec<Config> = ModelPreset::ALL
             .iter()
-            .map(|&model| Config { model, ..c })
+            .map(|&model| Config {
+                model: ModelOptions::preset(model),
+                ..c
+            })
+            .chain(std::iter::once(Config {
+                model: ModelOptions {
+                    flight_range: Some(20.0),
+                    ..ModelOptions::preset(ModelPreset::Lab)
+                },
+                ..c
+            }))
             .collect();
         all.sort();
         let names: Vec<_> = all.iter().map(|c| c.model.name()).collect();
-        assert_eq!(names, ["capped", "lab", "paper", "raw", "raw-capped"]);
+        assert_eq!(
+            names,
+            [
+                "capped",
+                "lab",
+                "lab+range=20",
+                "paper",
+                "raw",
+                "raw-capped"
+            ]
+        );
+        assert!(all[2]
+            .to_string()
+            .starts_with("model=lab+range=20 switch=all-joined"));
     }
 
     #[test]

@@ -387,7 +387,7 @@ impl SingleCase {
             self.params.density,
             self.params.initial_radius(),
             self.seed,
-            self.params.model.as_preset().map_or("custom", |p| p.name())
+            self.params.model
         );
         let _ = writeln!(
             s,

@@ -9,7 +9,7 @@
 //!
 //! | column | meaning |
 //! |---|---|
-//! | `model` | the model reading ([`crate::params::ModelPreset`]: `paper`, `raw`, `capped`, `raw-capped`) |
+//! | `model` | the model reading: a preset ([`crate::params::ModelPreset`]: `paper`, `raw`, `capped`, `raw-capped`, `lab`), or any options as [`crate::params::ModelOptions::name`] writes them (`lab+range=20`, `paper+floor=3`) |
 //! | `switch` | the proposed method's switch rule ([`crate::guidance::SwitchRule`]: `all-joined`, `pseudocode`; recorded for FAT too) |
 //! | `nearest` | the proposed method's nearest-sheep scope ([`crate::guidance::NearestScope`]: `gathered`, `all`; recorded for FAT too) |
 //! | `max_steps` | T, the censoring time |
@@ -88,6 +88,7 @@ use super::identity::{ConfigHash, Producer};
 use super::{ExperimentError, Result};
 use crate::choice::{self, Choice};
 use crate::guidance::ProposedOptions;
+use crate::params::ModelOptions;
 use crate::route::Plan;
 use crate::world::RunSummary;
 
@@ -262,7 +263,7 @@ impl RunRow {
         }
         let field = Field { record, at };
         let config = Config {
-            model: field.choice(0)?,
+            model: field.model(0)?,
             options: ProposedOptions {
                 switch: field.choice(1)?,
                 nearest: field.choice(2)?,
@@ -297,7 +298,7 @@ impl RunRow {
 #[must_use]
 pub fn config_fields(c: &Config) -> [String; 6] {
     [
-        c.model.name().to_string(),
+        c.model.name(),
         c.options.switch.name().to_string(),
         c.options.nearest.name().to_string(),
         c.max_steps.to_string(),
@@ -329,6 +330,10 @@ impl Field<'_> {
         } else {
             self.number(column).map(Some)
         }
+    }
+
+    fn model(&self, column: usize) -> Result<ModelOptions> {
+        ModelOptions::from_name(&self.record[column]).map_err(|e| self.invalid(column, e))
     }
 
     fn choice<T: Choice>(&self, column: usize) -> Result<T> {

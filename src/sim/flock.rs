@@ -33,9 +33,11 @@
 //! * **Alignment sign** ([`crate::params::ModelOptions::alignment_sign`]; its function `alignment` returns the
 //!   negative of eq. 5): v_i,2 is multiplied by ±1 in eq. 3 ([`sheep_velocity`]). Multiplying by +1 is exact, so
 //!   the default changes no bit.
+//! * **Flight range R** ([`crate::params::ModelOptions::flight_range`]; its `agents_in_region` applied to the
+//!   shepherds, `R = 20`): eq. 7 acts only while ‖x_d − x_i‖ < R ([`SheepLaw::flight`]). Not in `lab`.
 //!
-//! Both options cost nothing when off: the floor is a separate monomorphisation of the pair loops
-//! ([`super::grid`]), the sign one exact multiplication per sheep.
+//! These options cost nothing when off: the floor is a separate monomorphisation of the pair loops
+//! ([`super::grid`]), the sign one exact multiplication per sheep, the range one comparison per sheep.
 
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
@@ -211,6 +213,8 @@ pub struct SheepLaw {
     pub distance_floor: Option<f64>,
     /// ±1, multiplying v_i,2 (eq. 5) in eq. 3.
     pub alignment_sign: f64,
+    /// Optional flight range R: eq. 7 acts only while ‖x_d − x_i‖ < R.
+    pub flight_range: Option<f64>,
 }
 
 impl SheepLaw {
@@ -227,6 +231,7 @@ impl SheepLaw {
             step_cap: params.model.step_cap,
             distance_floor: params.model.distance_floor,
             alignment_sign: params.model.alignment_sign,
+            flight_range: params.model.flight_range,
         }
     }
 
@@ -240,12 +245,17 @@ impl SheepLaw {
         }
     }
 
-    /// Flight from the dog, eq. 7, under this law's distance floor (if any): the one call
-    /// [`FlockDynamics::velocities`] and the terms of [`super::terms`] both make.
+    /// Flight from the dog, eq. 7, under this law's distance floor and flight range (if any): the one call
+    /// [`FlockDynamics::velocities`] and the terms of [`super::terms`] both make. With a range R, 0 when
+    /// ‖x_d − x_i‖ ≥ R.
     #[inline]
     #[must_use]
     pub fn flight(&self, sheep: DVec2, dog: DVec2) -> DVec2 {
-        -self.separation_summand(dog - sheep)
+        let offset = dog - sheep;
+        match self.flight_range {
+            Some(r) if offset.length_squared() >= r * r => DVec2::ZERO,
+            _ => -self.separation_summand(offset),
+        }
     }
 
     /// The alignment term v_i,2 of eq. 3 from the mean of eq. 5: `mean` times [`SheepLaw::alignment_sign`] (an
@@ -651,6 +661,38 @@ mod tests {
             close(t.cohesion, DVec2::new(0.5, -0.5)),
             "cohesion has no floor"
         );
+    }
+
+    #[test]
+    fn flight_range_by_hand() {
+        let ranged = SheepLaw {
+            flight_range: Some(20.0),
+            ..law()
+        };
+        let sheep = DVec2::ZERO;
+        // Inside the open disk: eq. 7 unchanged, -(12,16)/20³ … at 19.99 still on; at exactly 20 and beyond: 0.
+        let inside = DVec2::new(12.0, 15.0);
+        assert_eq!(
+            bits(ranged.flight(sheep, inside)),
+            bits(flight(sheep, inside))
+        );
+        assert!(close(
+            ranged.flight(sheep, DVec2::new(0.0, 10.0)),
+            DVec2::new(0.0, -0.01)
+        ));
+        assert_ne!(ranged.flight(sheep, DVec2::new(19.99, 0.0)), DVec2::ZERO);
+        assert_eq!(ranged.flight(sheep, DVec2::new(12.0, 16.0)), DVec2::ZERO);
+        assert_eq!(ranged.flight(sheep, DVec2::new(-300.0, 0.0)), DVec2::ZERO);
+        // With the floor too: a dog 1 away counts as at 3, -(1,0)/9.
+        let both = SheepLaw {
+            distance_floor: Some(3.0),
+            ..ranged
+        };
+        assert!(close(
+            both.flight(sheep, DVec2::new(1.0, 0.0)),
+            DVec2::new(-1.0 / 9.0, 0.0)
+        ));
+        assert_eq!(both.flight(sheep, DVec2::new(0.0, 25.0)), DVec2::ZERO);
     }
 
     #[test]

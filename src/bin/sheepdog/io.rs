@@ -326,22 +326,106 @@ impl<T: Described + Clone> TypedValueParser for ChoiceParser<T> {
     }
 }
 
+/// The value parser of a model name as the runs CSV writes it ([`ModelOptions::from_name`]): a preset (listed
+/// in `--help` with what it means) or a preset with `+key=value` changes.
+#[derive(Clone)]
+pub struct ModelNameParser;
+
+impl TypedValueParser for ModelNameParser {
+    type Value = ModelOptions;
+
+    fn parse_ref(
+        &self,
+        cmd: &clap::Command,
+        arg: Option<&clap::Arg>,
+        value: &std::ffi::OsStr,
+    ) -> Result<ModelOptions, clap::Error> {
+        (|name: &str| ModelOptions::from_name(name)).parse_ref(cmd, arg, value)
+    }
+
+    fn possible_values(&self) -> Option<Box<dyn Iterator<Item = PossibleValue> + '_>> {
+        ChoiceParser::<ModelPreset>(PhantomData).possible_values()
+    }
+}
+
 /// The value parser of an RLS iteration count: an integer in `0..=MAX_ITERATIONS`.
 pub fn iterations() -> clap::builder::RangedI64ValueParser<u32> {
     clap::value_parser!(u32).range(..=i64::from(MAX_ITERATIONS))
 }
 
-/// The value of `--step-cap`: a length, or `none` for no cap.
+/// The value of `--step-cap`, `--distance-floor` and `--flight-range`: a length, or `none` for none (the core
+/// checks its range).
 #[derive(Debug, Clone, Copy)]
-pub struct StepCap(Option<f64>);
+pub struct Length(Option<f64>);
 
-fn step_cap(text: &str) -> Result<StepCap, String> {
+fn length(text: &str) -> Result<Length, String> {
     match text {
-        "none" => Ok(StepCap(None)),
+        "none" => Ok(Length(None)),
         _ => text
             .parse()
-            .map(|cap| StepCap(Some(cap)))
+            .map(|v| Length(Some(v)))
             .map_err(|_| "expected a number or none".to_string()),
+    }
+}
+
+/// The flags that choose the model reading: a preset, then any of its options overridden. Shared by every
+/// subcommand that runs a flock (`simulate`, `compare`, `route`, `trace`, `sweep`, `figures`).
+#[derive(Debug, Clone, Args)]
+pub struct ModelArgs {
+    /// The model reading.
+    #[arg(long, default_value_t = ModelPreset::Paper, value_parser = choice::<ModelPreset>())]
+    pub model: ModelPreset,
+    /// Override the alignment reading of the preset.
+    #[arg(long, value_parser = choice::<Alignment>())]
+    pub alignment: Option<Alignment>,
+    /// Override the step cap of the preset (a positive length; `none` removes it).
+    #[arg(long, value_name = "LEN|none", value_parser = length)]
+    pub step_cap: Option<Length>,
+    /// Whether the standing dog repels the flock while it settles (paper: yes).
+    #[arg(long, value_name = "BOOL")]
+    pub settle_with_dog: Option<bool>,
+    /// Override the distance floor of separation (eq. 4) and flight (eq. 7): a pair closer than D counts as at
+    /// D (a positive length; `none` removes it; `lab`: 3).
+    #[arg(long, value_name = "D|none", value_parser = length)]
+    pub distance_floor: Option<Length>,
+    /// Override the sign of the alignment term v_i,2 in eq. 3: 1 (eq. 5) or -1 (`lab`).
+    #[arg(long, value_name = "1|-1", allow_negative_numbers = true)]
+    pub alignment_sign: Option<f64>,
+    /// The flight range R: the dog repels only the sheep closer than R (a positive length; `none`, the paper:
+    /// at every distance).
+    #[arg(long, value_name = "R|none", value_parser = length)]
+    pub flight_range: Option<Length>,
+}
+
+impl ModelArgs {
+    /// Puts the overridden options into `m`.
+    pub fn apply(&self, m: &mut ModelOptions) {
+        if let Some(a) = self.alignment {
+            m.alignment = a;
+        }
+        if let Some(Length(cap)) = self.step_cap {
+            m.step_cap = cap;
+        }
+        if let Some(b) = self.settle_with_dog {
+            m.settle_with_dog = b;
+        }
+        if let Some(Length(floor)) = self.distance_floor {
+            m.distance_floor = floor;
+        }
+        if let Some(sign) = self.alignment_sign {
+            m.alignment_sign = sign;
+        }
+        if let Some(Length(range)) = self.flight_range {
+            m.flight_range = range;
+        }
+    }
+
+    /// The validated options: the preset with the overrides.
+    pub fn options(&self) -> CliResult<ModelOptions> {
+        let mut m = ModelOptions::preset(self.model);
+        self.apply(&mut m);
+        m.validate()?;
+        Ok(m)
     }
 }
 
@@ -358,18 +442,8 @@ pub struct ParamArgs {
     /// A JSON file of parameter overrides (any subset of the Params fields; see the README).
     #[arg(long, value_name = "FILE")]
     pub params: Option<PathBuf>,
-    /// The model reading.
-    #[arg(long, default_value_t = ModelPreset::Paper, value_parser = choice::<ModelPreset>())]
-    pub model: ModelPreset,
-    /// Override the alignment reading of the preset.
-    #[arg(long, value_parser = choice::<Alignment>())]
-    pub alignment: Option<Alignment>,
-    /// Override the step cap of the preset (a positive length; `none` removes it).
-    #[arg(long, value_name = "LEN|none", value_parser = step_cap)]
-    pub step_cap: Option<StepCap>,
-    /// Whether the standing dog repels the flock while it settles (paper: yes).
-    #[arg(long, value_name = "BOOL")]
-    pub settle_with_dog: Option<bool>,
+    #[command(flatten)]
+    pub model: ModelArgs,
     /// T: the censoring time.
     #[arg(long)]
     pub max_steps: Option<u32>,
@@ -386,18 +460,10 @@ impl ParamArgs {
         };
         p.n = self.n;
         p.density = self.rho;
-        if self.params.is_none() || self.model != ModelPreset::Paper {
-            p.model = ModelOptions::preset(self.model);
+        if self.params.is_none() || self.model.model != ModelPreset::Paper {
+            p.model = ModelOptions::preset(self.model.model);
         }
-        if let Some(a) = self.alignment {
-            p.model.alignment = a;
-        }
-        if let Some(StepCap(cap)) = self.step_cap {
-            p.model.step_cap = cap;
-        }
-        if let Some(b) = self.settle_with_dog {
-            p.model.settle_with_dog = b;
-        }
+        self.model.apply(&mut p.model);
         if let Some(t) = self.max_steps {
             p.max_steps = t;
         }

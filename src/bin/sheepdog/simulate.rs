@@ -73,8 +73,9 @@ struct SimulateReport {
     n: usize,
     /// ρ.
     rho: f64,
-    /// The model preset name, or "custom".
-    model: &'static str,
+    /// The model reading's name: a preset's (`paper`, `lab`, …) or the options as the runs CSV writes them
+    /// (e.g. `lab+range=20`).
+    model: String,
     /// Whether the flock reached the goal within T.
     success: bool,
     /// k_end on success, else T.
@@ -105,7 +106,7 @@ impl SimulateReport {
             seed,
             n: p.n,
             rho: p.density,
-            model: p.model.as_preset().map_or("custom", |m| m.name()),
+            model: p.model.name(),
             success: s.success,
             steps: s.steps,
             distance: s.distance,

@@ -25,11 +25,11 @@ use sheepdog::experiment::report::{report_files, single_case_files, ReportFile};
 use sheepdog::experiment::summary::{self, dedupe};
 use sheepdog::experiment::{pending_jobs, run_sweep, Event, SingleCase};
 use sheepdog::guidance::{NearestScope, SwitchRule};
-use sheepdog::params::{ModelOptions, ModelPreset, Params};
+use sheepdog::params::{ModelOptions, Params};
 use sheepdog::route::MAX_EXACT_N;
 use sheepdog::Choice;
 
-use crate::io::{self, choice, note, write_file, CliResult, ProposedArgs, Sink, Stop};
+use crate::io::{self, choice, note, write_file, CliResult, ModelArgs, ProposedArgs, Sink, Stop};
 
 /// The flags that define a sweep: its grid and its configuration. `sheepdog sweep` takes them, and so does
 /// `sheepdog merge`, to check the shards against the sweep they came from (what `SWEEP_ARGS` holds in
@@ -59,9 +59,8 @@ pub struct SweepSpec {
     /// The base seed; trial t of cell (N, ρ) uses derive_seed(seed, [N, ρ bits, t]).
     #[arg(long, default_value_t = 1)]
     seed: u64,
-    /// The model reading.
-    #[arg(long, default_value_t = ModelPreset::Paper, value_parser = choice::<ModelPreset>())]
-    model: ModelPreset,
+    #[command(flatten)]
+    model: ModelArgs,
     #[command(flatten)]
     proposed: ProposedArgs,
     /// T: the censoring time.
@@ -73,7 +72,7 @@ impl SweepSpec {
     /// The sweep these flags describe.
     fn sweep(&self) -> CliResult<Sweep> {
         let config = Config {
-            model: self.model,
+            model: self.model.options()?,
             options: self.proposed.options(),
             max_steps: self.max_steps,
             iterations: self.proposed.iterations,
@@ -274,9 +273,10 @@ pub struct ReportArgs {
     /// The output directory (created if absent).
     #[arg(long, value_name = "DIR")]
     out: PathBuf,
-    /// Keep only the rows of this model reading.
-    #[arg(long, value_parser = choice::<ModelPreset>())]
-    model: Option<ModelPreset>,
+    /// Keep only the rows of this model reading: a preset's name or a name as in the runs CSV's model column
+    /// (e.g. lab+range=20).
+    #[arg(long, value_name = "NAME", value_parser = io::ModelNameParser)]
+    model: Option<ModelOptions>,
     /// Keep only the rows of this switch rule.
     #[arg(long, value_parser = choice::<SwitchRule>())]
     switch: Option<SwitchRule>,
@@ -471,9 +471,8 @@ pub struct FiguresArgs {
     /// The seed (placement and route search).
     #[arg(long, default_value_t = 1)]
     seed: u64,
-    /// The model reading.
-    #[arg(long, default_value_t = ModelPreset::Paper, value_parser = choice::<ModelPreset>())]
-    model: ModelPreset,
+    #[command(flatten)]
+    model: ModelArgs,
     #[command(flatten)]
     proposed: ProposedArgs,
     /// The output directory (created if absent).
@@ -484,7 +483,7 @@ pub struct FiguresArgs {
 /// Runs `figures`.
 pub fn figures(a: FiguresArgs) -> CliResult {
     let params = Params {
-        model: ModelOptions::preset(a.model),
+        model: a.model.options()?,
         ..Params::with_flock(a.n, a.rho)
     };
     params.validate()?;
