@@ -732,6 +732,48 @@ fn seeds_and_model_readings() {
         (sim.k(), sim.distance().to_bits()),
         (native.steps, native.distance.to_bits())
     );
+    // Every reading (lab too), and options that are no preset (lab with the flight range), run as natively: the
+    // same steps and J, bit for bit (T = 1500 keeps the censored readings short).
+    let lab_range = sheepdog::ModelOptions {
+        flight_range: Some(20.0),
+        ..sheepdog::ModelOptions::preset(ModelPreset::Lab)
+    };
+    let readings = ModelPreset::ALL
+        .iter()
+        .map(|&p| {
+            (
+                wasm::model_options(p.name()).unwrap(),
+                sheepdog::ModelOptions::preset(p),
+            )
+        })
+        .chain(std::iter::once((
+            obj(&[
+                ("distance_floor", 3.into()),
+                ("alignment_sign", (-1).into()),
+                ("flight_range", 20.into()),
+            ]),
+            lab_range,
+        )));
+    for (js, model) in readings {
+        let params = obj(&[("model", js), ("max_steps", 1500.into())]);
+        let mut sim = Simulation::fat(params, SEED).unwrap();
+        sim.finish();
+        let native = World::fat(
+            Params {
+                model,
+                max_steps: 1500,
+                ..Params::default()
+            },
+            7,
+        )
+        .unwrap()
+        .run();
+        assert_eq!(
+            (sim.k(), sim.distance().to_bits()),
+            (native.steps, native.distance.to_bits()),
+            "{model}"
+        );
+    }
 }
 
 #[wasm_bindgen_test]

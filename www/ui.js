@@ -48,7 +48,7 @@ const TEXT = {
   pause: '❚❚ Pause',
   preset: (p) => `Paper example: N = ${p.n}, ρ = ${p.rho}, compare`,
   presetHelp: {
-    lab: 'Table 1 and section 4: FAT beside the proposed method, RLS Reverse, 10 000 iterations; your seed is kept (the paper’s flock was its own draw). Model reading “lab”, the sheep law of a public implementation of the model: it gives the paper’s success figures most closely (read literally, the FAT dog rarely finishes).',
+    lab: 'Table 1 and section 4: FAT beside the proposed method, RLS Reverse, 10 000 iterations; your seed is kept (the paper’s flock was its own draw). Model reading “lab”, two conventions of a public program with the same sheep law (whether it is the authors’ code is not known): with them FAT and Reverse succeed in nearly every run, as the paper reports, and the proposed dog travels less (read literally, the FAT dog rarely finishes).',
     'raw-capped': 'Table 1 and section 4: FAT beside the proposed method, RLS Reverse, 10 000 iterations; your seed is kept (the paper’s flock was its own draw). Model reading “raw + capped”: read literally, the FAT dog finishes 0 of 50 such runs, the paper reports nearly all; raw + capped gives 50 of 50.',
   },
   // A value from the link that was refused: the same message as typed, then what runs instead.
