@@ -101,14 +101,20 @@ pub struct ModelOptions {
     /// Source: `argyili/shepherding-public`, `shepherding/model/sheep.py` (commit 224ed3b), functions
     /// `separation` and `repulsion_from_shepherds`: `u/‖u‖³ if ‖u‖ > limit else unit(u)·limit/‖unit(u)·limit‖³`
     /// with `limit = 3` (provenance not confirmed, see the type's docs). JSON: `"distance_floor": 3` or `null`.
-    #[serde(deserialize_with = "de_distance_floor")]
+    #[serde(
+        deserialize_with = "de_distance_floor",
+        skip_serializing_if = "Option::is_none"
+    )]
     pub distance_floor: Option<f64>,
     /// +1 (the paper's eq. 5) or −1: the sign that multiplies the alignment term v_i,2.
     ///
     /// Source: `argyili/shepherding-public`, `shepherding/model/sheep.py` (commit 224ed3b), function
     /// `alignment`, which returns −(1/|S_i|) Σ v_η/‖v_η‖, the negative of eq. 5 (provenance not confirmed, see
     /// the type's docs). Any other value is an error on `alignment_sign`.
-    #[serde(deserialize_with = "de_alignment_sign")]
+    #[serde(
+        deserialize_with = "de_alignment_sign",
+        skip_serializing_if = "is_plus_one"
+    )]
     pub alignment_sign: f64,
     /// Optional flight range R: the dog repels a sheep (eq. 7) only while ‖x_d − x_i‖ < R (an open disk), and not
     /// at all beyond. `None` (the paper) has no range: eq. 7 acts at every distance.
@@ -116,8 +122,19 @@ pub struct ModelOptions {
     /// Source: `argyili/shepherding-public`, `shepherding/model/sheep.py` (commit 224ed3b), `agents_in_region`
     /// applied to the shepherds with `R = 20` (provenance not confirmed, see the type's docs). Not part of the
     /// `lab` reading: with it FAT fails again (README, model section). JSON: `"flight_range": 20` or `null`.
-    #[serde(deserialize_with = "de_flight_range")]
+    #[serde(
+        deserialize_with = "de_flight_range",
+        skip_serializing_if = "Option::is_none"
+    )]
     pub flight_range: Option<f64>,
+}
+
+/// Whether the alignment sign is +1 (eq. 5). The options of the public program (`distance_floor`,
+/// `alignment_sign`, `flight_range`) are serialised only where they differ from the paper, so the JSON of the
+/// other readings, and the `config_hash` of their runs, is what it was before these options existed.
+#[allow(clippy::trivially_copy_pass_by_ref)] // serde's skip_serializing_if passes a reference
+fn is_plus_one(sign: &f64) -> bool {
+    *sign == 1.0
 }
 
 /// Equal when every option is equal bit for bit (valid options hold no NaN and no −0, so this is `==` on them,

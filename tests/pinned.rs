@@ -70,16 +70,15 @@ const RESULTS: &[(&str, u64, u64)] = &[("0.1.0", 0x113d_2d28_14f2_1cde, 0x1111_0
 /// The probe: N = 10, ρ = 0.001, every method (by name, so adding one to the list does not change it), 2
 /// trials, T = 300, 200 RLS iterations, under each model reading; the digest covers every column but the
 /// producer's.
-fn probe_digest() -> u64 {
+fn probe_digest(readings: &[sheepdog::params::ModelPreset]) -> u64 {
     use sheepdog::experiment::grid::{Config, Shard, Sweep};
     use sheepdog::experiment::identity::fnv1a64;
     use sheepdog::experiment::run_job;
-    use sheepdog::params::ModelPreset;
-    use sheepdog::Choice;
+    use sheepdog::params::ModelOptions;
     let mut text = String::new();
-    for &model in ModelPreset::ALL {
+    for &model in readings {
         let config = Config {
-            model,
+            model: ModelOptions::preset(model),
             max_steps: 300,
             iterations: 200,
             ..Config::default()
@@ -92,15 +91,37 @@ fn probe_digest() -> u64 {
             text.push('\n');
         }
     }
-    assert_eq!(text.lines().count(), 4 * 6 * 2);
+    assert_eq!(text.lines().count(), readings.len() * 6 * 2);
     fnv1a64(text.as_bytes())
 }
+
+/// The readings of the probe behind [`RESULTS`]: the four it was pinned with. A reading added later gets its own
+/// pinned digest ([`LAB_PROBE`]), so adding it leaves the digest of the others, and so its evidence, as it was.
+const PROBE_READINGS: [sheepdog::params::ModelPreset; 4] = {
+    use sheepdog::params::ModelPreset::{Capped, Paper, Raw, RawCapped};
+    [Paper, Raw, Capped, RawCapped]
+};
+
+/// The probe's digest under the `lab` reading alone, for version 0.1.0 and the default configuration's hash of
+/// [`RESULTS`]; a change of the floor, the sign or anything they run through shows here.
+const LAB_PROBE: u64 = 0x6836_ddfe_8182_d8bb;
 
 #[test]
 fn a_change_of_results_comes_with_a_new_version_or_config_hash() {
     use sheepdog::experiment::grid::Config;
     use sheepdog::experiment::VERSION;
-    let digest = probe_digest();
+    use sheepdog::params::ModelPreset;
+    use sheepdog::Choice;
+    // Every reading is in one of the two digests.
+    assert!(ModelPreset::ALL
+        .iter()
+        .all(|m| PROBE_READINGS.contains(m) || *m == ModelPreset::Lab));
+    assert_eq!(
+        probe_digest(&[ModelPreset::Lab]),
+        LAB_PROBE,
+        "the lab reading's probe results changed: see RESULTS"
+    );
+    let digest = probe_digest(&PROBE_READINGS);
     let hash = Config::default().hash().0;
     let line = format!("(\"{VERSION}\", {hash:#018x}, {digest:#018x})");
     match RESULTS.iter().find(|(v, h, _)| *v == VERSION && *h == hash) {

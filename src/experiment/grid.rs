@@ -121,7 +121,9 @@ impl SweepMethod {
 /// [`super::identity::Settings`] that `config_hash` hashes, so a field added here joins every row's identity.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
 pub struct Config {
-    /// The model reading: a preset or any options (written as [`ModelOptions::name`], e.g. `lab+range=20`).
+    /// The model reading: a preset or any options (written as [`ModelOptions::name`], e.g. `lab+range=20`, in
+    /// the runs CSV and in the serialised settings, so a preset serialises as its name, as it always has).
+    #[serde(serialize_with = "serialize_model_name")]
     pub model: ModelOptions,
     /// The proposed method's options (recorded in FAT rows too, where they have no effect).
     pub options: ProposedOptions,
@@ -131,6 +133,13 @@ pub struct Config {
     pub iterations: u32,
     /// The base seed the trial seeds derive from.
     pub base_seed: u64,
+}
+
+fn serialize_model_name<S: serde::Serializer>(
+    model: &ModelOptions,
+    s: S,
+) -> std::result::Result<S::Ok, S::Error> {
+    s.serialize_str(&model.name())
 }
 
 impl Default for Config {

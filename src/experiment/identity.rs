@@ -221,7 +221,7 @@ impl Config {
 mod tests {
     use super::*;
     use crate::guidance::{ProposedOptions, SwitchRule};
-    use crate::params::ModelPreset;
+    use crate::params::{ModelOptions, ModelPreset};
 
     #[test]
     fn fnv1a64_is_the_published_function() {
@@ -266,7 +266,7 @@ mod tests {
         let c = Config::default();
         let others = [
             Config {
-                model: ModelPreset::Raw,
+                model: ModelOptions::preset(ModelPreset::Raw),
                 ..c
             },
             Config {
@@ -298,7 +298,7 @@ mod tests {
         let p = Producer::of(&c);
         assert!(differences((&c, &p), (&c, &p)).is_empty());
         let raw = Config {
-            model: ModelPreset::Raw,
+            model: ModelOptions::preset(ModelPreset::Raw),
             max_steps: 2000,
             ..c
         };
