@@ -309,7 +309,7 @@ test('every refused URL value gets its inline message, and the run on screen mat
   const { limits, models } = await probe.evaluate(() => ({ limits: window.__sheepdog.app.controls.limits, models: window.__sheepdog.app.controls.choices.model.names }));
   await probe.context().close();
   const cases = [
-    { q: `n=${limits.route_max_sheep + 1}&method=proposed&seed=7`, field: 'n', msg: new RegExp(`1\\.\\.=${limits.route_max_sheep} for the route planner.*from the link; N = 20 \\(the default\\) runs instead`) },
+    { q: `n=${limits.route_max_sheep + 1}&method=proposed&seed=7`, field: 'n', msg: new RegExp(`1\\.\\.=${limits.route_max_sheep} for the route planner.*from the link; N = 20 \\(the default\\) runs instead`), only: limits.route_max_sheep < limits.n_max },
     { q: `n=${limits.exact_max_sheep + 1}&operator=exact&seed=7`, field: 'operator', msg: /Held–Karp.*from the link; “RLS · Reverse” \(the default\) runs instead/ },
     { q: `n=${limits.n_max}&compare=1&seed=7`, field: 'n', msg: /for the route planner.*from the link/, only: limits.route_max_sheep < limits.n_max },
     { q: `n=${limits.n_max + 1}&seed=7`, field: 'n', msg: /invalid n = \d+: must be an integer in 1\.\.=\d+ — from the link/ },
@@ -350,10 +350,12 @@ test('every refused URL value gets its inline message, and the run on screen mat
   }
   // A typed value still stays in its field, marked invalid, and the run stays the last valid one.
   const typed = await open('?n=20&seed=7');
-  await typed.fill('#n', String(limits.route_max_sheep + 1));
+  // (Beyond the route planner's limit where it has one below N's, else beyond N's.)
+  const planner = limits.route_max_sheep < limits.n_max;
+  await typed.fill('#n', String((planner ? limits.route_max_sheep : limits.n_max) + 1));
   await typed.press('#n', 'Enter');
   await typed.waitForFunction(() => document.getElementById('n-msg').textContent.length > 0);
-  assert.match(await typed.textContent('#n-msg'), /for the route planner/);
+  assert.match(await typed.textContent('#n-msg'), planner ? /for the route planner/ : /invalid n = \d+: must be an integer/);
   assert.doesNotMatch(await typed.textContent('#n-msg'), /from the link/);
   assert.equal(await typed.getAttribute('#n', 'aria-invalid'), 'true');
   assert.equal(await typed.evaluate(() => window.__sheepdog.app.sides[0].n), 20);
