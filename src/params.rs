@@ -197,24 +197,21 @@ fn check_alignment_sign(v: f64) -> Result<f64> {
     }
 }
 
-fn check_distance_floor(v: f64) -> Result<f64> {
+/// A positive finite length of at most 10⁹ (a distance floor, a flight range), else an error on `field`.
+fn check_length(field: &'static str, allowed: &'static str, v: f64) -> Result<f64> {
     if v.is_finite() && v > 0.0 && v <= MAX_GAIN {
         Ok(v)
     } else {
-        Err(Error::out_of_range(
-            "distance_floor",
-            v,
-            DISTANCE_FLOOR_ALLOWED,
-        ))
+        Err(Error::out_of_range(field, v, allowed))
     }
 }
 
+fn check_distance_floor(v: f64) -> Result<f64> {
+    check_length("distance_floor", DISTANCE_FLOOR_ALLOWED, v)
+}
+
 fn check_flight_range(v: f64) -> Result<f64> {
-    if v.is_finite() && v > 0.0 && v <= MAX_GAIN {
-        Ok(v)
-    } else {
-        Err(Error::out_of_range("flight_range", v, FLIGHT_RANGE_ALLOWED))
-    }
+    check_length("flight_range", FLIGHT_RANGE_ALLOWED, v)
 }
 
 fn de_alignment_sign<'de, D: serde::Deserializer<'de>>(d: D) -> std::result::Result<f64, D::Error> {
