@@ -3,6 +3,7 @@
 use wasm_bindgen::prelude::*;
 
 use super::convert::{f64s, from_js, parse_params, parse_seed, to_js, FieldError};
+use super::terms::MoveRecord;
 use crate::choice::Choice;
 use crate::route::Solver;
 use crate::world;
@@ -57,10 +58,12 @@ impl DesignSlot {
 /// changed since the last step.
 #[wasm_bindgen]
 pub struct RouteDesign {
-    inner: world::RouteDesign,
+    pub(super) inner: world::RouteDesign,
     cost: f64,
     cost_accepted: u64,
     snapshot: [f64; DesignSlot::ALL.len()],
+    /// The last RLS move of [`RouteDesign::step_one`] (in `terms.rs`); cleared by every batch step.
+    pub(super) moves: MoveRecord,
 }
 
 impl RouteDesign {
@@ -76,7 +79,7 @@ impl RouteDesign {
     }
 
     /// Brings W and the snapshot up to date after a change.
-    fn refresh(&mut self) {
+    pub(super) fn refresh(&mut self) {
         if self.inner.search().progress().accepted != self.cost_accepted {
             self.recompute_cost();
         }
@@ -118,6 +121,7 @@ impl RouteDesign {
             cost: 0.0,
             cost_accepted: 0,
             snapshot: [0.0; DesignSlot::ALL.len()],
+            moves: MoveRecord::default(),
         };
         design.recompute_cost();
         design.refresh();
@@ -125,9 +129,10 @@ impl RouteDesign {
     }
 
     /// Runs up to `count` more iterations (RLS), rounds (two-opt) or the whole solve (exact); returns whether
-    /// the search is still going.
+    /// the search is still going. ([`RouteDesign::step_one`] runs one and reports the RLS move.)
     pub fn step(&mut self, count: u32) -> bool {
         let going = !self.inner.step(u64::from(count)).done;
+        self.moves.clear();
         self.refresh();
         going
     }
@@ -135,6 +140,7 @@ impl RouteDesign {
     /// Runs the search to the end of its budget.
     pub fn finish(&mut self) {
         self.inner.finish();
+        self.moves.clear();
         self.refresh();
     }
 

@@ -41,6 +41,13 @@
 //!   so their pointers are stable for the whole run and one view of `trail_capacity()` points (T + 1: twice
 //!   that many f64 for the dog's trail) serves every frame.
 //! * Counters that may exceed 2³² (RLS iterations) are returned as `f64` (exact below 2⁵³).
+//! * **Teaching views** (`terms.rs`): [`Terms`] holds the terms of the step a [`Simulation`] takes next (the
+//!   force overlay and the inspector; computed on demand, one [`Terms::compute`] per frame while either is on),
+//!   read through the [`TermsSlot`] snapshot and its views; [`RouteDesign::step_one`] runs one RLS iteration and
+//!   keeps its candidate move in the [`MoveSlot`] snapshot; [`term_table`] gives each term's name, equation,
+//!   symbol and Table 1 gain; [`check_agent`] reads the page's `inspect=` (sheep 1…N or `dog`). The exported
+//!   enums [`SheepTerm`], [`DogTerm`], [`JoinKind`] and [`Operator`] are valued by the core's
+//!   [`Choice::index`](crate::Choice::index).
 
 use wasm_bindgen::prelude::*;
 
@@ -52,6 +59,7 @@ mod convert;
 mod design;
 mod simulation;
 mod strict;
+mod terms;
 
 pub use choices::{
     check_choice, choices, limits, outcome_names, phase_names, solver_kind, Outcome, Phase,
@@ -59,6 +67,9 @@ pub use choices::{
 pub use convert::FieldError;
 pub use design::{DesignSlot, RouteDesign};
 pub use simulation::{Simulation, SimulationSlot};
+pub use terms::{
+    check_agent, term_table, DogTerm, JoinKind, MoveSlot, Operator, SheepTerm, Terms, TermsSlot,
+};
 
 use convert::{from_js, parse_params, parse_seed, to_js};
 

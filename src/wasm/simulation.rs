@@ -47,11 +47,13 @@ pub enum SimulationSlot {
     GatheredPtr = 15,
     /// [`Simulation::gathered_len`]: |I|.
     GatheredLen = 16,
+    /// [`Simulation::nu`]: ν (1-based; N + 1 once every sheep joined), 0 under FAT.
+    Nu = 17,
 }
 
 impl SimulationSlot {
     /// Every slot, in snapshot order.
-    pub const ALL: [SimulationSlot; 17] = [
+    pub const ALL: [SimulationSlot; 18] = [
         SimulationSlot::K,
         SimulationSlot::Distance,
         SimulationSlot::InGoal,
@@ -69,6 +71,7 @@ impl SimulationSlot {
         SimulationSlot::DistanceTrailLen,
         SimulationSlot::GatheredPtr,
         SimulationSlot::GatheredLen,
+        SimulationSlot::Nu,
     ];
 }
 
@@ -97,6 +100,11 @@ pub struct Simulation {
 }
 
 impl Simulation {
+    /// The wrapped core world.
+    pub(crate) fn core(&self) -> &World {
+        &self.inner
+    }
+
     fn wrap(inner: World) -> Self {
         let mut sim = Self {
             inner,
@@ -132,6 +140,7 @@ impl Simulation {
             SimulationSlot::DistanceTrailLen => self.distance_trail_len() as f64,
             SimulationSlot::GatheredPtr => self.gathered_ptr() as usize as f64,
             SimulationSlot::GatheredLen => self.gathered_len() as f64,
+            SimulationSlot::Nu => self.nu() as f64,
         }
     }
 }
