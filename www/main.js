@@ -26,6 +26,7 @@ import { StageRenderer, readPalette, takeRedraw, requestRedraw } from './render.
 import { Camera, Bounds, flockCore, attachPointer } from './camera.js';
 import { LinePlot } from './plots.js';
 import { Controls, SPEEDS, speedLabel } from './ui.js';
+import { Teach } from './teach.js';
 
 const { Outcome, SimulationSlot: S, DesignSlot: D } = core;
 
@@ -185,6 +186,13 @@ class Side {
 
   designStep(count) {
     const going = this.design.step(count);
+    if (!going) this.startHerding();
+    return going;
+  }
+
+  /** One iteration of the search; for RLS the move is kept for display (teach.js). */
+  designStepOne() {
+    const going = this.design.step_one();
     if (!going) this.startHerding();
     return going;
   }
@@ -440,7 +448,9 @@ class App {
       finish: () => this.finish(),
       speed: (v) => { this.speed = v; this.acc = 0; },
       camera: this.camera,
+      query: (q) => this.teach && this.teach.query(q),
     });
+    this.teach = new Teach(core, this);
     this.speed = this.controls.defaults.speed;
     document.getElementById('speed-help').textContent = TEXT.speedHelp(ITERATIONS_PER_STEP, ROUNDS_PER_STEP);
     const media = window.matchMedia('(prefers-color-scheme: dark)');
@@ -486,6 +496,7 @@ class App {
     this.stagesEl.classList.toggle('compare', settings.compare);
     const solverKind = this.controls.kinds[settings.operator];
     this.stages = kinds.map((k) => new Stage(this.stagesEl, k, this.palette, this.camera, settings.compare, solverKind));
+    this.teach.attach(sides, this.stages);
     this.wPlot.opts.xLabel = TEXT.wUnit[solverKind] || TEXT.wUnit.rls;
     this.acc = 0;
     this.finishing = false;
@@ -525,6 +536,19 @@ class App {
   }
 
   anyRunning() { return this.sides.some((s) => s.running); }
+
+  /** "Skip to herding": finishes the route search at once (its whole budget: the CLI's route) and starts herding. */
+  skipDesign() {
+    for (const s of this.sides) {
+      if (!s.designing) continue;
+      s.design.finish();
+      s.startHerding();
+    }
+    this.holdUntil = 0;
+    this.acc = 0;
+    this.dirty = true;
+  }
+
   designing() { return this.sides.some((s) => s.designing); }
   maxK() { return this.sides.reduce((m, s) => Math.max(m, s.k), 0); }
 
@@ -534,7 +558,7 @@ class App {
     this.progress.root.hidden = true;
     this.controls.setPlaying(false);
     if (this.designing()) {
-      for (const s of this.sides) if (s.designing) s.designStep(1);
+      for (const s of this.sides) if (s.designing) s.designStepOne();
     } else {
       for (const s of this.sides) if (s.sim && s.running) s.sim.step();
     }
@@ -543,6 +567,11 @@ class App {
 
   /** Runs `units` of phase-1 work (iterations or rounds) within `budget` ms; returns false if cut short. */
   runDesign(units, t0, budget) {
+    if (!this.finishing && this.teach.oneMove(this.speed)) {
+      // Slow speeds: one iteration at a time, each RLS move drawn (teach.js).
+      for (; units > 0 && this.designing(); units--) for (const s of this.sides) if (s.designing) s.designStepOne();
+      return true;
+    }
     while (units > 0) {
       const c = Math.max(1, Math.min(units, Math.floor(this.chunk.design)));
       const t = performance.now();
@@ -573,10 +602,11 @@ class App {
   }
 
   /** Phase-1 units per second: RLS iterations or two-opt rounds (ITERATIONS_PER_STEP or ROUNDS_PER_STEP per
-   *  herding step), or the one exact solve at once. */
+   *  herding step; one per step at the slow speeds of teach.oneMove), or the one exact solve at once. */
   designRate() {
     const slot = this.controls.slotOf(this.settings.operator);
     if (slot === null) return Infinity;
+    if (this.teach.oneMove(this.speed)) return this.speed;
     return this.speed * (slot === 'two-opt' ? ROUNDS_PER_STEP : ITERATIONS_PER_STEP);
   }
 
@@ -646,6 +676,7 @@ class App {
     for (let i = 0; i < this.sides.length; i++) {
       const side = this.sides[i], st = this.stages[i];
       side.checkKicks();
+      this.teach.beforeDraw(i);
       st.renderer.draw(side.fillScene(waiting && side.kind === 'fat'));
       st.show(st.bannerEl, 'banner', side.banner, side.bannerGood ? 'good' : 'bad');
       const kick = side.kick, following = this.camera.mode === 'follow';
@@ -659,6 +690,7 @@ class App {
     }
     this.drawPlots();
     this.writeState();
+    this.teach.afterDraw();
     if (this.finishing) this.writeProgress(now);
   }
 
@@ -762,7 +794,9 @@ class App {
 async function main() {
   const wasm = await init();
   const app = new App(wasm.memory);
-  const { play } = app.controls.start(location.search);
+  const search = location.search;   // read before start() rewrites the address
+  const { play } = app.controls.start(search);
+  app.teach.start(search);
   if (play) app.togglePlay();
   // The loop survives anything a frame throws: the run pauses and the message is shown (never a dead page).
   const loop = (t) => {

@@ -29,7 +29,9 @@ export const SPEEDS = [1, 2, 5, 10, 20, 30, 60, 120, 240, 480, 1000, 2000, 5000,
 /** The URL keys of this form. */
 const FORM_KEYS = ['n', 'rho', 'seed', 'method', 'operator', 'iterations', 'restarts', 'model', 'speed', 'compare', 'play'];
 /** URL keys read (and checked) by other parts of the page: the teaching layer and the sweep view. */
-const OTHER_KEYS = ['overlay', 'inspect', 'lesson', 'view'];
+/** The teaching tools' URL keys: written by the `query` handler (teach.js), which owns them. */
+const TEACH_KEYS = ['overlay', 'inspect', 'lesson'];
+const OTHER_KEYS = [...TEACH_KEYS, 'view'];
 
 /** Every user-visible string of this file but the option labels below. */
 const TEXT = {
@@ -167,7 +169,8 @@ export class Controls {
   /**
    * @param {object} core the wasm module's exports
    * @param {object} handlers {apply(settings) → null | Error, play(), step(), reset(), finish(), speed(v),
-   *   camera (the stages' Camera: the view buttons and keys drive it)}
+   *   camera (the stages' Camera: the view buttons and keys drive it);
+   *   query(URLSearchParams)?: adds more keys to the URL}
    */
   constructor(core, handlers) {
     this.core = core;
@@ -634,6 +637,7 @@ export class Controls {
     const v = SPEEDS[Number(this.el.speed.value)];
     q.set('speed', v === Infinity ? 'max' : String(v));
     if (s.compare) q.set('compare', '1');
+    if (this.h.query) this.h.query(q);   // the teaching tools' keys (teach.js): overlay, inspect, lesson
     return '?' + q.toString();
   }
 
@@ -643,7 +647,10 @@ export class Controls {
     // Keys of other parts of the page (the teaching layer, the sweep view) stay as they are.
     const keep = new URLSearchParams(location.search);
     const query = new URLSearchParams(q);
-    for (const key of OTHER_KEYS) for (const v of keep.getAll(key)) query.append(key, v);
+    for (const key of OTHER_KEYS) {
+      if (this.h.query && TEACH_KEYS.includes(key)) continue;   // the handler wrote them (or removed them)
+      for (const v of keep.getAll(key)) query.append(key, v);
+    }
     const full = '?' + query.toString();
     if (location.search !== full) history.replaceState(history.state, '', location.pathname + full + location.hash);
   }

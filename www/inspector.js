@@ -1,0 +1,357 @@
+// The inspector: what moves one agent (a sheep or the dog) in the step it takes next, as text.
+//
+// It is the text alternative for the selected agent: every number it shows is the core's (read by teach.js from
+// the wasm Terms views; nothing is recomputed here), and each is an element with a data-metric name and, in
+// data-value, the exact value: a vector as "x y" (JavaScript's shortest round-trip form of each f64, the same
+// numbers `sheepdog step --terms` prints), a count, or a sheep number. Sheep are numbered 1…N as in the paper
+// (the core's 0-based index + 1) everywhere the page shows them.
+//
+//   sheep: term-separation, term-alignment, term-cohesion, term-flight (data-value: the unweighted v_i,l;
+//          data-weighted: K_sl v_i,l), velocity (v_i[k]), neighbours (|S_i|), position, inspect-k
+//   dog:   dog-attraction, dog-repulsion, dog-push (unweighted; data-weighted), dog-velocity (v_d[k]), target,
+//          nearest (sheep numbers), push-point, join-test (capture | gather | none), join-distance, join-radius,
+//          join-passed, inspect-k
+//
+// Every user-visible word is in TEXT (one place, for translation).
+
+import { Phase, JoinKind } from './pkg/sheepdog.js';
+import { rich, putRich, h, put } from './text.js';
+
+const TEXT = {
+  title: 'Inspect an agent',
+  pickLabel: (n) => `Sheep number (1 to ${n}) or “dog”`,
+  prev: 'Previous sheep',
+  next: 'Next sheep',
+  dog: 'Dog',
+  close: 'Close',
+  hint: 'Click or tap a sheep or the dog on the map, or type a sheep number. With the map focused (Tab to it): ↑ / ↓ next or previous sheep, D the dog, Esc closes.',
+  numbering: 'Sheep are numbered 1 to N, as in the paper. The small numbers next to the sheep in phase 1 are something else: each sheep’s position in the planned route π, which changes as the route improves.',
+  sheep: (i) => `Sheep ${i}`,
+  dogTitle: 'The dog',
+  side: { fat: ' (FAT run)', proposed: ' (proposed run)' },
+  routePos: (p, n) => `position ${p} of ${n} in the planned route (π${sub(p)} = this sheep)`,
+  gathered: 'in the gathered group I',
+  atStep: (k) => `Next step: from k = ${k} to k = ${k + 1}. Computed by the model from the state at k.`,
+  position: 'position x_i[k]',
+  dogPosition: 'position x_d[k]',
+  neighbours: 'neighbours |S_i| (eq. 1)',
+  neighbourList: (r, list) => `within r_s = ${r}: ${list.length ? `sheep ${list.join(', ')}` : 'none'}`,
+  neighbourMore: (shown, all) => `, … (${all - shown} more)`,
+  head: ['term', 'unweighted', 'weighted (× gain)'],
+  sheepTerms: {
+    separation: 'separation',
+    alignment: 'alignment',
+    cohesion: 'cohesion',
+    flight: 'flight from the dog',
+  },
+  dogTerms: { attraction: 'attraction to the target', repulsion: 'repulsion from the nearest', push: 'push' },
+  eq: (n) => `eq. ${n}`,
+  velocity: 'velocity v_i[k], the sum (eq. 3)',
+  velocityCapped: (cap) => `velocity v_i[k]: the sum (eq. 3), cut to length ${cap} at most`,
+  dogVelocity: 'velocity v_d[k], the sum (eq. 11)',
+  size: (s) => `size ${s}`,
+  target: {
+    fat: 't[k], the sheep farthest from the goal (eq. 15)',
+    approach: 'π₁, the first sheep of the route (ν = 1)',
+    gather: 't̃[k], the gathered sheep farthest from π_ν (eq. 24)',
+    drive: 't[k], the sheep farthest from the goal (eq. 15)',
+  },
+  nearest: {
+    fat: 'n[k], the sheep nearest the dog (eq. 16)',
+    approach: 'ñ[k], the nearest sheep of I, or π₁ while I is empty (eq. 25)',
+    gather: 'ñ[k], the gathered sheep nearest the dog (eq. 25)',
+    drive: 'n[k], the sheep nearest the dog (eq. 16)',
+  },
+  targetLabel: 'target',
+  nearestLabel: 'nearest',
+  pushLabel: 'push point',
+  pushPoint: { 14: 'the goal x_g (eq. 14)', 26: 'x_{πν}, where the next sheep of the route is (eq. 26)' },
+  sheepNo: (i) => `sheep ${i}`,
+  phase: (name, nu, n) => (nu > 0 ? `phase: ${name}, ν = ${nu > n ? `${n} (all joined)` : nu}` : `phase: ${name}`),
+  join: {
+    none: 'No join test in this step (FAT, or every sheep has joined).',
+    capture: (d, r, passed) => `Capture test (eq. 19): distance from the dog to π₁ = ${d}, r_d = ${r}: ${passed ? 'within r_d, so π₁ joins I in this step' : 'not yet within r_d'}`,
+    gather: (d, r, who, passed) => `Gather test (eq. 21): the gathered sheep farthest from π_ν (${who}) is ${d} from it, g_r = ${r}: ${passed ? 'all within g_r, so π_ν joins I in this step' : 'not yet within g_r'}`,
+  },
+  noForces: 'The forces appear when herding starts (phase 2): in phase 1 nothing moves yet.',
+  waitingDog: 'The dog waits at its start S while the route is planned.',
+  invalid: (m) => m,
+};
+
+const SUPERS = '⁰¹²³⁴⁵⁶⁷⁸⁹';
+const SUBS = '₀₁₂₃₄₅₆₇₈₉';
+function sub(n) { return String(n).replace(/\d/g, (d) => SUBS[d]); }
+
+/** A number for reading: 4 significant digits, × 10ⁿ outside 0.001 … 99 999, a true minus sign. */
+export function num(v) {
+  if (!Number.isFinite(v)) return String(v);
+  if (v === 0) return '0';
+  const a = Math.abs(v);
+  let s;
+  if (a >= 1e5 || a < 1e-3) {
+    const [m, e] = v.toExponential(2).split('e');
+    s = `${m} × 10${e.replace('+', '').replace('-', '⁻').replace(/\d/g, (d) => SUPERS[d])}`;
+  } else {
+    s = String(Number(v.toPrecision(4)));
+  }
+  return s.replace('-', '−');
+}
+
+/** A symbol such as "v_i,1" or "K_s1" as an element with a subscript. */
+function symbol(text, cls) {
+  const [base, low] = text.split('_');
+  const el = h('span', { class: cls }, base);
+  if (low) el.append(h('sub', { text: low }));
+  return el;
+}
+
+const vec = (x, y) => `(${num(x)}, ${num(y)})`;
+/** The exact value of an f64: the shortest text that reads back to it (with the sign of −0 kept). */
+const f64 = (v) => (Object.is(v, -0) ? '-0' : String(v));
+const exact = (x, y) => `${f64(x)} ${f64(y)}`;
+
+/** As put(), with the subscript notation of text.js in `text`. */
+function putR(el, text, value) {
+  putRich(el, text);
+  if (value !== undefined && el.dataset.value !== value) el.dataset.value = value;
+}
+
+export class Inspector {
+  /**
+   * @param {HTMLElement} root the panel
+   * @param {object} handlers {pick(text) → error message | null, step(delta), dog(), close()}
+   */
+  constructor(root, handlers) {
+    this.root = root;
+    this.h = handlers;
+    this.kind = '';     // the body's layout: 'sheep' | 'dog' | ''
+    this.el = {};
+    const input = h('input', { id: 'inspect-input', type: 'text', inputmode: 'numeric', autocomplete: 'off', spellcheck: 'false', 'aria-describedby': 'inspect-msg inspect-hint' });
+    const label = h('label', { for: 'inspect-input', id: 'inspect-label' });
+    const btn = (id, text, aria) => h('button', { type: 'button', id, ...(aria ? { 'aria-label': aria, title: aria } : {}) }, text);
+    const prev = btn('inspect-prev', '◀', TEXT.prev), next = btn('inspect-next', '▶', TEXT.next);
+    const dog = btn('inspect-dog', TEXT.dog), close = btn('inspect-close', TEXT.close);
+    const msg = h('p', { id: 'inspect-msg', class: 'msg', role: 'alert', 'aria-live': 'polite' });
+    this.body = h('div', { id: 'inspect-body', class: 'inspect-body' });
+    root.replaceChildren(
+      h('h2', { id: 'inspector-title', text: TEXT.title }),
+      h('div', { class: 'field' }, label, h('div', { class: 'row' }, input, prev, next, dog, close)),
+      msg,
+      h('small', { id: 'inspect-hint', class: 'help', text: TEXT.hint }),
+      this.body,
+      h('small', { class: 'help', text: TEXT.numbering }),
+    );
+    Object.assign(this.el, { input, label, msg, close });
+    const pick = () => this.h.pick(input.value);
+    input.addEventListener('change', pick);
+    input.addEventListener('keydown', (e) => { if (e.key === 'Enter') { e.preventDefault(); pick(); } });
+    prev.addEventListener('click', () => this.h.step(-1));
+    next.addEventListener('click', () => this.h.step(1));
+    dog.addEventListener('click', () => this.h.dog());
+    close.addEventListener('click', () => this.h.close());
+    this.setN(0);
+  }
+
+  setN(n) {
+    const text = TEXT.pickLabel(n || 'N');
+    if (this.el.label.textContent !== text) this.el.label.textContent = text;
+  }
+
+  /** Shows a refused value (from the box or the URL) next to the box. */
+  showError(text, value) {
+    put(this.el.msg, text || '');
+    if (value !== undefined) this.el.input.value = value;
+    if (text) this.el.input.setAttribute('aria-invalid', 'true'); else this.el.input.removeAttribute('aria-invalid');
+  }
+
+  /** The box shows the selection (unless the user is typing in it). */
+  showSelection(text) {
+    if (document.activeElement !== this.el.input && this.el.input.value !== text) this.el.input.value = text;
+  }
+
+  clear() {
+    if (this.kind !== '') { this.body.replaceChildren(); this.kind = ''; }
+    this.showSelection('');
+    delete this.root.dataset.inspect;
+    delete this.root.dataset.inspectSide;
+  }
+
+  /** Rebuilds the body's layout for a sheep or the dog. */
+  layout(kind, table) {
+    if (this.kind === kind && this.table === table) return;
+    this.kind = kind;
+    this.table = table;
+    const e = this.el;
+    e.who = h('p', { class: 'inspect-who' });
+    e.note = h('p', { class: 'inspect-note' });
+    e.k = h('p', { class: 'inspect-k', metric: 'inspect-k' });
+    const rows = [];
+    const termRow = (key, info, label, metric) => {
+      const name = h('th', { scope: 'row' });
+      name.append(h('span', { class: `fkey f-${key}` }), `${label} `, symbol(info.symbol, 'sym'));
+      const eq = h('span', { class: 'eqno' });
+      const gain = symbol(info.gain_symbol, 'gain');
+      gain.append(` = ${info.gain}`);
+      name.append(' ', eq, h('br'), gain);
+      const raw = h('td', { metric });
+      const w = h('td', { class: 'weighted' });
+      const size = h('span', { class: 'size' });
+      const tr = h('tr', { 'data-term': key }, name, raw, w);
+      rows.push(tr);
+      e[metric] = { raw, w, size, eq, info };
+    };
+    if (kind === 'sheep') {
+      e.position = h('dd', { metric: 'position' });
+      e.neighbourLabel = h('dt');
+      e.neighbours = h('dd', { metric: 'neighbours' });
+      e.neighbourList = h('span', { class: 'inspect-list' });
+      for (const info of table.sheep) termRow(info.name, info, TEXT.sheepTerms[info.name], `term-${info.name}`);
+      e.velocityLabel = h('th', { scope: 'row', colspan: '1' });
+      e.velocity = h('td', { metric: 'velocity', colspan: '2' });
+      rows.push(h('tr', { class: 'sum' }, e.velocityLabel, e.velocity));
+      const nb = h('dl', { class: 'inspect-facts' }, h('dt', {}, rich(TEXT.position)), e.position, e.neighbourLabel, e.neighbours);
+      e.neighbours.after(h('dd', { class: 'wide' }, e.neighbourList));
+      this.body.replaceChildren(e.who, e.k, nb, this.termTable(rows), e.note);
+    } else {
+      e.position = h('dd', { metric: 'position' });
+      e.phase = h('p', { class: 'inspect-phase', metric: 'inspect-phase' });
+      e.targetLabel = h('dt');
+      e.target = h('dd', { metric: 'target' });
+      e.nearestLabel = h('dt');
+      e.nearest = h('dd', { metric: 'nearest' });
+      e.pushLabel = h('dt');
+      e.push = h('dd', { metric: 'push-point' });
+      for (const info of table.dog) termRow(info.name, info, TEXT.dogTerms[info.name], `dog-${info.name}`);
+      e.velocityLabel = h('th', { scope: 'row' }, rich(TEXT.dogVelocity));
+      e.velocity = h('td', { metric: 'dog-velocity', colspan: '2' });
+      rows.push(h('tr', { class: 'sum' }, e.velocityLabel, e.velocity));
+      e.join = h('p', { class: 'inspect-join', metric: 'join-test' });
+      e.joinDistance = h('span', { metric: 'join-distance', hidden: '' });
+      e.joinRadius = h('span', { metric: 'join-radius', hidden: '' });
+      e.joinPassed = h('span', { metric: 'join-passed', hidden: '' });
+      const facts = h('dl', { class: 'inspect-facts' }, h('dt', {}, rich(TEXT.dogPosition)), e.position, e.targetLabel, e.target, e.nearestLabel, e.nearest, e.pushLabel, e.push);
+      this.body.replaceChildren(e.who, e.phase, e.k, facts, this.termTable(rows), e.join, e.joinDistance, e.joinRadius, e.joinPassed, e.note);
+    }
+  }
+
+  termTable(rows) {
+    const head = h('tr', {}, ...TEXT.head.map((t) => h('th', { scope: 'col', text: t })));
+    return h('table', { class: 'inspect-terms' }, h('thead', {}, head), h('tbody', {}, ...rows));
+  }
+
+  /** Writes one term's cells from views: unweighted at raw[o], raw[o+1], weighted at w[o], w[o+1]. */
+  term(cell, eq, raw, w, o) {
+    const x = raw[o], y = raw[o + 1], wx = w[o], wy = w[o + 1];
+    put(cell.raw, vec(x, y), exact(x, y), { weighted: exact(wx, wy) });
+    put(cell.w, vec(wx, wy));
+    put(cell.eq, TEXT.eq(eq));
+    put(cell.size, TEXT.size(num(Math.hypot(wx, wy))));
+    if (cell.size.parentNode !== cell.w) cell.w.append(cell.size);
+  }
+
+  /**
+   * Shows sheep `i` (0-based). `d`: {n, side, k, xy, terms: null | {unweighted, weighted, velocities, counts,
+   * list, listLen}, params, routePos (1-based or 0), gathered, table}.
+   */
+  showSheep(i, d) {
+    this.layout('sheep', d.table);
+    const e = this.el;
+    this.root.dataset.inspect = String(i + 1);
+    this.root.dataset.inspectSide = d.side;
+    this.showSelection(String(i + 1));
+    const extra = [d.routePos > 0 ? TEXT.routePos(d.routePos, d.n) : '', d.gathered ? TEXT.gathered : ''].filter(Boolean).join('; ');
+    put(e.who, `${TEXT.sheep(i + 1)}${d.compare ? TEXT.side[d.side] : ''}${extra ? ` — ${extra}` : ''}`, String(i + 1));
+    const x = d.xy[2 * i], y = d.xy[2 * i + 1];
+    put(e.position, vec(x, y), exact(x, y));
+    putR(e.neighbourLabel, TEXT.neighbours);
+    const t = d.terms;
+    if (!t) {
+      put(e.k, '', '');
+      put(e.neighbours, '–', '');
+      put(e.neighbourList, '');
+      for (const info of d.table.sheep) {
+        const c = e[`term-${info.name}`];
+        put(c.raw, '–', ''); put(c.w, '–'); put(c.eq, TEXT.eq(info.equation));
+      }
+      putR(e.velocityLabel, TEXT.velocity);
+      put(e.velocity, '–', '');
+      put(e.note, TEXT.noForces);
+      return;
+    }
+    put(e.k, TEXT.atStep(d.k), String(d.k));
+    put(e.note, '');
+    const count = t.counts[i];
+    put(e.neighbours, String(count), String(count));
+    const shown = Math.min(t.listLen, 24);
+    const names = [];
+    for (let j = 0; j < shown; j++) names.push(t.list[j] + 1);
+    putR(e.neighbourList, TEXT.neighbourList(d.params.interaction_radius, names) + (t.listLen > shown ? TEXT.neighbourMore(shown, t.listLen) : ''));
+    d.table.sheep.forEach((info, tIdx) => this.term(e[`term-${info.name}`], info.equation, t.unweighted, t.weighted, 8 * i + 2 * tIdx));
+    const cap = d.params.model && d.params.model.step_cap;
+    putR(e.velocityLabel, cap ? TEXT.velocityCapped(cap) : TEXT.velocity);
+    const vx = t.velocities[2 * i], vy = t.velocities[2 * i + 1];
+    put(e.velocity, `${vec(vx, vy)}  ${TEXT.size(num(Math.hypot(vx, vy)))}`, exact(vx, vy));
+  }
+
+  /**
+   * Shows the dog. `d`: {side, k, dogX, dogY, phaseName, terms: null | {dog (14 f64), snap (TermsSlot values),
+   * slots}, params, n, table}.
+   */
+  showDog(d) {
+    this.layout('dog', d.table);
+    const e = this.el;
+    this.root.dataset.inspect = 'dog';
+    this.root.dataset.inspectSide = d.side;
+    this.showSelection('dog');
+    put(e.who, `${TEXT.dogTitle}${d.compare ? TEXT.side[d.side] : ''}`, 'dog');
+    put(e.position, vec(d.dogX, d.dogY), exact(d.dogX, d.dogY));
+    const t = d.terms;
+    if (!t) {
+      put(e.k, '', '');
+      put(e.phase, '');
+      for (const el of [e.targetLabel, e.nearestLabel, e.pushLabel, e.target, e.nearest, e.push]) put(el, '', '');
+      put(e.velocity, '–', '');
+      for (const info of d.table.dog) {
+        const c = e[`dog-${info.name}`];
+        put(c.raw, '–', ''); put(c.w, '–'); put(c.eq, TEXT.eq(info.equation));
+      }
+      putR(e.join, '', 'none');
+      put(e.note, TEXT.waitingDog);
+      return;
+    }
+    const { snap: s, slots: S, dog } = t;
+    const phase = s[S.Phase];
+    const key = phase === Phase.Approach ? 'approach' : phase === Phase.Gather ? 'gather' : phase === Phase.Drive ? 'drive' : 'fat';
+    put(e.k, TEXT.atStep(d.k), String(d.k));
+    put(e.note, '');
+    put(e.phase, TEXT.phase(d.phaseName, s[S.Nu], d.n));
+    put(e.targetLabel, TEXT.targetLabel);
+    putR(e.target, `${TEXT.sheepNo(s[S.Target] + 1)}: ${TEXT.target[key]}`, String(s[S.Target] + 1));
+    put(e.nearestLabel, TEXT.nearestLabel);
+    putR(e.nearest, `${TEXT.sheepNo(s[S.Nearest] + 1)}: ${TEXT.nearest[key]}`, String(s[S.Nearest] + 1));
+    const pushEq = s[S.PushEquation];
+    put(e.pushLabel, TEXT.pushLabel);
+    putR(e.push, `${vec(s[S.PushX], s[S.PushY])}: ${TEXT.pushPoint[pushEq] || ''}`, exact(s[S.PushX], s[S.PushY]));
+    d.table.dog.forEach((info, tIdx) => {
+      const eq = tIdx === 2 ? pushEq : info.equation;
+      this.term(e[`dog-${info.name}`], eq, dog, dog.subarray(6), 2 * tIdx);
+    });
+    put(e.velocity, `${vec(dog[12], dog[13])}  ${TEXT.size(num(Math.hypot(dog[12], dog[13])))}`, exact(dog[12], dog[13]));
+    const kind = s[S.JoinKind];
+    if (kind < 0) {
+      putR(e.join, TEXT.join.none, 'none');
+      put(e.joinDistance, '', ''); put(e.joinRadius, '', ''); put(e.joinPassed, '', '');
+    } else {
+      const dist = s[S.JoinDistance], rad = s[S.JoinRadius], passed = s[S.JoinPassed] === 1;
+      const text = kind === JoinKind.Capture
+        ? TEXT.join.capture(num(dist), num(rad), passed)
+        : TEXT.join.gather(num(dist), num(rad), TEXT.sheepNo(s[S.JoinFarthest] + 1), passed);
+      putR(e.join, text, kind === JoinKind.Capture ? 'capture' : 'gather');
+      put(e.joinDistance, num(dist), f64(dist));
+      put(e.joinRadius, num(rad), f64(rad));
+      put(e.joinPassed, String(passed), String(passed));
+    }
+  }
+}
+
+export { TEXT as INSPECTOR_TEXT };

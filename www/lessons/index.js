@@ -1,0 +1,24 @@
+// The lessons, in the order the page lists them. Each is data (www/lessons/<id>.js): the runner
+// (www/lesson.js) interprets every lesson alike.
+//
+// A lesson: {id, title, goal, settings, view, steps}.
+// * settings: the run it starts from (any of n, rho, seed, model, method, operator, iterations, compare,
+//   speed: the page's URL keys); view: {overlay: true|false, inspect: "7" | "dog" | null}.
+// * steps: [{text, task?, set?, view?, reset?, until?, question?, expect?}]
+//   text: what to look at (plain classroom wording); task: what to do ("Press Step until k = 40"), and do: the
+//   same as an action ('step' | 'finish' | 'skip'), which the runner's "Do it for me" button performs;
+//   set: run settings changed on entering the step (the run is rebuilt); reset: rebuild the run even if no
+//   setting changed; view: overlay / inspector changes on entering;
+//   until: [{metric, op: 'eq'|'ne'|'gte'|'in', value, side?}] — the task is done when every condition holds
+//   (metrics are the page's data-metric elements: step, iteration, accepted, phase, outcome, gathered, …);
+//   question: {prompt, choices?: [...], correct?: index, answer} — asked before the task, answer shown on request;
+//   expect: [{metric, value, side?}] — what the answer says the page will show once the task is done (the page
+//   test checks it, so an answer can never quietly go wrong).
+
+import oneSheep from './one-sheep.js';
+import literalFat from './literal-fat.js';
+import operators from './operators.js';
+import gathering from './gathering.js';
+import flockSize from './flock-size.js';
+
+export const LESSONS = [oneSheep, literalFat, operators, gathering, flockSize];
