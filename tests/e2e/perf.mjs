@@ -2,6 +2,7 @@
 //
 //   npm --prefix tests/e2e run perf            (after `make wasm`)
 //   FRAMES=600 npm --prefix tests/e2e run perf
+//   ONLY=forces npm --prefix tests/e2e run perf      (the force overlay / inspector scenarios: issue 10)
 //
 // For each scenario the page is loaded with its settings in the URL and playing; after a warm-up the script
 // reads the page's own per-frame timings (window.__sheepdog.frameStats(): requestAnimationFrame deltas, the
@@ -35,6 +36,11 @@ const SCENARIOS = [
   { name: 'N=2000 FAT, herding, 60 steps/s', q: 'n=2000&rho=0.0012&method=fat&seed=7&speed=60', phase: 'herd' },
   { name: 'N=2000 proposed, route design (2400 it/s)', q: 'n=2000&rho=0.0012&method=proposed&operator=reverse&iterations=1000000&seed=7&speed=60', phase: 'design' },
   { name: 'N=2000 proposed, herding, 60 steps/s', q: 'n=2000&rho=0.0012&method=proposed&operator=reverse&iterations=2000&seed=7&speed=60', phase: 'herd' },
+  { name: 'N=50 FAT, forces overlay, 60 steps/s', q: 'n=50&rho=0.0012&method=fat&seed=7&speed=60&overlay=forces', phase: 'herd' },
+  { name: 'N=50 proposed, forces + inspect dog, 60/s', q: 'n=50&rho=0.0012&method=proposed&operator=reverse&seed=7&speed=60&overlay=forces&inspect=dog', phase: 'herd' },
+  { name: 'N=2000 FAT, forces overlay, 60 steps/s', q: 'n=2000&rho=0.0012&method=fat&seed=7&speed=60&overlay=forces', phase: 'herd' },
+  { name: 'N=2000 FAT, forces + inspect sheep 1, 60/s', q: 'n=2000&rho=0.0012&method=fat&seed=7&speed=60&overlay=forces&inspect=1', phase: 'herd' },
+  { name: 'N=2000 proposed, forces overlay, 60 steps/s', q: 'n=2000&rho=0.0012&method=proposed&operator=reverse&iterations=2000&seed=7&speed=60&overlay=forces', phase: 'herd' },
   { name: 'N=2000 FAT, speed max (10 ms budget)', q: 'n=2000&rho=0.0012&method=fat&seed=7&speed=max', phase: 'herd' },
   { name: 'N=10000 FAT, herding, 60 steps/s', q: 'n=10000&rho=0.0012&method=fat&seed=7&speed=60', phase: 'herd' },
   { name: 'N=10000 FAT, paused', q: 'n=10000&rho=0.0012&method=fat&seed=7&speed=60', phase: 'ready', paused: true },

@@ -1,0 +1,92 @@
+// Shared set-up for page tests: the static server under a subfolder, one Chromium, fresh pages that record
+// every request and every page or console error, the page's data-metric readers, and the native CLI.
+//
+//   const t = harness('/classroom/sheepdog/');   // registers node:test before/after hooks
+//   const page = await t.open('?seed=7');
+//   await t.waitMetric(page, 'step', 'gte', 5);
+
+import { before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import path from 'node:path';
+import { execFileSync } from 'node:child_process';
+import { serve } from './server.mjs';
+import { launch, ROOT, ARTIFACTS } from './browser.mjs';
+
+function findCli() {
+  const candidates = [process.env.SHEEPDOG_BIN, path.join(ROOT, 'target/release/sheepdog'), path.join(ROOT, 'target/debug/sheepdog')];
+  for (const c of candidates) if (c && fs.existsSync(c)) return c;
+  execFileSync('cargo', ['build', '--release', '--bin', 'sheepdog'], { cwd: ROOT, stdio: 'inherit' });
+  return path.join(ROOT, 'target/release/sheepdog');
+}
+
+export const sel = (name, side) => (side ? `[data-side="${side}"] ` : '') + `[data-metric="${name}"]`;
+
+export function harness(mount) {
+  const t = { requests: [], problems: [], server: null, browser: null, cli: null };
+
+  before(async () => {
+    assert.ok(fs.existsSync(path.join(ROOT, 'www/pkg/sheepdog.js')), 'www/pkg is missing: run `make wasm` first');
+    fs.mkdirSync(ARTIFACTS, { recursive: true });
+    t.cli = findCli();
+    t.server = await serve(ROOT, mount);
+    t.browser = await launch();
+  });
+
+  after(async () => {
+    await t.browser?.close();
+    await t.server?.close();
+  });
+
+  /** A fresh page (own context: viewport, colour scheme) that records requests and errors. */
+  t.open = async (query = '', { width = 1440, height = 900, colorScheme = 'light' } = {}) => {
+    const context = await t.browser.newContext({ viewport: { width, height }, deviceScaleFactor: 1, colorScheme });
+    context.on('request', (r) => t.requests.push(r.url()));
+    const page = await context.newPage();
+    page.on('pageerror', (e) => t.problems.push(`pageerror: ${e.message}`));
+    page.on('console', (m) => { if (m.type() === 'error') t.problems.push(`console: ${m.text()}`); });
+    await page.goto(t.server.base + query);
+    await page.waitForFunction(() => document.body.dataset.ready === '1');
+    return page;
+  };
+
+  /** {text, value} of a data-metric element (in `side`'s stage, if given). */
+  t.metric = (page, name, side) => page.$eval(sel(name, side), (el) => ({ text: el.textContent, value: el.dataset.value, weighted: el.dataset.weighted }));
+
+  /** Waits until the metric's text satisfies `op` ('eq', 'ne' text, 'gte' number) against `want`. */
+  t.waitMetric = (page, name, op, want, side, timeout = 60_000) => page.waitForFunction(
+    ({ s, op, want }) => {
+      const el = document.querySelector(s);
+      if (!el) return false;
+      const v = el.textContent;
+      return op === 'eq' ? v === want : op === 'ne' ? v !== want : Number(v) >= want;
+    },
+    { s: sel(name, side), op, want },
+    { timeout },
+  );
+
+  t.setField = async (page, id, value) => {
+    await page.fill(`#${id}`, String(value));
+    await page.press(`#${id}`, 'Enter');
+  };
+
+  t.shot = (page, name, options = {}) => page.screenshot({ path: path.join(ARTIFACTS, name), ...options });
+
+  /** The CLI's stdout for `args` (with `input` on stdin). */
+  t.run = (args, input) => execFileSync(t.cli, args, { encoding: 'utf8', input, maxBuffer: 1 << 26 });
+  t.json = (args, input) => JSON.parse(t.run(args, input));
+
+  /** Every request stayed in the page's own folder, and nothing reported an error. */
+  t.assertClean = () => {
+    assert.ok(t.requests.length > 0);
+    for (const u of t.requests) {
+      const url = new URL(u);
+      if (url.protocol === 'data:' || url.protocol === 'blob:') continue;
+      assert.equal(url.origin, t.server.origin, `request outside the page's origin: ${u}`);
+      assert.ok(url.pathname.startsWith(mount), `request outside the page's folder: ${u}`);
+    }
+    assert.deepEqual(t.problems, []);
+  };
+
+  return t;
+}
