@@ -9,7 +9,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { harness, sel } from './harness.mjs';
+import { harness, sel, contrast } from './harness.mjs';
 import { ARTIFACTS } from './browser.mjs';
 import { LESSONS } from '../../www/lessons/index.js';
 import { plain } from '../../www/text.js';
@@ -341,6 +341,49 @@ test('phase 2: the dog\'s decision and join test (gather, eq. 21), the route ahe
   assert.match(await fat.textContent('#equations tr[data-eq="3"]'), /cut to length 10/);
   assert.match(await fat.getAttribute('#equations tr[data-eq="4"]', 'class'), /inspected/);
   await fat.context().close();
+});
+
+test('force arrows and highlights have ≥ 3:1 contrast on the canvas, the teaching text AA, in light and dark mode', async () => {
+  for (const colorScheme of ['light', 'dark']) {
+    const page = await t.open(`${PAPER}&method=fat&overlay=forces&inspect=2&lesson=one-sheep`, { colorScheme });
+    await page.waitForFunction(() => document.getElementById('lesson').dataset.lesson === 'one-sheep');
+    // Each overlay colour, resolved by the browser, against the canvas background (WCAG 1.4.11: graphics 3:1).
+    const colours = await page.evaluate(() => {
+      const probe = document.createElement('span');
+      document.body.append(probe);
+      const rgb = (name) => { probe.style.color = `var(${name})`; return getComputedStyle(probe).color; };
+      const names = ['--f-separation', '--f-alignment', '--f-cohesion', '--f-flight', '--f-sum', '--f-attraction',
+        '--f-repulsion', '--f-push', '--f-dog-sum', '--f-disk-edge', '--f-select', '--f-neighbour', '--f-removed',
+        '--f-added', '--f-ahead'];
+      const out = { bg: rgb('--canvas-bg'), fg: Object.fromEntries(names.map((n) => [n, rgb(n)])) };
+      probe.remove();
+      return out;
+    });
+    for (const [name, c] of Object.entries(colours.fg)) {
+      const ratio = contrast(c, colours.bg);
+      assert.ok(ratio >= 3, `${colorScheme}: ${name} ${c} on the canvas ${colours.bg}: ${ratio.toFixed(2)}`);
+    }
+    // Text of the inspector, the legend and the lesson on its own background (AA: 4.5:1).
+    const texts = await page.evaluate(() => {
+      const bgOf = (el) => {
+        for (let e = el; e; e = e.parentElement) {
+          const b = getComputedStyle(e).backgroundColor;
+          // The first opaque background up the tree (a light tint such as a highlighted row is skipped).
+          if (/^rgb\(/.test(b)) return b;
+        }
+        return getComputedStyle(document.body).backgroundColor;
+      };
+      return [...document.querySelectorAll('#inspector td, #inspector th, #inspector p, #force-legend li, #lesson p')]
+        .filter((e) => e.offsetParent && e.textContent.trim())
+        .map((e) => ({ text: e.textContent.slice(0, 40), color: getComputedStyle(e).color, bg: bgOf(e) }));
+    });
+    assert.ok(texts.length > 10, `${colorScheme}: teaching text found`);
+    for (const x of texts) {
+      const ratio = contrast(x.color, x.bg);
+      assert.ok(ratio >= 4.5, `${colorScheme}: "${x.text}" ${x.color} on ${x.bg}: ${ratio.toFixed(2)}`);
+    }
+    await page.context().close();
+  }
 });
 
 for (const lesson of LESSONS) {

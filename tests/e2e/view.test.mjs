@@ -15,6 +15,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { serve } from './server.mjs';
 import { launch, ROOT, ARTIFACTS } from './browser.mjs';
+import { contrast } from './harness.mjs';
 
 let server, browser;
 const problems = [];
@@ -63,19 +64,6 @@ async function metric(page, name, side) {
 async function waitMetric(page, name, want, side, timeout = 120_000) {
   await page.waitForFunction(({ s, want }) => document.querySelector(s)?.textContent === want,
     { s: `${side ? `[data-side="${side}"] ` : ''}[data-metric="${name}"]`, want }, { timeout });
-}
-
-/** The WCAG 2 contrast ratio of two CSS colours `rgb(…)` / `rgba(…)` (opaque here). */
-function contrast(a, b) {
-  const lum = (css) => {
-    const [r, g, bl] = css.match(/[\d.]+/g).slice(0, 3).map(Number).map((v) => {
-      const c = v / 255;
-      return c <= 0.03928 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4;
-    });
-    return 0.2126 * r + 0.7152 * g + 0.0722 * bl;
-  };
-  const [hi, lo] = [lum(a), lum(b)].sort((x, y) => y - x);
-  return (hi + 0.05) / (lo + 0.05);
 }
 
 /** What the run on screen is, next to what the form shows. */
