@@ -205,6 +205,41 @@ impl RouteDesign {
         World::with_plan(self.params.clone(), self.flock.clone(), plan, options)
     }
 
+    /// The world that follows `plan`, a plan computed elsewhere for this design (a Web Worker finished a copy of
+    /// it), with `options`. The plan must be this search's: its initial order and W are the ones this design
+    /// started from, its order visits every sheep once, and its W is this flock's W of that order, bit for bit.
+    /// The world is then exactly [`RouteDesign::to_world`]'s once this design is finished with the same solver:
+    /// the flock is this design's (a pure function of parameters and seed), and the route is the plan's.
+    ///
+    /// # Errors
+    /// [`Error::Input`] naming what does not match; as [`World::with_plan`] otherwise.
+    pub fn to_world_with(&self, plan: Plan, options: ProposedOptions) -> Result<World> {
+        let search = &self.search;
+        let mismatch = |what: &str| {
+            Err(Error::Input(format!(
+                "the plan was not made for this route design: {what}"
+            )))
+        };
+        if plan.initial_order != search.initial_order()
+            || plan.initial_cost.to_bits() != search.initial_cost().to_bits()
+        {
+            return mismatch("another initial order");
+        }
+        let mut seen = vec![false; self.flock.len()];
+        if plan.order.len() != seen.len()
+            || !plan
+                .order
+                .iter()
+                .all(|&i| i < seen.len() && !std::mem::replace(&mut seen[i], true))
+        {
+            return mismatch("its order does not visit every sheep once");
+        }
+        if plan.cost.to_bits() != search.problem().cost(&plan.order).to_bits() {
+            return mismatch("its W is not this flock's W of its order");
+        }
+        World::with_plan(self.params.clone(), self.flock.clone(), plan, options)
+    }
+
     fn finished_plan(&self) -> Result<Plan> {
         if self.is_done() {
             Ok(self.search.plan())

@@ -1432,3 +1432,41 @@ fn report_names_the_settings_that_differ() {
         &format!("the rows hold 2 configurations, differing in version (0.0.1, {}); report each producer's files on their own", sheepdog::experiment::VERSION),
     );
 }
+
+/// The page's sweep (`sheepdog::experiment::SweepLog`, rows arriving in any order, as from Web Workers) writes
+/// the bytes `sheepdog sweep` writes, run with the flags the page prints (`Sweep::cli_args`).
+#[test]
+fn a_sweep_collected_in_any_order_is_the_clis_csv() {
+    use sheepdog::experiment::grid::{Config, Sweep, SweepMethod};
+    use sheepdog::experiment::{run_job, SweepLog};
+    let config = Config {
+        max_steps: 300,
+        iterations: 200,
+        base_seed: 9,
+        ..Config::default()
+    };
+    let methods = ["jump", "fat", "exact"]
+        .iter()
+        .map(|m| SweepMethod::parse_with_iterations(m, 200).unwrap())
+        .collect();
+    let sweep = Sweep::new(config, vec![24, 8], vec![0.0014, 6e-4], methods, 2).unwrap();
+    let mut log = SweepLog::new(sweep.clone());
+    let rows: Vec<_> = log
+        .jobs()
+        .iter()
+        .map(|j| run_job(&config, j).unwrap())
+        .collect();
+    for i in (0..rows.len()).rev() {
+        log.add(i, rows[i].clone()).unwrap();
+    }
+    let args = sweep.cli_args();
+    let mut argv: Vec<&str> = vec!["sweep", "--quiet", "--threads", "2", "--out", "/dev/stdout"];
+    argv.extend(args.iter().map(String::as_str));
+    let out = sheepdog(&argv, "");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert_eq!(String::from_utf8(out.stdout).unwrap(), log.csv());
+}

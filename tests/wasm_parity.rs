@@ -134,3 +134,46 @@ fn config_hashes_and_a_runs_csv_equal_the_constants_pinned_for_wasm() {
         "the tiny sweep's CSV changed:\n{csv}"
     );
 }
+
+/// The page's off-thread planning: a plan made on another copy of the design (as a Web Worker makes it), handed
+/// to the design that never ran, gives the CLI's run bit for bit; a plan of another flock is refused.
+#[test]
+fn a_plan_made_elsewhere_gives_the_cli_run() {
+    // N = 14 keeps Held–Karp quick in the test profile.
+    let params = Params::with_flock(14, 0.0012);
+    let options = ProposedOptions::default();
+    let solvers = [
+        Solver::Exact,
+        Solver::TwoOpt { restarts: 40 },
+        Solver::paper(Operator::Reverse),
+    ];
+    for solver in solvers {
+        let design = RouteDesign::new(params.clone(), solver, SEED).unwrap();
+        let mut elsewhere = RouteDesign::new(params.clone(), solver, SEED).unwrap();
+        elsewhere.finish();
+        let plan = elsewhere.search().plan();
+        let mut paged = design.to_world_with(plan.clone(), options).unwrap();
+        let mut cli =
+            World::new(params.clone(), &Method::Proposed { solver, options }, SEED).unwrap();
+        let (a, b) = (paged.run(), cli.run());
+        assert_eq!(
+            (a.success, a.steps, a.distance.to_bits()),
+            (b.success, b.steps, b.distance.to_bits()),
+            "{solver}"
+        );
+        assert_eq!(paged.plan(), cli.plan());
+
+        // Refused: another seed's plan, a reordered plan with the old W, a sheep twice.
+        let mut other = RouteDesign::new(params.clone(), solver, SEED + 1).unwrap();
+        other.finish();
+        assert!(design
+            .to_world_with(other.search().plan(), options)
+            .is_err());
+        let mut swapped = plan.clone();
+        swapped.order.swap(0, 1);
+        assert!(design.to_world_with(swapped, options).is_err());
+        let mut twice = plan.clone();
+        twice.order[1] = twice.order[0];
+        assert!(design.to_world_with(twice, options).is_err());
+    }
+}

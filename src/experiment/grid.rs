@@ -335,7 +335,7 @@ impl Sweep {
     /// A sweep over the given lists.
     ///
     /// # Errors
-    /// [`ExperimentError::Input`] for an empty or repeated list entry, zero trials, or a method whose solver
+    /// [`ExperimentError::Setting`] for an empty or repeated list entry, zero trials, or a method whose solver
     /// disagrees with `config.iterations`; [`ExperimentError::Model`] for an N, ρ, T or budget out of range.
     pub fn new(
         config: Config,
@@ -344,23 +344,30 @@ impl Sweep {
         methods: Vec<SweepMethod>,
         trials: u32,
     ) -> Result<Self> {
-        let input = |m: String| Err(ExperimentError::Input(m));
-        if ns.is_empty() || rhos.is_empty() || methods.is_empty() {
-            return input("the N, ρ and method lists must not be empty".into());
+        let refuse =
+            |field: &'static str, message: String| Err(ExperimentError::Setting { field, message });
+        for (field, empty, what) in [
+            ("n", ns.is_empty(), "N"),
+            ("density", rhos.is_empty(), "ρ"),
+            ("method", methods.is_empty(), "method"),
+        ] {
+            if empty {
+                return refuse(field, format!("the {what} list must not be empty"));
+            }
         }
         if trials == 0 {
-            return input("--trials must be at least 1".into());
+            return refuse("trials", "--trials must be at least 1".into());
         }
         for (i, n) in ns.iter().enumerate() {
             params::validate_n(*n)?;
             if ns[..i].contains(n) {
-                return input(format!("N = {n} is listed twice"));
+                return refuse("n", format!("N = {n} is listed twice"));
             }
         }
         for (i, rho) in rhos.iter().enumerate() {
             params::validate_density(*rho)?;
             if rhos[..i].iter().any(|r| r.to_bits() == rho.to_bits()) {
-                return input(format!("ρ = {rho} is listed twice"));
+                return refuse("density", format!("ρ = {rho} is listed twice"));
             }
         }
         for (i, m) in methods.iter().enumerate() {
@@ -368,15 +375,18 @@ impl Sweep {
                 solver.validate()?;
             }
             if methods[..i].iter().any(|o| o.name() == m.name()) {
-                return input(format!("method {} is listed twice", m.name()));
+                return refuse("method", format!("method {} is listed twice", m.name()));
             }
             if let SweepMethod::Proposed(Solver::Rls { iterations, .. }) = m {
                 if *iterations != config.iterations {
-                    return input(format!(
-                        "method {} has {iterations} RLS iterations but the sweep records {}",
-                        m.name(),
-                        config.iterations
-                    ));
+                    return refuse(
+                        "iterations",
+                        format!(
+                            "method {} has {iterations} RLS iterations but the sweep records {}",
+                            m.name(),
+                            config.iterations
+                        ),
+                    );
                 }
             }
         }
@@ -480,6 +490,35 @@ impl Sweep {
             }
         }
         out
+    }
+
+    /// The arguments of `sheepdog sweep` that run exactly this sweep (every setting spelled out, lists as
+    /// given), before `--out FILE`: `["--n", "10,20", "--rho", "0.0006,0.001", "--methods", "fat,reverse",
+    /// "--trials", "10", "--seed", "1", "--model", "paper", "--switch", "all-joined", "--nearest", "gathered",
+    /// "--max-steps", "10000", "--iterations", "10000"]`. Numbers are written as the runs CSV writes them, so
+    /// they read back to the same values.
+    #[must_use]
+    pub fn cli_args(&self) -> Vec<String> {
+        fn list<T: ToString>(xs: &[T]) -> String {
+            xs.iter().map(T::to_string).collect::<Vec<_>>().join(",")
+        }
+        let c = &self.config;
+        let names: Vec<&str> = self.methods.iter().map(|m| m.name()).collect();
+        [
+            ("--n", list(&self.ns)),
+            ("--rho", list(&self.rhos)),
+            ("--methods", names.join(",")),
+            ("--trials", self.trials.to_string()),
+            ("--seed", c.base_seed.to_string()),
+            ("--model", c.model.name().to_string()),
+            ("--switch", c.options.switch.name().to_string()),
+            ("--nearest", c.options.nearest.name().to_string()),
+            ("--max-steps", c.max_steps.to_string()),
+            ("--iterations", c.iterations.to_string()),
+        ]
+        .into_iter()
+        .flat_map(|(flag, value)| [flag.to_string(), value])
+        .collect()
     }
 
     /// The (cell, method) pairs left out of [`Sweep::jobs`] because the method cannot run on the cell.
@@ -646,5 +685,81 @@ mod tests {
             other => panic!("{other}"),
         }
         assert!(Sweep::with_method_names(c, vec![10], vec![0.001], &["fat", "fat"], 1).is_err());
+    }
+
+    #[test]
+    fn refused_settings_name_their_field() {
+        let c = Config::default();
+        let fat = || vec![SweepMethod::Fat];
+        let field = |r: Result<Sweep>| r.unwrap_err().field();
+        assert_eq!(
+            field(Sweep::new(c, vec![], vec![0.001], fat(), 1)),
+            Some("n")
+        );
+        assert_eq!(
+            field(Sweep::new(c, vec![10], vec![], fat(), 1)),
+            Some("density")
+        );
+        assert_eq!(
+            field(Sweep::new(c, vec![10], vec![0.001], vec![], 1)),
+            Some("method")
+        );
+        assert_eq!(
+            field(Sweep::new(c, vec![10], vec![0.001], fat(), 0)),
+            Some("trials")
+        );
+        assert_eq!(
+            field(Sweep::new(c, vec![10, 10], vec![0.001], fat(), 1)),
+            Some("n")
+        );
+        assert_eq!(
+            field(Sweep::new(c, vec![0], vec![0.001], fat(), 1)),
+            Some("n")
+        );
+        let rhos = vec![0.001, 0.001];
+        assert_eq!(
+            field(Sweep::new(c, vec![10], rhos, fat(), 1)),
+            Some("density")
+        );
+        assert_eq!(
+            field(Sweep::new(c, vec![10], vec![-1.0], fat(), 1)),
+            Some("density")
+        );
+        let twice = vec![SweepMethod::Fat, SweepMethod::Fat];
+        assert_eq!(
+            field(Sweep::new(c, vec![10], vec![0.001], twice, 1)),
+            Some("method")
+        );
+        let other = vec![SweepMethod::parse_with_iterations("reverse", 5).unwrap()];
+        assert_eq!(
+            field(Sweep::new(c, vec![10], vec![0.001], other, 1)),
+            Some("iterations")
+        );
+        let long = Config {
+            max_steps: u32::MAX,
+            ..c
+        };
+        assert_eq!(
+            field(Sweep::new(long, vec![10], vec![0.001], fat(), 1)),
+            Some("max_steps")
+        );
+    }
+
+    #[test]
+    fn cli_args_spell_out_every_setting() {
+        let c = Config {
+            base_seed: 18_446_744_073_709_551_615,
+            ..Config::default()
+        };
+        let m = vec![
+            SweepMethod::parse_with_iterations("reverse", c.iterations).unwrap(),
+            SweepMethod::Fat,
+        ];
+        let s = Sweep::new(c, vec![20, 10], vec![0.0006, 1e-3], m, 3).unwrap();
+        assert_eq!(
+            s.cli_args().join(" "),
+            "--n 20,10 --rho 0.0006,0.001 --methods reverse,fat --trials 3 --seed 18446744073709551615 \
+             --model paper --switch all-joined --nearest gathered --max-steps 10000 --iterations 10000"
+        );
     }
 }

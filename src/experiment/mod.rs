@@ -12,6 +12,10 @@
 //! * [`runner`]: running one job ([`run_job`]), the jobs still to run, and putting finished rows back in grid
 //!   order ([`GridOrder`]); `parallel` (native): a whole sweep on the rayon pool ([`run_sweep`]), appending the
 //!   rows cell by cell in grid order and flushing after each cell.
+//! * [`log`]: the finished runs of one sweep collected in any order ([`SweepLog`]: a page's workers, rows kept
+//!   from an interrupted session), checked against the sweep's jobs, written as the CLI writes them.
+//! * [`heatmap`]: the report's heatmaps as data ([`Heatmap`], [`Metric`]): values, texts, plotters' viridis and
+//!   the colour scale, shared by the SVG figures and the page.
 //! * [`summary`]: per-cell statistics ([`CellSummary`], [`Summary`]) and the grid's axes ([`Axes`]), derived once
 //!   for the claims and the figures; [`stats`]: the means they use.
 //! * [`mod@table2`]: Table 2 recomputed; [`mod@claims`]: the paper's claims measured, with the runs behind each number;
@@ -44,7 +48,9 @@
 
 pub mod claims;
 pub mod grid;
+pub mod heatmap;
 pub mod identity;
+pub mod log;
 pub mod markdown;
 pub mod merge;
 #[cfg(not(target_arch = "wasm32"))]
@@ -62,7 +68,9 @@ pub mod table2;
 
 pub use claims::{claims, Claims, Verdict};
 pub use grid::{trial_seed, Cell, Config, Job, Shard, Sweep, SweepMethod};
+pub use heatmap::{Heatmap, Metric};
 pub use identity::{ConfigHash, Producer, VERSION};
+pub use log::SweepLog;
 pub use merge::merge;
 #[cfg(not(target_arch = "wasm32"))]
 pub use parallel::{run_sweep, Event, SweepStats};
@@ -81,12 +89,34 @@ pub enum ExperimentError {
     /// An input (a list, a CSV file) is malformed.
     #[error("{0}")]
     Input(String),
+    /// A setting of a sweep is refused (a repeated or empty list, zero trials): `field` names it as
+    /// [`crate::Error::field`] does (`n`, `density`, `method`, `trials`, `iterations`).
+    #[error("{message}")]
+    Setting {
+        /// The setting at fault.
+        field: &'static str,
+        /// What is wrong, in words.
+        message: String,
+    },
     /// Reading or writing a file failed.
     #[error("{0}")]
     Io(String),
     /// Drawing a figure failed.
     #[error("plot: {0}")]
     Plot(String),
+}
+
+impl ExperimentError {
+    /// The setting at fault, if a single one is (a stable code for bindings: [`crate::Error::field`] for a
+    /// model error, the field of a [`ExperimentError::Setting`]); `None` for files and figures.
+    #[must_use]
+    pub fn field(&self) -> Option<&'static str> {
+        match self {
+            ExperimentError::Model(e) => e.field(),
+            ExperimentError::Setting { field, .. } => Some(field),
+            ExperimentError::Input(_) | ExperimentError::Io(_) | ExperimentError::Plot(_) => None,
+        }
+    }
 }
 
 /// The result type of the experiment module.

@@ -5,12 +5,13 @@ use glam::DVec2;
 use plotters::coord::Shift;
 use plotters::drawing::DrawingAreaErrorKind;
 use plotters::prelude::*;
-use plotters::style::colors::colormaps::ViridisRGB;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::grid::SweepMethod;
+pub use super::heatmap::Metric;
+use super::heatmap::{viridis, Heatmap, Rgb};
 use super::single::SingleCase;
-use super::summary::{CellSummary, Summary};
+use super::summary::Summary;
 use super::{ExperimentError, Result};
 use crate::choice::Choice;
 use crate::route::{Operator, Solver};
@@ -29,7 +30,6 @@ const SHEEP: RGBColor = RGBColor(214, 39, 40);
 const DOG: RGBColor = RGBColor(31, 119, 180);
 const ROUTE: RGBColor = RGBColor(40, 40, 40);
 const GOAL: RGBColor = RGBColor(44, 160, 44);
-const MISSING: RGBColor = RGBColor(210, 210, 210);
 /// One colour per method, in [`SweepMethod::ALL`] order: FAT, Reverse, Exchange, Jump, two-opt, exact.
 const METHOD_COLORS: [RGBColor; 6] = [
     RGBColor(80, 80, 80),
@@ -65,22 +65,15 @@ pub fn method_label(m: SweepMethod) -> String {
     format!("proposed ({solver})")
 }
 
-/// The heatmap colour of `t` in [0, 1]: plotters' viridis (a value that is not finite gets the colour of 0).
-fn colormap(t: f64) -> RGBColor {
-    ViridisRGB::get_color(if t.is_finite() {
-        t.clamp(0.0, 1.0)
-    } else {
-        0.0
-    })
+/// A colour of the heatmaps' scale as plotters' colour.
+fn rgb(c: Rgb) -> RGBColor {
+    RGBColor(c.0, c.1, c.2)
 }
 
-fn text_color_on(c: RGBColor) -> RGBColor {
-    let lum = 0.299 * f64::from(c.0) + 0.587 * f64::from(c.1) + 0.114 * f64::from(c.2);
-    if lum > 140.0 {
-        BLACK
-    } else {
-        WHITE
-    }
+/// The heatmap colour of `t` in [0, 1]: plotters' viridis ([`viridis`]; a value that is not finite gets the
+/// colour of 0).
+fn colormap(t: f64) -> RGBColor {
+    rgb(viridis(t))
 }
 
 fn centered(size: u32, color: RGBColor) -> TextStyle<'static> {
@@ -88,38 +81,6 @@ fn centered(size: u32, color: RGBColor) -> TextStyle<'static> {
         .into_font()
         .color(&color)
         .pos(Pos::new(HPos::Center, VPos::Center))
-}
-
-/// The quantity shown by a heatmap.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Metric {
-    /// The success rate (Figure 12), printed in %.
-    Success,
-    /// The mean J over successful runs (Figure 13).
-    Distance,
-}
-
-impl Metric {
-    fn value(self, c: &CellSummary) -> Option<f64> {
-        match self {
-            Metric::Success => Some(c.success_rate),
-            Metric::Distance => c.mean_distance,
-        }
-    }
-
-    fn title(self) -> &'static str {
-        match self {
-            Metric::Success => "Guidance success rate (%)",
-            Metric::Distance => "Mean total distance J of the dog over the successful runs (n = their number, if not all)",
-        }
-    }
-
-    fn format(self, v: f64) -> String {
-        match self {
-            Metric::Success => format!("{:.0}", 100.0 * v),
-            Metric::Distance => format!("{v:.0}"),
-        }
-    }
 }
 
 /// Draws a figure's title and subtitle, centred across `width`, in the top band `top`.
@@ -153,42 +114,13 @@ fn rho_label(rho: f64) -> String {
 /// # Errors
 /// [`ExperimentError::Plot`] if drawing fails, [`ExperimentError::Input`] if `summary` is empty.
 pub fn heatmaps(summary: &Summary, metric: Metric, subtitle: &str) -> Result<String> {
-    let (ns, rhos, methods) = (
-        &summary.axes().ns,
-        &summary.axes().rhos,
-        &summary.axes().methods,
-    );
+    let map = Heatmap::of(summary, metric);
+    let (ns, rhos, methods) = (&map.axes.ns, &map.axes.rhos, &map.axes.methods);
     if methods.is_empty() {
         return Err(ExperimentError::Input(
             "nothing to plot: the summary is empty".into(),
         ));
     }
-    let values: Vec<f64> = summary
-        .cells()
-        .iter()
-        .filter_map(|c| metric.value(c))
-        .filter(|v| v.is_finite())
-        .collect();
-    let (lo, hi) = match metric {
-        Metric::Success => (0.0, 1.0),
-        Metric::Distance => {
-            let lo = values
-                .iter()
-                .copied()
-                .fold(f64::INFINITY, f64::min)
-                .max(1e-9);
-            let hi = values
-                .iter()
-                .copied()
-                .fold(f64::NEG_INFINITY, f64::max)
-                .max(lo * 1.0001);
-            (lo, hi)
-        }
-    };
-    let scale = |v: f64| match metric {
-        Metric::Success => v,
-        Metric::Distance => (v.ln() - lo.ln()) / (hi.ln() - lo.ln()),
-    };
     let cols = methods.len().min(4);
     let rows = methods.len().div_ceil(cols);
     let (pw, ph) = (360u32, 330u32);
@@ -201,7 +133,7 @@ pub fn heatmaps(summary: &Summary, metric: Metric, subtitle: &str) -> Result<Str
         draw_heading(&top, w, metric.title(), subtitle)?;
         let (panels_area, bar) = rest.split_vertically(ph * rows as u32);
         let panels = panels_area.split_evenly((rows, cols));
-        for (m, area) in methods.iter().zip(&panels) {
+        for (k, (m, area)) in methods.iter().zip(&panels).enumerate() {
             let (nc, nr) = (rhos.len() as f64, ns.len() as f64);
             // Data coordinates: cells are unit squares at [i, i+1] × [j, j+1]; the labels live in the margin.
             let mut chart = ChartBuilder::on(area)
@@ -212,14 +144,12 @@ pub fn heatmaps(summary: &Summary, metric: Metric, subtitle: &str) -> Result<Str
                 (nc / 2.0, nr + 0.4),
                 centered(15, BLACK),
             )))?;
+            let panel = map.panel(k);
             for (j, &n) in ns.iter().enumerate() {
-                for (i, &rho) in rhos.iter().enumerate() {
+                for i in 0..rhos.len() {
+                    let cell = &panel[j * rhos.len() + i];
                     let (x, y) = (i as f64, j as f64);
-                    let v = summary
-                        .cell(n, rho, *m)
-                        .and_then(|c| metric.value(c))
-                        .filter(|v| v.is_finite());
-                    let fill = v.map_or(MISSING, |v| colormap(scale(v)));
+                    let (fill, ink) = (rgb(cell.fill), rgb(cell.ink));
                     chart.draw_series(std::iter::once(Rectangle::new(
                         [(x, y), (x + 1.0, y + 1.0)],
                         fill.filled(),
@@ -228,23 +158,23 @@ pub fn heatmaps(summary: &Summary, metric: Metric, subtitle: &str) -> Result<Str
                         [(x, y), (x + 1.0, y + 1.0)],
                         WHITE.stroke_width(1),
                     )))?;
-                    let label = v.map_or_else(|| "—".to_string(), |v| metric.format(v));
-                    let size = if label.len() > 4 { 11 } else { 13 };
+                    let size = if cell.text.len() > 4 { 11 } else { 13 };
                     // A mean over fewer successful runs than runs says so: "n = 3" under the value.
-                    let partial = summary.cell(n, rho, *m).filter(|c| {
-                        metric == Metric::Distance && c.successes > 0 && c.successes < c.runs
-                    });
-                    let y_label = if partial.is_some() { y + 0.6 } else { y + 0.5 };
+                    let y_label = if cell.partial.is_some() {
+                        y + 0.6
+                    } else {
+                        y + 0.5
+                    };
                     chart.draw_series(std::iter::once(Text::new(
-                        label,
+                        cell.text.clone(),
                         (x + 0.5, y_label),
-                        centered(size, text_color_on(fill)),
+                        centered(size, ink),
                     )))?;
-                    if let Some(c) = partial {
+                    if let Some(successes) = cell.partial {
                         chart.draw_series(std::iter::once(Text::new(
-                            format!("n = {}", c.successes),
+                            format!("n = {successes}"),
                             (x + 0.5, y + 0.27),
-                            centered(9, text_color_on(fill)),
+                            centered(9, ink),
                         )))?;
                     }
                 }
@@ -283,22 +213,8 @@ pub fn heatmaps(summary: &Summary, metric: Metric, subtitle: &str) -> Result<Str
                 colormap(t0).filled(),
             )
         }))?;
-        let ticks: Vec<(f64, String)> = match metric {
-            Metric::Success => (0..=4)
-                .map(|k| (k as f64 / 4.0, format!("{} %", 25 * k)))
-                .collect(),
-            Metric::Distance => (0..=4)
-                .map(|k| {
-                    let t = k as f64 / 4.0;
-                    (
-                        t,
-                        format!("{:.0}", (lo.ln() + t * (hi.ln() - lo.ln())).exp()),
-                    )
-                })
-                .collect(),
-        };
         let (bw, bh) = bar.dim_in_pixel();
-        for (t, label) in ticks {
+        for (t, label) in map.scale.ticks() {
             bar.draw(&Text::new(
                 label,
                 ((t * f64::from(bw)) as i32, bh as i32 + 12),
@@ -328,11 +244,11 @@ pub fn paper_panels(summary: &Summary, metric: Metric, subtitle: &str) -> Result
     }
     let ymax = match metric {
         Metric::Success => 105.0,
-        Metric::Distance => {
+        Metric::Distance | Metric::Steps => {
             summary
                 .cells()
                 .iter()
-                .filter_map(|c| c.mean_distance)
+                .filter_map(|c| metric.value(c))
                 .fold(0.0, f64::max)
                 * 1.08
                 + 1.0
@@ -347,7 +263,7 @@ pub fn paper_panels(summary: &Summary, metric: Metric, subtitle: &str) -> Result
                 .fold(100.0, f64::min);
             (lo - 5.0).clamp(0.0, 90.0).floor()
         }
-        Metric::Distance => 0.0,
+        Metric::Distance | Metric::Steps => 0.0,
     };
     let per_row = ns.len().min(3);
     let rows = ns.len().div_ceil(per_row);
@@ -383,10 +299,10 @@ pub fn paper_panels(summary: &Summary, metric: Metric, subtitle: &str) -> Result
                     .x_labels(rhos.len() + 2)
                     .y_labels(6)
                     .x_desc("ρ (×10⁻⁴)")
-                    .y_desc(if metric == Metric::Success {
-                        "success (%)"
-                    } else {
-                        "J"
+                    .y_desc(match metric {
+                        Metric::Success => "success (%)",
+                        Metric::Distance => "J",
+                        Metric::Steps => "k_end",
                     })
                     .x_label_formatter(&|v| format!("{v:.0}"))
                     .y_label_formatter(&|v| format!("{v:.0}"))
@@ -799,14 +715,12 @@ mod tests {
     use super::*;
 
     #[test]
-    fn colormap_endpoints_and_contrast() {
+    fn colormap_endpoints_and_rho_labels() {
         assert_eq!(colormap(0.0), RGBColor(68, 1, 84));
         assert_eq!(colormap(1.0), RGBColor(254, 232, 37));
         assert_eq!(colormap(f64::NAN), colormap(0.0));
         assert_eq!(colormap(7.0), colormap(1.0));
         assert_eq!(colormap(-1.0), colormap(0.0));
-        assert_eq!(text_color_on(colormap(0.0)), WHITE);
-        assert_eq!(text_color_on(colormap(1.0)), BLACK);
         assert_eq!(rho_label(0.0006), "6");
         assert_eq!(rho_label(0.0012), "12");
     }

@@ -385,6 +385,39 @@ pub fn write_rows<W: Write>(out: &mut W, rows: &[RunRow]) -> Result<()> {
         .map_err(|e| ExperimentError::Io(format!("cannot write a row: {e}")))
 }
 
+/// One row as its CSV line, with its newline: the bytes [`write_rows`] writes for it.
+#[must_use]
+pub fn to_line(row: &RunRow) -> String {
+    let mut buf = Vec::new();
+    write_rows(&mut buf, std::slice::from_ref(row)).expect("writing to memory cannot fail");
+    String::from_utf8(buf).expect("the CSV is UTF-8")
+}
+
+/// Parses one CSV line of a runs file (no header; a trailing newline is allowed); `at` names the place in
+/// errors.
+///
+/// # Errors
+/// [`ExperimentError::Input`] naming `at` and the column if the line is not exactly one well-formed row.
+pub fn parse_line(line: &str, at: &str) -> Result<RunRow> {
+    let mut rdr = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .flexible(true)
+        .from_reader(line.as_bytes());
+    let mut record = csv::StringRecord::new();
+    let one = rdr
+        .read_record(&mut record)
+        .map_err(|e| ExperimentError::Input(format!("{at}: {e}")))?;
+    if !one {
+        return Err(ExperimentError::Input(format!("{at}: an empty line")));
+    }
+    let row = RunRow::parse(&record, at)?;
+    let mut rest = csv::StringRecord::new();
+    if rdr.read_record(&mut rest).unwrap_or(true) {
+        return Err(ExperimentError::Input(format!("{at}: more than one line")));
+    }
+    Ok(row)
+}
+
 /// The header line of the runs CSV, with its newline.
 #[must_use]
 pub fn header_line() -> String {
@@ -636,6 +669,27 @@ mod tests {
             })
         );
         assert_eq!(back[0].method, back[0].method.with_iterations(300));
+    }
+
+    #[test]
+    fn one_line_round_trips_and_anything_else_is_refused() {
+        let r = row();
+        let line = to_line(&r);
+        assert!(line.ends_with('\n') && line.matches('\n').count() == 1);
+        assert_eq!(
+            to_csv_string(std::slice::from_ref(&r)),
+            header_line() + &line
+        );
+        assert_eq!(parse_line(&line, "mem").unwrap(), r);
+        assert_eq!(parse_line(line.trim_end(), "mem").unwrap(), r);
+        let two = line.repeat(2);
+        assert_eq!(
+            parse_line(&two, "mem").unwrap_err().to_string(),
+            "mem: more than one line"
+        );
+        assert!(parse_line("", "mem").is_err());
+        assert!(parse_line(&header_line(), "mem").is_err());
+        assert!(parse_line("paper,all-joined\n", "mem").is_err());
     }
 
     #[test]

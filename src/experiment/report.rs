@@ -4,8 +4,9 @@
 
 use super::claims::claims;
 use super::grid::SweepMethod;
+use super::heatmap::Metric;
 use super::markdown::{report_index, table2_markdown};
-use super::plot::{self, Metric};
+use super::plot;
 use super::record::RunRow;
 use super::single::SingleCase;
 use super::summary::{configs, summarize, summary_csv};

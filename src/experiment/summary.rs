@@ -34,6 +34,8 @@ pub struct CellSummary {
     pub sd_distance: Option<f64>,
     /// Mean k_end over the successful runs.
     pub mean_k_end: Option<f64>,
+    /// Sample standard deviation (n − 1) of k_end over the successful runs (`None` with fewer than two).
+    pub sd_k_end: Option<f64>,
     /// Mean J over all runs (a censored run counts its J at T).
     pub mean_distance_all: f64,
     /// Mean W(π_opt) (proposed only).
@@ -192,6 +194,7 @@ fn cell_summary(mut rs: Vec<&RunRow>) -> CellSummary {
         mean_distance: mean(&j_ok),
         sd_distance: sample_sd(&j_ok),
         mean_k_end: mean(&k_ok),
+        sd_k_end: sample_sd(&k_ok),
         mean_distance_all: mean(&j_all).expect("a group holds at least one row"),
         mean_route_cost: mean(&w),
         mean_initial_route_cost: mean(&w0),
