@@ -30,6 +30,24 @@ impl FieldError {
             field: None,
         }
     }
+
+    /// An error on `field`.
+    pub(crate) fn on(field: &'static str, message: impl Into<String>) -> Self {
+        Self {
+            message: message.into(),
+            field: Some(field),
+        }
+    }
+
+    /// The field at fault.
+    pub(crate) fn field(&self) -> Option<&'static str> {
+        self.field
+    }
+
+    /// The message.
+    pub(crate) fn message(&self) -> &str {
+        &self.message
+    }
 }
 
 impl From<Error> for FieldError {
@@ -64,7 +82,7 @@ pub(crate) fn from_js<T: for<'de> Deserialize<'de> + Default>(
 }
 
 /// `value` deserialised through [`Strict`]; an error names the innermost key it was found under, if any.
-fn strictly<T: for<'de> Deserialize<'de>>(
+pub(crate) fn strictly<T: for<'de> Deserialize<'de>>(
     value: JsValue,
     what: &'static str,
 ) -> Result<T, FieldError> {

@@ -59,7 +59,9 @@ mod convert;
 mod design;
 mod simulation;
 mod strict;
+mod sweep;
 mod terms;
+mod worker;
 
 pub use choices::{
     check_choice, choices, limits, outcome_names, phase_names, solver_kind, Outcome, Phase,
@@ -67,9 +69,14 @@ pub use choices::{
 pub use convert::FieldError;
 pub use design::{DesignSlot, RouteDesign};
 pub use simulation::{Simulation, SimulationSlot};
+pub use sweep::{
+    check_sweep, heatmap_metric_names, open_runs, sweep_defaults, sweep_method_names,
+    HeatmapMetric, SweepRun,
+};
 pub use terms::{
     check_agent, term_table, DogTerm, JoinKind, MoveSlot, Operator, SheepTerm, Terms, TermsSlot,
 };
+pub use worker::worker_main;
 
 use convert::{from_js, parse_params, parse_seed, to_js};
 

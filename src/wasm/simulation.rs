@@ -3,10 +3,13 @@
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-use super::convert::{f64s, from_js, parse_method, parse_params, parse_seed, sheep_index, to_js};
+use super::convert::{
+    f64s, from_js, parse_method, parse_params, parse_seed, sheep_index, strictly, to_js,
+};
 use super::{FieldError, Outcome, Phase, RouteDesign};
 use crate::choice::Choice;
 use crate::guidance::ProposedOptions;
+use crate::route::Plan;
 use crate::world::World;
 
 /// The slots of [`Simulation::snapshot_ptr`]'s `Float64Array` (JS: `snap[SimulationSlot.DogX]`).
@@ -178,6 +181,26 @@ impl Simulation {
     pub fn from_design(design: &RouteDesign, options: JsValue) -> Result<Simulation, FieldError> {
         let options: ProposedOptions = from_js(options, "options")?;
         Ok(Self::wrap(design.core().to_world(options)?))
+    }
+
+    /// The proposed method along `plan`, a route planned elsewhere for `design` (a Web Worker's `planned`
+    /// message, see [`super::worker_main`]), on the design's settled flock (`options`: [`ProposedOptions`],
+    /// `undefined` for the defaults). With the plan of the same solver this is exactly
+    /// [`Simulation::from_design`] once the design has finished, i.e. the CLI's run: the flock is a function of
+    /// (params, seed), and the plan is checked against the design (its initial order and W, a permutation of
+    /// the flock, its W recomputed on this flock bit for bit). The design itself is not stepped.
+    ///
+    /// # Errors
+    /// A plan that is not shaped as `{order, cost, initial_cost, initial_order}` (field `plan`), or not this
+    /// design's (field null); bad options.
+    pub fn from_plan(
+        design: &RouteDesign,
+        plan: JsValue,
+        options: JsValue,
+    ) -> Result<Simulation, FieldError> {
+        let plan: Plan = strictly(plan, "plan")?;
+        let options: ProposedOptions = from_js(options, "options")?;
+        Ok(Self::wrap(design.core().to_world_with(plan, options)?))
     }
 
     /// One step k → k + 1; returns whether the run is still going.
