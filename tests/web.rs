@@ -1173,3 +1173,272 @@ fn teaching_enums_tables_and_agents_are_the_cores() {
         );
     }
 }
+
+// ---------------------------------------------------------------- the sweep view (src/wasm/sweep.rs, worker.rs)
+
+/// A sweep settings object (text values under the CLI's names).
+fn sweep_settings(pairs: &[(&str, &str)]) -> JsValue {
+    let fields: Vec<(&str, JsValue)> = pairs.iter().map(|(k, v)| (*k, (*v).into())).collect();
+    obj(&fields)
+}
+
+fn small_sweep_settings() -> JsValue {
+    sweep_settings(&[
+        ("n", "12, 6"),
+        ("rho", "0.0014,6e-4"),
+        ("methods", "two-opt,fat"),
+        ("trials", "2"),
+        ("seed", "11"),
+        ("model", "raw-capped"),
+        ("max-steps", "400"),
+        ("iterations", "50"),
+    ])
+}
+
+/// The sweep's bindings: the settings parsed as the CLI parses them (errors on their keys), rows arriving in
+/// any order through CSV lines, and the CSV equal to the core's sequential one.
+#[wasm_bindgen_test]
+fn sweep_run_collects_rows_in_any_order_as_the_core_writes_them() {
+    use sheepdog::experiment::grid::{Config, Shard, Sweep, SweepMethod};
+    use sheepdog::experiment::record::{to_csv_string, to_line};
+    use sheepdog::experiment::run_job;
+
+    let defaults = wasm::sweep_defaults().unwrap();
+    assert_eq!(get(&defaults, "n"), "10,20,30,40,50");
+    assert_eq!(get(&defaults, "methods"), "fat,reverse,exchange,jump");
+    assert_eq!(get(&defaults, "trials"), "100");
+    assert_eq!(get(&defaults, "max-steps"), "10000");
+    let normal = wasm::check_sweep(small_sweep_settings()).unwrap();
+    assert_eq!(get(&normal, "n"), "12,6");
+    assert_eq!(get(&normal, "rho"), "0.0014,0.0006");
+    assert_eq!(get(&normal, "switch"), "all-joined");
+
+    let mut run = wasm::SweepRun::new(small_sweep_settings()).unwrap();
+    assert_eq!(
+        run.command(),
+        "sheepdog sweep --n 12,6 --rho 0.0014,0.0006 --methods two-opt,fat --trials 2 --seed 11 --model raw-capped \
+         --switch all-joined --nearest gathered --max-steps 400 --iterations 50 --out runs.csv"
+    );
+    assert!(run
+        .key()
+        .starts_with("n=12,6&rho=0.0014,0.0006&methods=two-opt,fat&trials=2&seed=11&"));
+    let config = Config {
+        model: ModelPreset::RawCapped,
+        max_steps: 400,
+        iterations: 50,
+        base_seed: 11,
+        ..Config::default()
+    };
+    let methods = vec![
+        SweepMethod::parse_with_iterations("two-opt", 50).unwrap(),
+        SweepMethod::Fat,
+    ];
+    let sweep = Sweep::new(config, vec![12, 6], vec![0.0014, 0.0006], methods, 2).unwrap();
+    let rows: Vec<_> = sweep
+        .jobs(Shard::WHOLE)
+        .iter()
+        .map(|j| run_job(&config, j).unwrap())
+        .collect();
+    assert_eq!((run.total(), run.pending().len()), (16, 16));
+    // Job 5's row as job 4's result: refused, nothing changes.
+    fails_on(run.add(4, &to_line(&rows[5])), None, "the row of N = ");
+    fails_on(
+        run.add(4, "paper,all-joined\n"),
+        None,
+        "the row of job 4: 2 fields",
+    );
+    for i in [15, 0, 7, 3] {
+        assert!(run.add(i as u32, &to_line(&rows[i])).unwrap());
+    }
+    assert!(
+        !run.add(3, &to_line(&rows[3])).unwrap(),
+        "the same row again"
+    );
+    assert_eq!(run.done(), 4);
+    assert_eq!(run.written(), 0, "no cell complete yet");
+    // The rest arrives as saved lines (some twice, one foreign).
+    let foreign = to_line(&sheepdog::experiment::RunRow {
+        trial: 9,
+        ..rows[1].clone()
+    });
+    let saved: String = rows.iter().map(to_line).chain([foreign]).collect();
+    let r = run.restore(&saved).unwrap();
+    assert_eq!(
+        (get(&r, "kept"), get(&r, "again"), get(&r, "foreign")),
+        (12.into(), 4.into(), 1.into())
+    );
+    assert!(run.complete());
+    assert_eq!(run.csv(), to_csv_string(&rows), "the core's sequential CSV");
+    assert_eq!(run.lines(), rows.iter().map(to_line).collect::<String>());
+
+    // The heatmaps: the report's order (fat first), every cell valued, viridis stops for the bar.
+    let map = run.heatmap(wasm::HeatmapMetric::Success).unwrap();
+    assert_eq!(strings(&get(&map, "methods")), ["fat", "two-opt"]);
+    let cells = Array::from(&get(&map, "cells"));
+    assert_eq!(cells.length(), 8);
+    let first = cells.get(0);
+    assert_eq!(
+        (get(&first, "method"), get(&first, "n"), get(&first, "rho")),
+        ("fat".into(), 6.into(), 0.0006.into())
+    );
+    assert_eq!(
+        (get(&first, "done"), get(&first, "total")),
+        (2.into(), 2.into())
+    );
+    let stops = strings(&get(&get(&map, "scale"), "stops"));
+    assert_eq!((stops.len(), stops[0].as_str()), (8, "#440154"));
+    assert_eq!(
+        wasm::heatmap_metric_names(),
+        ["success", "distance", "k-end"]
+    );
+    assert_eq!(wasm::sweep_method_names().len(), SweepMethod::ALL.len());
+}
+
+/// Every bad setting is refused with the core's message, on its key.
+#[wasm_bindgen_test]
+fn sweep_settings_errors_name_their_key() {
+    let bad = |pairs: &[(&str, &str)]| error(wasm::SweepRun::new(sweep_settings(pairs)));
+    let cases: &[(&[(&str, &str)], &str, &str)] = &[
+        (
+            &[("n", "10,x")],
+            "n",
+            "invalid n = \"10,x\": must be whole numbers",
+        ),
+        (&[("n", "")], "n", "the N list must not be empty"),
+        (&[("n", "10,10")], "n", "N = 10 is listed twice"),
+        (&[("n", "0")], "n", "invalid n = 0"),
+        (
+            &[("rho", "0.001,abc")],
+            "rho",
+            "invalid rho = \"0.001,abc\"",
+        ),
+        (&[("rho", "5")], "rho", "invalid density = 5"),
+        (
+            &[("methods", "fat,greedy")],
+            "methods",
+            "invalid method = greedy",
+        ),
+        (
+            &[("methods", "")],
+            "methods",
+            "the method list must not be empty",
+        ),
+        (&[("trials", "0")], "trials", "--trials must be at least 1"),
+        (&[("trials", "ten")], "trials", "invalid trials = \"ten\""),
+        (&[("seed", "-1")], "seed", "invalid seed"),
+        (&[("model", "lab2")], "model", "invalid model = lab2"),
+        (&[("max-steps", "0")], "max-steps", "invalid max_steps = 0"),
+        (
+            &[("iterations", "100000001")],
+            "iterations",
+            "invalid iterations",
+        ),
+        (&[("switch", "never")], "switch", "invalid switch = never"),
+        (&[("nearest", "some")], "nearest", "invalid nearest = some"),
+    ];
+    for (pairs, field, start) in cases {
+        let (m, f) = bad(pairs);
+        assert_eq!(f.as_deref(), Some(*field), "{m}");
+        assert!(m.starts_with(start), "{m:?} should start with {start:?}");
+    }
+    let (m, f) = bad(&[("rhos", "0.001")]);
+    assert_eq!(f.as_deref(), Some("settings"), "{m}");
+    assert!(m.contains("rhos"), "{m}");
+}
+
+/// A runs CSV read for the page: its heatmaps, or the core's message for what is not a runs CSV.
+#[wasm_bindgen_test]
+fn open_runs_reads_a_file_or_says_why_not() {
+    use sheepdog::experiment::record::to_csv_string;
+    use sheepdog::experiment::{run_job, Config, RunRow, Shard, Sweep};
+
+    assert!(wasm::runs_header().starts_with("model,switch,nearest,"));
+    fails_on(
+        wasm::open_runs("a,b\n1,2\n", "x.csv"),
+        None,
+        "x.csv: not a runs CSV: the first line must be the header",
+    );
+    fails_on(
+        wasm::open_runs(&wasm::runs_header(), "h.csv"),
+        None,
+        "h.csv holds no runs",
+    );
+    let config = Config {
+        max_steps: 200,
+        ..Config::default()
+    };
+    let job = Sweep::paper(config).jobs(Shard::WHOLE)[0];
+    let a = run_job(&config, &job).unwrap();
+    let bad = to_csv_string(std::slice::from_ref(&a)).replace(",fat,", ",dog,");
+    fails_on(
+        wasm::open_runs(&bad, "bad.csv"),
+        None,
+        "bad.csv:2: column method: invalid method = dog",
+    );
+    let b = RunRow {
+        config: Config {
+            base_seed: 2,
+            ..config
+        },
+        ..a.clone()
+    };
+    fails_on(
+        wasm::open_runs(&to_csv_string(&[a.clone(), b]), "two.csv"),
+        None,
+        "two.csv holds the runs of 2 configurations",
+    );
+    let file = wasm::open_runs(&to_csv_string(&[a.clone(), a]), "one.csv").unwrap();
+    assert_eq!(
+        (get(&file, "rows"), get(&file, "duplicates")),
+        (2.into(), 1.into())
+    );
+    assert_eq!(get(&get(&file, "settings"), "methods"), "fat");
+    let maps = Array::from(&get(&file, "heatmaps"));
+    assert_eq!(maps.length(), 3);
+    let cell = Array::from(&get(&maps.get(0), "cells")).get(0);
+    assert_eq!(
+        (get(&cell, "runs"), get(&cell, "done"), get(&cell, "total")),
+        (1.into(), 1.into(), 1.into())
+    );
+}
+
+/// A route planned elsewhere (`plan_route`, what a worker runs) and handed to a design that never ran is the
+/// CLI's run; a plan of another flock, or of the wrong shape, is refused.
+#[wasm_bindgen_test]
+fn simulation_from_a_plan_made_elsewhere_is_the_cli_run() {
+    let params = obj(&[("n", 12.into()), ("density", 0.0012.into())]);
+    let exact = obj(&[("solver", "exact".into())]);
+    let design = RouteDesign::new(params.clone(), exact.clone(), SEED).unwrap();
+    let plan = wasm::plan_route(params.clone(), exact.clone(), SEED).unwrap();
+    let mut sim = Simulation::from_plan(&design, plan.clone(), JsValue::UNDEFINED).unwrap();
+    assert_eq!(design.iteration(), 0.0, "the design itself did not run");
+    sim.finish();
+    let method = obj(&[("method", "proposed".into()), ("solver", exact.clone())]);
+    let mut cli = Simulation::new(params.clone(), method, SEED).unwrap();
+    cli.finish();
+    for field in [
+        "success",
+        "steps",
+        "distance",
+        "route_cost",
+        "route_initial_cost",
+    ] {
+        assert_eq!(
+            summary_field(&sim, field),
+            summary_field(&cli, field),
+            "{field}"
+        );
+    }
+    let other = wasm::plan_route(params.clone(), exact, "8").unwrap();
+    fails_on(
+        Simulation::from_plan(&design, other, JsValue::UNDEFINED),
+        None,
+        "invalid input: the plan was not made for this route design",
+    );
+    Reflect::delete_property(&plan.clone().into(), &"cost".into()).unwrap();
+    fails_on(
+        Simulation::from_plan(&design, plan, JsValue::UNDEFINED),
+        Some("plan"),
+        "invalid plan",
+    );
+}

@@ -76,7 +76,7 @@ pub use sweep::{
 pub use terms::{
     check_agent, term_table, DogTerm, JoinKind, MoveSlot, Operator, SheepTerm, Terms, TermsSlot,
 };
-pub use worker::worker_main;
+pub use worker::{plan_route, worker_main};
 
 use convert::{from_js, parse_params, parse_seed, to_js};
 

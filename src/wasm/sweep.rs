@@ -28,7 +28,7 @@ use crate::experiment::grid::{
 };
 use crate::experiment::heatmap::{Heatmap, Metric, VIRIDIS};
 use crate::experiment::log::{Added, SweepLog};
-use crate::experiment::record::{parse_line, read_rows_from};
+use crate::experiment::record::{header_line, parse_line, read_rows_from};
 use crate::experiment::summary::{configs, dedupe, summarize, Summary};
 use crate::experiment::ExperimentError;
 use crate::guidance::{NearestScope, ProposedOptions, SwitchRule};
@@ -71,6 +71,13 @@ pub fn heatmap_metric_names() -> Vec<String> {
 #[must_use]
 pub fn sweep_method_names() -> Vec<String> {
     SweepMethod::names().map(str::to_string).collect()
+}
+
+/// The runs CSV's header line (with its newline): what a saved row's format is checked against.
+#[wasm_bindgen]
+#[must_use]
+pub fn runs_header() -> String {
+    header_line()
 }
 
 /// A sweep's settings: text under the CLI's flag names (see the module documentation).
@@ -201,7 +208,11 @@ impl SweepSettings {
                 .parse()
                 .map_err(|_| invalid(key, &value, &format!("a whole number in 0..={}", u32::MAX)))
         };
+        /// The comma-separated values of `text` (none for an empty text: the core refuses an empty list).
         fn list<T: std::str::FromStr>(text: &str) -> Option<Vec<T>> {
+            if text.is_empty() {
+                return Some(Vec::new());
+            }
             text.split(',').map(|x| x.trim().parse().ok()).collect()
         }
         let n_text = text(&self.n, &d.n);
@@ -225,9 +236,11 @@ impl SweepSettings {
             .with_iterations(iterations)
             .validate()
             .map_err(model_error)?;
-        let methods = text(&self.methods, &d.methods)
-            .split(',')
-            .map(|m| SweepMethod::parse_with_iterations(m.trim(), iterations))
+        let method_text = text(&self.methods, &d.methods);
+        let methods = list::<String>(&method_text)
+            .unwrap_or_default()
+            .iter()
+            .map(|m| SweepMethod::parse_with_iterations(m, iterations))
             .collect::<crate::Result<Vec<_>>>()
             .map_err(model_error)?;
         let seed = parse_seed(&text(&self.seed, &d.seed)).map_err(model_error)?;

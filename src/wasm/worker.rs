@@ -236,6 +236,20 @@ fn run(me: &Scope, data: &JsValue) -> Result<(), (Option<u32>, FieldError)> {
     Ok(())
 }
 
+/// The plan of (`params`, `seed`) with `solver`, run to the end (what a worker's `plan` message computes, here
+/// on the calling thread): `{order, cost, initial_cost, initial_order}`, for [`super::Simulation::from_plan`].
+///
+/// # Errors
+/// Invalid parameters, solver or seed; a solver that cannot handle the flock.
+#[wasm_bindgen]
+pub fn plan_route(params: JsValue, solver: JsValue, seed: &str) -> Result<JsValue, FieldError> {
+    let params = parse_params(params)?;
+    let solver: Solver = from_js(solver, "solver")?;
+    let mut design = world::RouteDesign::new(params, solver, parse_seed(seed)?)?;
+    design.finish();
+    to_js(&design.search().plan())
+}
+
 /// `{type: "plan", id, params, solver, seed}`.
 fn plan(me: &Scope, data: &JsValue) -> Result<(), FieldError> {
     let id = get(data, "id").as_f64().unwrap_or(0.0);
