@@ -1,0 +1,297 @@
+// The sweep's heatmaps, drawn from the core's heatmap objects (SweepRun.heatmap, open_runs; see
+// src/wasm/sweep.rs): the layout of `sheepdog report`'s heatmap figures (Figures 12 and 13 as heatmaps: one
+// panel per method, N upwards, ρ to the right, the value in each cell) and its colour scale (plotters'
+// viridis; the core computes every fill, text colour and tick). This file only puts them on the page.
+//
+// Each panel is a table (role="grid"): every cell is focusable (one tab stop per panel, arrow keys move
+// inside it) and carries its summary (runs, successes, mean ± sd) as its accessible name; hovering or
+// focusing a cell shows the same text in a tooltip. Below the maps, a plain table holds every number.
+// DOM updates touch only the cells whose text or colour changed.
+
+/** User-visible strings of this module. */
+export const TEXT = {
+  titles: {
+    success: 'Success rate (%)',
+    distance: 'Mean distance J of the dog, over the successful runs',
+    'k-end': 'Mean time to gather k_end, over the successful runs',
+  },
+  short: { success: 'success', distance: 'mean J', 'k-end': 'mean k_end' },
+  methods: {
+    fat: 'FAT',
+    reverse: 'proposed (Reverse)',
+    exchange: 'proposed (Exchange)',
+    jump: 'proposed (Jump)',
+    'two-opt': 'proposed (2-opt)',
+    exact: 'proposed (exact)',
+  },
+  axisN: 'N',
+  axisRho: 'ρ (×10⁻⁴)',
+  corner: 'N \\ ρ',
+  scale: (title, lo, hi, log) => (log
+    ? `Colour scale of “${title}”: logarithmic, from ${lo} (dark purple) to ${hi} (yellow)`
+    : `Colour scale of “${title}”: from 0 % (dark purple) to 100 % (yellow)`),
+  panel: (title, method) => `${title}: ${method}`,
+  where: (method, n, rho) => `${method}, N = ${n}, ρ = ${rho}`,
+  notRun: 'not run (Held–Karp takes N ≤ 20 only)',
+  waiting: 'no run yet',
+  running: (done, total) => `${done} of ${total} runs done`,
+  runs: (runs, ok) => `${runs} runs, ${ok} successful (${runs ? Math.round((100 * ok) / runs) : 0} %)`,
+  mean: (name, mean, sd, ok) => `${name} = ${mean}${sd === null ? '' : ` ± ${sd}`} over the ${ok} successful run${ok === 1 ? '' : 's'}`,
+  noMean: (name) => `no ${name}: no successful run`,
+  partial: (k) => `n = ${k}`,
+  tableSummary: 'Every number of the heatmaps as a table',
+  tableHead: ['method', 'N', 'ρ', 'runs', 'successful', 'success (%)', 'mean J ± sd', 'mean k_end ± sd'],
+};
+
+const DIGITS = { distance: 1, 'k-end': 1 };
+
+/** ρ as the report labels it: in units of 10⁻⁴ (6, 8, 10, …). */
+export function rhoLabel(rho) {
+  const x = rho * 1e4;
+  return Math.abs(x - Math.round(x)) < 1e-9 ? String(Math.round(x)) : String(Number(x.toPrecision(10)));
+}
+
+function fixed(v, metric) {
+  return v === null || v === undefined ? null : v.toFixed(DIGITS[metric] ?? 1);
+}
+
+/** The summary of one cell (its accessible name and its tooltip). */
+export function cellSummary(metric, cell) {
+  const where = TEXT.where(TEXT.methods[cell.method] ?? cell.method, cell.n, cell.rho);
+  if (cell.total === 0) return `${where}: ${TEXT.notRun}`;
+  if (cell.value === null && cell.done < cell.total) {
+    return `${where}: ${cell.done === 0 ? TEXT.waiting : TEXT.running(cell.done, cell.total)}`;
+  }
+  const parts = [TEXT.runs(cell.runs, cell.successes)];
+  if (metric !== 'success') {
+    parts.push(cell.value === null
+      ? TEXT.noMean(TEXT.short[metric])
+      : TEXT.mean(TEXT.short[metric], fixed(cell.value, metric), fixed(cell.sd, metric), cell.successes));
+  }
+  return `${where}: ${parts.join('; ')}`;
+}
+
+function el(tag, attrs = {}, text) {
+  const e = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) {
+    if (k === 'class') e.className = v; else e.setAttribute(k, v);
+  }
+  if (text !== undefined) e.textContent = text;
+  return e;
+}
+
+/** One metric's panels and colour bar. */
+class MetricMaps {
+  constructor(parent, metric, tooltip) {
+    this.metric = metric;
+    this.tooltip = tooltip;
+    this.root = el('section', { class: 'heat-metric', 'data-metric-map': metric });
+    this.title = el('h3', {}, TEXT.titles[metric] ?? metric);
+    this.panels = el('div', { class: 'heat-panels' });
+    this.bar = el('div', { class: 'heat-bar', role: 'img' });
+    this.gradient = el('div', { class: 'heat-gradient' });
+    this.ticks = el('div', { class: 'heat-ticks', 'aria-hidden': 'true' });
+    this.bar.append(this.gradient, this.ticks);
+    this.root.append(this.title, this.panels, this.bar);
+    parent.append(this.root);
+    this.shape = '';
+    this.cells = [];       // td elements, in the map's cell order
+    this.last = [];        // what each td shows: text|fill|ink|label
+    this.barKey = '';
+    this.panels.addEventListener('pointerover', (e) => this.hover(e.target));
+    this.panels.addEventListener('pointerout', () => this.tooltip.hide());
+    this.panels.addEventListener('focusin', (e) => this.hover(e.target));
+    this.panels.addEventListener('focusout', () => this.tooltip.hide());
+  }
+
+  /** Builds the panels for the map's axes (when they change). */
+  build(map) {
+    const shape = `${map.methods}|${map.ns}|${map.rhos}`;
+    if (shape === this.shape) return;
+    this.shape = shape;
+    this.panels.replaceChildren();
+    this.cells = new Array(map.cells.length);
+    this.last = new Array(map.cells.length).fill('');
+    const per = map.ns.length * map.rhos.length;
+    map.methods.forEach((method, k) => {
+      const name = TEXT.methods[method] ?? method;
+      const table = el('table', { class: 'heat-panel', role: 'grid', 'aria-label': TEXT.panel(TEXT.titles[this.metric], name), 'data-method': method });
+      table.append(el('caption', {}, name));
+      const body = el('tbody');
+      // N ascends upwards, as in the report: the largest N is the first row.
+      for (let j = map.ns.length - 1; j >= 0; j--) {
+        const tr = el('tr');
+        tr.append(el('th', { scope: 'row' }, String(map.ns[j])));
+        for (let i = 0; i < map.rhos.length; i++) {
+          const index = k * per + j * map.rhos.length + i;
+          const td = el('td', { tabindex: '-1', 'data-n': String(map.ns[j]), 'data-rho': String(map.rhos[i]), 'data-cell': String(index) });
+          this.cells[index] = td;
+          tr.append(td);
+        }
+        body.append(tr);
+      }
+      const foot = el('tr', { class: 'heat-axis' });
+      foot.append(el('th', { scope: 'col', class: 'heat-corner', 'aria-label': TEXT.corner }, TEXT.axisN));
+      for (const rho of map.rhos) foot.append(el('th', { scope: 'col' }, rhoLabel(rho)));
+      body.append(foot);
+      table.append(body);
+      const note = el('p', { class: 'heat-axis-name', 'aria-hidden': 'true' }, TEXT.axisRho);
+      const wrap = el('div', { class: 'heat-panel-box' });
+      wrap.append(table, note);
+      this.panels.append(wrap);
+      // One tab stop per panel: its top-left cell; arrow keys move inside.
+      const first = this.cells[k * per + (map.ns.length - 1) * map.rhos.length];
+      if (first) first.tabIndex = 0;
+      table.addEventListener('keydown', (e) => this.key(e, table));
+    });
+  }
+
+  hover(target) {
+    const td = target && target.closest ? target.closest('td[data-cell]') : null;
+    if (!td) return;
+    this.tooltip.show(td, td.getAttribute('aria-label'));
+  }
+
+  key(e, table) {
+    const td = e.target.closest('td[data-cell]');
+    if (!td) return;
+    const tr = td.parentElement;
+    const col = [...tr.children].indexOf(td);
+    const rows = [...table.tBodies[0].rows].filter((r) => !r.classList.contains('heat-axis'));
+    const row = rows.indexOf(tr);
+    const moves = { ArrowLeft: [0, -1], ArrowRight: [0, 1], ArrowUp: [-1, 0], ArrowDown: [1, 0] };
+    const m = moves[e.key];
+    if (!m) return;
+    e.preventDefault();
+    const r = Math.max(0, Math.min(rows.length - 1, row + m[0]));
+    const c = Math.max(1, Math.min(tr.children.length - 1, col + m[1]));
+    const next = rows[r].children[c];
+    if (next && next !== td) {
+      td.tabIndex = -1;
+      next.tabIndex = 0;
+      next.focus();
+    }
+  }
+
+  update(map) {
+    this.build(map);
+    map.cells.forEach((cell, i) => {
+      const td = this.cells[i];
+      const label = cellSummary(this.metric, cell);
+      let text = cell.text, fill = cell.fill, ink = cell.ink, state = 'value';
+      if (cell.total === 0) { text = '—'; state = 'not-run'; }
+      else if (cell.value === null && cell.done < cell.total) { text = cell.done ? `${cell.done}/${cell.total}` : ''; state = 'waiting'; }
+      const key = `${text}|${fill}|${ink}|${label}|${cell.partial}`;
+      if (this.last[i] === key) return;
+      this.last[i] = key;
+      td.dataset.state = state;
+      td.style.background = state === 'value' ? fill : '';
+      td.style.color = state === 'value' ? ink : '';
+      td.setAttribute('aria-label', label);
+      if (state === 'value') td.dataset.value = String(cell.value ?? ''); else delete td.dataset.value;
+      td.replaceChildren(el('span', { class: 'heat-value' }, text));
+      if (state === 'value' && cell.partial !== null) td.append(el('span', { class: 'heat-partial' }, TEXT.partial(cell.partial)));
+    });
+    this.drawBar(map);
+  }
+
+  drawBar(map) {
+    const s = map.scale;
+    const key = `${s.lo}|${s.hi}|${s.empty}`;
+    if (key === this.barKey) return;
+    this.barKey = key;
+    const n = s.stops.length - 1;
+    this.gradient.style.background =
+      `linear-gradient(to right, ${s.stops.map((c, i) => `${c} ${((100 * i) / n).toFixed(4)}%`).join(', ')})`;
+    this.ticks.replaceChildren(...s.ticks.map((t) => {
+      const tick = el('span', {}, t.label);
+      tick.style.left = `${100 * t.at}%`;
+      return tick;
+    }));
+    const first = s.ticks[0]?.label ?? '', last = s.ticks[s.ticks.length - 1]?.label ?? '';
+    this.bar.setAttribute('aria-label', TEXT.scale(TEXT.titles[this.metric], first, last, s.log));
+    this.bar.hidden = s.log && s.empty;
+  }
+}
+
+/** A tooltip shared by every cell. */
+class Tooltip {
+  constructor(parent) {
+    this.el = el('div', { class: 'heat-tooltip', role: 'tooltip', id: 'heat-tooltip' });
+    this.el.hidden = true;
+    parent.append(this.el);
+  }
+
+  show(anchor, text) {
+    this.el.textContent = text;
+    this.el.hidden = false;
+    const box = anchor.getBoundingClientRect();
+    const host = this.el.offsetParent ? this.el.offsetParent.getBoundingClientRect() : { left: 0, top: 0 };
+    const w = this.el.offsetWidth;
+    const left = Math.max(4, Math.min(box.left - host.left + box.width / 2 - w / 2, (this.el.offsetParent?.clientWidth ?? innerWidth) - w - 4));
+    this.el.style.left = `${left}px`;
+    this.el.style.top = `${box.bottom - host.top + 6}px`;
+  }
+
+  hide() {
+    this.el.hidden = true;
+  }
+}
+
+/** The three heatmaps (success, mean J, mean k_end) and the table of their numbers. */
+export class Heatmaps {
+  /**
+   * @param {HTMLElement} container
+   * @param {string[]} metrics the core's metric names (heatmap_metric_names()), in HeatmapMetric order
+   */
+  constructor(container, metrics) {
+    this.container = container;
+    for (const m of metrics) if (!(m in TEXT.titles)) console.error(`no title for the heatmap metric "${m}"`);
+    this.tooltip = new Tooltip(container);
+    this.maps = metrics.map((m) => new MetricMaps(container, m, this.tooltip));
+    this.details = el('details', { class: 'heat-table' });
+    this.details.append(el('summary', {}, TEXT.tableSummary));
+    this.table = el('table');
+    this.details.append(this.table);
+    container.append(this.details);
+    this.latest = null;
+    this.tableKey = '';
+    this.details.addEventListener('toggle', () => this.fillTable());
+  }
+
+  /** Draws `maps` (one heatmap object per metric, in the constructor's order). */
+  update(maps) {
+    this.latest = maps;
+    maps.forEach((m, i) => this.maps[i].update(m));
+    this.container.dataset.cells = String(maps[0]?.cells.filter((c) => c.value !== null).length ?? 0);
+    if (this.details.open) this.fillTable();
+  }
+
+  /** The table of every number (built only while open). */
+  fillTable() {
+    const maps = this.latest;
+    if (!maps || !this.details.open) return;
+    const [success, distance, steps] = maps;
+    const key = success.cells.map((c) => `${c.done}/${c.runs}`).join() + distance.cells.map((c) => c.text).join();
+    if (key === this.tableKey) return;
+    this.tableKey = key;
+    const head = el('tr');
+    for (const h of TEXT.tableHead) head.append(el('th', { scope: 'col' }, h));
+    const thead = el('thead');
+    thead.append(head);
+    const body = el('tbody');
+    success.cells.forEach((c, i) => {
+      const tr = el('tr');
+      const d = distance.cells[i], k = steps.cells[i];
+      const pm = (x, metric) => (x.value === null ? '—' : `${fixed(x.value, metric)}${x.sd === null ? '' : ` ± ${fixed(x.sd, metric)}`}`);
+      const complete = c.total > 0 && c.value !== null;
+      const values = [TEXT.methods[c.method] ?? c.method, String(c.n), String(c.rho),
+        complete ? String(c.runs) : (c.total ? TEXT.running(c.done, c.total) : TEXT.notRun),
+        complete ? String(c.successes) : '—', complete ? c.text : '—',
+        complete ? pm(d, 'distance') : '—', complete ? pm(k, 'k-end') : '—'];
+      values.forEach((v, j) => tr.append(el(j === 0 ? 'th' : 'td', j === 0 ? { scope: 'row' } : {}, v)));
+      body.append(tr);
+    });
+    this.table.replaceChildren(thead, body);
+  }
+}

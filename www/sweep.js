@@ -1,0 +1,737 @@
+// The sweep view (?view=sweep): the paper's evaluation (section 4) in the browser.
+//
+// The settings are `sheepdog sweep`'s, under its flag names, in the form and in the URL:
+//   ?view=sweep&n=10,20,30&rho=0.0006,0.001&methods=fat,reverse&trials=10&seed=1&model=paper
+// (+ max-steps, iterations, switch, nearest when they differ from the CLI's defaults). The core parses and
+// checks them (check_sweep, SweepRun); the page never computes a run, a seed or a CSV row itself:
+// * the runs go to the worker pool (www/pool.js), one CSV line back per run; SweepRun.add checks each line is
+//   its job's run and keeps the CLI's CSV so far (complete cells in grid order), so "Download CSV" gives the
+//   bytes `sheepdog sweep` writes with the flags shown under the progress bar;
+// * the heatmaps (www/heatmap.js) are the core's (SweepRun.heatmap): a cell shows its value once all its
+//   trials are done;
+// * every finished row is kept in IndexedDB (www/store.js) as it arrives; a reload restores them and, if the
+//   sweep was running, resumes it with the jobs still pending (nothing runs twice, nothing is lost);
+// * "Open CSV" reads any runs CSV (e.g. the committed www/figures/<model>/runs.csv) in a worker and draws its
+//   heatmaps; a file that is not a runs CSV gets the core's message and changes nothing.
+// Changing a setting rebuilds the sweep at once (as the simulation view does) and keeps the finished runs that
+// belong to the new settings (the core's resume key decides), so adding a ρ or trials reuses what is done.
+// While the sweep runs, its settings are locked (what runs is always what the form shows); the number of
+// workers can change at any time.
+
+import { SweepPool, defaultWorkers, MAX_WORKERS, openRunsInWorker } from './pool.js';
+import { SweepStore, TEXT as STORE_TEXT } from './store.js';
+import { Heatmaps } from './heatmap.js';
+
+/** User-visible strings of this module. */
+export const TEXT = {
+  title: 'The paper’s evaluation: the N × ρ sweep',
+  intro: 'Every cell (N, ρ) runs each method on the same trial flocks, as in section 4 of the paper and '
+    + '`sheepdog sweep`. The runs happen in background workers; the maps fill in cell by cell.',
+  settings: 'Cells, methods and trials',
+  fields: {
+    n: ['Flock sizes N', 'comma-separated, e.g. 10,20,30 (the CLI’s --n)'],
+    rho: ['Initial densities ρ', 'comma-separated, e.g. 0.0006,0.001 (--rho)'],
+    trials: ['Trials per cell and method', 'trial t uses the same flock for every method (--trials)'],
+    seed: ['Base seed', 'the trial seeds derive from it (--seed)'],
+    model: ['Model reading', 'how eqs. 1–7 are read (--model)'],
+    'max-steps': ['T: censoring time', 'steps before a run counts as failed (--max-steps)'],
+    iterations: ['RLS iterations', 'for Reverse, Exchange and Jump (--iterations)'],
+    switch: ['Switch rule', 'when Operation B starts (--switch)'],
+    nearest: ['Nearest-sheep scope', 'over which sheep “nearest” ranges in Operation A (--nearest)'],
+    workers: ['Workers', (cores, max) => `background threads running the sweep: this computer reports ${cores} cores; 1 to ${max}`],
+  },
+  methodsLegend: 'Methods (--methods)',
+  methods: {
+    fat: 'FAT (farthest agent targeting)',
+    reverse: 'Proposed, RLS Reverse',
+    exchange: 'Proposed, RLS Exchange',
+    jump: 'Proposed, RLS Jump',
+    'two-opt': 'Proposed, 2-opt + Or-opt',
+    exact: 'Proposed, exact (Held–Karp, N ≤ 20)',
+  },
+  models: {
+    paper: 'paper: eqs. 1–7 literally',
+    raw: 'raw: alignment averages raw velocities',
+    capped: 'capped: a sheep’s step is capped',
+    'raw-capped': 'raw + capped',
+  },
+  more: 'More settings',
+  newSeed: 'New seed',
+  run: 'Run sweep',
+  resume: (left) => `Continue (${left} runs left)`,
+  finished: 'Sweep finished',
+  cancel: 'Cancel',
+  clear: 'Start over',
+  clearTitle: 'Forget the finished runs of these settings and start from nothing',
+  download: 'Download CSV',
+  downloadTitle: 'The rows `sheepdog sweep` writes for these settings; before the end, those of the finished cells (the CLI can resume from the file)',
+  open: 'Open CSV…',
+  openTitle: 'Draw the heatmaps of any runs CSV, e.g. one written by `sheepdog sweep`',
+  published: 'Published results',
+  publishedOpen: 'Show',
+  publishedLabel: (model) => `www/figures/${model}/runs.csv`,
+  back: 'Back to this sweep',
+  mapsSweep: 'Heatmaps of this sweep',
+  mapsFile: (name, rows, describe) => `Heatmaps of ${name}: ${rows} runs (${describe})`,
+  command: 'The same rows from the command line:',
+  progress: 'Progress',
+  status: {
+    idle: (total) => `${total} runs to do. Press “Run sweep”.`,
+    invalid: 'Fix the settings above to see this sweep.',
+    running: (done, total, left) => `${done} of ${total} runs done${left}`,
+    stopped: (done, total) => `Stopped: ${done} of ${total} runs done. “Continue” runs the rest.`,
+    done: (total, s) => `Done: all ${total} runs${s}.`,
+    restoring: (k, n) => `Reading the saved runs… ${k} of ${n}`,
+  },
+  left: (s) => `, about ${s} left`,
+  took: (s) => ` in ${s}`,
+  rate: (r, per) => ` · ${r} runs/s (${per} per worker)`,
+  written: (k) => ` · ${k} rows in the CSV so far`,
+  resumed: (kept, total) => `Resumed after the reload: ${kept} of ${total} runs were already done and are not run again.`,
+  kept: (kept) => `${kept} finished runs of these settings were kept from before.`,
+  discarded: 'Runs saved by another version of this page were discarded.',
+  badSaved: (why) => `The saved runs could not be read and were discarded: ${why}`,
+  skipped: (list) => `Not run (Held–Karp is limited to N ≤ 20): ${list}.`,
+  failed: (why) => `The sweep stopped: ${why}`,
+  fileFailed: (name, why) => `${name} was not opened: ${why}`,
+  reading: (name) => `Reading ${name}…`,
+  seconds: (s) => (s < 60 ? `${Math.max(1, Math.round(s))} s` : `${Math.floor(s / 60)} min ${Math.round(s % 60)} s`),
+};
+
+/** The settings keys: the CLI's flag names, the URL's keys and the core's settings object's keys. */
+const KEYS = ['n', 'rho', 'methods', 'trials', 'seed', 'model', 'max-steps', 'iterations', 'switch', 'nearest'];
+/** Keys always written into the URL; the others only when they differ from the CLI's defaults. */
+const URL_ALWAYS = ['n', 'rho', 'methods', 'trials', 'seed', 'model'];
+/** Rows restored per frame from IndexedDB (about 2 ms of parsing each). */
+const RESTORE_CHUNK = 250;
+
+function el(tag, attrs = {}, text) {
+  const e = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) {
+    if (k === 'class') e.className = v; else e.setAttribute(k, v);
+  }
+  if (text !== undefined) e.textContent = text;
+  return e;
+}
+
+/** Checks that `table` labels exactly the core's `names` (a missing label is a console error: the page test
+ *  fails on those). */
+function checkLabels(what, table, names) {
+  for (const n of names) if (!(n in table)) console.error(`no label for the ${what} "${n}"`);
+  for (const n of Object.keys(table)) if (!names.includes(n)) console.error(`a label for a ${what} the core does not have: "${n}"`);
+}
+
+/** Splits saved CSV text into chunks of whole lines. */
+function* chunks(text, lines) {
+  let at = 0;
+  while (at < text.length) {
+    let end = at;
+    for (let k = 0; k < lines && end < text.length; k++) {
+      const nl = text.indexOf('\n', end);
+      end = nl < 0 ? text.length : nl + 1;
+    }
+    yield text.slice(at, end);
+    at = end;
+  }
+}
+
+const nextFrame = () => new Promise((r) => requestAnimationFrame(r));
+
+/** The sweep view (see the file comment). */
+export class SweepView {
+  constructor(core, root) {
+    this.core = core;
+    this.root = root;
+    this.defaults = core.sweep_defaults();
+    this.methodNames = core.sweep_method_names();
+    this.metricNames = core.heatmap_metric_names();
+    this.metrics = this.metricNames.map((_, i) => i);   // HeatmapMetric values, in order
+    const choices = core.choices();
+    this.choiceNames = { model: choices.model.names, switch: choices.switch.names, nearest: choices.nearest.names };
+    this.header = core.runs_header();
+    this.run = null;
+    this.status = 'invalid';
+    this.pool = new SweepPool({
+      row: (job, line, ms) => this.row(job, line, ms),
+      failed: (err) => this.failed(err),
+      idle: () => this.idle(),
+    });
+    this.store = null;
+    this.buffer = [];
+    this.writing = false;
+    this.dirty = true;
+    this.showing = 'sweep';
+    this.file = null;
+    this.note = '';
+    this.stats = { restored: 0, computed: 0, ms: 0, started: 0, doneAtStart: 0, runsAtStart: 0, finishedIn: 0 };
+    this.frameTimes = new Float64Array(1200);
+    this.frameCount = 0;
+    this.lastFrame = performance.now();
+    this.build();
+  }
+
+  // ------------------------------------------------------------------ the page
+
+  build() {
+    const r = this.root;
+    r.replaceChildren();
+    r.append(el('h2', {}, TEXT.title), el('p', { class: 'sweep-intro' }, TEXT.intro));
+    const form = el('form', { id: 'sweep-form', class: 'sweep-form', novalidate: '', 'aria-label': TEXT.settings });
+    this.form = form;
+    const settings = el('fieldset', { id: 'sw-settings' });
+    settings.append(el('legend', {}, TEXT.settings));
+    this.settingsBox = settings;
+    this.inputs = {};
+    const text = (key, mode) => {
+      const [label, help] = TEXT.fields[key];
+      const f = el('div', { class: 'field', 'data-field': key });
+      const id = `sw-${key}`;
+      f.append(el('label', { for: id }, label));
+      const input = el('input', { id, name: key, type: 'text', inputmode: mode, autocomplete: 'off', spellcheck: 'false', 'aria-describedby': `${id}-msg ${id}-help` });
+      f.append(input, el('small', { id: `${id}-help`, class: 'help' }, typeof help === 'function' ? '' : help),
+        el('p', { id: `${id}-msg`, class: 'msg', role: 'alert', 'aria-live': 'polite' }));
+      this.inputs[key] = input;
+      return f;
+    };
+    const select = (key, names, labels) => {
+      const [label, help] = TEXT.fields[key];
+      const f = el('div', { class: 'field', 'data-field': key });
+      const id = `sw-${key}`;
+      f.append(el('label', { for: id }, label));
+      const s = el('select', { id, name: key, 'aria-describedby': `${id}-msg ${id}-help` });
+      for (const n of names) s.append(el('option', { value: n }, labels ? labels[n] ?? n : n));
+      f.append(s, el('small', { id: `${id}-help`, class: 'help' }, help),
+        el('p', { id: `${id}-msg`, class: 'msg', role: 'alert', 'aria-live': 'polite' }));
+      this.inputs[key] = s;
+      return f;
+    };
+    settings.append(text('n', 'numeric'), text('rho', 'decimal'));
+    checkLabels('sweep method', TEXT.methods, this.methodNames);
+    checkLabels('model reading', TEXT.models, this.choiceNames.model);
+    const methods = el('fieldset', { class: 'field methods', id: 'sw-methods', 'data-field': 'methods', 'aria-describedby': 'sw-methods-msg' });
+    methods.append(el('legend', {}, TEXT.methodsLegend));
+    this.methodBoxes = {};
+    for (const m of this.methodNames) {
+      const id = `sw-method-${m}`;
+      const row = el('div', { class: 'check' });
+      const box = el('input', { id, type: 'checkbox', value: m, name: 'methods' });
+      this.methodBoxes[m] = box;
+      row.append(box, el('label', { for: id }, TEXT.methods[m] ?? m));
+      methods.append(row);
+    }
+    methods.append(el('p', { id: 'sw-methods-msg', class: 'msg', role: 'alert', 'aria-live': 'polite' }));
+    settings.append(methods, text('trials', 'numeric'));
+    const seed = text('seed', 'numeric');
+    const newSeed = el('button', { type: 'button', id: 'sw-new-seed' }, TEXT.newSeed);
+    seed.querySelector('input').after(newSeed);
+    settings.append(seed, select('model', this.choiceNames.model, TEXT.models));
+    const more = el('details', { class: 'more' });
+    more.append(el('summary', {}, TEXT.more), text('max-steps', 'numeric'), text('iterations', 'numeric'),
+      select('switch', this.choiceNames.switch), select('nearest', this.choiceNames.nearest));
+    this.more = more;
+    settings.append(more);
+    form.append(settings);
+
+    const cores = Number(navigator.hardwareConcurrency) || 0;
+    const workers = text('workers', 'numeric');
+    this.workersInput = workers.querySelector('input');
+    delete this.inputs.workers;
+    this.workersInput.type = 'number';
+    this.workersInput.min = '1';
+    this.workersInput.max = String(MAX_WORKERS);
+    this.workersInput.value = String(defaultWorkers());
+    workers.querySelector('small').textContent = TEXT.fields.workers[1](cores || '?', MAX_WORKERS);
+    form.append(workers);
+
+    const buttons = el('div', { class: 'sweep-buttons' });
+    this.runButton = el('button', { type: 'button', id: 'sw-run', class: 'primary' }, TEXT.run);
+    this.cancelButton = el('button', { type: 'button', id: 'sw-cancel' }, TEXT.cancel);
+    this.clearButton = el('button', { type: 'button', id: 'sw-clear', title: TEXT.clearTitle }, TEXT.clear);
+    buttons.append(this.runButton, this.cancelButton, this.clearButton);
+    form.append(buttons, el('p', { id: 'sw-msg', class: 'msg', role: 'alert', 'aria-live': 'polite' }));
+    r.append(form);
+
+    const status = el('section', { class: 'sweep-status', 'aria-label': TEXT.progress });
+    this.progress = el('progress', { id: 'sw-progress', max: '1', value: '0', 'aria-label': TEXT.progress });
+    this.statusText = el('p', { id: 'sw-status', 'aria-live': 'polite' });
+    this.noteText = el('p', { id: 'sw-note', class: 'note' });
+    this.commandBox = el('p', { class: 'command' });
+    this.commandText = el('code', { id: 'sw-command' });
+    this.commandBox.append(el('span', {}, TEXT.command), ' ', this.commandText);
+    status.append(this.progress, this.statusText, this.noteText, this.commandBox);
+    r.append(status);
+
+    const files = el('div', { class: 'sweep-files' });
+    this.downloadButton = el('button', { type: 'button', id: 'sw-download', title: TEXT.downloadTitle }, TEXT.download);
+    const openLabel = el('label', { class: 'button', for: 'sw-open', title: TEXT.openTitle }, TEXT.open);
+    this.openInput = el('input', { id: 'sw-open', type: 'file', accept: '.csv,text/csv', class: 'visually-hidden' });
+    const pub = el('span', { class: 'published' });
+    this.publishedSelect = el('select', { id: 'sw-published', 'aria-label': TEXT.published });
+    for (const m of this.choiceNames.model) this.publishedSelect.append(el('option', { value: m }, TEXT.publishedLabel(m)));
+    this.publishedButton = el('button', { type: 'button', id: 'sw-published-open' }, TEXT.publishedOpen);
+    pub.append(el('span', {}, `${TEXT.published}:`), this.publishedSelect, this.publishedButton);
+    files.append(this.downloadButton, openLabel, this.openInput, pub);
+    this.fileMsg = el('p', { id: 'sw-file-msg', class: 'msg', role: 'alert', 'aria-live': 'polite' });
+    r.append(files, this.fileMsg);
+
+    const maps = el('section', { id: 'sw-maps', class: 'sweep-maps', 'aria-labelledby': 'sw-maps-title' });
+    const head = el('div', { class: 'maps-head' });
+    this.mapsTitle = el('h2', { id: 'sw-maps-title' }, TEXT.mapsSweep);
+    this.backButton = el('button', { type: 'button', id: 'sw-back', hidden: '' }, TEXT.back);
+    head.append(this.mapsTitle, this.backButton);
+    const box = el('div', { class: 'heat-box' });
+    maps.append(head, box);
+    r.append(maps);
+    this.heatmaps = new Heatmaps(box, this.metricNames);
+    this.wire(newSeed);
+  }
+
+  wire(newSeed) {
+    const apply = () => this.applyForm();
+    for (const input of Object.values(this.inputs)) {
+      input.addEventListener('change', apply);
+      if (input.tagName === 'INPUT') {
+        input.addEventListener('keydown', (e) => { if (e.key === 'Enter') { e.preventDefault(); apply(); } });
+      }
+    }
+    for (const box of Object.values(this.methodBoxes)) box.addEventListener('change', apply);
+    newSeed.addEventListener('click', () => { this.inputs.seed.value = this.core.random_seed(); apply(); });
+    this.form.addEventListener('submit', (e) => { e.preventDefault(); apply(); });
+    this.workersInput.addEventListener('change', () => {
+      const n = this.workers();
+      this.workersInput.value = String(n);
+      this.pool.resize(n);
+      if (this.store && this.run) this.store.update({ workers: n }).catch(() => {});
+    });
+    this.runButton.addEventListener('click', () => this.start());
+    this.cancelButton.addEventListener('click', () => this.cancel());
+    this.clearButton.addEventListener('click', () => this.startOver());
+    this.downloadButton.addEventListener('click', () => this.download());
+    this.openInput.addEventListener('change', () => {
+      const f = this.openInput.files && this.openInput.files[0];
+      this.openInput.value = '';
+      if (f) f.text().then((t) => this.openText(t, f.name), (e) => this.fileFailed(f.name, e));
+    });
+    this.publishedButton.addEventListener('click', () => this.openPublished(this.publishedSelect.value));
+    this.backButton.addEventListener('click', () => { this.showing = 'sweep'; this.dirty = true; });
+    window.addEventListener('pagehide', () => this.flush());
+  }
+
+  workers() {
+    const n = Math.round(Number(this.workersInput.value));
+    return Number.isFinite(n) ? Math.max(1, Math.min(MAX_WORKERS, n)) : defaultWorkers();
+  }
+
+  // ------------------------------------------------------------------ settings
+
+  /** The settings in the form: the core's settings object (text values). */
+  readForm() {
+    const s = {};
+    for (const k of KEYS) {
+      if (k === 'methods') s.methods = this.methodNames.filter((m) => this.methodBoxes[m].checked).join(',');
+      else s[k] = this.inputs[k].value;
+    }
+    return s;
+  }
+
+  fillForm(s) {
+    for (const k of KEYS) {
+      const v = s[k] ?? this.defaults[k];
+      if (k === 'methods') {
+        const on = new Set(String(v).split(',').map((x) => x.trim()));
+        for (const m of this.methodNames) this.methodBoxes[m].checked = on.has(m);
+      } else if (this.inputs[k].tagName === 'SELECT') {
+        this.inputs[k].value = this.choiceNames[k].includes(v) ? v : this.defaults[k];
+      } else {
+        this.inputs[k].value = String(v);
+      }
+    }
+    this.more.open = ['max-steps', 'iterations', 'switch', 'nearest'].some((k) => s[k] !== undefined && s[k] !== this.defaults[k]);
+  }
+
+  /** The settings in a URL query (its known keys only; values as given). */
+  static fromQuery(search) {
+    const q = new URLSearchParams(search);
+    const s = {};
+    for (const k of KEYS) if (q.has(k)) s[k] = q.get(k);
+    return s;
+  }
+
+  showErrors(errors) {
+    for (const k of KEYS) {
+      const msg = document.getElementById(`sw-${k}-msg`);
+      const text = errors[k] || '';
+      if (msg.textContent !== text) msg.textContent = text;
+      const control = k === 'methods' ? document.getElementById('sw-methods') : this.inputs[k];
+      if (text) control.setAttribute('aria-invalid', 'true'); else control.removeAttribute('aria-invalid');
+      control.closest('.field').classList.toggle('invalid', !!text);
+      if (text && ['max-steps', 'iterations', 'switch', 'nearest'].includes(k)) this.more.open = true;
+    }
+    const general = errors._ || '';
+    const m = document.getElementById('sw-msg');
+    if (m.textContent !== general) m.textContent = general;
+  }
+
+  /**
+   * Builds the sweep of `settings`; the finished runs of the previous one that belong to it are kept. Returns
+   * whether the settings were valid (otherwise their errors are shown and nothing changes).
+   */
+  apply(settings) {
+    let run;
+    try {
+      run = new this.core.SweepRun(settings);
+    } catch (e) {
+      const field = KEYS.includes(e.field) ? e.field : '_';
+      this.showErrors({ [field]: String(e.message || e) });
+      return false;
+    }
+    this.showErrors({});
+    if (this.run && this.run.key() === run.key()) { run.free(); return true; }
+    let kept = 0;
+    if (this.run) {
+      if (this.run.done() > 0) kept = run.restore(this.run.lines()).kept;
+      this.run.free();
+    }
+    this.run = run;
+    const skipped = run.skipped();
+    this.info = {
+      command: run.command(),
+      skipped: skipped.length ? TEXT.skipped(skipped.map((x) => `${x.method} at N = ${x.n}, ρ = ${x.rho}`).join('; ')) : '',
+    };
+    this.note = kept ? TEXT.kept(kept) : '';
+    this.status = run.complete() ? 'done' : run.done() > 0 ? 'stopped' : 'idle';
+    this.stats.finishedIn = 0;
+    this.writeUrl();
+    this.dirty = true;
+    return true;
+  }
+
+  applyForm() {
+    if (this.pool.running || this.status === 'restoring') return;
+    this.apply(this.readForm());
+  }
+
+  writeUrl() {
+    const s = this.run.settings();
+    const q = new URLSearchParams();
+    q.set('view', 'sweep');
+    for (const k of KEYS) if (URL_ALWAYS.includes(k) || s[k] !== this.defaults[k]) q.set(k, s[k]);
+    const url = `${location.pathname}?${q.toString().replaceAll('%2C', ',')}${location.hash}`;
+    if (location.pathname + location.search + location.hash !== url) history.replaceState(null, '', url);
+  }
+
+  // ------------------------------------------------------------------ running
+
+  meta(status) {
+    return {
+      key: this.run.key(), settings: this.run.settings(), status, workers: this.workers(),
+      version: this.core.version(), header: this.header,
+    };
+  }
+
+  async start() {
+    if (!this.run || this.pool.running || this.status === 'restoring' || this.run.complete()) return;
+    this.showErrors({});
+    this.fileMsg.textContent = '';
+    const run = this.run;
+    if (this.store) {
+      try {
+        const saved = this.savedKey === run.key()
+          ? this.store.update({ status: 'running', workers: this.workers() })
+          : this.store.begin(this.meta('running'), this.linesOf(run));
+        this.savedKey = run.key();
+        await saved;
+      } catch (e) {
+        console.warn('saving the sweep failed', e);
+      }
+    }
+    if (this.run !== run) return;
+    this.status = 'running';
+    this.stats.started = performance.now();
+    this.stats.doneAtStart = run.done();
+    this.stats.runsAtStart = this.stats.computed;
+    this.stats.finishedIn = 0;
+    this.pool.start(run.settings(), run.pending(), this.workers());
+    this.dirty = true;
+  }
+
+  linesOf(run) {
+    const text = run.lines();
+    return text ? [...chunks(text, 1)] : [];
+  }
+
+  cancel() {
+    if (!this.pool.running) return;
+    this.pool.stop();
+    this.status = 'stopped';
+    this.flush();
+    if (this.store) this.store.update({ status: 'stopped' }).catch(() => {});
+    this.dirty = true;
+  }
+
+  async startOver() {
+    if (this.status === 'restoring') return;
+    this.pool.stop();
+    this.buffer = [];
+    if (this.store) await this.store.clear().catch(() => {});
+    this.savedKey = null;
+    const settings = this.run ? this.run.settings() : this.readForm();
+    if (this.run) { this.run.free(); this.run = null; }
+    this.note = '';
+    this.apply(settings);
+  }
+
+  row(job, line, ms) {
+    if (!this.run) return;
+    let added;
+    try {
+      added = this.run.add(job, line);
+    } catch (e) {
+      this.failed(e);
+      return;
+    }
+    if (!added) return;
+    this.buffer.push(line);
+    this.stats.computed++;
+    this.stats.ms += ms;
+    this.dirty = true;
+  }
+
+  idle() {
+    this.flush();
+    if (!this.run) return;
+    if (this.run.complete()) {
+      this.status = 'done';
+      this.stats.finishedIn = (performance.now() - this.stats.started) / 1000;
+      if (this.store) this.store.update({ status: 'done' }).catch(() => {});
+    } else {
+      this.status = 'stopped';
+    }
+    this.dirty = true;
+  }
+
+  failed(err) {
+    this.pool.stop();
+    this.status = 'stopped';
+    this.flush();
+    this.showErrors({ _: TEXT.failed(err && err.message || err) });
+    if (this.store) this.store.update({ status: 'stopped' }).catch(() => {});
+    this.dirty = true;
+  }
+
+  /** Writes the rows that arrived since the last write (one transaction). */
+  flush() {
+    if (!this.store || this.writing || !this.buffer.length) return;
+    const lines = this.buffer;
+    this.buffer = [];
+    this.writing = true;
+    this.store.add(lines).catch((e) => console.warn('saving rows failed', e)).finally(() => { this.writing = false; });
+  }
+
+  // ------------------------------------------------------------------ files
+
+  download() {
+    if (!this.run) return;
+    const blob = new Blob([this.run.csv()], { type: 'text/csv' });
+    const a = el('a', { href: URL.createObjectURL(blob), download: 'runs.csv' });
+    document.body.append(a);
+    a.click();
+    a.remove();
+    setTimeout(() => URL.revokeObjectURL(a.href), 10_000);
+  }
+
+  async openText(text, name) {
+    this.fileMsg.textContent = TEXT.reading(name);
+    try {
+      const file = await openRunsInWorker(text, name);
+      this.file = { name, ...file };
+      this.fileMsg.textContent = '';
+      this.showing = 'file';
+      this.dirty = true;
+    } catch (e) {
+      this.fileFailed(name, e);
+    }
+  }
+
+  fileFailed(name, e) {
+    this.fileMsg.textContent = TEXT.fileFailed(name, e && e.message || e);
+  }
+
+  async openPublished(model) {
+    const path = TEXT.publishedLabel(model);
+    this.fileMsg.textContent = TEXT.reading(path);
+    try {
+      const r = await fetch(new URL(`figures/${model}/runs.csv`, import.meta.url));
+      if (!r.ok) throw new Error(`HTTP ${r.status}`);
+      await this.openText(await r.text(), path);
+    } catch (e) {
+      this.fileFailed(path, e);
+    }
+  }
+
+  // ------------------------------------------------------------------ start-up and drawing
+
+  /** Fills the form from the URL (or the saved sweep), restores the saved runs and resumes a running sweep. */
+  async startUp(search) {
+    const fromUrl = SweepView.fromQuery(search);
+    this.store = await SweepStore.open();
+    let saved = null;
+    if (this.store) {
+      try {
+        saved = await this.store.load();
+      } catch (e) {
+        console.warn('reading the saved sweep failed', e);
+      }
+      if (saved && (saved.meta.version !== this.core.version() || saved.meta.header !== this.header)) {
+        await this.store.clear();
+        saved = null;
+        this.note = TEXT.discarded;
+      }
+    } else {
+      this.note = STORE_TEXT.unavailable;
+    }
+    const settings = Object.keys(fromUrl).length ? fromUrl : saved ? saved.meta.settings : {};
+    if (saved && saved.meta.workers) this.workersInput.value = String(saved.meta.workers);
+    this.fillForm(settings);
+    const ok = this.apply(this.readForm());
+    this.loop();
+    if (!ok || !saved) return;
+    this.savedKey = saved.meta.key;
+    const note = this.note;
+    this.status = 'restoring';
+    const total = saved.lines.split('\n').length - 1;
+    let read = 0;
+    try {
+      // A frame's worth of rows at a time, so the page stays responsive while it reads them.
+      for (const chunk of chunks(saved.lines, RESTORE_CHUNK)) {
+        const r = this.run.restore(chunk);
+        this.stats.restored += r.kept;
+        read += r.kept + r.foreign + r.again;
+        this.restoreProgress = [read, total];
+        this.dirty = true;
+        await nextFrame();
+      }
+    } catch (e) {
+      await this.store.clear().catch(() => {});
+      this.savedKey = null;
+      const s = this.run.settings();
+      this.run.free();
+      this.run = null;
+      this.apply(s);
+      this.note = TEXT.badSaved(e.message || e);
+      return;
+    }
+    this.status = this.run.complete() ? 'done' : this.run.done() > 0 ? 'stopped' : 'idle';
+    const resume = saved.meta.status === 'running' && saved.meta.key === this.run.key() && !this.run.complete();
+    this.note = resume ? TEXT.resumed(this.run.done(), this.run.total()) : this.stats.restored ? TEXT.kept(this.stats.restored) : note;
+    this.dirty = true;
+    if (resume) await this.start();
+  }
+
+  loop() {
+    const frame = (now) => {
+      requestAnimationFrame(frame);
+      this.frameTimes[this.frameCount % this.frameTimes.length] = now - this.lastFrame;
+      this.lastFrame = now;
+      this.frameCount++;
+      this.flush();
+      if (this.dirty) {
+        this.dirty = false;
+        this.draw();
+      } else if (this.pool.running) {
+        this.drawStatus();   // the time left moves on
+      }
+    };
+    requestAnimationFrame(frame);
+  }
+
+  draw() {
+    this.drawStatus();
+    const run = this.run;
+    const locked = this.pool.running || this.status === 'restoring';
+    this.settingsBox.disabled = locked;
+    this.root.dataset.status = this.status;
+    if (this.showing === 'file' && this.file) {
+      this.mapsTitle.textContent = TEXT.mapsFile(this.file.name, this.file.rows, this.file.describe);
+      this.backButton.hidden = false;
+      this.heatmaps.update(this.file.heatmaps);
+      this.root.dataset.showing = 'file';
+    } else {
+      this.mapsTitle.textContent = TEXT.mapsSweep;
+      this.backButton.hidden = true;
+      this.root.dataset.showing = 'sweep';
+      if (run) this.heatmaps.update(this.metrics.map((m) => run.heatmap(m)));
+    }
+  }
+
+  drawStatus() {
+    const run = this.run;
+    const set = (node, text) => { if (node.textContent !== text) node.textContent = text; };
+    if (!run) {
+      set(this.statusText, TEXT.status.invalid);
+      this.progress.value = 0;
+      this.runButton.disabled = this.cancelButton.disabled = this.downloadButton.disabled = true;
+      set(this.commandText, '');
+      return;
+    }
+    const done = run.done(), total = run.total();
+    this.progress.max = Math.max(1, total);
+    this.progress.value = done;
+    this.progress.dataset.done = String(done);
+    this.progress.dataset.total = String(total);
+    let text;
+    if (this.status === 'restoring') text = TEXT.status.restoring(...(this.restoreProgress || [0, 0]));
+    else if (this.pool.running) {
+      const elapsed = (performance.now() - this.stats.started) / 1000;
+      const ran = this.stats.computed - this.stats.runsAtStart;
+      let left = '';
+      if (elapsed > 2 && ran >= 2) left = TEXT.left(TEXT.seconds(((total - done) * elapsed) / ran));
+      const rate = elapsed > 2 && ran > 0
+        ? TEXT.rate((ran / elapsed).toFixed(1), (ran / elapsed / Math.max(1, this.pool.workers)).toFixed(1)) : '';
+      text = TEXT.status.running(done, total, left) + rate;
+    } else if (this.status === 'done') {
+      text = TEXT.status.done(total, this.stats.finishedIn ? TEXT.took(TEXT.seconds(this.stats.finishedIn)) : '');
+    } else if (done > 0) text = TEXT.status.stopped(done, total);
+    else text = TEXT.status.idle(total);
+    if (this.pool.running || done > 0) text += TEXT.written(run.written());
+    set(this.statusText, text);
+    set(this.noteText, [this.note, this.info.skipped].filter(Boolean).join(' '));
+    set(this.commandText, this.info.command);
+    const locked = this.pool.running || this.status === 'restoring';
+    this.runButton.disabled = locked || run.complete();
+    set(this.runButton, run.complete() ? TEXT.finished : done > 0 ? TEXT.resume(total - done) : TEXT.run);
+    this.cancelButton.disabled = !this.pool.running;
+    this.clearButton.disabled = this.status === 'restoring' || (done === 0 && !this.pool.running);
+    this.downloadButton.disabled = false;
+  }
+
+  /** Read-only handles for the tests and the measurement script. */
+  handles() {
+    const view = this;
+    return {
+      view,
+      state() {
+        const run = view.run;
+        return {
+          status: view.status, running: view.pool.running, workers: view.pool.workers, inFlight: view.pool.inFlight,
+          done: run ? run.done() : 0, total: run ? run.total() : 0, written: run ? run.written() : 0,
+          restored: view.stats.restored, computed: view.stats.computed, ms: view.stats.ms,
+          finishedIn: view.stats.finishedIn, key: run ? run.key() : null, command: run ? run.command() : null,
+          showing: view.showing,
+        };
+      },
+      csv: () => (view.run ? view.run.csv() : null),
+      frameStats(count = 300) {
+        const cap = view.frameTimes.length, n = Math.min(count, view.frameCount, cap);
+        return Array.from({ length: n }, (_, i) => view.frameTimes[(view.frameCount - n + i) % cap]);
+      },
+    };
+  }
+}
+
+/** Shows the sweep view in `root` and starts it. */
+export async function startSweepView(core, root) {
+  const view = new SweepView(core, root);
+  await view.startUp(location.search);
+  return view;
+}
