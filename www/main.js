@@ -27,6 +27,7 @@ import { Camera, Bounds, flockCore, attachPointer } from './camera.js';
 import { LinePlot } from './plots.js';
 import { Controls, SPEEDS, speedLabel } from './ui.js';
 import { Teach } from './teach.js';
+import { Planner, plansInWorker, longTasks } from './pool.js';
 
 const { Outcome, SimulationSlot: S, DesignSlot: D } = core;
 
@@ -82,6 +83,9 @@ const TEXT = {
   noStart: (m) => `The simulation could not start: ${m}`,
 };
 
+/** Route plans that may take longer than a frame (Held–Karp; two-opt on a large flock) are made here. */
+const planner = new Planner();
+
 const fmt = {
   int: (v) => String(v),
   /** A whole number with thin spaces between thousands (12 345). */
@@ -110,8 +114,19 @@ class Side {
     this.design = null;
     this.sim = null;
     if (kind === 'proposed') {
-      const d = new core.RouteDesign(params, controls.solverOf(settings), settings.seed);
+      const solver = controls.solverOf(settings);
+      const d = new core.RouteDesign(params, solver, settings.seed);
       this.design = d;
+      // A solve that may block for longer than a frame runs in a worker at once; the plan it sends back is
+      // checked against this design and followed (Simulation.from_plan: the CLI's run, bit for bit).
+      this.plan = null;
+      this.planError = null;
+      this.offThread = plansInWorker(controls.kinds[settings.operator], settings.n);
+      if (this.offThread) {
+        planner.plan(params, solver, settings.seed).then(
+          (r) => { if (this.design === d) { this.plan = r.plan; requestRedraw(); } },
+          (e) => { if (!e.cancelled && this.design === d) { this.planError = e; requestRedraw(); } });
+      }
       this.stage = 'design';
       this.params = d.params();
       // What does not change during the design: read once.
@@ -184,14 +199,26 @@ class Side {
     this.stage = 'herd';
   }
 
+  /** Whether this side waits for its plan from the worker. */
+  get waitingForPlan() { return this.offThread && this.stage === 'design' && !this.plan && !this.planError; }
+
   designStep(count) {
+    if (this.offThread) {
+      if (this.planError) throw this.planError;
+      if (!this.plan) return true;   // still planning in the worker
+      this.attach(core.Simulation.from_plan(this.design, this.plan, undefined));
+      this.stage = 'herd';
+      return false;
+    }
     const going = this.design.step(count);
     if (!going) this.startHerding();
     return going;
   }
 
-  /** One iteration of the search; for RLS the move is kept for display (teach.js). */
+  /** One iteration of the search; for RLS the move is kept for display (teach.js). A plan made in a worker is
+   *  followed once it has arrived. */
   designStepOne() {
+    if (this.offThread) return this.designStep(1);
     const going = this.design.step_one();
     if (!going) this.startHerding();
     return going;
@@ -220,6 +247,13 @@ class Side {
   trace() {
     if (!this.design) return null;
     const t = this.traceSeries, ds = this.ds;
+    if (this.offThread && this.sim) {
+      // Planned in a worker: W before and after the solve.
+      if (!this.planTrace) this.planTrace = Float64Array.of(this.designConst.initialCost, this.sim.route_cost());
+      t.len = 2;
+      t.data = this.planTrace;
+      return t;
+    }
     t.len = ds[D.TraceLen];
     t.data = this.v.trace.get(ds[D.TracePtr], t.len);
     return t;
@@ -315,6 +349,12 @@ class Side {
       s.orderLen = ds[D.OrderLen];
       s.routeVersion = ds[D.Accepted];
       s.order = this.v.order.get(ds[D.OrderPtr], s.orderLen);
+    }
+    if (this.sim && this.offThread) {
+      // The route the worker planned (the design on screen never ran).
+      s.orderLen = this.sim.order_len();
+      s.order = this.v.order.get(this.sim.order_ptr(), s.orderLen);
+      s.routeVersion = -2;
     }
     if (this.sim) {
       const ss = this.ss;
@@ -541,8 +581,8 @@ class App {
   skipDesign() {
     for (const s of this.sides) {
       if (!s.designing) continue;
-      s.design.finish();
-      s.startHerding();
+      if (s.offThread) s.designStep(1);   // never solved here: herding starts as soon as the worker's plan is in
+      else { s.design.finish(); s.startHerding(); }
     }
     this.holdUntil = 0;
     this.acc = 0;
@@ -616,6 +656,8 @@ class App {
     const max = this.finishing || this.speed === Infinity;
     const budget = this.finishing ? FINISH_BUDGET_MS : BUDGET_MS;
     if (this.designing()) {
+      // A plan being made in a worker: nothing to do here until it arrives (it asks for a redraw).
+      if (this.sides.every((s) => !s.designing || s.waitingForPlan)) return false;
       const rate = max ? Infinity : this.designRate();
       let units;
       if (rate === Infinity) units = Number.MAX_SAFE_INTEGER;
@@ -707,7 +749,13 @@ class App {
 
   writeMetrics(side, st) {
     st.set('phase', side.phaseName(this.names));
-    if (side.design) {
+    if (side.offThread && side.sim) {
+      // Planned in a worker: the plan's figures (exact: its one solve).
+      const dc = side.designConst, w = side.sim.route_cost();
+      st.set('iteration', fmt.int(dc.budget), dc.budget);
+      st.set('cost', fmt.cost(w), w);
+      st.set('accepted', fmt.int(dc.budget), dc.budget);
+    } else if (side.design) {
       const ds = side.ds;
       st.set('iteration', fmt.int(ds[D.Iteration]), ds[D.Iteration]);
       st.set('cost', fmt.cost(ds[D.Cost]), ds[D.Cost]);
@@ -737,7 +785,7 @@ class App {
       const t = proposed.trace();
       t.color = c.dog;
       const dc = proposed.designConst;
-      const w = proposed.ds[D.Cost];
+      const w = proposed.offThread && proposed.sim ? proposed.sim.route_cost() : proposed.ds[D.Cost];
       if (w !== this.wNoteCost) { this.wNoteCost = w; this.wNote = TEXT.wNote(w, dc.initialCost); }
       this.wSeries[0] = t;
       this.wSeries.length = 1;
@@ -791,8 +839,20 @@ class App {
   }
 }
 
+/** The sweep view (?view=sweep, www/sweep.js) instead of the single run. */
+async function startSweep() {
+  document.body.dataset.view = 'sweep';
+  const root = document.getElementById('sweep-view');
+  root.hidden = false;
+  const { startSweepView } = await import('./sweep.js');
+  const view = await startSweepView(core, root);
+  window.__sheepdog = { version: core.version(), sweep: view.handles(), longTasks };
+  document.body.dataset.ready = '1';
+}
+
 async function main() {
   const wasm = await init();
+  if (new URLSearchParams(location.search).get('view') === 'sweep') return startSweep();
   const app = new App(wasm.memory);
   const search = location.search;   // read before start() rewrites the address
   const { play } = app.controls.start(search);
@@ -816,6 +876,7 @@ async function main() {
   window.__sheepdog = {
     version: core.version(),
     app,
+    longTasks,
     /** The camera's mode, centre, zoom, visible rectangle and each stage's scale (CSS px per unit). */
     camera: () => app.camera.state(),
     /** How many times the stages were drawn (a frame in which nothing changed draws nothing). */
