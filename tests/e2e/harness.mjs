@@ -12,13 +12,7 @@ import path from 'node:path';
 import { execFileSync } from 'node:child_process';
 import { serve } from './server.mjs';
 import { launch, ROOT, ARTIFACTS } from './browser.mjs';
-
-function findCli() {
-  const candidates = [process.env.SHEEPDOG_BIN, path.join(ROOT, 'target/release/sheepdog'), path.join(ROOT, 'target/debug/sheepdog')];
-  for (const c of candidates) if (c && fs.existsSync(c)) return c;
-  execFileSync('cargo', ['build', '--release', '--bin', 'sheepdog'], { cwd: ROOT, stdio: 'inherit' });
-  return path.join(ROOT, 'target/release/sheepdog');
-}
+import { findCli } from './cli.mjs';
 
 export const sel = (name, side) => (side ? `[data-side="${side}"] ` : '') + `[data-metric="${name}"]`;
 

@@ -16,18 +16,12 @@ import path from 'node:path';
 import { execFileSync } from 'node:child_process';
 import { serve } from './server.mjs';
 import { launch, ROOT, ARTIFACTS } from './browser.mjs';
+import { findCli } from './cli.mjs';
 
 const MOUNT = '/classroom/sheepdog/';
 let server, browser, cli;
 const allRequests = [];
 const problems = [];
-
-function findCli() {
-  const candidates = [process.env.SHEEPDOG_BIN, path.join(ROOT, 'target/release/sheepdog'), path.join(ROOT, 'target/debug/sheepdog')];
-  for (const c of candidates) if (c && fs.existsSync(c)) return c;
-  execFileSync('cargo', ['build', '--release', '--bin', 'sheepdog'], { cwd: ROOT, stdio: 'inherit' });
-  return path.join(ROOT, 'target/release/sheepdog');
-}
 
 function runCli(args) {
   return JSON.parse(execFileSync(cli, ['simulate', ...args, '--json'], { encoding: 'utf8' }));

@@ -1,0 +1,330 @@
+// End-to-end test of the sweep view (?view=sweep) and of the worker pool, in headless Chromium
+// (playwright-core driving /usr/bin/chromium), against the native CLI.
+//
+//   npm --prefix tests/e2e test        (after `make wasm`; `make test` runs it)
+//
+// The page is served from a subfolder. The tests run a small sweep through the real controls and compare the
+// downloaded CSV with `sheepdog sweep` byte for byte (and its heatmaps with `sheepdog report`'s summary and
+// colours); open a committed runs CSV and check its heatmaps against the committed report; refuse a malformed
+// file and change nothing; cancel a sweep and finish it later without running a job twice; reload in the
+// middle of a sweep and check that it resumes where it stopped, with no run done twice or lost; and plan an
+// exact route in a worker, equal to the CLI's run. No fixed sleeps: every wait is on the page's state.
+
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { execFileSync } from 'node:child_process';
+import { serve } from './server.mjs';
+import { launch, ROOT, ARTIFACTS } from './browser.mjs';
+import { findCli, cliSweep, sweepArgs } from './cli.mjs';
+
+const MOUNT = '/classroom/sheepdog/';
+let server, browser, cli;
+const allRequests = [];
+const problems = [];
+
+before(async () => {
+  assert.ok(fs.existsSync(path.join(ROOT, 'www/pkg/sheepdog.js')), 'www/pkg is missing: run `make wasm` first');
+  fs.mkdirSync(ARTIFACTS, { recursive: true });
+  cli = findCli();
+  server = await serve(ROOT, MOUNT);
+  browser = await launch();
+});
+
+after(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+/** A fresh context (its own IndexedDB) and page on `query`, recording requests and errors. */
+async function open(query, context) {
+  const ctx = context || await browser.newContext({ viewport: { width: 1400, height: 1000 }, deviceScaleFactor: 1, acceptDownloads: true });
+  ctx.on('request', (r) => allRequests.push(r.url()));
+  const page = await ctx.newPage();
+  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+  page.on('console', (m) => { if (m.type() === 'error') problems.push(`console: ${m.text()}`); });
+  await page.goto(server.base + query);
+  await page.waitForFunction(() => document.body.dataset.ready === '1');
+  return page;
+}
+
+const state = (page) => page.evaluate(() => window.__sheepdog.sweep.state());
+
+async function waitState(page, check, arg, timeout = 180_000) {
+  await page.waitForFunction(check, arg, { timeout, polling: 100 });
+}
+
+const waitDone = (page) => waitState(page, () => document.getElementById('sweep-view').dataset.status === 'done');
+
+async function setText(page, id, value) {
+  await page.fill(`#${id}`, String(value));
+  await page.press(`#${id}`, 'Enter');
+}
+
+async function download(page) {
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.click('#sw-download')]);
+  return fs.readFileSync(await dl.path());
+}
+
+/** The success-rate cells of the map on screen: [{method, n, rho, text, fill, value}] in the core's order. */
+async function cells(page, metric) {
+  return page.$$eval(`[data-metric-map="${metric}"] td[data-cell]`, (tds) => tds
+    .sort((a, b) => Number(a.dataset.cell) - Number(b.dataset.cell))
+    .map((td) => ({
+      method: td.closest('table').dataset.method, n: Number(td.dataset.n), rho: Number(td.dataset.rho),
+      state: td.dataset.state, text: td.querySelector('.heat-value')?.textContent ?? '',
+      fill: td.style.background, value: td.dataset.value, label: td.getAttribute('aria-label'),
+    })));
+}
+
+/** `rgb(r, g, b)` (how the browser reports a style colour) as `#rrggbb`. */
+function hex(css) {
+  const m = css.match(/rgb\((\d+), (\d+), (\d+)\)/);
+  return m ? '#' + m.slice(1).map((x) => Number(x).toString(16).padStart(2, '0')).join('') : css;
+}
+
+/** The fill colours of a report heatmap's cells, in drawing order (panel, N ascending, ρ ascending). */
+function svgCellFills(svg, count) {
+  const fills = [...svg.matchAll(/<rect [^>]*fill="(#[0-9A-Fa-f]{6})" stroke="none"\/>/g)].map((m) => m[1].toLowerCase());
+  return fills.slice(1, 1 + count);   // the first is the background; the colour bar comes after the cells
+}
+
+/** summary.csv as objects (no field of it is quoted). */
+function readSummary(text) {
+  const [head, ...lines] = text.trim().split('\n');
+  const keys = head.split(',');
+  return lines.map((l) => Object.fromEntries(l.split(',').map((v, i) => [keys[i], v])));
+}
+
+const ORDER = ['fat', 'reverse', 'exchange', 'jump', 'two-opt', 'exact'];
+const byCell = (a, b) => ORDER.indexOf(a.method) - ORDER.indexOf(b.method) || Number(a.n) - Number(b.n) || Number(a.rho) - Number(b.rho);
+
+/** Checks the page's heatmaps against `sheepdog report`'s files for the same rows: texts, values, colours. */
+async function assertReportMaps(page, reportDir) {
+  const summary = readSummary(fs.readFileSync(path.join(reportDir, 'summary.csv'), 'utf8')).sort(byCell);
+  const success = await cells(page, 'success');
+  const distance = await cells(page, 'distance');
+  assert.equal(success.length, summary.length, 'one cell per (method, N, ρ)');
+  summary.forEach((row, i) => {
+    const s = success[i], d = distance[i];
+    assert.deepEqual([s.method, s.n, s.rho], [row.method, Number(row.n), Number(row.rho)], 'the report\'s order');
+    assert.equal(s.text, (100 * Number(row.success_rate)).toFixed(0), `success text of ${row.method} ${row.n} ${row.rho}`);
+    assert.equal(s.value, row.success_rate);
+    if (row.mean_distance === '') assert.notEqual(d.state, 'value');
+    else assert.equal(d.value, row.mean_distance, 'mean J = the report\'s, to the last digit');
+    assert.match(s.label, new RegExp(`${row.runs} runs, ${row.successes} successful`));
+  });
+  for (const [metric, file] of [['success', 'heatmap_success.svg'], ['distance', 'heatmap_distance.svg']]) {
+    const svg = fs.readFileSync(path.join(reportDir, file), 'utf8');
+    const onPage = (metric === 'success' ? success : distance).map((c) => (c.state === 'value' ? hex(c.fill) : '#d2d2d2'));
+    assert.deepEqual(onPage, svgCellFills(svg, onPage.length), `${metric}: the colours of sheepdog report`);
+  }
+}
+
+function tmpDir(name) {
+  return fs.mkdtempSync(path.join(os.tmpdir(), `sheepdog-e2e-${name}-`));
+}
+
+function report(csvBytes, name) {
+  const dir = tmpDir(name);
+  fs.writeFileSync(path.join(dir, 'runs.csv'), csvBytes);
+  execFileSync(cli, ['report', path.join(dir, 'runs.csv'), '--out', path.join(dir, 'report')], { stdio: 'pipe' });
+  return path.join(dir, 'report');
+}
+
+test('a small sweep through the controls: the downloaded CSV is `sheepdog sweep`\'s, byte for byte', async () => {
+  const page = await open('?view=sweep');
+  // The form starts from the CLI's defaults.
+  assert.equal(await page.inputValue('#sw-n'), '10,20,30,40,50');
+  assert.equal(await page.inputValue('#sw-trials'), '100');
+  assert.equal(await page.inputValue('#sw-model'), 'paper');
+  await setText(page, 'sw-n', '20, 10');
+  await setText(page, 'sw-rho', '0.0014,6e-4');
+  for (const m of ['exchange', 'jump']) await page.uncheck(`#sw-method-${m}`);
+  await page.check('#sw-method-exact');
+  await setText(page, 'sw-trials', 3);
+  await setText(page, 'sw-seed', 5);
+  await page.selectOption('#sw-model', 'raw-capped');
+  await page.click('#sweep-form details.more summary');
+  await setText(page, 'sw-max-steps', 3000);
+  await setText(page, 'sw-iterations', 2000);
+  await setText(page, 'sw-workers', 2);
+  const settings = { n: '20,10', rho: '0.0014,0.0006', methods: 'fat,reverse,exact', trials: 3, seed: 5, model: 'raw-capped', switch: 'all-joined', nearest: 'gathered', 'max-steps': 3000, iterations: 2000 };
+  assert.equal(await page.textContent('#sw-command'), `sheepdog sweep ${sweepArgs(settings).join(' ')} --out runs.csv`);
+  const q = new URL(page.url()).searchParams;
+  assert.deepEqual(['view', 'n', 'rho', 'methods', 'trials', 'seed', 'model', 'max-steps', 'iterations'].map((k) => q.get(k)),
+    ['sweep', '20,10', '0.0014,0.0006', 'fat,reverse,exact', '3', '5', 'raw-capped', '3000', '2000']);
+  assert.equal((await state(page)).total, 2 * 2 * 3 * 3);
+
+  await page.click('#sw-run');
+  await waitState(page, () => window.__sheepdog.sweep.state().running);
+  assert.equal(await page.isDisabled('#sw-n'), true, 'the settings are locked while the sweep runs');
+  await waitDone(page);
+  const s = await state(page);
+  assert.deepEqual([s.done, s.written, s.computed, s.restored], [36, 36, 36, 0]);
+  assert.match(await page.textContent('#sw-status'), /Done: all 36 runs/);
+  await page.screenshot({ path: path.join(ARTIFACTS, 'sweep-done.png'), fullPage: true });
+
+  const csv = await download(page);
+  const expected = cliSweep(cli, sweepArgs(settings));
+  assert.ok(expected.length > 1000);
+  assert.ok(csv.equals(expected), 'Download CSV = sheepdog sweep, byte for byte');
+
+  // The heatmaps are the report's: the summary's numbers and the SVG's colours, cell for cell.
+  await assertReportMaps(page, report(expected, 'small'));
+  // A cell's summary on focus (keyboard) and hover.
+  await page.focus('[data-metric-map="distance"] table[data-method="reverse"] td[tabindex="0"]');
+  assert.match(await page.textContent('#heat-tooltip'), /proposed \(Reverse\), N = 20, ρ = 0\.0006: 3 runs, \d successful \(\d+ %\); mean J = [\d.]+ ± [\d.]+ over the \d successful runs/);
+  await page.keyboard.press('ArrowDown');
+  assert.match(await page.textContent('#heat-tooltip'), /N = 10, ρ = 0\.0006/);
+  await page.hover('[data-metric-map="success"] table[data-method="exact"] td[data-n="10"][data-rho="0.0014"]');
+  assert.match(await page.textContent('#heat-tooltip'), /proposed \(exact\), N = 10, ρ = 0\.0014: 3 runs/);
+  // The table alternative holds every number.
+  await page.click('.heat-table summary');
+  assert.equal(await page.locator('.heat-table tbody tr').count(), 12);
+  await page.context().close();
+});
+
+test('Open CSV: a committed runs CSV draws its heatmaps at once; a malformed or foreign file changes nothing', async () => {
+  const page = await open('?view=sweep&n=10&rho=0.001&methods=fat&trials=1');
+  const model = 'raw-capped';
+  await page.setInputFiles('#sw-open', path.join(ROOT, 'www/figures', model, 'runs.csv'));
+  await waitState(page, () => document.getElementById('sweep-view').dataset.showing === 'file', undefined, 60_000);
+  assert.match(await page.textContent('#sw-maps-title'), /runs\.csv: 10000 runs \(model raw-capped/);
+  await assertReportMaps(page, path.join(ROOT, 'www/figures', model));
+  await page.screenshot({ path: path.join(ARTIFACTS, 'sweep-open-csv.png'), fullPage: true });
+  const before = JSON.stringify(await cells(page, 'success'));
+  const title = await page.textContent('#sw-maps-title');
+
+  const bad = [
+    ['notes.txt', 'a,b\n1,2\n', /notes\.txt was not opened: notes\.txt: not a runs CSV: the first line must be the header model,switch,/],
+    ['broken.csv', fs.readFileSync(path.join(ROOT, 'www/figures', model, 'runs.csv'), 'utf8').split('\n').slice(0, 4).join('\n').replace(/,true,/, ',yes,') + '\n',
+      /broken\.csv was not opened: broken\.csv:\d: column success: invalid value "yes"/],
+    ['empty.csv', fs.readFileSync(path.join(ROOT, 'www/figures', model, 'runs.csv'), 'utf8').split('\n')[0] + '\n', /empty\.csv was not opened: empty\.csv holds no runs/],
+  ];
+  for (const [name, text, message] of bad) {
+    await page.setInputFiles('#sw-open', { name, mimeType: 'text/csv', buffer: Buffer.from(text) });
+    await waitState(page, (n) => document.getElementById('sw-file-msg').textContent.includes(`${n} was not opened`), name, 60_000);
+    assert.match(await page.textContent('#sw-file-msg'), message);
+    assert.equal(await page.textContent('#sw-maps-title'), title, 'the maps on screen stay');
+    assert.equal(JSON.stringify(await cells(page, 'success')), before);
+  }
+  // The published results of another reading, fetched from the page's own folder; then back to the sweep.
+  await page.selectOption('#sw-published', 'paper');
+  await page.click('#sw-published-open');
+  await waitState(page, () => document.getElementById('sw-maps-title').textContent.includes('figures/paper/runs.csv'), undefined, 60_000);
+  await assertReportMaps(page, path.join(ROOT, 'www/figures/paper'));
+  await page.click('#sw-back');
+  await waitState(page, () => document.getElementById('sweep-view').dataset.showing === 'sweep');
+  assert.equal((await cells(page, 'success')).length, 1);
+  await page.context().close();
+});
+
+test('invalid settings get the core\'s message at their field, and the sweep on screen stays', async () => {
+  const page = await open('?view=sweep&n=10,x&rho=0.001&methods=fat&trials=2');
+  assert.match(await page.textContent('#sw-n-msg'), /invalid n = "10,x": must be whole numbers separated by commas/);
+  assert.equal(await page.getAttribute('#sw-n', 'aria-invalid'), 'true');
+  assert.match(await page.textContent('#sw-status'), /Fix the settings/);
+  await setText(page, 'sw-n', '10');
+  assert.equal(await page.textContent('#sw-n-msg'), '');
+  const command = await page.textContent('#sw-command');
+  for (const [id, bad, good, re] of [
+    ['sw-rho', '0', '0.001', /invalid density = 0: must be a finite number/],
+    ['sw-n', '10,10', '10', /N = 10 is listed twice/],
+    ['sw-trials', '0', '2', /--trials must be at least 1/],
+    ['sw-seed', '-1', '1', /invalid seed/],
+    ['sw-max-steps', '0', '10000', /invalid max_steps = 0/],
+  ]) {
+    if (id === 'sw-max-steps') await page.click('#sweep-form details.more summary');
+    await setText(page, id, bad);
+    assert.match(await page.textContent(`#${id}-msg`), re);
+    assert.equal(await page.getAttribute(`#${id}`, 'aria-invalid'), 'true');
+    assert.equal(await page.textContent('#sw-command'), command, 'the sweep on screen is unchanged');
+    await setText(page, id, good);
+    assert.equal(await page.textContent(`#${id}-msg`), '');
+  }
+  await page.uncheck('#sw-method-fat');
+  assert.match(await page.textContent('#sw-methods-msg'), /the method list must not be empty/);
+  await page.check('#sw-method-fat');
+  assert.equal(await page.textContent('#sw-methods-msg'), '');
+  await page.context().close();
+});
+
+/** A sweep long enough to interrupt: 240 runs of the literal model (FAT runs to T), 2 workers. */
+const LONG = { n: '10,20,30', rho: '0.001,0.0012', methods: 'fat,reverse', trials: 20, seed: 3, model: 'paper', switch: 'all-joined', nearest: 'gathered', 'max-steps': 10000, iterations: 10000 };
+const query = (s) => '?view=sweep&' + Object.entries(s).map(([k, v]) => `${k}=${v}`).join('&');
+
+test('cancel stops the workers at once; continuing runs only the rest', async () => {
+  const page = await open(query({ ...LONG, seed: 4 }));
+  await setText(page, 'sw-workers', 2);
+  await page.click('#sw-run');
+  await waitState(page, () => window.__sheepdog.sweep.state().done >= 20);
+  await page.click('#sw-cancel');
+  const s = await state(page);
+  assert.deepEqual([s.running, s.workers, s.inFlight, s.status], [false, 0, 0, 'stopped'], 'no worker left to deliver anything');
+  assert.ok(s.done < s.total);
+  assert.match(await page.textContent('#sw-status'), /Stopped: \d+ of 240 runs done/);
+  assert.match(await page.textContent('#sw-run'), new RegExp(`Continue \\(${240 - s.done} runs left\\)`));
+  // The partial CSV is the prefix the CLI has written by then (whole cells in grid order).
+  const partial = (await download(page)).toString();
+  const expected = cliSweep(cli, sweepArgs({ ...LONG, seed: 4 }));
+  assert.ok(expected.toString().startsWith(partial));
+  await page.click('#sw-run');
+  await waitDone(page);
+  const end = await state(page);
+  assert.equal(end.computed, 240, 'every run computed once: none twice, none lost');
+  assert.ok((await download(page)).equals(expected));
+  await page.context().close();
+});
+
+test('an unfinished sweep survives a reload and resumes where it stopped, no run done twice or lost', async () => {
+  const page = await open(query(LONG));
+  await setText(page, 'sw-workers', 2);
+  await page.click('#sw-run');
+  await waitState(page, () => window.__sheepdog.sweep.state().done >= 60);
+  const atReload = await state(page);
+  await page.reload();
+  await page.waitForFunction(() => document.body.dataset.ready === '1');
+  await waitState(page, () => window.__sheepdog.sweep.state().status !== 'restoring');
+  const after = await state(page);
+  assert.ok(after.restored > 0 && after.restored <= atReload.done + 4, `restored ${after.restored} of the ${atReload.done} done`);
+  assert.equal(await page.inputValue('#sw-trials'), '20', 'the settings came back');
+  assert.match(await page.textContent('#sw-note'), new RegExp(`Resumed after the reload: ${after.restored} of 240 runs`));
+  await waitDone(page);
+  const end = await state(page);
+  assert.equal(end.restored + end.computed, 240, 'the runs kept plus the runs made after the reload: each run once');
+  assert.ok((await download(page)).equals(cliSweep(cli, sweepArgs(LONG))), 'the CSV of an uninterrupted `sheepdog sweep`');
+  // Reloading a finished sweep shows it again (and runs nothing).
+  await page.reload();
+  await page.waitForFunction(() => document.body.dataset.ready === '1');
+  await waitDone(page);
+  const again = await state(page);
+  assert.deepEqual([again.restored, again.computed, again.running], [240, 0, false]);
+  await page.context().close();
+});
+
+test('exact planning at N = 20 runs in a worker and gives the CLI\'s run', async () => {
+  const page = await open('?n=20&rho=0.0012&operator=exact&seed=7&speed=max');
+  assert.equal(await page.evaluate(() => window.__sheepdog.app.sides[0].offThread), true);
+  await page.click('#finish');
+  await page.waitForFunction(() => ['success', 'censored'].includes(document.querySelector('[data-metric="outcome"]').textContent), undefined, { timeout: 60_000 });
+  const expected = JSON.parse(execFileSync(cli, ['simulate', '--method', 'proposed', '--operator', 'exact', '--n', '20', '--rho', '0.0012', '--seed', '7', '--json'], { encoding: 'utf8' }));
+  const value = (name) => page.$eval(`[data-metric="${name}"]`, (e) => e.dataset.value);
+  assert.equal(Number(await value('cost')), expected.route_cost, 'W of the plan = CLI route_cost');
+  assert.equal(Number(await value('distance')), expected.distance, 'J = CLI distance');
+  assert.equal(Number(await value('step')), expected.steps);
+  await page.context().close();
+});
+
+test('the sweep view made no request outside its folder, and no errors', () => {
+  assert.ok(allRequests.some((u) => u.endsWith('/www/worker.js')), 'the workers were loaded');
+  for (const u of allRequests) {
+    const url = new URL(u);
+    if (url.protocol === 'data:' || url.protocol === 'blob:') continue;
+    assert.equal(url.origin, server.origin, `request outside the page's origin: ${u}`);
+    assert.ok(url.pathname.startsWith(MOUNT), `request outside the page's folder: ${u}`);
+  }
+  assert.deepEqual(problems, []);
+});
