@@ -181,12 +181,14 @@ class MetricMaps {
       let text = cell.text, fill = cell.fill, ink = cell.ink, state = 'value';
       if (cell.total === 0) { text = '—'; state = 'not-run'; }
       else if (cell.value === null && cell.done < cell.total) { text = cell.done ? `${cell.done}/${cell.total}` : ''; state = 'waiting'; }
+      else if (cell.value === null) state = 'none';   // every run done, none successful: the report's grey, no value
       const key = `${text}|${fill}|${ink}|${label}|${cell.partial}`;
       if (this.last[i] === key) return;
       this.last[i] = key;
       td.dataset.state = state;
-      td.style.background = state === 'value' ? fill : '';
-      td.style.color = state === 'value' ? ink : '';
+      const filled = state === 'value' || state === 'none';
+      td.style.background = filled ? fill : '';
+      td.style.color = filled ? ink : '';
       td.setAttribute('aria-label', label);
       if (state === 'value') td.dataset.value = String(cell.value ?? ''); else delete td.dataset.value;
       td.replaceChildren(el('span', { class: 'heat-value' }, text));

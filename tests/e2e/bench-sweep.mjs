@@ -15,6 +15,9 @@
 //    same solve on the main thread as the page did it before (RouteDesign.finish() in the page).
 // `uptime` is printed with each figure: the machine may be shared.
 
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
 import { execFileSync } from 'node:child_process';
 import { serve } from './server.mjs';
 import { launch, ROOT } from './browser.mjs';
@@ -26,10 +29,14 @@ const settings = Object.fromEntries(new URLSearchParams(GRID));
 const uptime = () => execFileSync('uptime', { encoding: 'utf8' }).trim().replace(/^.*load average/, 'load average');
 
 function cliRun(cli) {
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'sheepdog-bench-sweep-'));
+  const out = path.join(dir, 'runs.csv');
   const t = process.hrtime.bigint();
-  const out = execFileSync(cli, ['sweep', '--threads', '1', '--quiet', ...sweepArgs(settings), '--out', '/dev/stdout'], { maxBuffer: 1 << 28 });
+  execFileSync(cli, ['sweep', '--threads', '1', '--quiet', ...sweepArgs(settings), '--out', out], { stdio: ['ignore', 'ignore', 'pipe'] });
   const s = Number(process.hrtime.bigint() - t) / 1e9;
-  return { s, runs: out.toString().split('\n').length - 2 };
+  const runs = fs.readFileSync(out, 'utf8').split('\n').length - 2;
+  fs.rmSync(dir, { recursive: true, force: true });
+  return { s, runs };
 }
 
 async function pageSweep(browser, base, workers, watch = false) {

@@ -2,6 +2,7 @@
 // else target/release or target/debug, else a release build.
 
 import fs from 'node:fs';
+import os from 'node:os';
 import path from 'node:path';
 import { execFileSync } from 'node:child_process';
 import { ROOT } from './browser.mjs';
@@ -14,9 +15,23 @@ export function findCli() {
   return path.join(ROOT, 'target/release/sheepdog');
 }
 
-/** The bytes `sheepdog sweep ARGS` writes (to a pipe). */
+const sweeps = new Map();
+
+/** The bytes `sheepdog sweep ARGS --out FILE` writes into a new file (each distinct sweep is run once). A file,
+ *  not /dev/stdout: Node's child pipes are sockets, which Linux does not let a process open by that name. */
 export function cliSweep(cli, args) {
-  return execFileSync(cli, ['sweep', ...args, '--quiet', '--out', '/dev/stdout'], { maxBuffer: 1 << 28 });
+  const key = JSON.stringify([cli, args]);
+  if (!sweeps.has(key)) {
+    const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'sheepdog-cli-sweep-'));
+    const out = path.join(dir, 'runs.csv');
+    try {
+      execFileSync(cli, ['sweep', ...args, '--quiet', '--out', out], { stdio: ['ignore', 'ignore', 'pipe'] });
+      sweeps.set(key, fs.readFileSync(out));
+    } finally {
+      fs.rmSync(dir, { recursive: true, force: true });
+    }
+  }
+  return sweeps.get(key);
 }
 
 /** `sweep` flags of a settings object ({n, rho, methods, trials, seed, model, …}: the CLI's names). */

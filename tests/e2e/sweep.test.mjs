@@ -112,13 +112,13 @@ async function assertReportMaps(page, reportDir) {
     assert.deepEqual([s.method, s.n, s.rho], [row.method, Number(row.n), Number(row.rho)], 'the report\'s order');
     assert.equal(s.text, (100 * Number(row.success_rate)).toFixed(0), `success text of ${row.method} ${row.n} ${row.rho}`);
     assert.equal(s.value, row.success_rate);
-    if (row.mean_distance === '') assert.notEqual(d.state, 'value');
+    if (row.mean_distance === '') assert.deepEqual([d.state, d.text, d.value], ['none', '—', undefined], 'no successful run: no mean');
     else assert.equal(d.value, row.mean_distance, 'mean J = the report\'s, to the last digit');
     assert.match(s.label, new RegExp(`${row.runs} runs, ${row.successes} successful`));
   });
   for (const [metric, file] of [['success', 'heatmap_success.svg'], ['distance', 'heatmap_distance.svg']]) {
     const svg = fs.readFileSync(path.join(reportDir, file), 'utf8');
-    const onPage = (metric === 'success' ? success : distance).map((c) => (c.state === 'value' ? hex(c.fill) : '#d2d2d2'));
+    const onPage = (metric === 'success' ? success : distance).map((c) => hex(c.fill));
     assert.deepEqual(onPage, svgCellFills(svg, onPage.length), `${metric}: the colours of sheepdog report`);
   }
 }
@@ -252,29 +252,31 @@ test('invalid settings get the core\'s message at their field, and the sweep on 
   await page.context().close();
 });
 
-/** A sweep long enough to interrupt: 240 runs of the literal model (FAT runs to T), 2 workers. */
-const LONG = { n: '10,20,30', rho: '0.001,0.0012', methods: 'fat,reverse', trials: 20, seed: 3, model: 'paper', switch: 'all-joined', nearest: 'gathered', 'max-steps': 10000, iterations: 10000 };
+/** A sweep long enough to interrupt: 144 runs of the literal model (FAT often runs to T), 2 workers. Both
+ *  tests below run it (each in a fresh browser context), so the CLI runs it once. */
+const LONG = { n: '10,20,30', rho: '0.001,0.0012', methods: 'fat,reverse', trials: 12, seed: 3, model: 'paper', switch: 'all-joined', nearest: 'gathered', 'max-steps': 10000, iterations: 10000 };
+const LONG_RUNS = 144;
 const query = (s) => '?view=sweep&' + Object.entries(s).map(([k, v]) => `${k}=${v}`).join('&');
 
 test('cancel stops the workers at once; continuing runs only the rest', async () => {
-  const page = await open(query({ ...LONG, seed: 4 }));
+  const page = await open(query(LONG));
   await setText(page, 'sw-workers', 2);
   await page.click('#sw-run');
-  await waitState(page, () => window.__sheepdog.sweep.state().done >= 20);
+  await waitState(page, () => window.__sheepdog.sweep.state().done >= 12);
   await page.click('#sw-cancel');
   const s = await state(page);
   assert.deepEqual([s.running, s.workers, s.inFlight, s.status], [false, 0, 0, 'stopped'], 'no worker left to deliver anything');
   assert.ok(s.done < s.total);
-  assert.match(await page.textContent('#sw-status'), /Stopped: \d+ of 240 runs done/);
-  assert.match(await page.textContent('#sw-run'), new RegExp(`Continue \\(${240 - s.done} runs left\\)`));
+  assert.match(await page.textContent('#sw-status'), new RegExp(`Stopped: \\d+ of ${LONG_RUNS} runs done`));
+  assert.match(await page.textContent('#sw-run'), new RegExp(`Continue \\(${LONG_RUNS - s.done} runs left\\)`));
   // The partial CSV is the prefix the CLI has written by then (whole cells in grid order).
   const partial = (await download(page)).toString();
-  const expected = cliSweep(cli, sweepArgs({ ...LONG, seed: 4 }));
+  const expected = cliSweep(cli, sweepArgs(LONG));
   assert.ok(expected.toString().startsWith(partial));
   await page.click('#sw-run');
   await waitDone(page);
   const end = await state(page);
-  assert.equal(end.computed, 240, 'every run computed once: none twice, none lost');
+  assert.equal(end.computed, LONG_RUNS, 'every run computed once: none twice, none lost');
   assert.ok((await download(page)).equals(expected));
   await page.context().close();
 });
@@ -283,25 +285,25 @@ test('an unfinished sweep survives a reload and resumes where it stopped, no run
   const page = await open(query(LONG));
   await setText(page, 'sw-workers', 2);
   await page.click('#sw-run');
-  await waitState(page, () => window.__sheepdog.sweep.state().done >= 60);
+  await waitState(page, () => window.__sheepdog.sweep.state().done >= 36);
   const atReload = await state(page);
   await page.reload();
   await page.waitForFunction(() => document.body.dataset.ready === '1');
   await waitState(page, () => window.__sheepdog.sweep.state().status !== 'restoring');
   const after = await state(page);
   assert.ok(after.restored > 0 && after.restored <= atReload.done + 4, `restored ${after.restored} of the ${atReload.done} done`);
-  assert.equal(await page.inputValue('#sw-trials'), '20', 'the settings came back');
-  assert.match(await page.textContent('#sw-note'), new RegExp(`Resumed after the reload: ${after.restored} of 240 runs`));
+  assert.equal(await page.inputValue('#sw-trials'), '12', 'the settings came back');
+  assert.match(await page.textContent('#sw-note'), new RegExp(`Resumed after the reload: ${after.restored} of ${LONG_RUNS} runs`));
   await waitDone(page);
   const end = await state(page);
-  assert.equal(end.restored + end.computed, 240, 'the runs kept plus the runs made after the reload: each run once');
+  assert.equal(end.restored + end.computed, LONG_RUNS, 'the runs kept plus the runs made after the reload: each run once');
   assert.ok((await download(page)).equals(cliSweep(cli, sweepArgs(LONG))), 'the CSV of an uninterrupted `sheepdog sweep`');
   // Reloading a finished sweep shows it again (and runs nothing).
   await page.reload();
   await page.waitForFunction(() => document.body.dataset.ready === '1');
   await waitDone(page);
   const again = await state(page);
-  assert.deepEqual([again.restored, again.computed, again.running], [240, 0, false]);
+  assert.deepEqual([again.restored, again.computed, again.running], [LONG_RUNS, 0, false]);
   await page.context().close();
 });
 
