@@ -102,6 +102,8 @@ export const TEXT = {
 const KEYS = ['n', 'rho', 'methods', 'trials', 'seed', 'model', 'max-steps', 'iterations', 'switch', 'nearest'];
 /** Keys always written into the URL; the others only when they differ from the CLI's defaults. */
 const URL_ALWAYS = ['n', 'rho', 'methods', 'trials', 'seed', 'model'];
+/** While a sweep runs, the least time between two redraws of the heatmaps (about 4 ms for 100 cells a map). */
+const MAPS_EVERY_MS = 250;
 /** Rows restored per frame from IndexedDB (about 2 ms of parsing each). */
 const RESTORE_CHUNK = 250;
 
@@ -167,6 +169,7 @@ export class SweepView {
     this.frameTimes = new Float64Array(1200);
     this.frameCount = 0;
     this.lastFrame = performance.now();
+    this.lastDraw = -Infinity;
     this.build();
   }
 
@@ -635,8 +638,10 @@ export class SweepView {
       this.lastFrame = now;
       this.frameCount++;
       this.flush();
-      if (this.dirty) {
+      // While the runs arrive, the maps are redrawn a few times a second (the progress every frame).
+      if (this.dirty && !(this.pool.running && now - this.lastDraw < MAPS_EVERY_MS)) {
         this.dirty = false;
+        this.lastDraw = now;
         this.draw();
       } else if (this.pool.running) {
         this.drawStatus();   // the time left moves on
