@@ -81,6 +81,7 @@ const TEXT = {
   fatUnfinished: (t, kp, jp, jf) => `FAT did not gather the flock within T = ${t} steps. At k = ${kp}, when the proposed dog was done (J = ${fmt.dist(jp)}), the FAT dog had travelled J = ${fmt.dist(jf)}.`,
   stopped: (m) => `Stopped: ${m}`,
   noStart: (m) => `The simulation could not start: ${m}`,
+  badView: (v) => `The link's view = "${v}" is not a view of this page (run, sweep): the single run is shown.`,
 };
 
 /** Route plans that may take longer than a frame (Held–Karp; two-opt on a large flock) are made here. */
@@ -852,11 +853,16 @@ async function startSweep() {
 
 async function main() {
   const wasm = await init();
-  if (new URLSearchParams(location.search).get('view') === 'sweep') return startSweep();
+  const view = new URLSearchParams(location.search).get('view');
+  if (view === 'sweep') return startSweep();
   const app = new App(wasm.memory);
   const search = location.search;   // read before start() rewrites the address
   const { play } = app.controls.start(search);
   app.teach.start(search);
+  if (view !== null && view !== 'run') {
+    const msg = document.getElementById('form-msg');
+    msg.textContent = [TEXT.badView(view), msg.textContent].filter(Boolean).join(' ');
+  }
   if (play) app.togglePlay();
   // The loop survives anything a frame throws: the run pauses and the message is shown (never a dead page).
   const loop = (t) => {

@@ -95,6 +95,11 @@ export const TEXT = {
   failed: (why) => `The sweep stopped: ${why}`,
   fileFailed: (name, why) => `${name} was not opened: ${why}`,
   reading: (name) => `Reading ${name}…`,
+  link: {
+    unknown: (keys) => `The link has ${keys.length === 1 ? 'a setting' : 'settings'} the sweep does not know, ignored: ${keys.join(', ')}.`,
+    twice: (key, values) => `The link gives ${key} ${values.length} times (${values.join(', ')}); the first is used.`,
+    refused: (why, used) => `From the link: ${why}; “${used}” is used instead.`,
+  },
   seconds: (s) => (s < 60 ? `${Math.max(1, Math.round(s))} s` : `${Math.floor(s / 60)} min ${Math.round(s % 60)} s`),
 };
 
@@ -163,6 +168,7 @@ export class SweepView {
     this.writing = false;
     this.dirty = true;
     this.showing = 'sweep';
+    this.linkErrors = {};
     this.file = null;
     this.note = '';
     this.stats = { restored: 0, computed: 0, ms: 0, started: 0, doneAtStart: 0, runsAtStart: 0, finishedIn: 0 };
@@ -360,6 +366,46 @@ export class SweepView {
     return s;
   }
 
+  /**
+   * What the form cannot show of the link's settings `fromUrl` (from `search`), by field ('_': not one
+   * field's): a key the sweep does not know or given twice, a choice or method the core refuses (the form
+   * shows the default there instead: said so, never silently). Text fields keep the link's text and get the
+   * core's message when the sweep is built.
+   */
+  linkProblems(fromUrl, search) {
+    const q = new URLSearchParams(search);
+    const problems = {};
+    const add = (field, text) => { problems[field] = problems[field] ? `${problems[field]} ${text}` : text; };
+    const unknown = [...new Set([...q.keys()].filter((k) => k !== 'view' && !KEYS.includes(k)))];
+    if (unknown.length) add('_', TEXT.link.unknown(unknown));
+    for (const k of new Set(q.keys())) {
+      const all = q.getAll(k);
+      if (KEYS.includes(k) && all.length > 1) add(k, TEXT.link.twice(k, all));
+    }
+    const refused = (k, v) => {
+      try {
+        this.core.check_sweep({ [k]: v });
+        return null;
+      } catch (e) {
+        return String(e.message || e);
+      }
+    };
+    for (const k of ['model', 'switch', 'nearest']) {
+      if (fromUrl[k] !== undefined && !this.choiceNames[k].includes(fromUrl[k])) {
+        add(k, TEXT.link.refused(refused(k, fromUrl[k]) ?? fromUrl[k], this.defaults[k]));
+      }
+    }
+    if (fromUrl.methods !== undefined) {
+      const names = String(fromUrl.methods).split(',').map((x) => x.trim());
+      if (names.some((m) => !this.methodNames.includes(m))) {
+        const kept = names.filter((m) => this.methodNames.includes(m));
+        add('methods', TEXT.link.refused(refused('methods', fromUrl.methods) ?? fromUrl.methods, kept.length ? kept.join(',') : this.defaults.methods));
+        if (!kept.length) fromUrl.methods = this.defaults.methods;
+      }
+    }
+    return problems;
+  }
+
   showErrors(errors) {
     for (const k of KEYS) {
       const msg = document.getElementById(`sw-${k}-msg`);
@@ -385,10 +431,10 @@ export class SweepView {
       run = new this.core.SweepRun(settings);
     } catch (e) {
       const field = KEYS.includes(e.field) ? e.field : '_';
-      this.showErrors({ [field]: String(e.message || e) });
+      this.showErrors({ ...this.linkErrors, [field]: String(e.message || e) });
       return false;
     }
-    this.showErrors({});
+    this.showErrors(this.linkErrors);
     if (this.run && this.run.key() === run.key()) { run.free(); return true; }
     let kept = 0;
     if (this.run) {
@@ -411,6 +457,7 @@ export class SweepView {
 
   applyForm() {
     if (this.pool.running || this.status === 'restoring') return;
+    this.linkErrors = {};   // the user has changed the form: the link's messages have served
     this.apply(this.readForm());
   }
 
@@ -577,6 +624,7 @@ export class SweepView {
   /** Fills the form from the URL (or the saved sweep), restores the saved runs and resumes a running sweep. */
   async startUp(search) {
     const fromUrl = SweepView.fromQuery(search);
+    this.linkErrors = this.linkProblems(fromUrl, search);
     this.store = await SweepStore.open();
     let saved = null;
     if (this.store) {

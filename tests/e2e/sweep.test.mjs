@@ -250,6 +250,18 @@ test('invalid settings get the core\'s message at their field, and the sweep on 
   await page.check('#sw-method-fat');
   assert.equal(await page.textContent('#sw-methods-msg'), '');
   await page.context().close();
+
+  // What the form cannot hold of a link is said at its field, with what runs instead; never silently.
+  const link = await open('?view=sweep&n=10&rho=0.001&methods=fat,greedy&trials=2&trials=3&model=lab2&rhos=1');
+  assert.match(await link.textContent('#sw-model-msg'), /^From the link: invalid model = lab2.*; “paper” is used instead\.$/);
+  assert.match(await link.textContent('#sw-methods-msg'), /^From the link: invalid method = greedy.*; “fat” is used instead\.$/);
+  assert.match(await link.textContent('#sw-trials-msg'), /The link gives trials 2 times \(2, 3\); the first is used\./);
+  assert.match(await link.textContent('#sw-msg'), /The link has a setting the sweep does not know, ignored: rhos\./);
+  assert.match(await link.textContent('#sw-command'), /--methods fat --trials 2 --seed \d+ --model paper /, 'what runs is what the form shows');
+  await link.context().close();
+  const view = await open('?view=sweeps&n=12');
+  assert.match(await view.textContent('#form-msg'), /The link's view = "sweeps" is not a view of this page \(run, sweep\)/);
+  await view.context().close();
 });
 
 /** A sweep long enough to interrupt: 144 runs of the literal model (FAT often runs to T), 2 workers. Both
