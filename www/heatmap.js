@@ -71,7 +71,8 @@ export function cellSummary(metric, cell) {
   return `${where}: ${parts.join('; ')}`;
 }
 
-function el(tag, attrs = {}, text) {
+/** A new element: `attrs` as attributes (`class` as its class name), `text` as its text. */
+export function el(tag, attrs = {}, text) {
   const e = document.createElement(tag);
   for (const [k, v] of Object.entries(attrs)) {
     if (k === 'class') e.className = v; else e.setAttribute(k, v);

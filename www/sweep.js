@@ -20,7 +20,7 @@
 
 import { SweepPool, defaultWorkers, MAX_WORKERS, openRunsInWorker } from './pool.js';
 import { SweepStore, TEXT as STORE_TEXT } from './store.js';
-import { Heatmaps } from './heatmap.js';
+import { Heatmaps, el } from './heatmap.js';
 
 /** User-visible strings of this module. */
 export const TEXT = {
@@ -111,15 +111,6 @@ const URL_ALWAYS = ['n', 'rho', 'methods', 'trials', 'seed', 'model'];
 const MAPS_EVERY_MS = 250;
 /** Rows restored per frame from IndexedDB (about 2 ms of parsing each). */
 const RESTORE_CHUNK = 250;
-
-function el(tag, attrs = {}, text) {
-  const e = document.createElement(tag);
-  for (const [k, v] of Object.entries(attrs)) {
-    if (k === 'class') e.className = v; else e.setAttribute(k, v);
-  }
-  if (text !== undefined) e.textContent = text;
-  return e;
-}
 
 /** Checks that `table` labels exactly the core's `names` (a missing label is a console error: the page test
  *  fails on those). */
