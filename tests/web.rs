@@ -1298,7 +1298,13 @@ fn sweep_run_collects_rows_in_any_order_as_the_core_writes_them() {
 #[wasm_bindgen_test]
 fn sweep_settings_errors_name_their_key() {
     let bad = |pairs: &[(&str, &str)]| error(wasm::SweepRun::new(sweep_settings(pairs)));
-    let cases: &[(&[(&str, &str)], &str, &str)] = &[
+    /// (settings, the key the error names, how its message starts).
+    type Case = (
+        &'static [(&'static str, &'static str)],
+        &'static str,
+        &'static str,
+    );
+    let cases: &[Case] = &[
         (
             &[("n", "10,x")],
             "n",

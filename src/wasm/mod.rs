@@ -70,7 +70,7 @@ pub use convert::FieldError;
 pub use design::{DesignSlot, RouteDesign};
 pub use simulation::{Simulation, SimulationSlot};
 pub use sweep::{
-    check_sweep, heatmap_metric_names, open_runs, sweep_defaults, sweep_method_names,
+    check_sweep, heatmap_metric_names, open_runs, runs_header, sweep_defaults, sweep_method_names,
     HeatmapMetric, SweepRun,
 };
 pub use terms::{
