@@ -163,7 +163,11 @@ export class SweepView {
     this.file = null;
     this.note = '';
     this.stats = { restored: 0, computed: 0, ms: 0, started: 0, doneAtStart: 0, runsAtStart: 0, finishedIn: 0 };
+    // For the measurement script (tests/e2e/bench-sweep.mjs): rAF deltas and the JS work of each frame (ms, ring
+    // buffers), and the longest handling of one arriving row.
     this.frameTimes = new Float64Array(1200);
+    this.workTimes = new Float64Array(1200);
+    this.rowMax = 0;
     this.frameCount = 0;
     this.lastFrame = performance.now();
     this.lastDraw = -Infinity;
@@ -524,6 +528,7 @@ export class SweepView {
 
   row(job, line, ms) {
     if (!this.run) return;
+    const t0 = performance.now();
     let added;
     try {
       added = this.run.add(job, line);
@@ -531,6 +536,7 @@ export class SweepView {
       this.failed(e);
       return;
     }
+    this.rowMax = Math.max(this.rowMax, performance.now() - t0);
     if (!added) return;
     this.buffer.push(line);
     this.stats.computed++;
@@ -673,7 +679,9 @@ export class SweepView {
   loop() {
     const frame = (now) => {
       requestAnimationFrame(frame);
-      this.frameTimes[this.frameCount % this.frameTimes.length] = now - this.lastFrame;
+      const t0 = performance.now();
+      const slot = this.frameCount % this.frameTimes.length;
+      this.frameTimes[slot] = now - this.lastFrame;
       this.lastFrame = now;
       this.frameCount++;
       this.flush();
@@ -685,6 +693,7 @@ export class SweepView {
       } else if (this.pool.running) {
         this.drawStatus();   // the time left moves on
       }
+      this.workTimes[slot] = performance.now() - t0;
     };
     requestAnimationFrame(frame);
   }
@@ -765,9 +774,11 @@ export class SweepView {
         };
       },
       csv: () => (view.run ? view.run.csv() : null),
+      /** The last `count` frames (oldest first): rAF deltas and JS work, in ms; the longest row handling. */
       frameStats(count = 300) {
         const cap = view.frameTimes.length, n = Math.min(count, view.frameCount, cap);
-        return Array.from({ length: n }, (_, i) => view.frameTimes[(view.frameCount - n + i) % cap]);
+        const pick = (a) => Array.from({ length: n }, (_, i) => a[(view.frameCount - n + i) % cap]);
+        return { deltas: pick(view.frameTimes), work: pick(view.workTimes), rowMax: view.rowMax };
       },
     };
   }

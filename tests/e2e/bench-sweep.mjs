@@ -61,8 +61,8 @@ async function pageSweep(browser, base, workers, grid = GRID) {
     const h = window.__sheepdog.sweep;
     const s = h.state();
     const frames = h.view.frameCount - frames0;
-    const deltas = h.frameStats(Math.min(frames, 1200)).slice(1);
-    return { s: s.finishedIn, runs: s.total, ms: s.ms, deltas, long: window.__sheepdog.longTasks(t0) };
+    const f = h.frameStats(Math.min(frames, 1200));
+    return { s: s.finishedIn, runs: s.total, ms: s.ms, deltas: f.deltas.slice(1), work: f.work.slice(1), rowMax: f.rowMax, long: window.__sheepdog.longTasks(t0) };
   }, { t0, frames0 });
   await ctx.close();
   return r;
@@ -71,7 +71,7 @@ async function pageSweep(browser, base, workers, grid = GRID) {
 function frameSummary(deltas) {
   const s = [...deltas].sort((a, b) => a - b);
   const mean = s.reduce((a, b) => a + b, 0) / s.length;
-  return { fps: 1000 / mean, p95: s[Math.floor(0.95 * (s.length - 1))], max: s[s.length - 1], n: s.length };
+  return { mean, fps: 1000 / mean, p95: s[Math.floor(0.95 * (s.length - 1))], max: s[s.length - 1], n: s.length };
 }
 
 const longest = (tasks) => (tasks.length ? Math.max(...tasks.map((t) => t.duration)) : 0);
@@ -105,7 +105,9 @@ async function main() {
       const two = await pageSweep(browser, server.base, 2, FRAMES_GRID);
       const fr = frameSummary(two.deltas);
       console.log(`\nduring a sweep on 2 workers (${FRAMES_GRID}: ${two.runs} runs in ${two.s.toFixed(2)} s), ${uptime()}`);
+      const wk = frameSummary(two.work);
       console.log(`  frames: ${fr.n}, ${f1(fr.fps)} fps (mean delta), p95 ${f1(fr.p95)} ms, max ${f1(fr.max)} ms`);
+      console.log(`  JS work per frame (the page's own timing): mean ${f1(wk.mean)} ms, p95 ${f1(wk.p95)} ms, max ${f1(wk.max)} ms; longest handling of one arriving row ${f1(two.rowMax)} ms`);
       console.log(`  longest main-thread task: ${two.long.length ? `${f1(longest(two.long))} ms (${two.long.length} tasks over 50 ms)` : 'under 50 ms (no long task)'}`);
     }
 
