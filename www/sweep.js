@@ -497,6 +497,7 @@ export class SweepView {
     this.stats.runsAtStart = this.stats.computed;
     this.stats.finishedIn = 0;
     this.pool.start(run.settings(), run.pending(), this.workers());
+    this.lock();
     this.dirty = true;
   }
 
@@ -647,6 +648,7 @@ export class SweepView {
     this.savedKey = saved.meta.key;
     const note = this.note;
     this.status = 'restoring';
+    this.lock();
     const total = saved.lines.split('\n').length - 1;
     let read = 0;
     try {
@@ -698,12 +700,16 @@ export class SweepView {
     requestAnimationFrame(frame);
   }
 
+  /** Locks the settings while runs are made or restored (at once: what runs is always what the form shows). */
+  lock() {
+    const locked = this.pool.running || this.status === 'restoring';
+    if (this.settingsBox.disabled !== locked) this.settingsBox.disabled = locked;
+    if (this.root.dataset.status !== this.status) this.root.dataset.status = this.status;
+  }
+
   draw() {
     this.drawStatus();
     const run = this.run;
-    const locked = this.pool.running || this.status === 'restoring';
-    this.settingsBox.disabled = locked;
-    this.root.dataset.status = this.status;
     if (this.showing === 'file' && this.file) {
       this.mapsTitle.textContent = TEXT.mapsFile(this.file.name, this.file.rows, this.file.describe);
       this.backButton.hidden = false;
@@ -718,6 +724,7 @@ export class SweepView {
   }
 
   drawStatus() {
+    this.lock();
     const run = this.run;
     const set = (node, text) => { if (node.textContent !== text) node.textContent = text; };
     if (!run) {
