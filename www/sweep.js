@@ -21,6 +21,7 @@
 import { SweepPool, defaultWorkers, MAX_WORKERS, openRunsInWorker } from './pool.js';
 import { SweepStore, TEXT as STORE_TEXT } from './store.js';
 import { Heatmaps, el } from './heatmap.js';
+import { checkLabels, modelLabels } from './ui.js';
 
 /** User-visible strings of this module. */
 export const TEXT = {
@@ -48,12 +49,6 @@ export const TEXT = {
     jump: 'Proposed, RLS Jump',
     'two-opt': 'Proposed, 2-opt + Or-opt',
     exact: 'Proposed, exact (Held–Karp, N ≤ 20)',
-  },
-  models: {
-    paper: 'paper: eqs. 1–7 literally',
-    raw: 'raw: alignment averages raw velocities',
-    capped: 'capped: a sheep’s step is capped',
-    'raw-capped': 'raw + capped',
   },
   more: 'More settings',
   newSeed: 'New seed',
@@ -111,13 +106,6 @@ const URL_ALWAYS = ['n', 'rho', 'methods', 'trials', 'seed', 'model'];
 const MAPS_EVERY_MS = 250;
 /** Rows restored per frame from IndexedDB (about 2 ms of parsing each). */
 const RESTORE_CHUNK = 250;
-
-/** Checks that `table` labels exactly the core's `names` (a missing label is a console error: the page test
- *  fails on those). */
-function checkLabels(what, table, names) {
-  for (const n of names) if (!(n in table)) console.error(`no label for the ${what} "${n}"`);
-  for (const n of Object.keys(table)) if (!names.includes(n)) console.error(`a label for a ${what} the core does not have: "${n}"`);
-}
 
 /** Splits saved CSV text into chunks of whole lines. */
 function* chunks(text, lines) {
@@ -211,7 +199,6 @@ export class SweepView {
     };
     settings.append(text('n', 'numeric'), text('rho', 'decimal'));
     checkLabels('sweep method', TEXT.methods, this.methodNames);
-    checkLabels('model reading', TEXT.models, this.choiceNames.model);
     const methods = el('fieldset', { class: 'field methods', id: 'sw-methods', 'data-field': 'methods', 'aria-describedby': 'sw-methods-msg' });
     methods.append(el('legend', {}, TEXT.methodsLegend));
     this.methodBoxes = {};
@@ -228,7 +215,7 @@ export class SweepView {
     const seed = text('seed', 'numeric');
     const newSeed = el('button', { type: 'button', id: 'sw-new-seed' }, TEXT.newSeed);
     seed.querySelector('input').after(newSeed);
-    settings.append(seed, select('model', this.choiceNames.model, TEXT.models));
+    settings.append(seed, select('model', this.choiceNames.model, modelLabels(this.core)));
     const more = el('details', { class: 'more' });
     more.append(el('summary', {}, TEXT.more), text('max-steps', 'numeric'), text('iterations', 'numeric'),
       select('switch', this.choiceNames.switch), select('nearest', this.choiceNames.nearest));

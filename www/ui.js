@@ -28,9 +28,10 @@ export const SPEEDS = [1, 2, 5, 10, 20, 30, 60, 120, 240, 480, 1000, 2000, 5000,
 
 /** The URL keys of this form. */
 const FORM_KEYS = ['n', 'rho', 'seed', 'method', 'operator', 'iterations', 'restarts', 'model', 'speed', 'compare', 'play'];
-/** URL keys read (and checked) by other parts of the page: the teaching layer and the sweep view. */
 /** The teaching tools' URL keys: written by the `query` handler (teach.js), which owns them. */
 const TEACH_KEYS = ['overlay', 'inspect', 'lesson'];
+/** URL keys read (and checked: a repeated one is said, as for the form's) by other parts of the page: the teaching
+ *  layer and the sweep view's `view`. */
 const OTHER_KEYS = [...TEACH_KEYS, 'view'];
 
 /** Every user-visible string of this file but the option labels below. */
@@ -104,6 +105,15 @@ const LABELS = {
   },
 };
 
+/** The model readings' menu labels by the core's name (the single run's menu and the sweep view's), each name
+ *  checked to have one. */
+export function modelLabels(core) {
+  const names = core.choices().model.names;
+  checkLabels('model reading', LABELS.model, names);
+  const context = { limits: core.limits(), stepCap: core.model_options('capped').step_cap };
+  return Object.fromEntries(names.map((m) => [m, textOf(LABELS.model, m, context)]));
+}
+
 /** The help line under the solver menu, by solver name. */
 const SOLVER_HELP = {
   exchange: 'swap two sheep in the order',
@@ -154,7 +164,7 @@ function textOf(table, name, context) {
  * Checks that `table` labels exactly the core's `names`; reports what is missing or stale on the console
  * (the page test fails on console errors).
  */
-function checkLabels(what, table, names) {
+export function checkLabels(what, table, names) {
   for (const name of names) if (!(name in table)) console.error(`no label for the ${what} "${name}"`);
   for (const name of Object.keys(table)) if (!names.includes(name)) console.error(`a label for a ${what} the core does not have: "${name}"`);
 }
@@ -404,7 +414,7 @@ export class Controls {
     for (const key of new Set(q.keys())) {
       if (!FORM_KEYS.includes(key) && !OTHER_KEYS.includes(key)) unknown.push(key);
       const all = q.getAll(key);
-      if (FORM_KEYS.includes(key) && all.length > 1) note(FIELD_OF_KEY[key] || '_', TEXT.twice(key, all));
+      if (all.length > 1 && (FORM_KEYS.includes(key) || OTHER_KEYS.includes(key))) note(FIELD_OF_KEY[key] || '_', TEXT.twice(key, all));
     }
     if (unknown.length) note('_', TEXT.unknown(unknown));
     for (const key of ['n', 'rho', 'seed']) if (q.has(key)) s[key] = q.get(key);

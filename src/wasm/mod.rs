@@ -48,6 +48,11 @@
 //!   symbol and Table 1 gain; [`check_agent`] reads the page's `inspect=` (sheep 1…N or `dog`). The exported
 //!   enums [`SheepTerm`], [`DogTerm`], [`JoinKind`] and [`Operator`] are valued by the core's
 //!   [`Choice::index`](crate::Choice::index).
+//! * **Sweeps and workers** (`sweep.rs`, `worker.rs`): [`SweepRun`] is a sweep under `sheepdog sweep`'s settings
+//!   (its method names through [`crate::experiment::grid::Sweep::with_method_names`], as the CLI) and the log of
+//!   its runs as they arrive, in any order, written as the CLI writes them; [`open_runs`] reads a runs CSV;
+//!   [`worker_main`] is a Web Worker's entry (sweep jobs, route plans, runs CSVs), and [`plan_route`] its plan on
+//!   the calling thread, followed by [`Simulation::from_plan`].
 
 use wasm_bindgen::prelude::*;
 

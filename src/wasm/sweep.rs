@@ -237,12 +237,11 @@ impl SweepSettings {
             .validate()
             .map_err(model_error)?;
         let method_text = text(&self.methods, &d.methods);
-        let methods = list::<String>(&method_text)
-            .unwrap_or_default()
-            .iter()
-            .map(|m| SweepMethod::parse_with_iterations(m, iterations))
-            .collect::<crate::Result<Vec<_>>>()
-            .map_err(model_error)?;
+        let methods: Vec<&str> = if method_text.is_empty() {
+            Vec::new()
+        } else {
+            method_text.split(',').collect()
+        };
         let seed = parse_seed(&text(&self.seed, &d.seed)).map_err(model_error)?;
         let config = Config {
             model: choice::parse::<ModelPreset>(&text(&self.model, &d.model))
@@ -258,7 +257,7 @@ impl SweepSettings {
             base_seed: seed,
         };
         let trials = number("trials", text(&self.trials, &d.trials))?;
-        Sweep::new(config, ns, rhos, methods, trials).map_err(|e| setting_error(&e))
+        Sweep::with_method_names(config, ns, rhos, &methods, trials).map_err(|e| setting_error(&e))
     }
 }
 
