@@ -240,6 +240,11 @@ test('inspect=, overlay= and lesson= values that are not valid are refused with 
   assert.equal(await off.textContent('#overlay-msg'), '');
   assert.equal(await off.getAttribute('#overlay', 'aria-pressed'), 'false');
   await off.context().close();
+  // A teaching key given twice is said, as a form key's is (the first is used).
+  const twice = await t.open(`${PAPER}&overlay=forces&overlay=off`);
+  assert.match(await twice.textContent('#form-msg'), /the link gives overlay 2 times \(forces, off\); the first is used\./);
+  assert.equal(await twice.getAttribute('#overlay', 'aria-pressed'), 'true');
+  await twice.context().close();
 });
 
 test('phase 1 one move at a time: i, j, ΔW and kept/rejected are the CLI\'s RLS, and the count is the accepted counter', async () => {
