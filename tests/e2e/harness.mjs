@@ -33,8 +33,8 @@ export function harness(mount) {
   });
 
   /** A fresh page (own context: viewport, colour scheme) that records requests and errors. */
-  t.open = async (query = '', { width = 1440, height = 900, colorScheme = 'light' } = {}) => {
-    const context = await t.browser.newContext({ viewport: { width, height }, deviceScaleFactor: 1, colorScheme });
+  t.open = async (query = '', { width = 1440, height = 900, colorScheme = 'light', acceptDownloads = false } = {}) => {
+    const context = await t.browser.newContext({ viewport: { width, height }, deviceScaleFactor: 1, colorScheme, acceptDownloads });
     context.on('request', (r) => t.requests.push(r.url()));
     const page = await context.newPage();
     page.on('pageerror', (e) => t.problems.push(`pageerror: ${e.message}`));

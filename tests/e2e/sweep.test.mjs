@@ -10,45 +10,20 @@
 // middle of a sweep and check that it resumes where it stopped, with no run done twice or lost; and plan an
 // exact route in a worker, equal to the CLI's run. No fixed sleeps: every wait is on the page's state.
 
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { execFileSync } from 'node:child_process';
-import { serve } from './server.mjs';
-import { launch, ROOT, ARTIFACTS } from './browser.mjs';
-import { findCli, cliSweep, sweepArgs } from './cli.mjs';
+import { ROOT, ARTIFACTS } from './browser.mjs';
+import { cliSweep, sweepArgs } from './cli.mjs';
+import { harness } from './harness.mjs';
 
-const MOUNT = '/classroom/sheepdog/';
-let server, browser, cli;
-const allRequests = [];
-const problems = [];
-
-before(async () => {
-  assert.ok(fs.existsSync(path.join(ROOT, 'www/pkg/sheepdog.js')), 'www/pkg is missing: run `make wasm` first');
-  fs.mkdirSync(ARTIFACTS, { recursive: true });
-  cli = findCli();
-  server = await serve(ROOT, MOUNT);
-  browser = await launch();
-});
-
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const t = harness('/classroom/sheepdog/');
 
 /** A fresh context (its own IndexedDB) and page on `query`, recording requests and errors. */
-async function open(query, context) {
-  const ctx = context || await browser.newContext({ viewport: { width: 1400, height: 1000 }, deviceScaleFactor: 1, acceptDownloads: true });
-  ctx.on('request', (r) => allRequests.push(r.url()));
-  const page = await ctx.newPage();
-  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
-  page.on('console', (m) => { if (m.type() === 'error') problems.push(`console: ${m.text()}`); });
-  await page.goto(server.base + query);
-  await page.waitForFunction(() => document.body.dataset.ready === '1');
-  return page;
-}
+const open = (query) => t.open(query, { width: 1400, height: 1000, acceptDownloads: true });
 
 const state = (page) => page.evaluate(() => window.__sheepdog.sweep.state());
 
@@ -130,7 +105,7 @@ function tmpDir(name) {
 function report(csvBytes, name) {
   const dir = tmpDir(name);
   fs.writeFileSync(path.join(dir, 'runs.csv'), csvBytes);
-  execFileSync(cli, ['report', path.join(dir, 'runs.csv'), '--out', path.join(dir, 'report')], { stdio: 'pipe' });
+  execFileSync(t.cli, ['report', path.join(dir, 'runs.csv'), '--out', path.join(dir, 'report')], { stdio: 'pipe' });
   return path.join(dir, 'report');
 }
 
@@ -168,7 +143,7 @@ test('a small sweep through the controls: the downloaded CSV is `sheepdog sweep`
   await page.screenshot({ path: path.join(ARTIFACTS, 'sweep-done.png'), fullPage: true });
 
   const csv = await download(page);
-  const expected = cliSweep(cli, sweepArgs(settings));
+  const expected = cliSweep(t.cli, sweepArgs(settings));
   assert.ok(expected.length > 1000);
   assert.ok(csv.equals(expected), 'Download CSV = sheepdog sweep, byte for byte');
 
@@ -283,7 +258,7 @@ test('cancel stops the workers at once; continuing runs only the rest', async ()
   assert.match(await page.textContent('#sw-run'), new RegExp(`Continue \\(${LONG_RUNS - s.done} runs left\\)`));
   // The partial CSV is the prefix the CLI has written by then (whole cells in grid order).
   const partial = (await download(page)).toString();
-  const expected = cliSweep(cli, sweepArgs(LONG));
+  const expected = cliSweep(t.cli, sweepArgs(LONG));
   assert.ok(expected.toString().startsWith(partial));
   await page.click('#sw-run');
   await waitDone(page);
@@ -310,7 +285,7 @@ test('an unfinished sweep survives a reload and resumes where it stopped, no run
   await waitDone(page);
   const end = await state(page);
   assert.equal(end.restored + end.computed, LONG_RUNS, 'the runs kept plus the runs made after the reload: each run once');
-  assert.ok((await download(page)).equals(cliSweep(cli, sweepArgs(LONG))), 'the CSV of an uninterrupted `sheepdog sweep`');
+  assert.ok((await download(page)).equals(cliSweep(t.cli, sweepArgs(LONG))), 'the CSV of an uninterrupted `sheepdog sweep`');
   // Reloading a finished sweep shows it again (and runs nothing).
   await page.reload();
   await page.waitForFunction(() => document.body.dataset.ready === '1');
@@ -325,7 +300,7 @@ test('exact planning at N = 20 runs in a worker and gives the CLI\'s run', async
   assert.equal(await page.evaluate(() => window.__sheepdog.app.sides[0].offThread), true);
   await page.click('#finish');
   await page.waitForFunction(() => ['success', 'censored'].includes(document.querySelector('[data-metric="outcome"]').textContent), undefined, { timeout: 60_000 });
-  const expected = JSON.parse(execFileSync(cli, ['simulate', '--method', 'proposed', '--operator', 'exact', '--n', '20', '--rho', '0.0012', '--seed', '7', '--json'], { encoding: 'utf8' }));
+  const expected = JSON.parse(execFileSync(t.cli, ['simulate', '--method', 'proposed', '--operator', 'exact', '--n', '20', '--rho', '0.0012', '--seed', '7', '--json'], { encoding: 'utf8' }));
   const value = (name) => page.$eval(`[data-metric="${name}"]`, (e) => e.dataset.value);
   assert.equal(Number(await value('cost')), expected.route_cost, 'W of the plan = CLI route_cost');
   assert.equal(Number(await value('distance')), expected.distance, 'J = CLI distance');
@@ -334,12 +309,6 @@ test('exact planning at N = 20 runs in a worker and gives the CLI\'s run', async
 });
 
 test('the sweep view made no request outside its folder, and no errors', () => {
-  assert.ok(allRequests.some((u) => u.endsWith('/www/worker.js')), 'the workers were loaded');
-  for (const u of allRequests) {
-    const url = new URL(u);
-    if (url.protocol === 'data:' || url.protocol === 'blob:') continue;
-    assert.equal(url.origin, server.origin, `request outside the page's origin: ${u}`);
-    assert.ok(url.pathname.startsWith(MOUNT), `request outside the page's folder: ${u}`);
-  }
-  assert.deepEqual(problems, []);
+  assert.ok(t.requests.some((u) => u.endsWith('/www/worker.js')), 'the workers were loaded');
+  t.assertClean();
 });
