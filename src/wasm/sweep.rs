@@ -32,7 +32,7 @@ use crate::experiment::record::{header_line, parse_line, read_rows_from};
 use crate::experiment::summary::{configs, dedupe, summarize, Summary};
 use crate::experiment::ExperimentError;
 use crate::guidance::{NearestScope, ProposedOptions, SwitchRule};
-use crate::params::ModelPreset;
+use crate::params::ModelOptions;
 use crate::route::{Operator, Solver, DEFAULT_ITERATIONS};
 
 /// The quantity of a heatmap: the core's [`Metric`], valued by its [`Choice::index`] (the position of its
@@ -244,8 +244,7 @@ impl SweepSettings {
         };
         let seed = parse_seed(&text(&self.seed, &d.seed)).map_err(model_error)?;
         let config = Config {
-            model: choice::parse::<ModelPreset>(&text(&self.model, &d.model))
-                .map_err(model_error)?,
+            model: ModelOptions::from_name(&text(&self.model, &d.model)).map_err(model_error)?,
             options: ProposedOptions {
                 switch: choice::parse::<SwitchRule>(&text(&self.switch, &d.switch))
                     .map_err(model_error)?,
