@@ -1223,7 +1223,7 @@ fn sweep_run_collects_rows_in_any_order_as_the_core_writes_them() {
         .key()
         .starts_with("n=12,6&rho=0.0014,0.0006&methods=two-opt,fat&trials=2&seed=11&"));
     let config = Config {
-        model: ModelPreset::RawCapped,
+        model: sheepdog::ModelOptions::preset(ModelPreset::RawCapped),
         max_steps: 400,
         iterations: 50,
         base_seed: 11,
