@@ -499,6 +499,8 @@ export class SweepView {
     this.status = 'stopped';
     this.flush();
     if (this.store) this.store.update({ status: 'stopped' }).catch(() => {});
+    // The status line and the buttons say "stopped" at once, not on the next (throttled) draw.
+    this.drawStatus();
     this.dirty = true;
   }
 
