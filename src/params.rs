@@ -8,7 +8,8 @@
 //! | `goal_radius` | g_r | 20 | destination radius (eq. 8) |
 //! | `capture_radius` | r_d | 30 | radius of the capture test, eq. 19 (the dog has reached π₁) |
 //! | `max_steps` | T | 10 000 | censoring time |
-//! | `dog_start` | x_d\[0\] | \[−30, 50\] | the dog's initial position |
+//! | `dog_start` | x_d\[0\] | \[−30, 50\] | the dog's initial position (with `dog_start_mode` `fixed`) |
+//! | `dog_start_mode` | — | `fixed` | [`DogStart`]: x_d\[0\] as given, or drawn per seed |
 //! | `interaction_radius` | r_s | 20 | sheep interact within this closed disk (eq. 1) |
 //! | `k_separation` | K_s1 | 100 | gain of v_i,1 |
 //! | `k_alignment` | K_s2 | 0.5 | gain of v_i,2 |
@@ -511,6 +512,42 @@ impl Choice for ModelPreset {
 
 impl_choice!(serde: ModelPreset);
 
+/// Where the dog starts: Table 1's fixed x_d\[0\], or a random start per seed.
+///
+/// Section 4 says the evaluation varies "the initial placements of the sheep and sheepdog", while Table 1 fixes
+/// x_d\[0\] = (−30, 50). [`DogStart::Fixed`] (the default) is Table 1: the dog starts at `dog_start`.
+/// [`DogStart::Random`] draws x_d\[0\] **uniformly on the same disk as the sheep** (radius R_init around x_g,
+/// eq. 27), by rejection from its own stream ([`crate::rng::Stream::DogStart`]), so the sheep placement is the
+/// same draw as with the fixed start (only the settling, which feels the standing dog, differs). Why the disk
+/// and not a random bearing on the circle through (−30, 50): the sheep's disk is centred on x_g and every law
+/// of the model depends on distances only, so rotating the dog about x_g is, in distribution, the same
+/// experiment as the fixed start; a random start must vary the distance too. Table 1's start lies inside the
+/// disk (‖x_d\[0\] − x_g‖ = 58.3 < R_init in 22 of the 25 cells), so the disk keeps the dog among the flock as
+/// the paper's own start does. The `dog_start` field is ignored when the start is random; the world reports
+/// the drawn start as its `dog_start`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum DogStart {
+    /// x_d\[0\] = `dog_start` (Table 1: (−30, 50)). Default.
+    #[default]
+    Fixed,
+    /// x_d\[0\] uniform on the disk of eq. 27, drawn from the seed's own dog-start stream.
+    Random,
+}
+
+impl Choice for DogStart {
+    const FIELD: &'static str = "dog_start_mode";
+    const ALL: &'static [Self] = &[DogStart::Fixed, DogStart::Random];
+
+    fn name(self) -> &'static str {
+        match self {
+            DogStart::Fixed => "fixed",
+            DogStart::Random => "random",
+        }
+    }
+}
+
+impl_choice!(serde: DogStart);
+
 /// Every parameter of a simulation except the seed and the guidance method.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -536,6 +573,8 @@ pub struct Params {
     /// x_d\[0\]: the dog's initial position.
     #[serde(alias = "x_d0")]
     pub dog_start: DVec2,
+    /// Whether x_d\[0\] is `dog_start` or drawn per seed ([`DogStart`]).
+    pub dog_start_mode: DogStart,
     /// r_s: the sheep interaction radius.
     #[serde(alias = "r_s")]
     pub interaction_radius: f64,
@@ -577,6 +616,7 @@ impl Default for Params {
             capture_radius: 30.0,
             max_steps: 10_000,
             dog_start: DVec2::new(-30.0, 50.0),
+            dog_start_mode: DogStart::Fixed,
             interaction_radius: 20.0,
             k_separation: 100.0,
             k_alignment: 0.5,
@@ -739,6 +779,7 @@ mod tests {
         assert_eq!(p.capture_radius, 30.0);
         assert_eq!(p.max_steps, 10_000);
         assert_eq!(p.dog_start, DVec2::new(-30.0, 50.0));
+        assert_eq!(p.dog_start_mode, DogStart::Fixed);
         assert_eq!(p.interaction_radius, 20.0);
         assert_eq!(
             (p.k_separation, p.k_alignment, p.k_cohesion, p.k_flight),
@@ -965,6 +1006,7 @@ mod tests {
     fn presets_round_trip() {
         crate::choice::assert_serde_names::<ModelPreset>();
         crate::choice::assert_serde_names::<Alignment>();
+        crate::choice::assert_serde_names::<DogStart>();
         for &p in ModelPreset::ALL {
             assert_eq!(ModelOptions::preset(p).as_preset(), Some(p));
         }

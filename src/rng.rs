@@ -21,6 +21,12 @@ pub enum Stream {
     Route,
     /// Restarts of the local-search route solver.
     Restarts,
+    /// The dog's random start ([`crate::params::DogStart::Random`]); the sheep placement never draws from it.
+    DogStart,
+    /// The route searches of the re-planning method: re-plan r (1-based) of the run seeded with s plans with
+    /// the seed [`child_seed`]`(s, Stream::Replan, r)` (and so draws from that seed's own route and restart
+    /// streams).
+    Replan,
 }
 
 impl Stream {
@@ -29,6 +35,8 @@ impl Stream {
             Stream::Placement => 1,
             Stream::Route => 2,
             Stream::Restarts => 3,
+            Stream::DogStart => 4,
+            Stream::Replan => 5,
         }
     }
 }
@@ -52,6 +60,14 @@ pub fn stream(seed: u64, stream: Stream) -> Rng {
         state,
         u128::from(splitmix64(stream.id().wrapping_mul(0xA24B_AED4_963E_E407))) | 1,
     )
+}
+
+/// The seed of the `index`-th consumer of `stream` in the run seeded with `seed` (e.g. re-plan `index` of a
+/// re-planning run): `derive_seed(seed, [id(stream), index])`, so each such consumer has a stream of its own and
+/// adding one never shifts another.
+#[must_use]
+pub fn child_seed(seed: u64, stream: Stream, index: u64) -> u64 {
+    derive_seed(seed, &[stream.id(), index])
 }
 
 /// Derives a child seed from a parent seed and a list of words (used for per-trial seeds in sweeps).
@@ -93,5 +109,15 @@ mod tests {
         assert_ne!(base, derive_seed(1, &[20, 10, 3]));
         assert_ne!(base, derive_seed(2, &[10, 20, 3]));
         assert_eq!(base, derive_seed(1, &[10, 20, 3]));
+    }
+
+    #[test]
+    fn child_seeds_are_distinct_per_stream_and_index() {
+        let a = child_seed(7, Stream::Replan, 1);
+        assert_eq!(a, child_seed(7, Stream::Replan, 1));
+        assert_ne!(a, child_seed(7, Stream::Replan, 2));
+        assert_ne!(a, child_seed(8, Stream::Replan, 1));
+        assert_ne!(a, child_seed(7, Stream::DogStart, 1));
+        assert_ne!(a, 7);
     }
 }

@@ -12,7 +12,12 @@
 //! [`RouteDesign`] (the settled flock of (parameters, seed) and a steppable [`RouteSearch`] on it), then, once
 //! its search is done, the [`World`] that follows the planned route ([`RouteDesign::into_world`]).
 //! [`World::new`] is exactly those two stages run back to back, so a design stepped in any batches and then
-//! turned into a world is the same run, bit for bit.
+//! turned into a world is the same run, bit for bit. The re-planning method ([`Method::Replan`]) is built the
+//! same way ([`RouteDesign::into_replanning_world`]); its re-plans then happen inside the world's steps, each
+//! recorded with its step and new order ([`World::replans`]).
+//!
+//! The dog starts at x_d\[0\] = [`crate::sim::dog_start`]`(params, seed)`: Table 1's point, or a draw per seed
+//! with `dog_start_mode = random`; the world's (and the design's) `params().dog_start` is that start.
 //!
 //! [`StepTerms`] ([`terms`]) shows what the next step will do: every term that moves each sheep and the dog from
 //! the state at k, the command and the join test, the very numbers [`World::step`] then uses.
@@ -25,11 +30,21 @@ use serde::{Deserialize, Serialize};
 
 use crate::choice::{impl_choice, Choice};
 use crate::error::{Error, Result};
-use crate::guidance::{DogCommand, Fat, Guidance, Method, Phase, Proposed, ProposedOptions};
+use crate::guidance::{
+    DogCommand, Fat, Guidance, Method, Phase, Proposed, ProposedOptions, Replan, ReplanOptions,
+    Replanner,
+};
 use crate::params::Params;
 use crate::route::{Plan, Progress, RouteProblem, RouteSearch, SearchStep, Solver};
 use crate::sim::dog::{control_velocity, DogGains};
-use crate::sim::{place, Flock, FlockDynamics};
+use crate::sim::{dog_start, place, Flock, FlockDynamics};
+
+/// `params` with `dog_start` set to the run's x_d\[0\] ([`crate::sim::dog_start`]).
+fn with_dog_start(mut params: Params, seed: u64) -> Result<Params> {
+    params.validate()?;
+    params.dog_start = dog_start(&params, seed);
+    Ok(params)
+}
 
 pub mod terms;
 
@@ -123,6 +138,7 @@ pub struct RouteDesign {
     params: Params,
     flock: Flock,
     search: RouteSearch,
+    seed: u64,
 }
 
 impl RouteDesign {
@@ -132,6 +148,7 @@ impl RouteDesign {
     /// [`Error::OutOfRange`] for invalid parameters or solver budgets, on `n` for more sheep than the route
     /// planner takes, on `solver` for the exact solver beyond its size limit.
     pub fn new(params: Params, solver: Solver, seed: u64) -> Result<Self> {
+        let params = with_dog_start(params, seed)?;
         let flock = place(&params, seed)?;
         let problem = RouteProblem::for_flock(&params, &flock)?;
         let search = RouteSearch::new(problem, solver, seed)?;
@@ -139,7 +156,14 @@ impl RouteDesign {
             params,
             flock,
             search,
+            seed,
         })
+    }
+
+    /// The run's seed.
+    #[must_use]
+    pub fn seed(&self) -> u64 {
+        self.seed
     }
 
     /// Runs up to `k` more iterations of the search (see [`RouteSearch::step`]).
@@ -240,6 +264,50 @@ impl RouteDesign {
         World::with_plan(self.params.clone(), self.flock.clone(), plan, options)
     }
 
+    /// The world that follows the finished design's plan with `options`, re-planning with `replan` (the same
+    /// solver and budget as the design, and the design's seed): exactly
+    /// `World::new(params, &Method::Replan { solver, options, replan }, seed)`.
+    ///
+    /// # Errors
+    /// As [`RouteDesign::into_world`]; as [`ReplanOptions::validate`] for bad triggers.
+    pub fn into_replanning_world(
+        self,
+        options: ProposedOptions,
+        replan: ReplanOptions,
+    ) -> Result<World> {
+        let plan = self.finished_plan()?;
+        let replanning = self.replanning(replan);
+        World::with_replanning(self.params, self.flock, plan, options, replanning)
+    }
+
+    /// As [`RouteDesign::into_replanning_world`], keeping the design.
+    ///
+    /// # Errors
+    /// As [`RouteDesign::into_replanning_world`].
+    pub fn to_replanning_world(
+        &self,
+        options: ProposedOptions,
+        replan: ReplanOptions,
+    ) -> Result<World> {
+        let plan = self.finished_plan()?;
+        World::with_replanning(
+            self.params.clone(),
+            self.flock.clone(),
+            plan,
+            options,
+            self.replanning(replan),
+        )
+    }
+
+    /// Re-planning with `replan` and this design's solver and seed.
+    fn replanning(&self, replan: ReplanOptions) -> Replanning {
+        Replanning {
+            replan,
+            solver: self.search.solver(),
+            seed: self.seed,
+        }
+    }
+
     fn finished_plan(&self) -> Result<Plan> {
         if self.is_done() {
             Ok(self.search.plan())
@@ -249,6 +317,17 @@ impl RouteDesign {
             ))
         }
     }
+}
+
+/// How a world re-plans: the triggers, the route solver and the run's seed (for the re-plans' streams).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Replanning {
+    /// The triggers and the path's start.
+    pub replan: ReplanOptions,
+    /// The solver (and budget) of every re-plan.
+    pub solver: Solver,
+    /// The run's seed.
+    pub seed: u64,
 }
 
 /// The simulation state.
@@ -292,6 +371,7 @@ impl World {
     pub fn new(params: Params, method: &Method, seed: u64) -> Result<Self> {
         match method {
             Method::Fat => {
+                let params = with_dog_start(params, seed)?;
                 let flock = place(&params, seed)?;
                 Self::from_flock(params, flock, Guidance::Fat(Fat))
             }
@@ -299,6 +379,16 @@ impl World {
                 let mut design = RouteDesign::new(params, *solver, seed)?;
                 design.finish();
                 design.into_world(*options)
+            }
+            Method::Replan {
+                solver,
+                options,
+                replan,
+            } => {
+                replan.validate(params.max_steps)?;
+                let mut design = RouteDesign::new(params, *solver, seed)?;
+                design.finish();
+                design.into_replanning_world(*options, *replan)
             }
         }
     }
@@ -319,6 +409,39 @@ impl World {
             params.capture_radius,
             params.goal_radius,
         )?;
+        Self::following(params, flock, plan, strategy)
+    }
+
+    /// A world guided by the re-planning method along an already planned route (planned on `flock`, at k = 0).
+    ///
+    /// # Errors
+    /// As [`World::with_plan`]; as [`Replanner::new`] for bad triggers or solver budgets.
+    pub fn with_replanning(
+        params: Params,
+        flock: Flock,
+        plan: Plan,
+        options: ProposedOptions,
+        replanning: Replanning,
+    ) -> Result<Self> {
+        let replanner = Replanner::new(
+            replanning.replan,
+            replanning.solver,
+            replanning.seed,
+            &flock.positions,
+            params.max_steps,
+        )?;
+        let strategy = Proposed::new(
+            plan.order.clone(),
+            options,
+            params.capture_radius,
+            params.goal_radius,
+        )?
+        .with_replanner(replanner)?;
+        Self::following(params, flock, plan, strategy)
+    }
+
+    /// A world whose dog follows `plan` with `strategy`.
+    fn following(params: Params, flock: Flock, plan: Plan, strategy: Proposed) -> Result<Self> {
         if plan.order.len() != flock.len() {
             return Err(Error::Input(format!(
                 "the route visits {} sheep but the flock has {}",
@@ -536,10 +659,24 @@ impl World {
         self.guidance.phase()
     }
 
-    /// The planned route (proposed method only).
+    /// The route planned at k = 0 (proposed and re-planning methods); the order followed now is
+    /// [`World::order`].
     #[must_use]
     pub fn plan(&self) -> Option<&Plan> {
         self.plan.as_ref()
+    }
+
+    /// The order π followed now (proposed and re-planning methods): the plan's, as rewritten by each adopted
+    /// re-plan.
+    #[must_use]
+    pub fn order(&self) -> Option<&[usize]> {
+        self.guidance.proposed().map(Proposed::order)
+    }
+
+    /// Every re-plan so far, with its step and new order (empty unless the method re-plans).
+    #[must_use]
+    pub fn replans(&self) -> &[Replan] {
+        self.guidance.proposed().map_or(&[], Proposed::replans)
     }
 
     /// The command used in the last step (`None` before the first).

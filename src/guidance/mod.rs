@@ -12,6 +12,8 @@
 //!   (eqs. 24–25) and the push point x_πν of v_d3 (eq. 26).
 //! * [`Guidance::decide`]: what the next step will do (command, phase, ν, the join test and its distance),
 //!   without doing it, for the page's inspector and `sheepdog step --terms`.
+//! * [`proposed`] also holds the re-planning method ([`Method::Replan`], [`proposed::Replanner`]): the proposed
+//!   method that re-solves the order of the sheep not yet gathered when a trigger fires (the paper's future work).
 //! * [`farthest_from`] and [`nearest_to`] here: the arg max / arg min behind eqs. 15–16 and 24–25, over any
 //!   index set. **Ties** go to the **lowest sheep index**.
 
@@ -25,7 +27,10 @@ use crate::choice::{impl_choice, Choice};
 use crate::route::Solver;
 
 pub use fat::Fat;
-pub use proposed::{JoinKind, JoinTest, NearestScope, Proposed, ProposedOptions, SwitchRule};
+pub use proposed::{
+    JoinKind, JoinTest, NearestScope, Proposed, ProposedOptions, Replan, ReplanCause, ReplanFrom,
+    ReplanOptions, Replanner, SwitchRule,
+};
 
 /// The arguments of the control law for one step.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -130,16 +135,19 @@ pub enum MethodKind {
     Fat,
     /// The proposed route-based method.
     Proposed,
+    /// The proposed method, re-planning the order while herding.
+    Replan,
 }
 
 impl Choice for MethodKind {
     const FIELD: &'static str = "method";
-    const ALL: &'static [Self] = &[MethodKind::Fat, MethodKind::Proposed];
+    const ALL: &'static [Self] = &[MethodKind::Fat, MethodKind::Proposed, MethodKind::Replan];
 
     fn name(self) -> &'static str {
         match self {
             MethodKind::Fat => "fat",
             MethodKind::Proposed => "proposed",
+            MethodKind::Replan => "replan",
         }
     }
 }
@@ -149,7 +157,9 @@ impl_choice!(serde: Phase, MethodKind);
 /// The guidance method of a run, as chosen by a user: what [`crate::World::new`] builds its strategy from.
 ///
 /// In JSON, tagged by its [`MethodKind`] name: `{"method": "fat"}`,
-/// `{"method": "proposed", "solver": {…}, "options": {…}}`.
+/// `{"method": "proposed", "solver": {…}, "options": {…}}`,
+/// `{"method": "replan", "solver": {…}, "options": {…}, "replan": {"every": 100, "drift": 20, "from": "dog"}}`
+/// (without `replan`, the defaults [`ReplanOptions::recommended`]; inside it, a missing trigger is off).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case", tag = "method")]
 pub enum Method {
@@ -163,6 +173,18 @@ pub enum Method {
         #[serde(default)]
         options: ProposedOptions,
     },
+    /// The proposed method re-planning while herding: plan with `solver`, then re-solve the order of the sheep
+    /// not yet gathered (with the same solver and budget) whenever a trigger of `replan` fires.
+    Replan {
+        /// The route solver of the first plan and of every re-plan.
+        solver: Solver,
+        /// The proposed method's named options.
+        #[serde(default)]
+        options: ProposedOptions,
+        /// The triggers and the path's start.
+        #[serde(default = "ReplanOptions::recommended")]
+        replan: ReplanOptions,
+    },
 }
 
 impl Method {
@@ -172,15 +194,34 @@ impl Method {
         match self {
             Method::Fat => MethodKind::Fat,
             Method::Proposed { .. } => MethodKind::Proposed,
+            Method::Replan { .. } => MethodKind::Replan,
         }
     }
 
-    /// The route solver, for the proposed method.
+    /// The route solver, for the proposed and the re-planning method.
     #[must_use]
     pub fn solver(&self) -> Option<&Solver> {
         match self {
             Method::Fat => None,
-            Method::Proposed { solver, .. } => Some(solver),
+            Method::Proposed { solver, .. } | Method::Replan { solver, .. } => Some(solver),
+        }
+    }
+
+    /// The proposed method's options, for the proposed and the re-planning method.
+    #[must_use]
+    pub fn options(&self) -> Option<ProposedOptions> {
+        match self {
+            Method::Fat => None,
+            Method::Proposed { options, .. } | Method::Replan { options, .. } => Some(*options),
+        }
+    }
+
+    /// The re-planning settings, for the re-planning method.
+    #[must_use]
+    pub fn replan(&self) -> Option<ReplanOptions> {
+        match self {
+            Method::Replan { replan, .. } => Some(*replan),
+            Method::Fat | Method::Proposed { .. } => None,
         }
     }
 }
@@ -190,7 +231,7 @@ impl Method {
 pub enum Guidance {
     /// Farthest Agent Targeting (section 2.3).
     Fat(Fat),
-    /// The route-based method of section 3.2.
+    /// The route-based method of section 3.2 (re-planning if it holds a [`Replanner`]).
     Proposed(Box<Proposed>),
 }
 
@@ -206,15 +247,16 @@ impl Guidance {
         }
     }
 
-    /// What [`Guidance::command`] will do for the state at k, without doing it: the command, the phase, ν and the
-    /// join test that step k will use (the proposed method's join test runs at the start of the step and may
-    /// advance ν, and with it the command). Pure and allocation-free; [`Guidance::command`] on the same state
-    /// then returns exactly this command.
+    /// What [`Guidance::command`] will do in step `k` for the state at k, without doing it: the command, the
+    /// phase, ν and the join test that step k will use (the proposed method's join test runs at the start of the
+    /// step and may advance ν, and with it the command; a re-planning trigger due in step k re-orders the route
+    /// before the command). Pure, and allocation-free except in a step that re-plans ([`Proposed::decide`]);
+    /// [`Guidance::command`] on the same state then returns exactly this command.
     ///
     /// # Panics
     /// If `sheep` is empty.
     #[must_use]
-    pub fn decide(&self, sheep: &[DVec2], dog: DVec2, goal: DVec2) -> Decision {
+    pub fn decide(&self, k: u32, sheep: &[DVec2], dog: DVec2, goal: DVec2) -> Decision {
         match self {
             Guidance::Fat(f) => Decision {
                 command: f.command(sheep, dog, goal),
@@ -223,7 +265,7 @@ impl Guidance {
                 destination: None,
                 join: None,
             },
-            Guidance::Proposed(p) => p.decide(sheep, dog, goal),
+            Guidance::Proposed(p) => p.decide(k, sheep, dog, goal),
         }
     }
 
@@ -232,6 +274,7 @@ impl Guidance {
     pub fn kind(&self) -> MethodKind {
         match self {
             Guidance::Fat(_) => MethodKind::Fat,
+            Guidance::Proposed(p) if p.replanner().is_some() => MethodKind::Replan,
             Guidance::Proposed(_) => MethodKind::Proposed,
         }
     }
@@ -260,6 +303,29 @@ mod tests {
     use super::*;
 
     #[test]
+    fn replan_json_defaults_and_partial_triggers() {
+        let m: Method =
+            serde_json::from_str(r#"{"method": "replan", "solver": {"solver": "exact"}}"#).unwrap();
+        assert_eq!(m.replan(), Some(ReplanOptions::recommended()));
+        let m: Method = serde_json::from_str(
+            r#"{"method": "replan", "solver": {"solver": "exact"}, "replan": {"every": 50}}"#,
+        )
+        .unwrap();
+        assert_eq!(
+            m.replan(),
+            Some(ReplanOptions {
+                every: Some(50),
+                drift: None,
+                from: ReplanFrom::Dog
+            })
+        );
+        assert!(serde_json::from_str::<Method>(
+            r#"{"method": "replan", "solver": {"solver": "exact"}, "replan": {"evry": 50}}"#
+        )
+        .is_err());
+    }
+
+    #[test]
     fn farthest_and_nearest_with_ties_to_lowest_index() {
         let pos = [
             DVec2::new(1.0, 0.0),
@@ -279,15 +345,23 @@ mod tests {
     fn names_are_one_set() {
         crate::choice::assert_serde_names::<Phase>();
         crate::choice::assert_serde_names::<MethodKind>();
+        crate::choice::assert_serde_names::<ReplanFrom>();
+        crate::choice::assert_serde_names::<ReplanCause>();
         for m in [
             Method::Fat,
             Method::Proposed {
                 solver: Solver::default(),
                 options: ProposedOptions::default(),
             },
+            Method::Replan {
+                solver: Solver::default(),
+                options: ProposedOptions::default(),
+                replan: ReplanOptions::recommended(),
+            },
         ] {
             let json = serde_json::to_value(m).unwrap();
             assert_eq!(json["method"], m.kind().name(), "{json}");
+            assert_eq!(serde_json::from_value::<Method>(json).unwrap(), m);
         }
     }
 }

@@ -4,7 +4,7 @@
 //!   cases, and its stepping ([`FlockDynamics`]).
 //! * [`grid`]: the neighbour search of eq. 1 (uniform hashed grid, bit-identical to all-pairs).
 //! * [`dog`]: the dog's control law (eqs. 10–14) as a function of (target, nearest, push point).
-//! * [`placement`]: the initial flock on the disk of eq. 27 and the 50 settling steps.
+//! * [`placement`]: the initial flock on the disk of eq. 27 and the 50 settling steps; the dog's start.
 //! * [`terms`]: the terms of one step as the step computes them (eqs. 3–7 and 11–14, 26), in flat buffers for
 //!   the page's force overlay and inspector and for `sheepdog step --terms`.
 //!
@@ -18,4 +18,4 @@ pub mod placement;
 pub mod terms;
 
 pub use flock::{Flock, FlockDynamics};
-pub use placement::place;
+pub use placement::{dog_start, place};

@@ -8,7 +8,11 @@
 //!    settles. Whether it *repels* is the model option `settle_with_dog`: the paper reading (`true`) keeps the
 //!    flight term of eq. 3 with the dog standing at x_d\[0\], because eq. 2 is the whole sheep law and the dog is
 //!    already placed there; `false` settles the flock as if the dog were absent.
-//! 3. The settled flock is the state at **k = 0**; the velocities of the last settling step are carried over as
+//! 3. **The dog's start** x_d\[0\] ([`dog_start`]): `params.dog_start` (Table 1) with the default
+//!    [`DogStart::Fixed`]; with [`DogStart::Random`], a point uniform on the same disk as the sheep, drawn by the
+//!    same rejection from the run's own dog-start stream, so the sheep's draws are unchanged. The settling (2)
+//!    feels the dog at that start.
+//! 4. The settled flock is the state at **k = 0**; the velocities of the last settling step are carried over as
 //!    v\[−1\], so the first guided step sees the flock's actual motion (with 0 settling steps, v\[−1\] = 0).
 //!    The dog's travel J counts from k = 0 only.
 
@@ -17,7 +21,7 @@ use rand::Rng as _;
 
 use super::flock::{Flock, FlockDynamics};
 use crate::error::Result;
-use crate::params::Params;
+use crate::params::{DogStart, Params};
 use crate::rng::{self, Stream};
 
 /// Draws N positions uniformly on the disk of radius R_init around x_g (eq. 27), by rejection.
@@ -26,28 +30,55 @@ pub fn scatter(params: &Params, rng: &mut rng::Rng) -> Vec<DVec2> {
     let r = params.initial_radius();
     let mut out = Vec::with_capacity(params.n);
     while out.len() < params.n {
+        out.push(params.goal + r * unit_disk_point(rng));
+    }
+    out
+}
+
+/// One point uniform on the closed unit disk, by rejection from the square \[−1, 1\]² (two uniforms per try).
+fn unit_disk_point(rng: &mut rng::Rng) -> DVec2 {
+    loop {
         let u = DVec2::new(
             2.0 * rng.random::<f64>() - 1.0,
             2.0 * rng.random::<f64>() - 1.0,
         );
         if u.length_squared() <= 1.0 {
-            out.push(params.goal + r * u);
+            return u;
         }
     }
-    out
 }
 
-/// Runs the settling steps of section 4.1 on a flock (the dog standing at x_d\[0\] repels it when
+/// x_d\[0\] of the run (`params`, `seed`): `params.dog_start` for [`DogStart::Fixed`]; for
+/// [`DogStart::Random`], uniform on the disk of radius R_init around x_g (eq. 27), drawn by rejection from
+/// `rng::stream(seed, Stream::DogStart)`.
+#[must_use]
+pub fn dog_start(params: &Params, seed: u64) -> DVec2 {
+    match params.dog_start_mode {
+        DogStart::Fixed => params.dog_start,
+        DogStart::Random => {
+            let mut rng = rng::stream(seed, Stream::DogStart);
+            params.goal + params.initial_radius() * unit_disk_point(&mut rng)
+        }
+    }
+}
+
+/// Runs the settling steps of section 4.1 on a flock (the dog standing at `params.dog_start` repels it when
 /// `settle_with_dog`).
 pub fn settle(params: &Params, flock: &mut Flock) {
+    settle_near(params, flock, params.dog_start);
+}
+
+/// Runs the settling steps with the dog standing at `dog`.
+fn settle_near(params: &Params, flock: &mut Flock, dog: DVec2) {
     let mut dynamics = FlockDynamics::new(params);
-    let dog = params.model.settle_with_dog.then_some(params.dog_start);
+    let dog = params.model.settle_with_dog.then_some(dog);
     for _ in 0..params.settling_steps {
         dynamics.step(flock, dog);
     }
 }
 
-/// The settled initial flock for (`params`, `seed`): placement, then settling.
+/// The settled initial flock for (`params`, `seed`): placement, then settling with the dog at
+/// [`dog_start`]`(params, seed)`.
 ///
 /// # Errors
 /// [`crate::Error::OutOfRange`] if `params` is invalid.
@@ -55,7 +86,7 @@ pub fn place(params: &Params, seed: u64) -> Result<Flock> {
     params.validate()?;
     let mut rng = rng::stream(seed, Stream::Placement);
     let mut flock = Flock::at_rest(scatter(params, &mut rng));
-    settle(params, &mut flock);
+    settle_near(params, &mut flock, dog_start(params, seed));
     Ok(flock)
 }
 
@@ -117,6 +148,31 @@ mod tests {
             b,
             "with K_s4 = 0 the dog's presence is irrelevant"
         );
+    }
+
+    #[test]
+    fn a_random_dog_start_is_uniform_on_the_disk_and_leaves_the_sheep_draws_alone() {
+        let fixed = Params::with_flock(30, 0.001);
+        let random = Params {
+            dog_start_mode: DogStart::Random,
+            ..fixed.clone()
+        };
+        assert_eq!(dog_start(&fixed, 3), DVec2::new(-30.0, 50.0));
+        let r = random.initial_radius();
+        let starts: Vec<DVec2> = (0..2000).map(|s| dog_start(&random, s)).collect();
+        assert!(starts.iter().all(|x| x.distance(random.goal) <= r));
+        let inner = starts.iter().filter(|x| x.length() <= r / 2.0).count() as f64 / 2000.0;
+        let left = starts.iter().filter(|x| x.x < 0.0).count() as f64 / 2000.0;
+        assert!((inner - 0.25).abs() < 0.04, "inner fraction {inner}");
+        assert!((left - 0.5).abs() < 0.04, "left fraction {left}");
+        assert_eq!(dog_start(&random, 3), dog_start(&random, 3));
+        assert_ne!(dog_start(&random, 3), dog_start(&random, 4));
+        // The sheep are drawn as with the fixed start; without the dog's repulsion the settled flocks agree.
+        let (mut f, mut q) = (fixed.clone(), random.clone());
+        f.model.settle_with_dog = false;
+        q.model.settle_with_dog = false;
+        assert_eq!(place(&f, 3).unwrap(), place(&q, 3).unwrap());
+        assert_ne!(place(&fixed, 3).unwrap(), place(&random, 3).unwrap());
     }
 
     #[test]

@@ -13,9 +13,10 @@
 //! state moves every sheep by exactly [`SheepTerms::velocities`] and the dog by exactly [`DogTerms::velocity`],
 //! with exactly [`StepTerms::command`]. The proposed method's join test runs at the start of step k and may
 //! advance ν (and so change the command); [`Guidance::decide`](crate::guidance::Guidance::decide) runs it
-//! without acting on it, so the command shown is the one step k uses. Everything is computed by the functions
-//! the step itself calls (see [`crate::sim::terms`]); `tests/terms.rs` checks it bit for bit against
-//! [`World::step`] for FAT and for the proposed method in each phase, under every model reading.
+//! without acting on it (and, under re-planning, runs a re-plan due in step k on a copy), so the command shown
+//! is the one step k uses. Everything is computed by the functions the step itself calls (see
+//! [`crate::sim::terms`]); `tests/terms.rs` checks it bit for bit against [`World::step`] for FAT, for the
+//! proposed method in each phase and for the re-planning method across its re-plans, under every model reading.
 //!
 //! Computed on demand (the page calls [`StepTerms::compute`] once per frame while the force overlay or the
 //! inspector is on; the CLI once, in `sheepdog step --terms`), allocation-free once warm; the cost is one
@@ -47,7 +48,9 @@ impl StepTerms {
     /// the terms of the step [`World::force_step`] would take).
     pub fn compute(&mut self, world: &World) {
         let x = &world.flock.positions;
-        let decision = world.guidance.decide(x, world.dog, world.params.goal);
+        let decision = world
+            .guidance
+            .decide(world.k, x, world.dog, world.params.goal);
         let c = decision.command;
         self.dog = DogTerms::new(
             &world.gains,

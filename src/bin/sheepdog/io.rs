@@ -19,9 +19,12 @@ use clap::builder::{PossibleValue, TypedValueParser};
 use clap::Args;
 use serde::Serialize;
 use sheepdog::experiment::ExperimentError;
-use sheepdog::guidance::{Method, MethodKind, NearestScope, ProposedOptions, SwitchRule};
+use sheepdog::guidance::proposed::{DEFAULT_REPLAN_DRIFT, DEFAULT_REPLAN_EVERY};
+use sheepdog::guidance::{
+    Method, MethodKind, NearestScope, ProposedOptions, ReplanFrom, ReplanOptions, SwitchRule,
+};
 use sheepdog::params::{
-    Alignment, ModelOptions, ModelPreset, Params, DEFAULT_STEP_CAP, LAB_DISTANCE_FLOOR,
+    Alignment, DogStart, ModelOptions, ModelPreset, Params, DEFAULT_STEP_CAP, LAB_DISTANCE_FLOOR,
 };
 use sheepdog::route::{
     Operator, Solver, SolverKind, DEFAULT_ITERATIONS, MAX_EXACT_N, MAX_ITERATIONS,
@@ -233,6 +236,33 @@ impl Described for MethodKind {
             MethodKind::Fat => "Farthest Agent Targeting, the baseline (section 2.3)",
             MethodKind::Proposed => {
                 "the proposed method: plan a route, gather along it, drive (section 3)"
+            }
+            MethodKind::Replan => {
+                "the proposed method, re-planning the order of the sheep not yet gathered while herding"
+            }
+        }
+        .into()
+    }
+}
+
+impl Described for DogStart {
+    fn help(self) -> String {
+        match self {
+            DogStart::Fixed => "x_d[0] = dog_start, Table 1's (−30, 50)",
+            DogStart::Random => "x_d[0] uniform on the sheep's disk of eq. 27, drawn per seed",
+        }
+        .into()
+    }
+}
+
+impl Described for ReplanFrom {
+    fn help(self) -> String {
+        match self {
+            ReplanFrom::Dog => {
+                "from the dog through every sheep not yet gathered (the destination may change)"
+            }
+            ReplanFrom::Destination => {
+                "from the current provisional destination (kept) through the sheep after it"
             }
         }
         .into()
@@ -447,6 +477,9 @@ pub struct ParamArgs {
     /// T: the censoring time.
     #[arg(long)]
     pub max_steps: Option<u32>,
+    /// Where the dog starts (default: the parameters' `dog_start_mode`, Table 1's fixed start).
+    #[arg(long, value_parser = choice::<DogStart>())]
+    pub dog_start: Option<DogStart>,
 }
 
 impl ParamArgs {
@@ -466,6 +499,9 @@ impl ParamArgs {
         self.model.apply(&mut p.model);
         if let Some(t) = self.max_steps {
             p.max_steps = t;
+        }
+        if let Some(d) = self.dog_start {
+            p.dog_start_mode = d;
         }
         p.validate()?;
         Ok(p)
@@ -500,6 +536,93 @@ impl ProposedArgs {
         Method::Proposed {
             solver: solver.with_iterations(self.iterations),
             options: self.options(),
+        }
+    }
+}
+
+fn replan_every(text: &str) -> Result<u32, String> {
+    match text.trim().parse::<i128>() {
+        Ok(k) if k >= 1 => {
+            u32::try_from(k).map_err(|_| format!("{k} steps is more than any T allows"))
+        }
+        Ok(k) => Err(format!(
+            "must be a whole number of steps ≥ 1 (and at most T), not {k}"
+        )),
+        Err(_) => Err("expected a whole number of steps ≥ 1".into()),
+    }
+}
+
+fn replan_drift(text: &str) -> Result<f64, String> {
+    let d: f64 = text
+        .trim()
+        .parse()
+        .map_err(|_| "expected a distance (a positive number)".to_string())?;
+    ReplanOptions {
+        drift: Some(d),
+        ..ReplanOptions::NEVER
+    }
+    .validate(u32::MAX)
+    .map_err(|e| e.to_string())?;
+    Ok(d)
+}
+
+/// The triggers of the re-planning method; shared by every subcommand that runs it.
+#[derive(Debug, Clone, Copy, Args)]
+pub struct ReplanArgs {
+    /// K: re-plan once K steps have passed since the order was last planned (1 ≤ K ≤ T). With neither
+    /// --replan-every nor --replan-drift, both defaults apply.
+    #[arg(long, value_name = "K", value_parser = replan_every,
+          help = format!("K: re-plan once K steps have passed since the last plan (1 ≤ K ≤ T); with neither trigger flag, K = {DEFAULT_REPLAN_EVERY} and D = {DEFAULT_REPLAN_DRIFT}"))]
+    pub replan_every: Option<u32>,
+    /// D: re-plan once a sheep not yet gathered is more than D from where it was at the last plan (D > 0).
+    #[arg(long, value_name = "D", value_parser = replan_drift)]
+    pub replan_drift: Option<f64>,
+    /// Where a re-planned path starts (default: dog).
+    #[arg(long, value_parser = choice::<ReplanFrom>())]
+    pub replan_from: Option<ReplanFrom>,
+}
+
+impl ReplanArgs {
+    /// Whether any re-planning flag was given.
+    pub fn given(&self) -> bool {
+        self.replan_every.is_some() || self.replan_drift.is_some() || self.replan_from.is_some()
+    }
+
+    /// The re-planning settings: the triggers given (the others off), or both defaults if none is.
+    pub fn options(&self) -> ReplanOptions {
+        let triggers = if self.replan_every.is_none() && self.replan_drift.is_none() {
+            ReplanOptions::recommended()
+        } else {
+            ReplanOptions {
+                every: self.replan_every,
+                drift: self.replan_drift,
+                ..ReplanOptions::NEVER
+            }
+        };
+        ReplanOptions {
+            from: self.replan_from.unwrap_or(triggers.from),
+            ..triggers
+        }
+    }
+
+    /// An error if re-planning flags were given to a run without the re-planning method.
+    pub fn refuse_unless(&self, replanning: bool, what: &str) -> CliResult {
+        if self.given() && !replanning {
+            return Err(Stop::Failed(format!(
+                "--replan-every, --replan-drift and --replan-from apply to the re-planning method only ({what})"
+            )));
+        }
+        Ok(())
+    }
+}
+
+impl ProposedArgs {
+    /// The re-planning method with `solver` (run for `--iterations` if it is RLS) and `replan`.
+    pub fn replan_method(&self, solver: Solver, replan: ReplanOptions) -> Method {
+        Method::Replan {
+            solver: solver.with_iterations(self.iterations),
+            options: self.options(),
+            replan,
         }
     }
 }

@@ -101,7 +101,7 @@ impl RouteArgs {
             let params = self.params.params()?;
             let flock = place(&params, self.seed)?;
             let instance = Instance {
-                start: params.dog_start,
+                start: sheepdog::sim::dog_start(&params, self.seed),
                 goal: params.goal,
                 sheep: flock.positions,
             };

@@ -8,15 +8,16 @@ use std::path::{Path, PathBuf};
 use clap::Args;
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
-use sheepdog::guidance::{Fat, Guidance, Method, MethodKind, Phase};
-use sheepdog::params::Params;
+use sheepdog::guidance::{Fat, Guidance, Method, MethodKind, Phase, Replan, ReplanOptions};
+use sheepdog::params::{DogStart, Params};
 use sheepdog::route::Solver;
 use sheepdog::sim::terms::{DogTerm, SheepTerm};
-use sheepdog::sim::{place, Flock};
+use sheepdog::sim::{dog_start, place, Flock};
 use sheepdog::{Choice, StepTerms, World};
 
 use crate::io::{
     self, choice, input_name, parse_json, read_input, CliResult, ParamArgs, ProposedArgs,
+    ReplanArgs,
 };
 
 /// The flags that choose the guidance method.
@@ -30,15 +31,27 @@ pub struct MethodArgs {
     operator: Solver,
     #[command(flatten)]
     proposed: ProposedArgs,
+    #[command(flatten)]
+    replan: ReplanArgs,
 }
 
 impl MethodArgs {
     /// The method these flags describe.
-    fn method(&self) -> Method {
-        match self.method {
+    ///
+    /// # Errors
+    /// Re-planning flags without `--method replan`.
+    fn method(&self) -> CliResult<Method> {
+        self.replan.refuse_unless(
+            self.method == MethodKind::Replan,
+            &format!("--method {}", self.method),
+        )?;
+        Ok(match self.method {
             MethodKind::Fat => Method::Fat,
             MethodKind::Proposed => self.proposed.method(self.operator),
-        }
+            MethodKind::Replan => self
+                .proposed
+                .replan_method(self.operator, self.replan.options()),
+        })
     }
 }
 
@@ -63,7 +76,7 @@ pub struct SimulateArgs {
 /// The JSON printed by `simulate --json`.
 #[derive(Debug, Serialize)]
 struct SimulateReport {
-    /// "fat" or "proposed".
+    /// "fat", "proposed" or "replan".
     method: MethodKind,
     /// The route solver (proposed) or null.
     operator: Option<&'static str>,
@@ -76,6 +89,10 @@ struct SimulateReport {
     /// The model reading's name: a preset's (`paper`, `lab`, …) or the options as the runs CSV writes them
     /// (e.g. `lab+range=20`).
     model: String,
+    /// "fixed" (Table 1's x_d[0]) or "random" (drawn per seed).
+    dog_start_mode: DogStart,
+    /// x_d[0] of this run.
+    dog_start: DVec2,
     /// Whether the flock reached the goal within T.
     success: bool,
     /// k_end on success, else T.
@@ -90,6 +107,16 @@ struct SimulateReport {
     planned_order: Option<Vec<usize>>,
     /// The actual order of joins with their steps, proposed only.
     joins: Option<Vec<sheepdog::guidance::proposed::Join>>,
+    /// The re-planning settings (triggers and the path's start), re-planning only.
+    replan: Option<ReplanOptions>,
+    /// The number of re-plans, re-planning only.
+    replan_count: Option<usize>,
+    /// The step of each re-plan, re-planning only.
+    replan_steps: Option<Vec<u32>>,
+    /// Each re-plan: step, cause, W of the current and the solved order, whether adopted, the order after it.
+    replans: Option<Vec<Replan>>,
+    /// The order followed at the end (the planned order as rewritten by the re-plans), proposed only.
+    final_order: Option<Vec<usize>>,
     /// The final phase.
     phase: Phase,
 }
@@ -107,6 +134,8 @@ impl SimulateReport {
             n: p.n,
             rho: p.density,
             model: p.model.name(),
+            dog_start_mode: p.dog_start_mode,
+            dog_start: p.dog_start,
             success: s.success,
             steps: s.steps,
             distance: s.distance,
@@ -114,6 +143,13 @@ impl SimulateReport {
             initial_route_cost: plan.map(|p| p.initial_cost),
             planned_order: plan.map(|p| p.order.clone()),
             joins: world.guidance().proposed().map(|p| p.joins().to_vec()),
+            replan: method.replan(),
+            replan_count: method.replan().map(|_| world.replans().len()),
+            replan_steps: method
+                .replan()
+                .map(|_| world.replans().iter().map(|r| r.step).collect()),
+            replans: method.replan().map(|_| world.replans().to_vec()),
+            final_order: world.order().map(<[usize]>::to_vec),
             phase: world.phase(),
         }
     }
@@ -132,8 +168,30 @@ impl SimulateReport {
             "flock      N = {}, rho = {}, seed = {}, model = {}",
             self.n, self.rho, self.seed, self.model
         );
+        let _ = writeln!(
+            out,
+            "dog start  ({}, {}) ({})",
+            self.dog_start.x, self.dog_start.y, self.dog_start_mode
+        );
         if let (Some(w0), Some(w)) = (self.initial_route_cost, self.route_cost) {
             let _ = writeln!(out, "route      W = {w:.4} (random initial route {w0:.4})");
+        }
+        if let (Some(replans), Some(settings)) = (&self.replans, &self.replan) {
+            let adopted = replans.iter().filter(|r| r.adopted).count();
+            let every = settings.every.map_or("off".to_string(), |k| k.to_string());
+            let drift = settings.drift.map_or("off".to_string(), |d| d.to_string());
+            let steps: Vec<String> = replans.iter().map(|r| r.step.to_string()).collect();
+            let _ = writeln!(
+                out,
+                "re-plans   {} ({adopted} changed the order; every = {every}, drift = {drift}, from {}){}",
+                replans.len(),
+                settings.from,
+                if steps.is_empty() {
+                    String::new()
+                } else {
+                    format!(" at k = {}", steps.join(", "))
+                }
+            );
         }
         let _ = writeln!(out, "success    {}", self.success);
         let _ = writeln!(
@@ -233,7 +291,7 @@ impl Trace {
 /// Runs `simulate`.
 pub fn simulate(a: SimulateArgs) -> CliResult {
     let params = a.params.params()?;
-    let method = a.method.method();
+    let method = a.method.method()?;
     let mut world = World::new(params, &method, a.seed)?;
     let mut trace = a.trace.is_some().then(|| Trace::start(&world));
     loop {
@@ -305,7 +363,7 @@ pub fn placement(a: PlacementArgs) -> CliResult {
     io::print_json(&StepInput {
         sheep: flock.positions,
         prev_velocity: Some(flock.velocities),
-        dog: params.dog_start,
+        dog: dog_start(&params, a.seed),
         origin: Some(Origin {
             seed: a.seed,
             initial_radius: params.initial_radius(),
@@ -448,6 +506,11 @@ pub struct CompareArgs {
     operators: Vec<Solver>,
     #[command(flatten)]
     proposed: ProposedArgs,
+    /// Also run the re-planning method with each of --operators (implied by any re-planning flag).
+    #[arg(long)]
+    replan: bool,
+    #[command(flatten)]
+    replan_args: ReplanArgs,
     /// Print a JSON array instead of a table.
     #[arg(long)]
     json: bool,
@@ -463,13 +526,24 @@ struct CompareRow {
     distance: f64,
     route_cost: Option<f64>,
     initial_route_cost: Option<f64>,
+    /// The number of re-plans (re-planning rows only).
+    replan_count: Option<usize>,
+    /// The step of each re-plan (re-planning rows only).
+    replan_steps: Option<Vec<u32>>,
 }
 
-/// Runs `compare`: FAT and the proposed method (each solver) on the same settled flock.
+/// Runs `compare`: FAT, the proposed method (each solver) and, with `--replan`, the re-planning method (each
+/// solver) on the same settled flock.
 pub fn compare(a: CompareArgs) -> CliResult {
     let params = a.params.params()?;
-    let methods =
-        std::iter::once(Method::Fat).chain(a.operators.iter().map(|&s| a.proposed.method(s)));
+    let replan = (a.replan || a.replan_args.given()).then(|| a.replan_args.options());
+    let replanning = replan
+        .into_iter()
+        .flat_map(|r| a.operators.iter().map(move |&s| (s, r)))
+        .map(|(s, r)| a.proposed.replan_method(s, r));
+    let methods = std::iter::once(Method::Fat)
+        .chain(a.operators.iter().map(|&s| a.proposed.method(s)))
+        .chain(replanning);
     let mut rows = Vec::new();
     for m in methods {
         let mut world = World::new(params.clone(), &m, a.seed)?;
@@ -487,6 +561,8 @@ pub fn compare(a: CompareArgs) -> CliResult {
                 distance: r.distance,
                 route_cost: r.route_cost,
                 initial_route_cost: r.initial_route_cost,
+                replan_count: r.replan_count,
+                replan_steps: r.replan_steps,
             })
             .collect();
         return io::print_json(&rows);
@@ -494,25 +570,42 @@ pub fn compare(a: CompareArgs) -> CliResult {
     let mut out = String::new();
     let _ = writeln!(
         out,
-        "N = {}, rho = {}, seed = {}, model = {}",
-        params.n, params.density, a.seed, rows[0].model
+        "N = {}, rho = {}, seed = {}, model = {}, dog start ({}, {}) ({})",
+        params.n,
+        params.density,
+        a.seed,
+        rows[0].model,
+        rows[0].dog_start.x,
+        rows[0].dog_start.y,
+        rows[0].dog_start_mode
     );
+    if let Some(r) = replan {
+        let every = r.every.map_or("off".to_string(), |k| k.to_string());
+        let drift = r.drift.map_or("off".to_string(), |d| d.to_string());
+        let _ = writeln!(
+            out,
+            "re-planning: every = {every}, drift = {drift}, from {}",
+            r.from
+        );
+    }
     let _ = writeln!(
         out,
-        "{:<10} {:<9} {:>7} {:>7} {:>12} {:>12}",
-        "method", "operator", "success", "k_end", "J", "W"
+        "{:<10} {:<9} {:>7} {:>7} {:>12} {:>12} {:>8}",
+        "method", "operator", "success", "k_end", "J", "W", "re-plans"
     );
     for r in &rows {
         let _ = writeln!(
             out,
-            "{:<10} {:<9} {:>7} {:>7} {:>12.3} {:>12}",
+            "{:<10} {:<9} {:>7} {:>7} {:>12.3} {:>12} {:>8}",
             r.method.name(),
             r.operator.unwrap_or("-"),
             r.success,
             r.steps,
             r.distance,
             r.route_cost
-                .map_or_else(|| "-".to_string(), |w| format!("{w:.3}"))
+                .map_or_else(|| "-".to_string(), |w| format!("{w:.3}")),
+            r.replan_count
+                .map_or_else(|| "-".to_string(), |c| c.to_string())
         );
     }
     io::print(&out)
