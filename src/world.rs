@@ -403,12 +403,7 @@ impl World {
         plan: Plan,
         options: ProposedOptions,
     ) -> Result<Self> {
-        let strategy = Proposed::new(
-            plan.order.clone(),
-            options,
-            params.capture_radius,
-            params.goal_radius,
-        )?;
+        let strategy = Self::strategy(&params, &plan, options)?;
         Self::following(params, flock, plan, strategy)
     }
 
@@ -430,14 +425,18 @@ impl World {
             &flock.positions,
             params.max_steps,
         )?;
-        let strategy = Proposed::new(
+        let strategy = Self::strategy(&params, &plan, options)?.with_replanner(replanner)?;
+        Self::following(params, flock, plan, strategy)
+    }
+
+    /// The proposed strategy following `plan` with the radii r_d and g_r of `params`.
+    fn strategy(params: &Params, plan: &Plan, options: ProposedOptions) -> Result<Proposed> {
+        Proposed::new(
             plan.order.clone(),
             options,
             params.capture_radius,
             params.goal_radius,
-        )?
-        .with_replanner(replanner)?;
-        Self::following(params, flock, plan, strategy)
+        )
     }
 
     /// A world whose dog follows `plan` with `strategy`.

@@ -282,13 +282,13 @@ fn resume_skips_only_exact_key_matches() {
 /// cell (N = 20, ρ = 0.001) with FAT 1 run and Reverse 1 run. Each row ends with this code's producer columns
 /// for the paper's configuration.
 const HAND_MADE_ROWS: &str = "\
-paper,all-joined,gathered,10000,10000,1,10,0.001,fat,0,11,true,300,100,,
-paper,all-joined,gathered,10000,10000,1,10,0.001,fat,1,12,true,500,200,,
-paper,all-joined,gathered,10000,10000,1,10,0.001,fat,2,13,false,10000,5000,,
-paper,all-joined,gathered,10000,10000,1,10,0.001,reverse,0,11,true,100,50,40,90
-paper,all-joined,gathered,10000,10000,1,10,0.001,reverse,1,12,true,200,70,60,110
-paper,all-joined,gathered,10000,10000,1,20,0.001,reverse,0,21,true,400,300,100,200
-paper,all-joined,gathered,10000,10000,1,20,0.001,fat,0,21,true,800,1000,,
+paper,all-joined,gathered,10000,10000,1,fixed,,,dog,10,0.001,fat,0,11,true,300,100,,
+paper,all-joined,gathered,10000,10000,1,fixed,,,dog,10,0.001,fat,1,12,true,500,200,,
+paper,all-joined,gathered,10000,10000,1,fixed,,,dog,10,0.001,fat,2,13,false,10000,5000,,
+paper,all-joined,gathered,10000,10000,1,fixed,,,dog,10,0.001,reverse,0,11,true,100,50,40,90
+paper,all-joined,gathered,10000,10000,1,fixed,,,dog,10,0.001,reverse,1,12,true,200,70,60,110
+paper,all-joined,gathered,10000,10000,1,fixed,,,dog,20,0.001,reverse,0,21,true,400,300,100,200
+paper,all-joined,gathered,10000,10000,1,fixed,,,dog,20,0.001,fat,0,21,true,800,1000,,
 ";
 
 /// Rows of the paper's configuration without their producer columns (`rows`, one a line) as a runs CSV: the
@@ -348,7 +348,7 @@ fn summary_statistics_on_a_hand_made_csv() {
     assert_eq!(lines.next().unwrap(), summary::SUMMARY_HEADER.join(","));
     assert_eq!(
         lines.next().unwrap(),
-        "paper,all-joined,gathered,10000,10000,1,10,0.001,56.418958354775626,fat,3,2,\
+        "paper,all-joined,gathered,10000,10000,1,fixed,,,dog,10,0.001,56.418958354775626,fat,3,2,\
          0.6666666666666666,150,70.71067811865476,400,1766.6666666666667,,"
     );
 
@@ -430,11 +430,11 @@ fn claim_2a_depends_on_the_statistic_when_the_paired_ratio_disagrees() {
     // (252.5 / 550 = 0.46) is far from 1, the mean paired ratio ((1.05 + 0.4) / 2 = 0.725) too; make the pairs
     // agree with "about equal" (1.05 and 0.95) while the means do not.
     let text = runs_csv(
-        "paper,all-joined,gathered,10000,10000,1,10,0.001,fat,0,11,true,300,100,,\n\
-         paper,all-joined,gathered,10000,10000,1,10,0.001,fat,1,12,true,300,1000,,\n\
-         paper,all-joined,gathered,10000,10000,1,10,0.001,reverse,0,11,true,100,105,40,90\n\
-         paper,all-joined,gathered,10000,10000,1,10,0.001,reverse,1,12,true,100,950,40,90\n\
-         paper,all-joined,gathered,10000,10000,1,10,0.001,reverse,2,13,true,100,50,40,90\n",
+        "paper,all-joined,gathered,10000,10000,1,fixed,,,dog,10,0.001,fat,0,11,true,300,100,,\n\
+         paper,all-joined,gathered,10000,10000,1,fixed,,,dog,10,0.001,fat,1,12,true,300,1000,,\n\
+         paper,all-joined,gathered,10000,10000,1,fixed,,,dog,10,0.001,reverse,0,11,true,100,105,40,90\n\
+         paper,all-joined,gathered,10000,10000,1,fixed,,,dog,10,0.001,reverse,1,12,true,100,950,40,90\n\
+         paper,all-joined,gathered,10000,10000,1,fixed,,,dog,10,0.001,reverse,2,13,true,100,50,40,90\n",
     );
     let rows = record::read_rows_from(text.as_bytes(), "mem").unwrap();
     let c = claims(&rows).unwrap();

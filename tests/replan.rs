@@ -8,7 +8,7 @@ use sheepdog::guidance::{
 };
 use sheepdog::params::{DogStart, ModelOptions, ModelPreset, Params};
 use sheepdog::route::{Operator, Solver};
-use sheepdog::{Error, RouteDesign, World};
+use sheepdog::{Choice, Error, RouteDesign, World};
 
 #[path = "common/cli.rs"]
 mod cli;
@@ -484,66 +484,177 @@ fn the_cli_runs_and_reports_re_planning() {
 
 #[test]
 fn the_cli_refuses_bad_triggers_with_one_line() {
+    let replan = |flags: &[&'static str]| [&["simulate", "--method", "replan"][..], flags].concat();
     for (args, needle) in [
+        (replan(&["--replan-every", "0"]), "--replan-every"),
+        (replan(&["--replan-every", "-5"]), "--replan-every"),
+        (replan(&["--replan-every", "ten"]), "--replan-every"),
+        (replan(&["--replan-every", "10001"]), "replan_every"),
         (
-            &["simulate", "--method", "replan", "--replan-every", "0"][..],
-            "--replan-every",
-        ),
-        (
-            &["simulate", "--method", "replan", "--replan-every", "-5"],
-            "--replan-every",
-        ),
-        (
-            &["simulate", "--method", "replan", "--replan-every", "ten"],
-            "--replan-every",
-        ),
-        (
-            &["simulate", "--method", "replan", "--replan-every", "10001"],
-            "replan_every",
-        ),
-        (
-            &[
-                "simulate",
-                "--method",
-                "replan",
-                "--max-steps",
-                "30",
-                "--replan-every",
-                "31",
-            ],
+            replan(&["--max-steps", "30", "--replan-every", "31"]),
             "1..=30",
         ),
+        (replan(&["--replan-drift", "nan"]), "--replan-drift"),
+        (replan(&["--replan-drift", "-1"]), "replan_drift"),
+        (replan(&["--replan-drift", "0"]), "replan_drift"),
+        (replan(&["--replan-drift", "inf"]), "replan_drift"),
+        (replan(&["--replan-from", "goal"]), "replan_from"),
         (
-            &["simulate", "--method", "replan", "--replan-drift", "nan"],
-            "--replan-drift",
-        ),
-        (
-            &["simulate", "--method", "replan", "--replan-drift", "-1"],
-            "replan_drift",
-        ),
-        (
-            &["simulate", "--method", "replan", "--replan-drift", "0"],
-            "replan_drift",
-        ),
-        (
-            &["simulate", "--method", "replan", "--replan-drift", "inf"],
-            "replan_drift",
-        ),
-        (
-            &["simulate", "--method", "replan", "--replan-from", "goal"],
-            "replan_from",
-        ),
-        (
-            &["simulate", "--method", "proposed", "--replan-every", "10"],
+            vec!["simulate", "--method", "proposed", "--replan-every", "10"],
             "re-planning method only",
         ),
         (
-            &["simulate", "--replan-drift", "10"],
+            vec!["simulate", "--replan-drift", "10"],
             "re-planning method only",
         ),
-        (&["compare", "--replan-every", "0"], "--replan-every"),
-        (&["simulate", "--dog-start", "anywhere"], "dog_start_mode"),
+        (vec!["compare", "--replan-every", "0"], "--replan-every"),
+        (
+            vec!["simulate", "--dog-start", "anywhere"],
+            "dog_start_mode",
+        ),
     ] {
-        assert_clean_error(&sheepdog(args, ""), needle);
+        assert_clean_error(&sheepdog(&args, ""), needle);
     }
+}
+
+#[test]
+fn the_sweep_records_the_triggers_and_the_dog_start_and_the_report_compares_trial_by_trial() {
+    let dir = std::env::temp_dir().join(format!("sheepdog-replan-sweep-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = dir.join("runs.csv");
+    let _ = std::fs::remove_file(&csv);
+    let sweep = |extra: &[&str], out: &str| {
+        let mut args = vec![
+            "sweep",
+            "--n",
+            "10,20",
+            "--rho",
+            "0.001",
+            "--trials",
+            "3",
+            "--iterations",
+            "500",
+            "--quiet",
+            "--out",
+            out,
+        ];
+        args.extend_from_slice(extra);
+        sheepdog(&args, "")
+    };
+    let out = sweep(
+        &[
+            "--methods",
+            "fat,reverse,replan-reverse",
+            "--replan-drift",
+            "15",
+            "--dog-start",
+            "random",
+        ],
+        csv.to_str().unwrap(),
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let rows = sheepdog::experiment::record::read_rows_from(text.as_bytes(), "runs").unwrap();
+    assert_eq!(rows.len(), 2 * 3 * 3);
+    assert!(
+        text.contains(",1,random,,15,dog,10,0.001,replan-reverse,0,"),
+        "{text}"
+    );
+    for r in &rows {
+        assert_eq!(r.config.dog_start, DogStart::Random);
+        assert_eq!(r.config.replan.drift, Some(15.0));
+        assert_eq!(r.config.replan.every, None, "only the given trigger is on");
+    }
+    // The row of a replan-reverse run is the run `simulate` makes with the same settings and seed.
+    let row = rows
+        .iter()
+        .find(|r| r.method.name() == "replan-reverse")
+        .unwrap();
+    let p = Params {
+        dog_start_mode: DogStart::Random,
+        ..params(row.n, row.rho, ModelPreset::Paper)
+    };
+    let m = replan(
+        rls(Operator::Reverse, 500),
+        ProposedOptions::default(),
+        ReplanOptions {
+            drift: Some(15.0),
+            ..ReplanOptions::NEVER
+        },
+    );
+    let w = run(&p, &m, row.seed);
+    assert_eq!(
+        (w.summary().steps, w.summary().distance),
+        (row.k_end, row.distance)
+    );
+    // Without a replan-* method the triggers are recorded as off, and a trigger flag is refused.
+    let plain = sweep(&["--methods", "fat,reverse"], "/dev/stdout");
+    assert!(String::from_utf8_lossy(&plain.stdout).contains(",1,fixed,,,dog,10,"));
+    assert_clean_error(
+        &sweep(
+            &["--methods", "reverse", "--replan-every", "50"],
+            "/dev/stdout",
+        ),
+        "no replan-* method",
+    );
+    assert_clean_error(
+        &sweep(
+            &["--methods", "replan-reverse", "--replan-every", "0"],
+            "/dev/stdout",
+        ),
+        "--replan-every",
+    );
+    assert_clean_error(
+        &sweep(
+            &[
+                "--methods",
+                "replan-reverse",
+                "--max-steps",
+                "40",
+                "--replan-every",
+                "41",
+            ],
+            "/dev/stdout",
+        ),
+        "replan_every",
+    );
+    // The report adds the re-planning claims: against the proposed method and against FAT, with counts.
+    let report = dir.join("report");
+    let out = sheepdog(
+        &[
+            "report",
+            csv.to_str().unwrap(),
+            "--out",
+            report.to_str().unwrap(),
+        ],
+        "",
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let claims = std::fs::read_to_string(report.join("claims.md")).unwrap();
+    assert!(
+        claims.contains("## R. Re-planning while herding"),
+        "{claims}"
+    );
+    assert!(claims.contains("### replan-reverse against reverse"));
+    assert!(claims.contains("### replan-reverse against fat"));
+    assert!(
+        claims.contains("| all | 6 |"),
+        "six paired trials over the grid: {claims}"
+    );
+    let index = std::fs::read_to_string(report.join("README.md")).unwrap();
+    assert!(index.contains("R1. replan-reverse succeeds more often than reverse"));
+    assert!(index.contains("R2. J(replan-reverse) < J(reverse) on the same flocks"));
+    assert!(
+        index.contains("dog start random, re-planning every off / drift 15 / from dog"),
+        "{index}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
 }

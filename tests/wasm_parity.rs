@@ -4,13 +4,14 @@
 
 #![cfg(not(target_arch = "wasm32"))]
 
-use sheepdog::guidance::{Method, ProposedOptions};
+use sheepdog::guidance::{Method, ProposedOptions, ReplanOptions};
+use sheepdog::params::DogStart;
 use sheepdog::route::{Operator, Solver};
 use sheepdog::{Choice, Params, RouteDesign, World};
 
 #[path = "common/pinned.rs"]
 mod pinned;
-use pinned::{Pinned, PINNED, SEED};
+use pinned::{Pinned, PinnedReplan, PINNED, PINNED_REPLAN, SEED};
 
 fn method(operator: Option<&str>) -> Method {
     match operator {
@@ -45,6 +46,69 @@ fn native_results_equal_the_constants_pinned_for_wasm() {
             (success, steps, distance.to_bits(), cost.map(f64::to_bits)),
             "{name} {operator:?}: native gives {got:?}; update PINNED here and in tests/web.rs if the change is intended"
         );
+    }
+}
+
+/// The re-planning runs pinned for wasm, natively: in one call, and the page's way (the design stepped in
+/// batches, then the re-planning world).
+#[test]
+fn native_re_planning_equals_the_constants_pinned_for_wasm() {
+    for PinnedReplan {
+        random_start,
+        dog_start,
+        success,
+        steps,
+        distance,
+        route_cost,
+        replan_steps,
+    } in PINNED_REPLAN
+    {
+        let params = Params {
+            dog_start_mode: if random_start {
+                DogStart::Random
+            } else {
+                DogStart::Fixed
+            },
+            ..Params::default()
+        };
+        let solver = Solver::paper(Operator::Reverse);
+        let m = Method::Replan {
+            solver,
+            options: ProposedOptions::default(),
+            replan: ReplanOptions::recommended(),
+        };
+        let mut direct = World::new(params.clone(), &m, SEED).unwrap();
+        let mut design = RouteDesign::new(params, solver, SEED).unwrap();
+        while !design.step(997).done {}
+        let mut paged = design
+            .to_replanning_world(ProposedOptions::default(), ReplanOptions::recommended())
+            .unwrap();
+        for w in [&mut direct, &mut paged] {
+            let start = w.dog();
+            let s = w.run();
+            let got: Vec<u32> = w.replans().iter().map(|r| r.step).collect();
+            assert_eq!(
+                (
+                    [start.x.to_bits(), start.y.to_bits()],
+                    s.success,
+                    s.steps,
+                    s.distance.to_bits(),
+                    w.plan().unwrap().cost.to_bits(),
+                    &got[..]
+                ),
+                (
+                    dog_start.map(f64::to_bits),
+                    success,
+                    steps,
+                    distance.to_bits(),
+                    route_cost.to_bits(),
+                    replan_steps
+                ),
+                "random start {random_start}: native gives {start:?} {s:?} W {:?} re-plans {got:?}; update \
+                 PINNED_REPLAN if the change is intended",
+                w.plan().unwrap().cost
+            );
+        }
     }
 }
 

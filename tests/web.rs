@@ -32,7 +32,7 @@ wasm_bindgen_test_configure!(run_in_browser);
 
 #[path = "common/pinned.rs"]
 mod pinned;
-use pinned::{Pinned, PINNED};
+use pinned::{Pinned, PINNED, PINNED_REPLAN};
 
 const SEED: &str = "7";
 
@@ -444,6 +444,45 @@ fn design_snapshot_and_kept_w_equal_the_core() {
             }
         }
         assert!(d.done(), "{solver:?}");
+    }
+}
+
+/// The re-planning method (default triggers) and the random dog start through the bindings' one-call
+/// constructor: the runs pinned natively in `tests/common/pinned.rs`, bit for bit.
+#[wasm_bindgen_test]
+fn re_planning_and_the_random_start_equal_the_pinned_native_runs() {
+    for p in PINNED_REPLAN {
+        let start = if p.random_start { "random" } else { "fixed" };
+        let params = obj(&[
+            ("n", 20.into()),
+            ("density", 0.0012.into()),
+            ("dog_start_mode", start.into()),
+        ]);
+        let method = obj(&[
+            ("method", "replan".into()),
+            ("solver", rls("reverse", 10_000)),
+        ]);
+        let mut sim = Simulation::new(params, method, SEED).unwrap();
+        assert_eq!(sim.method(), "replan");
+        assert_eq!(
+            (sim.dog_x().to_bits(), sim.dog_y().to_bits()),
+            (p.dog_start[0].to_bits(), p.dog_start[1].to_bits()),
+            "{start}"
+        );
+        sim.finish();
+        assert_eq!(summary_field(&sim, "success"), p.success, "{start}");
+        assert_eq!(sim.k(), p.steps, "{start}");
+        assert_eq!(
+            sim.distance().to_bits(),
+            p.distance.to_bits(),
+            "{start}: J = {:?}",
+            sim.distance()
+        );
+        assert_eq!(
+            sim.route_cost().to_bits(),
+            p.route_cost.to_bits(),
+            "{start}"
+        );
     }
 }
 

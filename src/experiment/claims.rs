@@ -10,6 +10,11 @@
 //!   suggests (section 4.2: W(π_opt) = 459.1970 with Reverse, 739.3775 with Exchange, 532.2572 with Jump,
 //!   eqs. 29–31; k_end = 275, 4686 and 353), so it is measured as an inference.
 //!
+//! * **R.** Not the paper's: the re-planning method (its future work) against the proposed method with the same
+//!   solver and against FAT, trial by trial ([`super::paired`]). The paper's claims 1–3 are judged on the paper's
+//!   methods only (FAT and the proposed method); the re-planning rows are listed in claim 1's table but do not
+//!   enter its verdict.
+//!
 //! Every number comes with the runs behind it: a mean over a handful of successful runs is a weak measurement,
 //! and the reader must be able to see it. J has heavy tails, so the ratio of J to FAT's is given by two
 //! statistics (see [`RatioAtN`]) and claim 2a is judged under both: where they disagree the verdict is
@@ -18,6 +23,7 @@
 use std::collections::HashMap;
 
 use super::grid::{Config, SweepMethod};
+use super::paired::{compare, Comparison, PairedStats};
 use super::record::RunRow;
 use super::stats::{mean, min_max};
 use super::summary::{configs, summarize, Axes, CellSummary, Summary};
@@ -31,6 +37,8 @@ pub const SAME_DISTANCE_TOLERANCE: f64 = 0.10;
 pub const NEAR_100_MEAN: f64 = 0.95;
 /// … and no cell below this.
 pub const NEAR_100_MIN: f64 = 0.90;
+/// The significance level of the re-planning claims' sign tests.
+pub const SIGNIFICANCE: f64 = 0.05;
 
 /// The verdict on one claim.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -185,6 +193,9 @@ pub struct Claims {
     pub ranking: Vec<OperatorStanding>,
     /// The number of common cells of the ranking.
     pub common_cells: usize,
+    /// Claims R: each re-planning method against the proposed method with its solver, then against FAT (where
+    /// those ran), trial by trial.
+    pub replanning: Vec<Comparison>,
 }
 
 /// One line of the verdicts: the claim, its verdict and the key numbers behind it.
@@ -217,11 +228,19 @@ pub fn claims(rows: &[RunRow]) -> Result<Claims> {
         .iter()
         .map(|&m| success_stats(&summary, m))
         .collect();
+    // The paper's claims are about the paper's methods: the re-planning rows have their own claims (R).
     let proposed: Vec<SweepMethod> = axes
         .methods
         .iter()
         .copied()
-        .filter(|&m| m != SweepMethod::Fat)
+        .filter(|&m| m != SweepMethod::Fat && !m.replans())
+        .collect();
+    let replanning = axes
+        .methods
+        .iter()
+        .filter_map(|m| m.baseline().map(|b| (*m, b)))
+        .flat_map(|(m, b)| [(m, b), (m, SweepMethod::Fat)])
+        .filter_map(|(m, b)| compare(rows, m, b))
         .collect();
     let ratios = if axes.methods.contains(&SweepMethod::Fat) {
         // FAT's run of each trial, by (N, ρ bits, trial), for the paired ratio.
@@ -246,6 +265,7 @@ pub fn claims(rows: &[RunRow]) -> Result<Claims> {
         ratios,
         ranking,
         common_cells,
+        replanning,
     })
 }
 
@@ -438,10 +458,35 @@ impl Claims {
     #[must_use]
     pub fn success_near_100(&self) -> Verdict {
         Verdict::of(Some(
-            self.success
-                .iter()
+            self.paper_success()
                 .all(|s| s.mean >= NEAR_100_MEAN && s.min >= NEAR_100_MIN),
         ))
+    }
+
+    /// The success of the paper's methods (FAT and the proposed method), the methods of claims 1 and 1b.
+    pub fn paper_success(&self) -> impl Iterator<Item = &SuccessStats> {
+        self.success.iter().filter(|s| !s.method.replans())
+    }
+
+    /// Claim R1 for `c`: the method succeeds more often than the baseline on the same flocks: more gains than
+    /// losses, and the sign test below [`SIGNIFICANCE`].
+    #[must_use]
+    pub fn replan_succeeds_more(c: &Comparison) -> Verdict {
+        let a = &c.all;
+        Verdict::of(Some(
+            a.gains > a.losses && a.success_p().is_some_and(|p| p < SIGNIFICANCE),
+        ))
+    }
+
+    /// Claim R2 for `c`: the method's J is lower than the baseline's on the flocks where both succeed, by the
+    /// mean paired ratio and by the ratio of means over the same pairs ([`Verdict::DependsOnStatistic`] where
+    /// they disagree). Not measurable without a pair.
+    #[must_use]
+    pub fn replan_shorter(c: &Comparison) -> Verdict {
+        Verdict::of_both(
+            c.all.paired_ratio.map(|r| r < 1.0),
+            c.all.ratio_of_means().map(|r| r < 1.0),
+        )
     }
 
     /// Claim 1b for `method`: its mean success over the cells above FAT's (it fails less often). Not confirmed
@@ -516,8 +561,7 @@ impl Claims {
     pub fn verdicts(&self) -> Vec<VerdictLine> {
         let mut out = Vec::new();
         let lowest = self
-            .success
-            .iter()
+            .paper_success()
             .min_by(|a, b| a.mean.total_cmp(&b.mean))
             .map_or(String::new(), |m| {
                 format!(
@@ -533,7 +577,10 @@ impl Claims {
             detail: lowest,
         });
         if let Some(fat) = self.fat_success() {
-            for m in self.success.iter().filter(|m| m.method != SweepMethod::Fat) {
+            for m in self
+                .paper_success()
+                .filter(|m| m.method != SweepMethod::Fat)
+            {
                 out.push(VerdictLine {
                     claim: format!("1b. {} fails less often than FAT", m.method),
                     verdict: self.fails_less_than_fat(m.method),
@@ -579,7 +626,63 @@ impl Claims {
             verdict: self.reverse_best(),
             detail: format!("by mean J, {}", order.join(" < ")),
         });
+        for c in &self.replanning {
+            out.push(VerdictLine {
+                claim: format!("R1. {} succeeds more often than {}", c.method, c.baseline),
+                verdict: Self::replan_succeeds_more(c),
+                detail: success_text(&c.all),
+            });
+            out.push(VerdictLine {
+                claim: format!("R2. J({}) < J({}) on the same flocks", c.method, c.baseline),
+                verdict: Self::replan_shorter(c),
+                detail: distance_text(&c.all),
+            });
+        }
         out
+    }
+}
+
+/// A paired success comparison in words: `58.0 % vs 53.4 % (1450 / 1335 of 2500 trials): 160 gains, 45 losses,
+/// sign test p = 1.2e-15`.
+pub(crate) fn success_text(s: &PairedStats) -> String {
+    let rate = |k: usize| pct(k as f64 / s.trials.max(1) as f64);
+    format!(
+        "{} vs {} ({} / {} of {} trials): {} gains, {} losses, sign test p = {}",
+        rate(s.method_successes),
+        rate(s.baseline_successes),
+        s.method_successes,
+        s.baseline_successes,
+        s.trials,
+        s.gains,
+        s.losses,
+        p_text(s.success_p())
+    )
+}
+
+/// A paired J comparison in words: `mean paired ratio 0.721, ratio of means 0.803 (1200 pairs); lower in 900,
+/// higher in 300, sign test p = 1e-50`.
+pub(crate) fn distance_text(s: &PairedStats) -> String {
+    if s.pairs == 0 {
+        return "no trial where both succeed".into();
+    }
+    format!(
+        "mean paired ratio {}, ratio of means {} ({} pair{}); lower in {}, higher in {}, sign test p = {}",
+        opt3(s.paired_ratio),
+        opt3(s.ratio_of_means()),
+        s.pairs,
+        if s.pairs == 1 { "" } else { "s" },
+        s.lower,
+        s.higher,
+        p_text(s.distance_p())
+    )
+}
+
+/// A p-value: `0.042`, `3.1e-7`, or `—`.
+pub(crate) fn p_text(p: Option<f64>) -> String {
+    match p {
+        Some(p) if p >= 0.001 => format!("{p:.3}"),
+        Some(p) => format!("{p:.1e}"),
+        None => "—".into(),
     }
 }
 

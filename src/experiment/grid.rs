@@ -8,8 +8,8 @@ use std::cmp::Ordering;
 use serde::Serialize;
 
 use crate::choice::{self, impl_choice, Choice};
-use crate::guidance::{Method, MethodKind, ProposedOptions};
-use crate::params::{self, ModelOptions, Params};
+use crate::guidance::{Method, MethodKind, ProposedOptions, ReplanOptions};
+use crate::params::{self, DogStart, ModelOptions, Params};
 use crate::rng::derive_seed;
 use crate::route::{Operator, Solver, DEFAULT_ITERATIONS, DEFAULT_RESTARTS, MAX_EXACT_N};
 
@@ -27,23 +27,27 @@ pub const DEFAULT_TRIALS: u32 = 100;
 /// The paper's censoring time T.
 pub const DEFAULT_MAX_STEPS: u32 = 10_000;
 
-/// One method of a sweep: FAT, or the proposed method with a route solver.
+/// One method of a sweep: FAT, the proposed method with a route solver, or the re-planning method with one.
 ///
-/// Named ([`Choice`]) `fat` (the name of [`MethodKind::Fat`]) or by its solver's name ([`Solver`]'s
-/// [`Choice`] names): one list of names for the CLI's `--methods`, the runs CSV's `method` column and the
-/// figures. [`Choice::ALL`] is the canonical order of files, tables and panels.
+/// Named ([`Choice`]) `fat` (the name of [`MethodKind::Fat`]), by its solver's name ([`Solver`]'s [`Choice`]
+/// names) for the proposed method, and `replan-` + the solver's name for the re-planning method (its triggers
+/// are the configuration's, [`Config::replan`]): one list of names for the CLI's `--methods`, the runs CSV's
+/// `method` column and the figures. [`Choice::ALL`] is the canonical order of files, tables and panels.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum SweepMethod {
     /// Farthest Agent Targeting.
     Fat,
     /// The proposed method with this route solver.
     Proposed(Solver),
+    /// The re-planning method ([`Method::Replan`]) with this route solver.
+    Replan(Solver),
 }
 
 impl Choice for SweepMethod {
     const FIELD: &'static str = "method";
     /// FAT, the paper's operators in the order of its figures (Reverse, Exchange, Jump), then the stronger
-    /// solvers (`two-opt`, `exact`); each solver with its default budget.
+    /// solvers (`two-opt`, `exact`), then the re-planning method with each of them in the same order; each
+    /// solver with its default budget.
     const ALL: &'static [Self] = &[
         SweepMethod::Fat,
         SweepMethod::Proposed(Solver::paper(Operator::Reverse)),
@@ -53,12 +57,28 @@ impl Choice for SweepMethod {
             restarts: DEFAULT_RESTARTS,
         }),
         SweepMethod::Proposed(Solver::Exact),
+        SweepMethod::Replan(Solver::paper(Operator::Reverse)),
+        SweepMethod::Replan(Solver::paper(Operator::Exchange)),
+        SweepMethod::Replan(Solver::paper(Operator::Jump)),
+        SweepMethod::Replan(Solver::TwoOpt {
+            restarts: DEFAULT_RESTARTS,
+        }),
+        SweepMethod::Replan(Solver::Exact),
     ];
 
     fn name(self) -> &'static str {
         match self {
             SweepMethod::Fat => MethodKind::Fat.name(),
             SweepMethod::Proposed(solver) => solver.name(),
+            SweepMethod::Replan(solver) => match solver {
+                Solver::Rls { operator, .. } => match operator {
+                    Operator::Exchange => "replan-exchange",
+                    Operator::Jump => "replan-jump",
+                    Operator::Reverse => "replan-reverse",
+                },
+                Solver::Exact => "replan-exact",
+                Solver::TwoOpt { .. } => "replan-two-opt",
+            },
         }
     }
 
@@ -81,7 +101,7 @@ impl SweepMethod {
     /// [`crate::route::MAX_ITERATIONS`].
     pub fn parse_with_iterations(name: &str, iterations: u32) -> crate::Result<Self> {
         let method = choice::parse::<Self>(name)?.with_iterations(iterations);
-        if let SweepMethod::Proposed(solver) = method {
+        if let Some(solver) = method.solver() {
             solver.validate()?;
         }
         Ok(method)
@@ -91,34 +111,66 @@ impl SweepMethod {
     #[must_use]
     pub const fn with_iterations(self, iterations: u32) -> Self {
         match self {
-            SweepMethod::Fat => SweepMethod::Fat,
             SweepMethod::Proposed(solver) => {
                 SweepMethod::Proposed(solver.with_iterations(iterations))
             }
+            SweepMethod::Replan(solver) => SweepMethod::Replan(solver.with_iterations(iterations)),
+            SweepMethod::Fat => SweepMethod::Fat,
         }
     }
 
-    /// The guidance method of a run: FAT, or the proposed method with this solver and `options`.
+    /// The route solver (proposed and re-planning methods).
     #[must_use]
-    pub fn guidance(self, options: ProposedOptions) -> Method {
+    pub const fn solver(self) -> Option<Solver> {
+        match self {
+            SweepMethod::Fat => None,
+            SweepMethod::Proposed(solver) | SweepMethod::Replan(solver) => Some(solver),
+        }
+    }
+
+    /// Whether this is a re-planning method.
+    #[must_use]
+    pub const fn replans(self) -> bool {
+        matches!(self, SweepMethod::Replan(_))
+    }
+
+    /// The proposed method a re-planning method is compared with (the same solver, planning once).
+    #[must_use]
+    pub const fn baseline(self) -> Option<SweepMethod> {
+        match self {
+            SweepMethod::Replan(solver) => Some(SweepMethod::Proposed(solver)),
+            SweepMethod::Fat | SweepMethod::Proposed(_) => None,
+        }
+    }
+
+    /// The guidance method of a run: FAT, the proposed method with this solver and `options`, or the
+    /// re-planning method with this solver, `options` and `replan`.
+    #[must_use]
+    pub fn guidance(self, options: ProposedOptions, replan: ReplanOptions) -> Method {
         match self {
             SweepMethod::Fat => Method::Fat,
             SweepMethod::Proposed(solver) => Method::Proposed { solver, options },
+            SweepMethod::Replan(solver) => Method::Replan {
+                solver,
+                options,
+                replan,
+            },
         }
     }
 
     /// Whether the method can run on a flock of `n` sheep (Held–Karp is limited to [`MAX_EXACT_N`]).
     #[must_use]
     pub fn supports(&self, n: usize) -> bool {
-        !matches!(self, SweepMethod::Proposed(Solver::Exact) if n > MAX_EXACT_N)
+        !(self.solver() == Some(Solver::Exact) && n > MAX_EXACT_N)
     }
 }
 
 /// The settings shared by every run of a sweep (written into every row, so readings never mix silently).
 ///
 /// Configurations are ordered as the rows of a sorted runs file: by the names of the model, the switch rule and
-/// the nearest-sheep scope, then by T, the RLS iterations and the base seed. Serialised whole into the
-/// [`super::identity::Settings`] that `config_hash` hashes, so a field added here joins every row's identity.
+/// the nearest-sheep scope, then by T, the RLS iterations, the base seed, the dog's start and the re-planning
+/// settings. Serialised whole into the [`super::identity::Settings`] that `config_hash` hashes, so a field added
+/// here joins every row's identity.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
 pub struct Config {
     /// The model reading: a preset or any options (written as [`ModelOptions::name`], e.g. `lab+range=20`, in
@@ -133,6 +185,11 @@ pub struct Config {
     pub iterations: u32,
     /// The base seed the trial seeds derive from.
     pub base_seed: u64,
+    /// Where the dog starts (Table 1's fixed x_d\[0\], or drawn per seed).
+    pub dog_start: DogStart,
+    /// The re-planning method's triggers and path start (recorded in every row; only the `replan-*` methods
+    /// use them, and a sweep with one needs a trigger; off in a sweep without).
+    pub replan: ReplanOptions,
 }
 
 fn serialize_model_name<S: serde::Serializer>(
@@ -143,7 +200,8 @@ fn serialize_model_name<S: serde::Serializer>(
 }
 
 impl Default for Config {
-    /// The paper's protocol: literal model, default options, T = 10 000, 10 000 RLS iterations, base seed 1.
+    /// The paper's protocol: literal model, default options, T = 10 000, 10 000 RLS iterations, base seed 1,
+    /// Table 1's dog start, no re-planning (a sweep with a `replan-*` method needs a trigger).
     fn default() -> Self {
         Self {
             model: ModelOptions::paper(),
@@ -151,17 +209,25 @@ impl Default for Config {
             max_steps: DEFAULT_MAX_STEPS,
             iterations: DEFAULT_ITERATIONS,
             base_seed: 1,
+            dog_start: DogStart::Fixed,
+            replan: ReplanOptions::NEVER,
         }
     }
 }
 
+/// A re-planning trigger as a CSV field and in words: its value, or empty / `off`.
+pub(crate) fn trigger_text<T: std::fmt::Display>(t: Option<T>, off: &str) -> String {
+    t.map_or_else(|| off.to_string(), |v| v.to_string())
+}
+
 impl Config {
-    /// Table 1 with flock (`n`, `rho`), this configuration's model and T.
+    /// Table 1 with flock (`n`, `rho`), this configuration's model, T and dog start.
     #[must_use]
     pub fn params(&self, n: usize, rho: f64) -> Params {
         Params {
             max_steps: self.max_steps,
             model: self.model,
+            dog_start_mode: self.dog_start,
             ..Params::with_flock(n, rho)
         }
     }
@@ -169,32 +235,53 @@ impl Config {
     /// The guidance method of `m` under this configuration.
     #[must_use]
     pub fn method(&self, m: &SweepMethod) -> Method {
-        m.guidance(self.options)
+        m.guidance(self.options, self.replan)
     }
 
     /// The configuration in words, for titles and reports: `model paper, switch all-joined, nearest gathered,
-    /// T = 10000, RLS iterations 10000, base seed 1`.
+    /// T = 10000, RLS iterations 10000, base seed 1, dog start fixed, re-planning every 100 / drift 20 / from
+    /// dog`.
     #[must_use]
     pub fn describe(&self) -> String {
         format!(
-            "model {}, switch {}, nearest {}, T = {}, RLS iterations {}, base seed {}",
+            "model {}, switch {}, nearest {}, T = {}, RLS iterations {}, base seed {}, dog start {}, \
+             re-planning every {} / drift {} / from {}",
             self.model,
             self.options.switch,
             self.options.nearest,
             self.max_steps,
             self.iterations,
-            self.base_seed
+            self.base_seed,
+            self.dog_start,
+            trigger_text(self.replan.every, "off"),
+            trigger_text(self.replan.drift, "off"),
+            self.replan.from
         )
     }
 
-    fn sort_key(&self) -> (String, &'static str, &'static str, u32, u32, u64) {
+    #[allow(clippy::type_complexity)]
+    fn sort_key(
+        &self,
+    ) -> (
+        (String, &'static str, &'static str, u32, u32, u64),
+        (&'static str, Option<u32>, Option<u64>, &'static str),
+    ) {
         (
-            self.model.name(),
-            self.options.switch.name(),
-            self.options.nearest.name(),
-            self.max_steps,
-            self.iterations,
-            self.base_seed,
+            (
+                self.model.name(),
+                self.options.switch.name(),
+                self.options.nearest.name(),
+                self.max_steps,
+                self.iterations,
+                self.base_seed,
+            ),
+            (
+                self.dog_start.name(),
+                self.replan.every,
+                // A validated D is finite and positive, where the bit order is the numeric order.
+                self.replan.drift.map(f64::to_bits),
+                self.replan.from.name(),
+            ),
         )
     }
 }
@@ -212,18 +299,24 @@ impl Ord for Config {
 }
 
 /// The configuration as its CSV columns: `model=paper switch=all-joined nearest=gathered max_steps=10000
-/// iterations=10000 base_seed=1`.
+/// iterations=10000 base_seed=1 dog_start_mode=fixed replan_every=100 replan_drift=20 replan_from=dog` (an off
+/// trigger is empty).
 impl std::fmt::Display for Config {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(
             f,
-            "model={} switch={} nearest={} max_steps={} iterations={} base_seed={}",
+            "model={} switch={} nearest={} max_steps={} iterations={} base_seed={} dog_start_mode={} \
+             replan_every={} replan_drift={} replan_from={}",
             self.model,
             self.options.switch,
             self.options.nearest,
             self.max_steps,
             self.iterations,
-            self.base_seed
+            self.base_seed,
+            self.dog_start,
+            trigger_text(self.replan.every, ""),
+            trigger_text(self.replan.drift, ""),
+            self.replan.from
         )
     }
 }
@@ -371,14 +464,14 @@ impl Sweep {
             }
         }
         for (i, m) in methods.iter().enumerate() {
-            if let SweepMethod::Proposed(solver) = m {
+            if let Some(solver) = m.solver() {
                 solver.validate()?;
             }
             if methods[..i].iter().any(|o| o.name() == m.name()) {
                 return refuse("method", format!("method {} is listed twice", m.name()));
             }
-            if let SweepMethod::Proposed(Solver::Rls { iterations, .. }) = m {
-                if *iterations != config.iterations {
+            if let Some(Solver::Rls { iterations, .. }) = m.solver() {
+                if iterations != config.iterations {
                     return refuse(
                         "iterations",
                         format!(
@@ -391,6 +484,15 @@ impl Sweep {
             }
         }
         config.params(ns[0], rhos[0]).validate()?;
+        if methods.iter().any(|m| m.replans()) {
+            let r = config.replan;
+            if r.every.is_none() && r.drift.is_none() {
+                return input(
+                    "the replan-* methods need a trigger: set replan every K and/or drift D".into(),
+                );
+            }
+            r.validate(config.max_steps)?;
+        }
         Ok(Self {
             config,
             ns,
@@ -567,12 +669,36 @@ mod tests {
     #[test]
     fn sweep_methods_have_one_name_each_and_reuse_the_solvers() {
         crate::choice::assert_round_trip::<SweepMethod>();
-        assert_eq!(SweepMethod::ALL.len(), Solver::ALL.len() + 1);
+        assert_eq!(SweepMethod::ALL.len(), 2 * Solver::ALL.len() + 1);
         for solver in Solver::ALL {
             let m = SweepMethod::Proposed(*solver);
             assert!(SweepMethod::ALL.contains(&m), "{solver}");
             assert_eq!(m.name(), solver.name());
+            let r = SweepMethod::Replan(*solver);
+            assert!(SweepMethod::ALL.contains(&r), "{solver}");
+            assert_eq!(r.name(), format!("replan-{}", solver.name()));
+            assert_eq!(r.baseline(), Some(m));
+            assert_eq!(r.solver(), Some(*solver));
+            assert!(r.replans() && !m.replans());
         }
+        assert_eq!(
+            SweepMethod::parse_with_iterations("replan-jump", 300).unwrap(),
+            SweepMethod::Replan(Solver::Rls {
+                operator: Operator::Jump,
+                iterations: 300
+            })
+        );
+        assert!(!SweepMethod::Replan(Solver::Exact).supports(MAX_EXACT_N + 1));
+        let c = Config {
+            replan: ReplanOptions::recommended(),
+            ..Config::default()
+        };
+        let m = c.method(&SweepMethod::Replan(Solver::Exact));
+        assert_eq!(m.replan(), Some(ReplanOptions::recommended()));
+        assert_eq!(
+            c.method(&SweepMethod::Proposed(Solver::Exact)).replan(),
+            None
+        );
         let m = SweepMethod::parse_with_iterations("jump", 300).unwrap();
         assert_eq!(
             m,
@@ -594,11 +720,30 @@ mod tests {
 
     #[test]
     fn configs_print_and_order_by_their_names() {
-        let c = Config::default();
         assert_eq!(
-            c.to_string(),
-            "model=paper switch=all-joined nearest=gathered max_steps=10000 iterations=10000 base_seed=1"
+            Config::default().to_string(),
+            "model=paper switch=all-joined nearest=gathered max_steps=10000 iterations=10000 base_seed=1 \
+             dog_start_mode=fixed replan_every= replan_drift= replan_from=dog"
         );
+        let c = Config {
+            replan: ReplanOptions::recommended(),
+            ..Config::default()
+        };
+        assert!(c
+            .to_string()
+            .ends_with(" replan_every=100 replan_drift=20 replan_from=dog"));
+        let off = Config {
+            replan: ReplanOptions {
+                every: None,
+                ..c.replan
+            },
+            ..c
+        };
+        assert!(off.to_string().contains(" replan_every= replan_drift=20 "));
+        assert!(off
+            .describe()
+            .contains("re-planning every off / drift 20 / from dog"));
+        assert!(off < c, "an off trigger sorts first");
         let mut all: Vec<Config> = ModelPreset::ALL
             .iter()
             .map(|&model| Config {
@@ -663,6 +808,25 @@ mod tests {
         .is_err());
         let other = SweepMethod::parse_with_iterations("reverse", 5).unwrap();
         assert!(Sweep::new(c, vec![10], vec![0.001], vec![other], 1).is_err());
+        // The re-planning settings count only with a replan-* method, which needs a trigger.
+        let replan = || vec![SweepMethod::Replan(Solver::paper(Operator::Reverse))];
+        let late = Config {
+            replan: ReplanOptions {
+                every: Some(c.max_steps + 1),
+                ..ReplanOptions::NEVER
+            },
+            ..c
+        };
+        assert!(Sweep::new(late, vec![10], vec![0.001], fat(), 1).is_ok());
+        let e = Sweep::new(late, vec![10], vec![0.001], replan(), 1).unwrap_err();
+        assert!(e.to_string().contains("replan_every"), "{e}");
+        let e = Sweep::new(c, vec![10], vec![0.001], replan(), 1).unwrap_err();
+        assert!(e.to_string().contains("need a trigger"), "{e}");
+        let on = Config {
+            replan: ReplanOptions::recommended(),
+            ..c
+        };
+        assert!(Sweep::new(on, vec![10], vec![0.001], replan(), 1).is_ok());
     }
 
     #[test]

@@ -5,10 +5,11 @@
 use std::fmt::Write as _;
 
 use super::claims::{
-    of_means_text, opt3, paired_text, pct, Claims, RatioAtN, Verdict, VerdictLine, NEAR_100_MEAN,
-    NEAR_100_MIN, SAME_DISTANCE_TOLERANCE,
+    distance_text, of_means_text, opt3, p_text, paired_text, pct, success_text, Claims, RatioAtN,
+    Verdict, VerdictLine, NEAR_100_MEAN, NEAR_100_MIN, SAME_DISTANCE_TOLERANCE, SIGNIFICANCE,
 };
 use super::grid::{Config, SweepMethod};
+use super::paired::{Comparison, PairedStats};
 use super::single::{paper, SingleCase};
 use super::table2::{sig4, Table2Entry, TABLE2_NS, TABLE2_PRINTED};
 use crate::choice::Choice;
@@ -63,6 +64,7 @@ impl Claims {
         self.failure_markdown(&mut s);
         self.distance_markdown(&mut s);
         self.ranking_markdown(&mut s);
+        self.replanning_markdown(&mut s);
         s
     }
 
@@ -111,7 +113,10 @@ impl Claims {
             fat.failures(),
             fat.runs
         );
-        for m in self.success.iter().filter(|m| m.method != SweepMethod::Fat) {
+        for m in self
+            .paper_success()
+            .filter(|m| m.method != SweepMethod::Fat)
+        {
             let _ = writeln!(
                 s,
                 "* {}: fails in {} of {} runs (mean success {}) → {}",
@@ -266,6 +271,37 @@ impl Claims {
             );
         }
         let _ = writeln!(s, "\nVerdict: {}.", bold(self.reverse_best()));
+    }
+
+    fn replanning_markdown(&self, s: &mut String) {
+        if self.replanning.is_empty() {
+            return;
+        }
+        let r = self.config.replan;
+        let _ = writeln!(
+            s,
+            "\n## R. Re-planning while herding (the paper's future work, not its claim)\n"
+        );
+        let _ = writeln!(
+            s,
+            "Section 5: \"Future tasks include constructing a framework that allows the sheepdog to sequentially \
+             update the guidance paths for guiding the sheep while performing guidance control\". The re-planning \
+             method (`replan-*`) re-solves the order of the sheep not yet gathered when a trigger fires (here: \
+             every {} steps, drift {}, the path from the {}). It is compared trial by trial with the proposed \
+             method of the same solver and with FAT: the same seed, hence the same flock and dog.\n\n\
+             * **success**: trials where the method succeeds and the baseline fails (gains) or the reverse \
+             (losses); the exact two-sided sign test on gains against losses. Criterion R1: more gains than \
+             losses with p < {SIGNIFICANCE};\n\
+             * **J**, on the trials where both succeed (pairs): the mean paired ratio J(method) / J(baseline), \
+             the ratio of the two means over the same pairs, the pairs where J is lower / higher and the sign \
+             test on them. Criterion R2: both ratios below 1 (*depends on the statistic* if only one is).\n",
+            r.every.map_or("— (off)".to_string(), |k| k.to_string()),
+            r.drift.map_or("— (off)".to_string(), |d| d.to_string()),
+            r.from
+        );
+        for c in &self.replanning {
+            comparison_markdown(s, c);
+        }
     }
 
     /// The verdicts as a Markdown table: `| claim | verdict |`, the verdict with its numbers.
@@ -449,4 +485,107 @@ impl SingleCase {
         }
         s
     }
+}
+
+/// One row of a paired table: `| label | trials | successes | gains / losses | p | pairs | mean J | ratio of
+/// means | paired ratio | lower / higher | p |`.
+fn paired_row(s: &mut String, label: &str, p: &PairedStats) {
+    let opt0 = |x: Option<f64>| x.map_or_else(|| "—".to_string(), |v| format!("{v:.0}"));
+    let _ = writeln!(
+        s,
+        "| {label} | {} | {} / {} | {} / {} | {} | {} | {} / {} | {} | {} | {} / {} | {} |",
+        p.trials,
+        p.method_successes,
+        p.baseline_successes,
+        p.gains,
+        p.losses,
+        p_text(p.success_p()),
+        p.pairs,
+        opt0(p.method_mean_j),
+        opt0(p.baseline_mean_j),
+        opt3(p.ratio_of_means()),
+        opt3(p.paired_ratio),
+        p.lower,
+        p.higher,
+        p_text(p.distance_p())
+    );
+}
+
+/// A cell of the N × ρ grid of a comparison: `+12 (14 / 2); 0.71 (80)`, the success difference in points with
+/// gains / losses, then the mean paired J ratio with its pairs.
+fn paired_cell(p: &PairedStats) -> String {
+    let points = p
+        .success_difference()
+        .map_or("—".to_string(), |d| format!("{:+.0}", 100.0 * d));
+    format!(
+        "{points} ({} / {}); {} ({})",
+        p.gains,
+        p.losses,
+        opt3(p.paired_ratio),
+        p.pairs
+    )
+}
+
+fn comparison_markdown(s: &mut String, c: &Comparison) {
+    let _ = writeln!(s, "### {} against {}\n", c.method, c.baseline);
+    let _ = writeln!(
+        s,
+        "| N | trials | successes {m} / {b} | gains / losses | p | pairs | mean J {m} / {b} (pairs) | ratio of \
+         means | mean paired ratio | J lower / higher | p |\n|---|---|---|---|---|---|---|---|---|---|---|",
+        m = c.method,
+        b = c.baseline
+    );
+    for (n, p) in &c.per_n {
+        paired_row(s, &n.to_string(), p);
+    }
+    paired_row(s, "all", &c.all);
+    let own = |(j, k): (Option<f64>, usize)| {
+        j.map_or_else(|| "—".to_string(), |j| format!("{j:.0} (n = {k})"))
+    };
+    let _ = writeln!(
+        s,
+        "\nMean J over each method's own successful runs (different flocks, as in the heatmaps): {} {}, {} {}.\n",
+        c.method,
+        own(c.method_mean_j),
+        c.baseline,
+        own(c.baseline_mean_j)
+    );
+    let mut ns: Vec<usize> = c.cells.iter().map(|x| x.n).collect();
+    ns.dedup();
+    let mut rhos: Vec<f64> = c.cells.iter().map(|x| x.rho).collect();
+    rhos.sort_by(f64::total_cmp);
+    rhos.dedup_by(|a, b| a.to_bits() == b.to_bits());
+    let _ = writeln!(
+        s,
+        "Per cell: the success difference in points (gains / losses); the mean paired J ratio (pairs).\n"
+    );
+    let _ = write!(s, "| N \\ ρ |");
+    for rho in &rhos {
+        let _ = write!(s, " {rho} |");
+    }
+    let _ = writeln!(s, "\n|---|{}", "---|".repeat(rhos.len()));
+    for n in ns.iter().rev() {
+        let _ = write!(s, "| {n} |");
+        for rho in &rhos {
+            let cell = c
+                .cells
+                .iter()
+                .find(|x| x.n == *n && x.rho.to_bits() == rho.to_bits())
+                .map_or("—".to_string(), |x| paired_cell(&x.stats));
+            let _ = write!(s, " {cell} |");
+        }
+        s.push('\n');
+    }
+    let _ = writeln!(
+        s,
+        "\nR1 ({} succeeds more often than {}): {} — {}.\n\nR2 (J({}) < J({}) on the same flocks): {} — {}.\n",
+        c.method,
+        c.baseline,
+        bold(Claims::replan_succeeds_more(c)),
+        success_text(&c.all),
+        c.method,
+        c.baseline,
+        bold(Claims::replan_shorter(c)),
+        distance_text(&c.all)
+    );
 }

@@ -18,6 +18,8 @@
 //!   the colour scale, shared by the SVG figures and the page.
 //! * [`summary`]: per-cell statistics ([`CellSummary`], [`Summary`]) and the grid's axes ([`Axes`]), derived once
 //!   for the claims and the figures; [`stats`]: the means they use.
+//! * [`paired`]: two methods compared trial by trial on the same flocks (the re-planning method against the
+//!   proposed method and FAT), with the counts behind every number.
 //! * [`mod@table2`]: Table 2 recomputed; [`mod@claims`]: the paper's claims measured, with the runs behind each number;
 //!   [`markdown`]: every Markdown text (claims, verdicts, Table 2, a report's index, the single case).
 //! * [`single`]: the single-case data of section 4.2 ([`SingleCase`]).
@@ -53,6 +55,7 @@ pub mod identity;
 pub mod log;
 pub mod markdown;
 pub mod merge;
+pub mod paired;
 #[cfg(not(target_arch = "wasm32"))]
 mod parallel;
 #[cfg(not(target_arch = "wasm32"))]

@@ -30,14 +30,21 @@ const SHEEP: RGBColor = RGBColor(214, 39, 40);
 const DOG: RGBColor = RGBColor(31, 119, 180);
 const ROUTE: RGBColor = RGBColor(40, 40, 40);
 const GOAL: RGBColor = RGBColor(44, 160, 44);
-/// One colour per method, in [`SweepMethod::ALL`] order: FAT, Reverse, Exchange, Jump, two-opt, exact.
-const METHOD_COLORS: [RGBColor; 6] = [
+const MISSING: RGBColor = RGBColor(210, 210, 210);
+/// One colour per method, in [`SweepMethod::ALL`] order: FAT, Reverse, Exchange, Jump, two-opt, exact, then
+/// the re-planning method with each solver.
+const METHOD_COLORS: [RGBColor; 11] = [
     RGBColor(80, 80, 80),
     RGBColor(214, 39, 40),
     RGBColor(31, 119, 180),
     RGBColor(44, 160, 44),
     RGBColor(148, 103, 189),
     RGBColor(255, 127, 14),
+    RGBColor(140, 86, 75),
+    RGBColor(23, 190, 207),
+    RGBColor(188, 189, 34),
+    RGBColor(227, 119, 194),
+    RGBColor(127, 127, 127),
 ];
 const _: () = assert!(METHOD_COLORS.len() == SweepMethod::ALL.len());
 
@@ -49,20 +56,25 @@ fn operator_method(operator: Operator) -> SweepMethod {
     SweepMethod::Proposed(Solver::paper(operator))
 }
 
-/// The label of a method in figures: `FAT`, `proposed (Reverse)`, …, `proposed (2-opt)`, `proposed (exact)`.
+/// The label of a method in figures: `FAT`, `proposed (Reverse)`, …, `proposed (2-opt)`, `proposed (exact)`,
+/// `re-planning (Reverse)`, ….
 #[must_use]
 pub fn method_label(m: SweepMethod) -> String {
-    let solver = match m {
+    let (kind, solver) = match m {
         SweepMethod::Fat => return "FAT".to_string(),
-        SweepMethod::Proposed(Solver::Rls { operator, .. }) => match operator {
+        SweepMethod::Proposed(solver) => ("proposed", solver),
+        SweepMethod::Replan(solver) => ("re-planning", solver),
+    };
+    let solver = match solver {
+        Solver::Rls { operator, .. } => match operator {
             Operator::Reverse => "Reverse",
             Operator::Exchange => "Exchange",
             Operator::Jump => "Jump",
         },
-        SweepMethod::Proposed(Solver::TwoOpt { .. }) => "2-opt",
-        SweepMethod::Proposed(Solver::Exact) => "exact",
+        Solver::TwoOpt { .. } => "2-opt",
+        Solver::Exact => "exact",
     };
-    format!("proposed ({solver})")
+    format!("{kind} ({solver})")
 }
 
 /// A colour of the heatmaps' scale as plotters' colour.
@@ -736,7 +748,12 @@ mod tests {
                 "proposed (Exchange)",
                 "proposed (Jump)",
                 "proposed (2-opt)",
-                "proposed (exact)"
+                "proposed (exact)",
+                "re-planning (Reverse)",
+                "re-planning (Exchange)",
+                "re-planning (Jump)",
+                "re-planning (2-opt)",
+                "re-planning (exact)"
             ]
         );
         let m = SweepMethod::parse_with_iterations("jump", 300).unwrap();

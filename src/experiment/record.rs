@@ -15,8 +15,12 @@
 //! | `max_steps` | T, the censoring time |
 //! | `iterations` | RLS iterations of the sweep (recorded for every method; only the RLS operators use it) |
 //! | `base_seed` | the sweep's base seed |
+//! | `dog_start_mode` | where the dog starts ([`crate::params::DogStart`]: `fixed`, Table 1's x_d\[0\]; `random`, drawn per seed) |
+//! | `replan_every` | K of the re-planning method ([`crate::guidance::ReplanOptions`]; empty: off; recorded for every method, only `replan-*` use it) |
+//! | `replan_drift` | D of the re-planning method (empty: off; recorded for every method) |
+//! | `replan_from` | where a re-planned path starts ([`crate::guidance::ReplanFrom`]: `dog`, `destination`; recorded for every method) |
 //! | `n`, `rho` | the cell: N and ρ |
-//! | `method` | the method ([`SweepMethod`]: `fat`, `reverse`, `exchange`, `jump`, `two-opt`, `exact`) |
+//! | `method` | the method ([`SweepMethod`]: `fat`, `reverse`, `exchange`, `jump`, `two-opt`, `exact`, and `replan-` + each solver) |
 //! | `trial` | the trial index in the cell, 0-based |
 //! | `seed` | the trial seed, `derive_seed(base_seed, [n, rho.to_bits(), trial])` |
 //! | `success` | `true` if every sheep reached the goal disk within T |
@@ -83,27 +87,34 @@
 use std::collections::HashSet;
 use std::io::{Read, Write};
 
-use super::grid::{Config, Job, SweepMethod};
+use super::grid::{trigger_text, Config, Job, SweepMethod};
 use super::identity::{ConfigHash, Producer};
 use super::{ExperimentError, Result};
 use crate::choice::{self, Choice};
-use crate::guidance::ProposedOptions;
+use crate::guidance::{ProposedOptions, ReplanOptions};
 use crate::params::ModelOptions;
 use crate::route::Plan;
 use crate::world::RunSummary;
+
+/// The number of configuration columns: the first of [`HEADER`], up to `replan_from`.
+pub const CONFIG_COLUMNS: usize = 10;
 
 /// The column names of the runs CSV, in order.
 ///
 /// A new configuration column (a setting of [`Config`]) is added in three places: here, in [`config_fields`]
 /// (which writes it, and through which [`super::identity::differences`] names it) and in [`RunRow::parse`]. The
 /// hash needs no change: `config_hash` serialises the whole [`Config`] ([`super::identity::Settings`]).
-pub const HEADER: [&str; 18] = [
+pub const HEADER: [&str; 22] = [
     "model",
     "switch",
     "nearest",
     "max_steps",
     "iterations",
     "base_seed",
+    "dog_start_mode",
+    "replan_every",
+    "replan_drift",
+    "replan_from",
     "n",
     "rho",
     "method",
@@ -123,6 +134,13 @@ pub const HEADER: [&str; 18] = [
 /// stays recognised when columns are added.
 const HEADER_WITHOUT_PRODUCER: &str =
     "model,switch,nearest,max_steps,iterations,base_seed,n,rho,method,trial,seed,success,k_end,distance,route_cost,initial_route_cost";
+
+/// The header of runs files written with the producer columns but before the dog's start and the re-planning
+/// settings were recorded (version 0.1.0 without `dog_start_mode` … `replan_from`): refused by name, since their
+/// `config_hash` is of settings without those fields, so no configuration of this code has it. A past format,
+/// spelt out.
+const HEADER_WITHOUT_REPLAN: &str =
+    "model,switch,nearest,max_steps,iterations,base_seed,n,rho,method,trial,seed,success,k_end,distance,route_cost,initial_route_cost,version,config_hash";
 
 /// What identifies a run: the configuration, the cell, the method, the trial and its seed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -223,7 +241,7 @@ impl RunRow {
     #[must_use]
     pub fn fields(&self) -> [String; HEADER.len()] {
         let opt = |v: Option<f64>| v.map_or_else(String::new, |x| x.to_string());
-        let [model, switch, nearest, max_steps, iterations, base_seed] =
+        let [model, switch, nearest, max_steps, iterations, base_seed, dog_start, every, drift, from] =
             config_fields(&self.config);
         [
             model,
@@ -232,6 +250,10 @@ impl RunRow {
             max_steps,
             iterations,
             base_seed,
+            dog_start,
+            every,
+            drift,
+            from,
             self.n.to_string(),
             self.rho.to_string(),
             self.method.name().to_string(),
@@ -271,32 +293,47 @@ impl RunRow {
             max_steps: field.number(3)?,
             iterations: field.number(4)?,
             base_seed: field.number(5)?,
+            dog_start: field.choice(6)?,
+            replan: ReplanOptions {
+                every: field.optional(7)?,
+                drift: field.optional(8)?,
+                from: field.choice(9)?,
+            },
         };
+        if let Err(e) = config.replan.validate(config.max_steps) {
+            let column = if e.field() == Some("replan_every") {
+                7
+            } else {
+                8
+            };
+            return Err(field.invalid(column, e));
+        }
         Ok(Self {
             config,
-            n: field.number(6)?,
-            rho: field.number(7)?,
+            n: field.number(10)?,
+            rho: field.number(11)?,
             method: field
-                .choice::<SweepMethod>(8)?
+                .choice::<SweepMethod>(12)?
                 .with_iterations(config.iterations),
-            trial: field.number(9)?,
-            seed: field.number(10)?,
-            success: field.number(11)?,
-            k_end: field.number(12)?,
-            distance: field.number(13)?,
-            route_cost: field.optional(14)?,
-            initial_route_cost: field.optional(15)?,
+            trial: field.number(13)?,
+            seed: field.number(14)?,
+            success: field.number(15)?,
+            k_end: field.number(16)?,
+            distance: field.number(17)?,
+            route_cost: field.optional(18)?,
+            initial_route_cost: field.optional(19)?,
             producer: Producer {
-                version: field.version(16)?,
-                config_hash: field.parsed::<ConfigHash>(17)?,
+                version: field.version(20)?,
+                config_hash: field.parsed::<ConfigHash>(21)?,
             },
         })
     }
 }
 
-/// The configuration columns of a row (the first six of [`HEADER`]), as strings.
+/// The configuration columns of a row (the first [`CONFIG_COLUMNS`] of [`HEADER`]), as strings (an off
+/// trigger is empty).
 #[must_use]
-pub fn config_fields(c: &Config) -> [String; 6] {
+pub fn config_fields(c: &Config) -> [String; CONFIG_COLUMNS] {
     [
         c.model.name(),
         c.options.switch.name().to_string(),
@@ -304,6 +341,10 @@ pub fn config_fields(c: &Config) -> [String; 6] {
         c.max_steps.to_string(),
         c.iterations.to_string(),
         c.base_seed.to_string(),
+        c.dog_start.name().to_string(),
+        trigger_text(c.replan.every, ""),
+        trigger_text(c.replan.drift, ""),
+        c.replan.from.name().to_string(),
     ]
 }
 
@@ -324,7 +365,7 @@ impl Field<'_> {
             .map_err(|_| self.invalid(column, format_args!("invalid value {s:?}")))
     }
 
-    fn optional(&self, column: usize) -> Result<Option<f64>> {
+    fn optional<T: std::str::FromStr>(&self, column: usize) -> Result<Option<T>> {
         if self.record[column].is_empty() {
             Ok(None)
         } else {
@@ -445,7 +486,8 @@ pub(crate) fn into_string(w: csv::Writer<Vec<u8>>) -> String {
 ///
 /// # Errors
 /// [`ExperimentError::Input`] if the first line is not the header (naming a file written before the producer
-/// columns existed as such) or a row is malformed (naming the line and the column).
+/// columns or before the dog-start and re-planning columns existed as such) or a row is malformed (naming the
+/// line and the column).
 pub fn read_rows_from<R: Read>(reader: R, source: &str) -> Result<Vec<RunRow>> {
     Ok(read_located_from(reader, source)?
         .into_iter()
@@ -476,6 +518,13 @@ pub fn read_located_from<R: Read>(reader: R, source: &str) -> Result<Vec<(u64, R
         if record.iter().eq(HEADER.iter().copied()) {
             saw_header = true;
             continue;
+        }
+        if record.iter().eq(HEADER_WITHOUT_REPLAN.split(',')) {
+            return Err(ExperimentError::Input(format!(
+                "{at}: a runs CSV without the configuration columns dog_start_mode, replan_every, replan_drift and \
+                 replan_from (written by an older sheepdog, whose config_hash no configuration of this one has); \
+                 run the sweep again"
+            )));
         }
         if record.iter().eq(HEADER_WITHOUT_PRODUCER.split(',')) {
             return Err(ExperimentError::Input(format!(
@@ -643,8 +692,26 @@ mod tests {
             initial_route_cost: None,
             ..row()
         };
-        let text = to_csv_string(&[r.clone(), fat.clone()]);
+        let replanning = RunRow {
+            config: Config {
+                dog_start: crate::params::DogStart::Random,
+                replan: ReplanOptions {
+                    every: None,
+                    drift: Some(12.5),
+                    from: crate::guidance::ReplanFrom::Destination,
+                },
+                ..Config::default()
+            },
+            method: SweepMethod::Replan(Solver::paper(Operator::Jump)),
+            ..row()
+        };
+        let text = to_csv_string(&[r.clone(), fat.clone(), replanning.clone()]);
         assert!(text.starts_with("model,switch,nearest,"));
+        assert!(
+            text.contains(",1,random,,12.5,destination,20,0.0012,replan-jump,"),
+            "{text}"
+        );
+        assert!(text.contains(",1,fixed,,,dog,20,"), "{text}");
         assert!(text.contains(",0.0012,reverse,3,"));
         let hash = Config::default().hash();
         assert!(text.contains(&format!(
@@ -653,13 +720,13 @@ mod tests {
         )));
         assert!(text.contains(&format!(",,,{},{hash}\n", super::super::identity::VERSION)));
         let back = read_rows_from(text.as_bytes(), "mem").unwrap();
-        assert_eq!(back, vec![r, fat]);
+        assert_eq!(back, vec![r, fat, replanning]);
         assert_eq!(back[0].distance.to_bits(), (0.1f64 + 0.2).to_bits());
     }
 
     #[test]
     fn rls_rows_carry_the_recorded_iterations() {
-        let text = to_csv_string(&[row()]).replace(",10000,1,20,", ",300,1,20,");
+        let text = to_csv_string(&[row()]).replace(",10000,1,fixed,", ",300,1,fixed,");
         let back = read_rows_from(text.as_bytes(), "mem").unwrap();
         assert_eq!(
             back[0].method,
@@ -690,6 +757,26 @@ mod tests {
         assert!(parse_line("", "mem").is_err());
         assert!(parse_line(&header_line(), "mem").is_err());
         assert!(parse_line("paper,all-joined\n", "mem").is_err());
+    }
+
+    #[test]
+    fn files_without_the_replan_columns_are_refused_by_name() {
+        let new = to_csv_string(&[row()]);
+        let old: String = new
+            .lines()
+            .map(|l| {
+                let f: Vec<&str> = l.split(',').collect();
+                [&f[..6], &f[10..]].concat().join(",") + "\n"
+            })
+            .collect();
+        assert!(old.starts_with(HEADER_WITHOUT_REPLAN));
+        let err = read_rows_from(old.as_bytes(), "old")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            err.starts_with("old:1: a runs CSV without the configuration columns dog_start_mode"),
+            "{err}"
+        );
     }
 
     #[test]
@@ -779,8 +866,16 @@ mod tests {
         assert_eq!(
             at_line_3(",reverse,", ",greedy,"),
             "runs.csv:3: column method: invalid method = greedy: must be one of fat, reverse, exchange, jump, \
-             two-opt, exact"
+             two-opt, exact, replan-reverse, replan-exchange, replan-jump, replan-two-opt, replan-exact"
         );
+        assert!(at_line_3(",fixed,", ",roaming,")
+            .starts_with("runs.csv:3: column dog_start_mode: invalid dog_start_mode = roaming"));
+        assert!(at_line_3(",,dog,", ",,goal,")
+            .starts_with("runs.csv:3: column replan_from: invalid replan_from = goal"));
+        assert!(at_line_3(",fixed,,", ",fixed,0,")
+            .starts_with("runs.csv:3: column replan_every: invalid replan_every = 0"));
+        assert!(at_line_3(",fixed,,,", ",fixed,,-2,")
+            .starts_with("runs.csv:3: column replan_drift: invalid replan_drift = -2"));
         assert!(at_line_3(",gathered,", ",some,")
             .starts_with("runs.csv:3: column nearest: invalid nearest = some"));
         assert!(at_line_3(",all-joined,", ",never,")

@@ -6,7 +6,7 @@ use glam::DVec2;
 
 use super::grid::SweepMethod;
 use super::Result;
-use crate::guidance::ProposedOptions;
+use crate::guidance::{ProposedOptions, ReplanOptions};
 use crate::params::Params;
 use crate::rng::{self, Stream};
 use crate::route::{Operator, Plan, RouteProblem, RouteSearch, Solver};
@@ -178,7 +178,11 @@ impl SingleCase {
             })
             .chain(std::iter::once(SweepMethod::Fat));
         for method in methods {
-            let mut world = World::new(params.clone(), &method.guidance(options), seed)?;
+            let mut world = World::new(
+                params.clone(),
+                &method.guidance(options, ReplanOptions::NEVER),
+                seed,
+            )?;
             let summary = world.run();
             runs.push(MethodCase {
                 method,

@@ -203,7 +203,7 @@ fn cell_summary(mut rs: Vec<&RunRow>) -> CellSummary {
 
 /// The column names of the summary CSV: the configuration and the cell as in the runs CSV ([`HEADER`]), then
 /// the statistics.
-pub const SUMMARY_HEADER: [&str; 19] = [
+pub const SUMMARY_HEADER: [&str; 23] = [
     HEADER[0],
     HEADER[1],
     HEADER[2],
@@ -212,6 +212,10 @@ pub const SUMMARY_HEADER: [&str; 19] = [
     HEADER[5],
     HEADER[6],
     HEADER[7],
+    HEADER[8],
+    HEADER[9],
+    HEADER[10],
+    HEADER[11],
     "r_init",
     "method",
     "runs",

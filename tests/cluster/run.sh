@@ -135,7 +135,7 @@ submit() {
 }
 
 # The last "sweep: model …" line of a task's log. This test reads two lines `sheepdog sweep` prints on stderr:
-#   sweep: model M, C cells × M methods × T trials, shard i/n: R runs, D already in FILE, P to run on K threads
+#   sweep: model M, dog start S, C cells × M methods × T trials, shard i/n: R runs, D already in FILE, P to run on K threads
 #   sweep: removed a partial last line (B bytes) from FILE
 sweep_line() { grep '^sweep: model ' "$job/task-$1.out" | tail -n 1; }
 

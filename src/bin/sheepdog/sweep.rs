@@ -17,19 +17,23 @@ use std::time::Instant;
 
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
-use sheepdog::experiment::grid::{Config, Shard, Sweep, DEFAULT_MAX_STEPS, DEFAULT_TRIALS};
+use sheepdog::experiment::grid::{
+    Config, Shard, Sweep, SweepMethod, DEFAULT_MAX_STEPS, DEFAULT_TRIALS,
+};
 use sheepdog::experiment::identity::{self, Producer};
 use sheepdog::experiment::merge::{describe_grid, Extent, Input};
 use sheepdog::experiment::record::{self, RunKey};
 use sheepdog::experiment::report::{report_files, single_case_files, ReportFile};
 use sheepdog::experiment::summary::{self, dedupe};
 use sheepdog::experiment::{pending_jobs, run_sweep, Event, SingleCase};
-use sheepdog::guidance::{NearestScope, SwitchRule};
-use sheepdog::params::{ModelOptions, Params};
+use sheepdog::guidance::{NearestScope, ReplanOptions, SwitchRule};
+use sheepdog::params::{DogStart, ModelOptions, Params};
 use sheepdog::route::MAX_EXACT_N;
 use sheepdog::Choice;
 
-use crate::io::{self, choice, note, write_file, CliResult, ModelArgs, ProposedArgs, Sink, Stop};
+use crate::io::{
+    self, choice, note, write_file, CliResult, ModelArgs, ProposedArgs, ReplanArgs, Sink, Stop,
+};
 
 /// The flags that define a sweep: its grid and its configuration. `sheepdog sweep` takes them, and so does
 /// `sheepdog merge`, to check the shards against the sweep they came from (what `SWEEP_ARGS` holds in
@@ -46,7 +50,9 @@ pub struct SweepSpec {
         default_value = "0.0006,0.0008,0.001,0.0012,0.0014"
     )]
     rho: Vec<f64>,
-    /// Methods (comma-separated): fat, reverse, exchange, jump (RLS operators), two-opt, exact (N ≤ 20 only).
+    /// Methods (comma-separated): fat, reverse, exchange, jump (RLS operators), two-opt, exact (N ≤ 20 only), and
+    /// the re-planning method with any of these solvers: replan-reverse, replan-exchange, replan-jump,
+    /// replan-two-opt, replan-exact (with --replan-every / --replan-drift / --replan-from).
     #[arg(
         long,
         value_delimiter = ',',
@@ -63,6 +69,11 @@ pub struct SweepSpec {
     model: ModelArgs,
     #[command(flatten)]
     proposed: ProposedArgs,
+    #[command(flatten)]
+    replan: ReplanArgs,
+    /// Where the dog starts.
+    #[arg(long, default_value_t = DogStart::Fixed, value_parser = choice::<DogStart>())]
+    dog_start: DogStart,
     /// T: the censoring time.
     #[arg(long, default_value_t = DEFAULT_MAX_STEPS)]
     max_steps: u32,
@@ -71,14 +82,26 @@ pub struct SweepSpec {
 impl SweepSpec {
     /// The sweep these flags describe.
     fn sweep(&self) -> CliResult<Sweep> {
+        let methods: Vec<&str> = self.methods.iter().map(String::as_str).collect();
+        // The re-planning settings are recorded as off unless a replan-* method runs.
+        let replanning = methods
+            .iter()
+            .any(|m| SweepMethod::parse_with_iterations(m.trim(), 1).is_ok_and(|m| m.replans()));
+        self.replan
+            .refuse_unless(replanning, "--methods lists no replan-* method")?;
         let config = Config {
             model: self.model.options()?,
             options: self.proposed.options(),
             max_steps: self.max_steps,
             iterations: self.proposed.iterations,
             base_seed: self.seed,
+            dog_start: self.dog_start,
+            replan: if replanning {
+                self.replan.options()
+            } else {
+                ReplanOptions::NEVER
+            },
         };
-        let methods: Vec<&str> = self.methods.iter().map(String::as_str).collect();
         Ok(Sweep::with_method_names(
             config,
             self.n.clone(),
@@ -199,9 +222,10 @@ pub fn sweep(a: SweepArgs) -> CliResult {
         .build()
         .map_err(|e| e.to_string())?;
     note(format!(
-        "sweep: model {}, {} cells × {} methods × {} trials, shard {shard}: {} runs, {} already in {}, {} to run on {} \
-         threads",
+        "sweep: model {}, dog start {}, {} cells × {} methods × {} trials, shard {shard}: {} runs, {} already in {}, \
+         {} to run on {} threads",
         config.model,
+        config.dog_start,
         sweep.cells().len(),
         sweep.methods().len(),
         sweep.trials(),
