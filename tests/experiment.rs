@@ -704,3 +704,72 @@ fn committed_single_case_figures_regenerate_byte_for_byte() {
         }
     }
 }
+
+/// The re-planning sweeps of `www/figures/replan/<model>-<dog start>/`.
+const REPLAN_FOLDERS: [(ModelPreset, &str); 4] = [
+    (ModelPreset::Paper, "fixed"),
+    (ModelPreset::Paper, "random"),
+    (ModelPreset::RawCapped, "fixed"),
+    (ModelPreset::RawCapped, "random"),
+];
+
+/// `sheepdog report www/figures/replan/<folder>/runs.csv --out www/figures/replan/<folder>` rewrites every file of
+/// the four re-planning folders byte for byte; their FAT and Reverse rows with the fixed start are the runs of the
+/// committed model sweeps (the same seeds, the same flocks); and the index ends with their verdicts side by side.
+#[test]
+fn committed_replan_reports_regenerate_and_share_the_flocks_of_the_model_sweeps() {
+    use sheepdog::experiment::report::report_files;
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("www/figures/replan");
+    let mut readings = Vec::new();
+    for (model, start) in REPLAN_FOLDERS {
+        let name = format!("{model}-{start}");
+        let dir = root.join(&name);
+        let rows = record::read_rows(&dir.join("runs.csv")).unwrap();
+        assert_eq!(rows.len(), 25 * 100 * 3, "{name}");
+        assert!(rows
+            .iter()
+            .all(|r| r.config.model == model && r.config.dog_start.name() == start));
+        for f in report_files(&rows).unwrap() {
+            let committed = std::fs::read_to_string(dir.join(&f.name))
+                .unwrap_or_else(|e| panic!("{name}/{}: {e}", f.name));
+            assert!(
+                committed == f.contents,
+                "{name}/{} differs from what `sheepdog report` writes; regenerate it with `sheepdog report \
+                 www/figures/replan/{name}/runs.csv --out www/figures/replan/{name}`",
+                f.name
+            );
+        }
+        if start == "fixed" {
+            let key = |r: &RunRow| (r.n, r.rho.to_bits(), r.trial, r.method.name());
+            let base = record::read_rows(&figures_dir(model).join("runs.csv")).unwrap();
+            let base: std::collections::HashMap<_, RunRow> =
+                base.into_iter().map(|r| (key(&r), r)).collect();
+            let result = |r: &RunRow| {
+                let w = (
+                    r.route_cost.map(f64::to_bits),
+                    r.initial_route_cost.map(f64::to_bits),
+                );
+                (r.seed, r.success, r.k_end, r.distance.to_bits(), w)
+            };
+            let mut shared = 0;
+            for r in rows.iter().filter(|r| !r.method.replans()) {
+                assert_eq!(result(&base[&key(r)]), result(r), "{name}: {r:?}");
+                shared += 1;
+            }
+            assert_eq!(shared, 25 * 100 * 2);
+        }
+        readings.push((name, claims(&rows).unwrap()));
+    }
+    let table = sheepdog::experiment::markdown::verdicts_by_reading(
+        &readings
+            .iter()
+            .map(|(m, c)| (m.as_str(), c))
+            .collect::<Vec<_>>(),
+    );
+    let index = std::fs::read_to_string(root.join("README.md")).unwrap();
+    let expected = format!("## Verdicts by model reading and dog start\n\n{table}");
+    assert!(
+        index.ends_with(&expected),
+        "www/figures/replan/README.md must end with:\n{expected}"
+    );
+}

@@ -649,7 +649,10 @@ fn the_sweep_records_the_triggers_and_the_dog_start_and_the_report_compares_tria
         claims.contains("| all | 6 |"),
         "six paired trials over the grid: {claims}"
     );
+    let svg = std::fs::read_to_string(report.join("heatmap_replan.svg")).unwrap();
+    assert!(svg.starts_with("<svg") && svg.contains("success: re-planning (Reverse) − FAT"));
     let index = std::fs::read_to_string(report.join("README.md")).unwrap();
+    assert!(index.contains("[heatmap_replan.svg](heatmap_replan.svg)"));
     assert!(index.contains("R1. replan-reverse succeeds more often than reverse"));
     assert!(index.contains("R2. J(replan-reverse) < J(reverse) on the same flocks"));
     assert!(

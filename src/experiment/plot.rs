@@ -9,7 +9,8 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::grid::SweepMethod;
 pub use super::heatmap::Metric;
-use super::heatmap::{viridis, Heatmap, Rgb};
+use super::heatmap::{ink_on, viridis, Heatmap, Rgb};
+use super::paired::Comparison;
 use super::single::SingleCase;
 use super::summary::Summary;
 use super::{ExperimentError, Result};
@@ -30,7 +31,12 @@ const SHEEP: RGBColor = RGBColor(214, 39, 40);
 const DOG: RGBColor = RGBColor(31, 119, 180);
 const ROUTE: RGBColor = RGBColor(40, 40, 40);
 const GOAL: RGBColor = RGBColor(44, 160, 44);
-const MISSING: RGBColor = RGBColor(210, 210, 210);
+/// The colour of a cell without a value ([`super::heatmap::MISSING`]).
+const MISSING: RGBColor = RGBColor(
+    super::heatmap::MISSING.0,
+    super::heatmap::MISSING.1,
+    super::heatmap::MISSING.2,
+);
 /// One colour per method, in [`SweepMethod::ALL`] order: FAT, Reverse, Exchange, Jump, two-opt, exact, then
 /// the re-planning method with each solver.
 const METHOD_COLORS: [RGBColor; 11] = [
@@ -82,6 +88,11 @@ fn rgb(c: Rgb) -> RGBColor {
     RGBColor(c.0, c.1, c.2)
 }
 
+/// The text colour on a cell of colour `c` ([`ink_on`]).
+fn text_color_on(c: RGBColor) -> RGBColor {
+    rgb(ink_on(Rgb(c.0, c.1, c.2)))
+}
+
 /// The heatmap colour of `t` in [0, 1]: plotters' viridis ([`viridis`]; a value that is not finite gets the
 /// colour of 0).
 fn colormap(t: f64) -> RGBColor {
@@ -119,6 +130,85 @@ fn rho_label(rho: f64) -> String {
     }
 }
 
+/// One cell of a heatmap panel: its fill, its value and an optional note under it.
+struct GridCell {
+    fill: RGBColor,
+    label: String,
+    note: Option<String>,
+}
+
+/// Draws one heatmap panel on `area`: `title` above, N on the vertical axis (ascending upwards), ρ on the
+/// horizontal axis, each cell as `cell(N, ρ)` gives it.
+fn draw_grid_panel(
+    area: &Area<'_>,
+    title: &str,
+    ns: &[usize],
+    rhos: &[f64],
+    cell: impl Fn(usize, f64) -> GridCell,
+) -> Result<()> {
+    let (nc, nr) = (rhos.len() as f64, ns.len() as f64);
+    // Data coordinates: cells are unit squares at [i, i+1] × [j, j+1]; the labels live in the margin.
+    let mut chart = ChartBuilder::on(area)
+        .margin(8)
+        .build_cartesian_2d(-1.3..nc + 0.1, -1.1..nr + 0.75)?;
+    chart.draw_series(std::iter::once(Text::new(
+        title.to_string(),
+        (nc / 2.0, nr + 0.4),
+        centered(15, BLACK),
+    )))?;
+    for (j, &n) in ns.iter().enumerate() {
+        for (i, &rho) in rhos.iter().enumerate() {
+            let (x, y) = (i as f64, j as f64);
+            let GridCell { fill, label, note } = cell(n, rho);
+            chart.draw_series(std::iter::once(Rectangle::new(
+                [(x, y), (x + 1.0, y + 1.0)],
+                fill.filled(),
+            )))?;
+            chart.draw_series(std::iter::once(Rectangle::new(
+                [(x, y), (x + 1.0, y + 1.0)],
+                WHITE.stroke_width(1),
+            )))?;
+            let size = if label.len() > 4 { 11 } else { 13 };
+            let y_label = if note.is_some() { y + 0.6 } else { y + 0.5 };
+            chart.draw_series(std::iter::once(Text::new(
+                label,
+                (x + 0.5, y_label),
+                centered(size, text_color_on(fill)),
+            )))?;
+            if let Some(note) = note {
+                chart.draw_series(std::iter::once(Text::new(
+                    note,
+                    (x + 0.5, y + 0.27),
+                    centered(9, text_color_on(fill)),
+                )))?;
+            }
+        }
+        chart.draw_series(std::iter::once(Text::new(
+            n.to_string(),
+            (-0.3, j as f64 + 0.5),
+            centered(12, BLACK),
+        )))?;
+    }
+    for (i, &rho) in rhos.iter().enumerate() {
+        chart.draw_series(std::iter::once(Text::new(
+            rho_label(rho),
+            (i as f64 + 0.5, -0.3),
+            centered(12, BLACK),
+        )))?;
+    }
+    chart.draw_series(std::iter::once(Text::new(
+        "ρ (×10⁻⁴)".to_string(),
+        (nc / 2.0, -0.8),
+        centered(13, BLACK),
+    )))?;
+    chart.draw_series(std::iter::once(Text::new(
+        "N".to_string(),
+        (-0.95, nr / 2.0),
+        centered(13, BLACK),
+    )))?;
+    Ok(())
+}
+
 /// Heatmaps, one panel per method: N on the vertical axis (ascending upwards), ρ on the
 /// horizontal axis, the value printed in each cell; one colour scale shared by the panels (linear 0–100 % for
 /// success, logarithmic between the smallest and largest cell for J). Cells without a value are grey.
@@ -146,73 +236,21 @@ pub fn heatmaps(summary: &Summary, metric: Metric, subtitle: &str) -> Result<Str
         let (panels_area, bar) = rest.split_vertically(ph * rows as u32);
         let panels = panels_area.split_evenly((rows, cols));
         for (k, (m, area)) in methods.iter().zip(&panels).enumerate() {
-            let (nc, nr) = (rhos.len() as f64, ns.len() as f64);
-            // Data coordinates: cells are unit squares at [i, i+1] × [j, j+1]; the labels live in the margin.
-            let mut chart = ChartBuilder::on(area)
-                .margin(8)
-                .build_cartesian_2d(-1.3..nc + 0.1, -1.1..nr + 0.75)?;
-            chart.draw_series(std::iter::once(Text::new(
-                method_label(*m),
-                (nc / 2.0, nr + 0.4),
-                centered(15, BLACK),
-            )))?;
             let panel = map.panel(k);
-            for (j, &n) in ns.iter().enumerate() {
-                for i in 0..rhos.len() {
-                    let cell = &panel[j * rhos.len() + i];
-                    let (x, y) = (i as f64, j as f64);
-                    let (fill, ink) = (rgb(cell.fill), rgb(cell.ink));
-                    chart.draw_series(std::iter::once(Rectangle::new(
-                        [(x, y), (x + 1.0, y + 1.0)],
-                        fill.filled(),
-                    )))?;
-                    chart.draw_series(std::iter::once(Rectangle::new(
-                        [(x, y), (x + 1.0, y + 1.0)],
-                        WHITE.stroke_width(1),
-                    )))?;
-                    let size = if cell.text.len() > 4 { 11 } else { 13 };
-                    // A mean over fewer successful runs than runs says so: "n = 3" under the value.
-                    let y_label = if cell.partial.is_some() {
-                        y + 0.6
-                    } else {
-                        y + 0.5
-                    };
-                    chart.draw_series(std::iter::once(Text::new(
-                        cell.text.clone(),
-                        (x + 0.5, y_label),
-                        centered(size, ink),
-                    )))?;
-                    if let Some(successes) = cell.partial {
-                        chart.draw_series(std::iter::once(Text::new(
-                            format!("n = {successes}"),
-                            (x + 0.5, y + 0.27),
-                            centered(9, ink),
-                        )))?;
-                    }
+            draw_grid_panel(area, &method_label(*m), ns, rhos, |n, rho| {
+                let j = ns.iter().position(|&x| x == n).expect("a row of the map");
+                let i = rhos
+                    .iter()
+                    .position(|r| r.to_bits() == rho.to_bits())
+                    .expect("a column of the map");
+                let cell = &panel[j * rhos.len() + i];
+                // A mean over fewer successful runs than runs says so: "n = 3" under the value.
+                GridCell {
+                    fill: rgb(cell.fill),
+                    label: cell.text.clone(),
+                    note: cell.partial.map(|successes| format!("n = {successes}")),
                 }
-                chart.draw_series(std::iter::once(Text::new(
-                    n.to_string(),
-                    (-0.3, j as f64 + 0.5),
-                    centered(12, BLACK),
-                )))?;
-            }
-            for (i, &rho) in rhos.iter().enumerate() {
-                chart.draw_series(std::iter::once(Text::new(
-                    rho_label(rho),
-                    (i as f64 + 0.5, -0.3),
-                    centered(12, BLACK),
-                )))?;
-            }
-            chart.draw_series(std::iter::once(Text::new(
-                "ρ (×10⁻⁴)".to_string(),
-                (nc / 2.0, -0.8),
-                centered(13, BLACK),
-            )))?;
-            chart.draw_series(std::iter::once(Text::new(
-                "N".to_string(),
-                (-0.95, nr / 2.0),
-                centered(13, BLACK),
-            )))?;
+            })?;
         }
         // The colour bar.
         let bar = bar.margin(10, 26, (w / 4) as i32, (w / 4) as i32);
@@ -233,6 +271,124 @@ pub fn heatmaps(summary: &Summary, metric: Metric, subtitle: &str) -> Result<Str
                 centered(12, BLACK),
             ))?;
         }
+        root.present()?;
+    }
+    Ok(svg)
+}
+
+/// The colour of `t` in \[−1, 1\] on a diverging scale: white at 0, blue towards +1 (better), red towards −1
+/// (worse); a value that is not finite is white.
+fn diverging(t: f64) -> RGBColor {
+    const NEUTRAL: (f64, f64, f64) = (247.0, 247.0, 247.0);
+    const BETTER: (f64, f64, f64) = (33.0, 102.0, 172.0);
+    const WORSE: (f64, f64, f64) = (178.0, 24.0, 43.0);
+    let t = if t.is_finite() { t.clamp(-1.0, 1.0) } else { 0.0 };
+    let end = if t >= 0.0 { BETTER } else { WORSE };
+    let a = t.abs();
+    let mix = |n: f64, e: f64| (n + a * (e - n)).round() as u8;
+    RGBColor(
+        mix(NEUTRAL.0, end.0),
+        mix(NEUTRAL.1, end.1),
+        mix(NEUTRAL.2, end.2),
+    )
+}
+
+/// The success difference (in points) at which the re-planning heatmap's colour saturates.
+const REPLAN_SUCCESS_FULL_SCALE: f64 = 50.0;
+
+/// The re-planning method against its baselines, per cell, trial by trial (one column per comparison): above,
+/// the success difference in points of the trials (gains / losses under it); below, the mean paired J ratio over
+/// the trials both succeed in (their number under it). Blue where the re-planning method does better, red where
+/// worse (saturating at ±50 points and at a ratio of 2 or ½); grey where nothing is comparable.
+///
+/// # Errors
+/// [`ExperimentError::Plot`] if drawing fails, [`ExperimentError::Input`] without a comparison.
+pub fn replan_heatmaps(comparisons: &[Comparison], subtitle: &str) -> Result<String> {
+    if comparisons.is_empty() {
+        return Err(ExperimentError::Input(
+            "nothing to plot: no re-planning comparison".into(),
+        ));
+    }
+    let mut ns: Vec<usize> = comparisons
+        .iter()
+        .flat_map(|c| c.cells.iter().map(|x| x.n))
+        .collect();
+    ns.sort_unstable();
+    ns.dedup();
+    let mut rhos: Vec<f64> = comparisons
+        .iter()
+        .flat_map(|c| c.cells.iter().map(|x| x.rho))
+        .collect();
+    rhos.sort_by(f64::total_cmp);
+    rhos.dedup_by(|a, b| a.to_bits() == b.to_bits());
+    let cols = comparisons.len();
+    let (pw, ph) = (360u32, 330u32);
+    let (w, h) = (pw * cols as u32, ph * 2 + 96);
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (w.max(1080), h)).into_drawing_area();
+        root.fill(&WHITE)?;
+        let (top, rest) = root.split_vertically(56);
+        draw_heading(
+            &top,
+            w.max(1080),
+            "Re-planning against its baselines, trial by trial (blue: better, red: worse)",
+            subtitle,
+        )?;
+        let (panels_area, legend) = rest.split_vertically(ph * 2);
+        let panels = panels_area.split_evenly((2, cols));
+        for (k, c) in comparisons.iter().enumerate() {
+            let stats = |n: usize, rho: f64| {
+                c.cells
+                    .iter()
+                    .find(|x| x.n == n && x.rho.to_bits() == rho.to_bits())
+                    .map(|x| x.stats)
+            };
+            let (m, b) = (method_label(c.method), method_label(c.baseline));
+            draw_grid_panel(
+                &panels[k],
+                &format!("success: {m} − {b}"),
+                &ns,
+                &rhos,
+                |n, rho| match stats(n, rho).and_then(|s| Some((s, s.success_difference()?))) {
+                    Some((s, d)) => GridCell {
+                        fill: diverging(100.0 * d / REPLAN_SUCCESS_FULL_SCALE),
+                        label: format!("{:+.0}", 100.0 * d),
+                        note: Some(format!("{} / {}", s.gains, s.losses)),
+                    },
+                    None => GridCell {
+                        fill: MISSING,
+                        label: "—".into(),
+                        note: None,
+                    },
+                },
+            )?;
+            draw_grid_panel(
+                &panels[cols + k],
+                &format!("J: {m} / {b}"),
+                &ns,
+                &rhos,
+                |n, rho| match stats(n, rho).and_then(|s| Some((s, s.paired_ratio?))) {
+                    Some((s, r)) => GridCell {
+                        fill: diverging(-r.log2()),
+                        label: format!("{r:.2}"),
+                        note: Some(format!("n = {}", s.pairs)),
+                    },
+                    None => GridCell {
+                        fill: MISSING,
+                        label: "—".into(),
+                        note: None,
+                    },
+                },
+            )?;
+        }
+        legend.draw(&Text::new(
+            "Above: success rate difference in points (trials gained / lost). Below: mean paired J ratio over the \
+             trials both succeed in (n = those trials)."
+                .to_string(),
+            (w.max(1080) as i32 / 2, 20),
+            centered(12, RGBColor(90, 90, 90)),
+        ))?;
         root.present()?;
     }
     Ok(svg)
@@ -735,6 +891,16 @@ mod tests {
         assert_eq!(colormap(-1.0), colormap(0.0));
         assert_eq!(rho_label(0.0006), "6");
         assert_eq!(rho_label(0.0012), "12");
+    }
+
+    #[test]
+    fn the_diverging_scale_is_white_at_zero_blue_for_better_red_for_worse() {
+        assert_eq!(diverging(0.0), RGBColor(247, 247, 247));
+        assert_eq!(diverging(f64::NAN), diverging(0.0));
+        assert_eq!(diverging(1.0), RGBColor(33, 102, 172));
+        assert_eq!(diverging(5.0), diverging(1.0));
+        assert_eq!(diverging(-1.0), RGBColor(178, 24, 43));
+        assert_eq!(diverging(0.5), RGBColor(140, 175, 210));
     }
 
     #[test]

@@ -35,7 +35,8 @@ impl ReportFile {
 }
 
 /// The report of the rows of one configuration: `summary.csv`, the heatmaps and the paper-layout panels of
-/// Figures 12 and 13, Table 2 (CSV and Markdown), `claims.md` and the index `README.md` (last).
+/// Figures 12 and 13, Table 2 (CSV and Markdown), `claims.md`, with re-planning rows `heatmap_replan.svg`, and
+/// the index `README.md` (last).
 ///
 /// # Errors
 /// [`ExperimentError::Input`] if `rows` is empty or holds more than one configuration; as [`plot::heatmaps`].
@@ -95,12 +96,20 @@ pub fn report_files(rows: &[RunRow]) -> Result<Vec<ReportFile>> {
             "the paper's claims with the measured numbers, the runs behind them and the verdicts",
         ),
     ];
+    let mut files = files;
+    if !claims.replanning.is_empty() {
+        files.push(ReportFile::new(
+            "heatmap_replan.svg",
+            plot::replan_heatmaps(&claims.replanning, &subtitle)?,
+            "the re-planning method against each baseline per cell, trial by trial: success difference and \
+             mean paired J ratio",
+        ));
+    }
     let listed: Vec<(&str, &str)> = files
         .iter()
         .map(|f| (f.name.as_str(), f.description))
         .collect();
     let index = report_index(&config, rows.len(), &listed, &claims);
-    let mut files = files;
     files.push(ReportFile::new(
         "README.md",
         index,
