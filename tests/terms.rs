@@ -11,7 +11,8 @@ use std::collections::HashSet;
 
 use glam::DVec2;
 use sheepdog::guidance::{
-    Fat, Guidance, JoinKind, Method, NearestScope, Phase, ProposedOptions, SwitchRule,
+    Fat, Guidance, JoinKind, Method, NearestScope, Phase, ProposedOptions, ReplanFrom, ReplanOptions,
+    SwitchRule,
 };
 use sheepdog::params::{ModelOptions, ModelPreset, Params};
 use sheepdog::route::{Operator, Solver};
@@ -64,6 +65,9 @@ struct Seen {
     /// Steps whose join moved the push point to the next destination before the dog moved.
     look_aheads: u32,
     steps: u32,
+    /// Re-plans (and those adopted) of a re-planning run.
+    replans: u32,
+    adopted: u32,
 }
 
 /// Steps `world` up to `max` times; before each step computes the terms of the state at k and checks that the
@@ -82,8 +86,14 @@ fn check_run(mut world: World, max: u32) -> Seen {
         let x = world.sheep().to_vec();
         let dog = world.dog();
         let joins = world.guidance().proposed().map_or(0, |p| p.joins().len());
+        let replans = world.replans().len();
         let decision = *terms.decision().unwrap();
         world.step();
+        if let Some(r) = world.replans().get(replans) {
+            assert_eq!(r.step, k);
+            seen.replans += 1;
+            seen.adopted += u32::from(r.adopted);
+        }
 
         let sheep = terms.sheep();
         assert_eq!(sheep.len(), n);
@@ -219,6 +229,36 @@ fn proposed_terms_are_the_step_under_every_model_reading() {
             let seen = check_run(world, 1500);
             assert!(seen.phases.contains("gather"), "{preset} {op}");
             assert!(seen.captures == 1 && seen.gathers > 0, "{preset} {op}");
+        }
+    }
+}
+
+#[test]
+fn replanning_terms_are_the_step_across_re_plans() {
+    // A step that re-plans re-orders the route after its join test and before its command: the terms show the
+    // command of the re-planned order.
+    let params = Params::with_flock(20, 0.0012);
+    let triggers = [
+        (Some(25), None, ReplanFrom::Dog),
+        (None, Some(5.0), ReplanFrom::Destination),
+        (Some(60), Some(10.0), ReplanFrom::Dog),
+    ];
+    for preset in [ModelPreset::Paper, ModelPreset::RawCapped] {
+        for (every, drift, from) in triggers {
+            let method = Method::Replan {
+                solver: Solver::paper(Operator::Reverse).with_iterations(2000),
+                options: ProposedOptions::default(),
+                replan: ReplanOptions { every, drift, from },
+            };
+            let world = World::new(with_model(&params, preset), &method, 7).unwrap();
+            let seen = check_run(world, 3000);
+            assert!(seen.phases.contains("gather"), "{preset} {every:?} {drift:?}");
+            assert!(
+                seen.replans > 0 && seen.adopted > 0,
+                "{preset} {every:?} {drift:?}: {} re-plans, {} adopted",
+                seen.replans,
+                seen.adopted
+            );
         }
     }
 }
