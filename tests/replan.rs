@@ -14,6 +14,9 @@ use sheepdog::{Choice, Error, RouteDesign, World};
 mod cli;
 use cli::{assert_clean_error, json_of, sheepdog};
 
+#[path = "common/pinned.rs"]
+mod pinned;
+
 fn params(n: usize, rho: f64, model: ModelPreset) -> Params {
     Params {
         model: ModelOptions::preset(model),
@@ -383,7 +386,7 @@ fn a_random_dog_start_is_drawn_per_seed_and_shared_by_every_method() {
 
 #[test]
 fn pinned_re_planning_run() {
-    // `sheepdog simulate --method replan --n 20 --rho 0.0012 --seed 7 --json` (K = 100, D = 20, from the dog).
+    // `sheepdog simulate --method replan --n 20 --rho 0.0012 --seed 7 --json` (K = 100, D = 20, from the destination).
     let p = params(20, 0.0012, ModelPreset::Paper);
     let m = replan(
         rls(Operator::Reverse, 10_000),
@@ -399,9 +402,9 @@ fn pinned_re_planning_run() {
     assert_eq!(steps, PINNED_REPLAN_STEPS);
 }
 
-const PINNED_STEPS: u32 = 438;
-const PINNED_DISTANCE: f64 = 1498.8528876794246;
-const PINNED_REPLAN_STEPS: [u32; 9] = [37, 70, 109, 146, 180, 195, 206, 243, 276];
+const PINNED_STEPS: u32 = pinned::PINNED_REPLAN[0].steps;
+const PINNED_DISTANCE: f64 = pinned::PINNED_REPLAN[0].distance;
+const PINNED_REPLAN_STEPS: &[u32] = pinned::PINNED_REPLAN[0].replan_steps;
 
 #[test]
 fn the_cli_runs_and_reports_re_planning() {
@@ -414,7 +417,7 @@ fn the_cli_runs_and_reports_re_planning() {
     assert_eq!(v["operator"], "reverse");
     assert_eq!(v["replan"]["every"], 100);
     assert_eq!(v["replan"]["drift"], 20.0);
-    assert_eq!(v["replan"]["from"], "dog");
+    assert_eq!(v["replan"]["from"], "destination");
     let steps: Vec<u64> = v["replan_steps"]
         .as_array()
         .unwrap()
@@ -422,7 +425,13 @@ fn the_cli_runs_and_reports_re_planning() {
         .map(|s| s.as_u64().unwrap())
         .collect();
     assert_eq!(v["replan_count"].as_u64().unwrap() as usize, steps.len());
-    assert_eq!(steps, PINNED_REPLAN_STEPS.map(u64::from));
+    assert_eq!(
+        steps,
+        PINNED_REPLAN_STEPS
+            .iter()
+            .map(|&s| u64::from(s))
+            .collect::<Vec<_>>()
+    );
     assert_eq!(v["replans"][0]["step"], 37);
     assert_eq!(v["replans"][0]["order"].as_array().unwrap().len(), 20);
     assert_eq!(v["steps"], PINNED_STEPS);
@@ -561,7 +570,7 @@ fn the_sweep_records_the_triggers_and_the_dog_start_and_the_report_compares_tria
     let rows = sheepdog::experiment::record::read_rows_from(text.as_bytes(), "runs").unwrap();
     assert_eq!(rows.len(), 2 * 3 * 3);
     assert!(
-        text.contains(",1,random,,15,dog,10,0.001,replan-reverse,0,"),
+        text.contains(",1,random,,15,destination,10,0.001,replan-reverse,0,"),
         "{text}"
     );
     for r in &rows {
@@ -583,6 +592,8 @@ fn the_sweep_records_the_triggers_and_the_dog_start_and_the_report_compares_tria
         ProposedOptions::default(),
         ReplanOptions {
             drift: Some(15.0),
+            // The CLI's default path start.
+            from: ReplanFrom::Destination,
             ..ReplanOptions::NEVER
         },
     );

@@ -49,7 +49,10 @@ struct Args {
 
 /// The settings studied: each trigger alone over a range, both together, and the path from the destination.
 fn settings() -> Vec<(String, ReplanOptions)> {
-    let dog = ReplanOptions::NEVER;
+    let dog = ReplanOptions {
+        from: ReplanFrom::Dog,
+        ..ReplanOptions::NEVER
+    };
     let mut out = Vec::new();
     for k in [25, 50, 100, 200, 400] {
         out.push((
@@ -70,17 +73,24 @@ fn settings() -> Vec<(String, ReplanOptions)> {
         ));
     }
     out.push((
-        "every 100 + drift 20 (default)".into(),
-        ReplanOptions::recommended(),
+        "every 100 + drift 20".into(),
+        ReplanOptions {
+            from: ReplanFrom::Dog,
+            ..ReplanOptions::recommended()
+        },
     ));
     for (name, o) in out.clone() {
         if matches!(
             name.as_str(),
-            "every 50" | "drift 20" | "every 100 + drift 20 (default)"
+            "every 50" | "drift 20" | "every 100 + drift 20"
         ) {
-            let name = name.replace(" (default)", "");
+            let name = if name == "every 100 + drift 20" {
+                "every 100 + drift 20, from the destination (default)".to_string()
+            } else {
+                format!("{name}, from the destination")
+            };
             out.push((
-                format!("{name}, from the destination"),
+                name,
                 ReplanOptions {
                     from: ReplanFrom::Destination,
                     ..o

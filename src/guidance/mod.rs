@@ -158,7 +158,7 @@ impl_choice!(serde: Phase, MethodKind);
 ///
 /// In JSON, tagged by its [`MethodKind`] name: `{"method": "fat"}`,
 /// `{"method": "proposed", "solver": {…}, "options": {…}}`,
-/// `{"method": "replan", "solver": {…}, "options": {…}, "replan": {"every": 100, "drift": 20, "from": "dog"}}`
+/// `{"method": "replan", "solver": {…}, "options": {…}, "replan": {"every": 100, "drift": 20, "from": "destination"}}`
 /// (without `replan`, the defaults [`ReplanOptions::recommended`]; inside it, a missing trigger is off).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case", tag = "method")]

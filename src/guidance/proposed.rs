@@ -47,13 +47,15 @@
 //!   Operation B (nothing is left to order), and only while at least two sheep are free to be re-ordered
 //!   (otherwise the order is forced and no re-plan happens). Under [`SwitchRule::Pseudocode`] Operation B
 //!   starts with one sheep left, so it too ends the re-planning.
-//! * **The path re-solved** ([`ReplanFrom`]). [`ReplanFrom::Dog`] (default): from the dog's position x_d\[k\]
+//! * **The path re-solved** ([`ReplanFrom`]). [`ReplanFrom::Dog`]: from the dog's position x_d\[k\]
 //!   through every sheep not yet gathered (U ∖ I, the current provisional destination π_ν included) to x_g: the
 //!   instance of eqs. 17–18 on the state at k, restricted to U ∖ I and started where the dog is, so at k = 0 it
 //!   is exactly the problem of section 3.1. The current provisional destination may therefore change (the new
 //!   π_ν is the first sheep of the new order; in the approach, the new π₁ is the sheep to capture). The gathered
 //!   set I is never touched. [`ReplanFrom::Destination`]: the current provisional destination π_ν (π₁ in the
 //!   approach) is kept, and the sheep after it are re-ordered on the path from x_πν\[k\] through them to x_g.
+//!   `Destination` is the default: in the trigger study (README) it gained as many successes as the best setting
+//!   from the dog and lowered J more; re-planning from the dog may abandon a sheep the dog has nearly brought in.
 //! * **The search.** The method's solver with its full budget, started (as the paper's RLS is) from a uniformly
 //!   random order: re-plan r (1-based) of the run seeded with s draws only from its own seed
 //!   `rng::child_seed(s, Stream::Replan, r)`, so a run stays a pure function of (parameters, method, seed) and
@@ -127,10 +129,11 @@ impl Choice for NearestScope {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum ReplanFrom {
     /// From the dog x_d\[k\] through every sheep not yet gathered (π_ν included) to x_g: the destination may
-    /// change. Default.
-    #[default]
+    /// change.
     Dog,
-    /// From the current provisional destination x_πν\[k\] (kept) through the sheep after it to x_g.
+    /// From the current provisional destination x_πν\[k\] (kept) through the sheep after it to x_g. Default
+    /// (chosen by the trigger study in the README).
+    #[default]
     Destination,
 }
 
@@ -180,7 +183,7 @@ pub const DEFAULT_REPLAN_DRIFT: f64 = 20.0;
 
 /// When the re-planning method re-solves the order, and from where ([`Proposed::with_replanner`]).
 ///
-/// In JSON: `{"every": 100, "drift": 20, "from": "dog"}`; a missing or null trigger is off. Equality and
+/// In JSON: `{"every": 100, "drift": 20, "from": "destination"}`; a missing or null trigger is off. Equality and
 /// hashing compare `drift` by its bits (a validated D is finite and positive, where bits and value agree).
 #[derive(Debug, Clone, Copy, Default, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -212,7 +215,8 @@ impl std::hash::Hash for ReplanOptions {
 }
 
 impl ReplanOptions {
-    /// No trigger: the proposed method itself.
+    /// No trigger: the proposed method itself. (Its `from` is never used; it is recorded as `dog`, as in the
+    /// runs CSVs written before the default became [`ReplanFrom::Destination`].)
     pub const NEVER: Self = Self {
         every: None,
         drift: None,
@@ -220,13 +224,13 @@ impl ReplanOptions {
     };
 
     /// The re-planning method's defaults: both triggers, K = [`DEFAULT_REPLAN_EVERY`], D =
-    /// [`DEFAULT_REPLAN_DRIFT`], from the dog.
+    /// [`DEFAULT_REPLAN_DRIFT`], from the provisional destination (the trigger study in the README).
     #[must_use]
     pub const fn recommended() -> Self {
         Self {
             every: Some(DEFAULT_REPLAN_EVERY),
             drift: Some(DEFAULT_REPLAN_DRIFT),
-            from: ReplanFrom::Dog,
+            from: ReplanFrom::Destination,
         }
     }
 
@@ -1261,7 +1265,7 @@ mod tests {
         assert_eq!(a, a);
         assert_ne!(a, ReplanOptions::NEVER);
         let json = serde_json::to_string(&ReplanOptions::recommended()).unwrap();
-        assert_eq!(json, r#"{"every":100,"drift":20.0,"from":"dog"}"#);
+        assert_eq!(json, r#"{"every":100,"drift":20.0,"from":"destination"}"#);
         assert_eq!(
             serde_json::from_str::<ReplanOptions>(&json).unwrap(),
             ReplanOptions::recommended()

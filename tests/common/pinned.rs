@@ -92,7 +92,7 @@ pub fn paper_config(model: &str) -> sheepdog::experiment::grid::Config {
 }
 
 /// One pinned run of the re-planning method: N = 20, ρ = 0.0012, seed 7, RLS Reverse with 10 000 iterations, the
-/// default triggers (every 100 steps, drift 20, from the dog), the rest Table 1.
+/// default triggers (every 100 steps, drift 20, from the provisional destination), the rest Table 1.
 /// Produced by `sheepdog simulate --method replan --n 20 --rho 0.0012 --seed 7 --json [--dog-start random]`.
 pub struct PinnedReplan {
     /// Whether the dog starts at Table 1's x_d[0] (false) or at its random start (true).
@@ -117,18 +117,18 @@ pub const PINNED_REPLAN: [PinnedReplan; 2] = [
         random_start: false,
         dog_start: [-30.0, 50.0],
         success: true,
-        steps: 438,
-        distance: 1498.8528876794246,
+        steps: 442,
+        distance: 1553.3150265550541,
         route_cost: 473.27359483722626,
-        replan_steps: &[37, 70, 109, 146, 180, 195, 206, 243, 276],
+        replan_steps: &[37, 70, 109, 146, 180, 195, 206, 220, 234, 248, 262, 276, 290],
     },
     PinnedReplan {
         random_start: true,
         dog_start: [-2.8016072571630497, 35.40561606935541],
         success: true,
-        steps: 483,
-        distance: 1738.6414557621024,
+        steps: 534,
+        distance: 2170.4170659761357,
         route_cost: 482.10367778226777,
-        replan_steps: &[37, 67, 105, 141, 180, 219, 256, 290, 390],
+        replan_steps: &[37, 67, 105, 141, 180, 219, 258, 295, 328],
     },
 ];

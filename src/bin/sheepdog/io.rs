@@ -577,7 +577,7 @@ pub struct ReplanArgs {
     /// D: re-plan once a sheep not yet gathered is more than D from where it was at the last plan (D > 0).
     #[arg(long, value_name = "D", value_parser = replan_drift)]
     pub replan_drift: Option<f64>,
-    /// Where a re-planned path starts (default: dog).
+    /// Where a re-planned path starts (default: destination).
     #[arg(long, value_parser = choice::<ReplanFrom>())]
     pub replan_from: Option<ReplanFrom>,
 }
@@ -600,7 +600,7 @@ impl ReplanArgs {
             }
         };
         ReplanOptions {
-            from: self.replan_from.unwrap_or(triggers.from),
+            from: self.replan_from.unwrap_or_default(),
             ..triggers
         }
     }
