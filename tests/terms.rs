@@ -11,8 +11,8 @@ use std::collections::HashSet;
 
 use glam::DVec2;
 use sheepdog::guidance::{
-    Fat, Guidance, JoinKind, Method, NearestScope, Phase, ProposedOptions, ReplanFrom, ReplanOptions,
-    SwitchRule,
+    Fat, Guidance, JoinKind, Method, NearestScope, Phase, ProposedOptions, ReplanFrom,
+    ReplanOptions, SwitchRule,
 };
 use sheepdog::params::{ModelOptions, ModelPreset, Params};
 use sheepdog::route::{Operator, Solver};
@@ -252,7 +252,10 @@ fn replanning_terms_are_the_step_across_re_plans() {
             };
             let world = World::new(with_model(&params, preset), &method, 7).unwrap();
             let seen = check_run(world, 3000);
-            assert!(seen.phases.contains("gather"), "{preset} {every:?} {drift:?}");
+            assert!(
+                seen.phases.contains("gather"),
+                "{preset} {every:?} {drift:?}"
+            );
             assert!(
                 seen.replans > 0 && seen.adopted > 0,
                 "{preset} {every:?} {drift:?}: {} re-plans, {} adopted",

@@ -525,7 +525,19 @@ fn enums_and_lists_are_the_cores() {
     }
     check::<ModelPreset>(&choices);
     check::<Alignment>(&choices);
-    check::<MethodKind>(&choices);
+    // The page's methods: the core's MethodKind names without the re-planning method, which the page does not
+    // run yet (its menu does not offer it, its URL refuses it).
+    let method = get(&choices, "method");
+    assert_eq!(strings(&get(&method, "names")), ["fat", "proposed"]);
+    assert_eq!(get(&method, "default"), MethodKind::default().name());
+    for m in [MethodKind::Fat, MethodKind::Proposed] {
+        assert_eq!(wasm::check_choice("method", m.name()).unwrap(), m.name());
+    }
+    fails_on(
+        wasm::check_choice("method", MethodKind::Replan.name()),
+        Some("method"),
+        "invalid method = replan: must be one of fat, proposed",
+    );
     check::<Solver>(&choices);
     check::<Operator>(&choices);
     check::<SwitchRule>(&choices);

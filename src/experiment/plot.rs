@@ -282,7 +282,11 @@ fn diverging(t: f64) -> RGBColor {
     const NEUTRAL: (f64, f64, f64) = (247.0, 247.0, 247.0);
     const BETTER: (f64, f64, f64) = (33.0, 102.0, 172.0);
     const WORSE: (f64, f64, f64) = (178.0, 24.0, 43.0);
-    let t = if t.is_finite() { t.clamp(-1.0, 1.0) } else { 0.0 };
+    let t = if t.is_finite() {
+        t.clamp(-1.0, 1.0)
+    } else {
+        0.0
+    };
     let end = if t >= 0.0 { BETTER } else { WORSE };
     let a = t.abs();
     let mix = |n: f64, e: f64| (n + a * (e - n)).round() as u8;

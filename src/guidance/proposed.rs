@@ -331,7 +331,6 @@ pub struct JoinTest {
     pub passed: bool,
 }
 
-
 /// One re-plan of a re-planning run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Replan {

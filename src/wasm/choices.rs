@@ -93,6 +93,25 @@ impl Setting {
     }
 }
 
+/// The methods the page runs, as the `method` setting of [`choices`] and [`check_choice`]: FAT and the proposed
+/// method, the core's [`MethodKind`] names. The core's re-planning method ([`MethodKind::Replan`]) runs in the
+/// library and the CLI (and [`super::Simulation::new`] accepts its JSON); the page has no controls for its
+/// triggers nor a view of its re-plans yet, so its menu does not offer it and `?method=replan` is refused.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+struct PageMethod(MethodKind);
+
+impl Choice for PageMethod {
+    const FIELD: &'static str = MethodKind::FIELD;
+    const ALL: &'static [Self] = &[
+        PageMethod(MethodKind::Fat),
+        PageMethod(MethodKind::Proposed),
+    ];
+
+    fn name(self) -> &'static str {
+        self.0.name()
+    }
+}
+
 /// Settings by field, serialised as one object.
 struct Settings<const N: usize>([(&'static str, Setting); N]);
 
@@ -129,7 +148,7 @@ macro_rules! settings {
 settings!(
     ModelPreset,
     Alignment,
-    MethodKind,
+    PageMethod,
     Solver,
     Operator,
     SwitchRule,

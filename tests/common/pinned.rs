@@ -120,7 +120,9 @@ pub const PINNED_REPLAN: [PinnedReplan; 2] = [
         steps: 442,
         distance: 1553.3150265550541,
         route_cost: 473.27359483722626,
-        replan_steps: &[37, 70, 109, 146, 180, 195, 206, 220, 234, 248, 262, 276, 290],
+        replan_steps: &[
+            37, 70, 109, 146, 180, 195, 206, 220, 234, 248, 262, 276, 290,
+        ],
     },
     PinnedReplan {
         random_start: true,
