@@ -14,6 +14,8 @@ use sheepdog::{Choice, Error, RouteDesign, World};
 mod cli;
 use cli::{assert_clean_error, json_of, sheepdog};
 
+// Only the pinned re-planning runs are used here.
+#[allow(dead_code)]
 #[path = "common/pinned.rs"]
 mod pinned;
 
