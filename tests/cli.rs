@@ -926,7 +926,7 @@ fn report_rejects_what_is_not_a_runs_csv() {
         (dir.path("missing.csv"), "cannot read"),
         (text, "not a runs CSV"),
         (binary, "binary.csv"),
-        (short_row, "short.csv:2: 2 fields, expected 18"),
+        (short_row, "short.csv:2: 2 fields, expected 22"),
         (empty, "no rows"),
         (
             old,
@@ -1254,7 +1254,7 @@ fn merge_refuses_what_is_not_one_complete_sweep() {
     let bad_seed = {
         let mut lines: Vec<String> = text(s3).lines().map(String::from).collect();
         let mut f: Vec<String> = lines[1].split(',').map(String::from).collect();
-        f[10] = "12345".into();
+        f[14] = "12345".into();
         lines[1] = f.join(",");
         dir.file("bad-seed.csv", (lines.join("\n") + "\n").as_bytes())
     };
@@ -1307,7 +1307,7 @@ fn merge_refuses_what_is_not_one_complete_sweep() {
         (vec![s1, s2, &bad_seed], flags.clone(), format!("{bad_seed}:2: run N = ")),
         (vec![s1, s2, &bad_seed], flags.clone(), "has seed 12345, but its trial seed under base seed 1 is ".to_string()),
         (vec![s1, s2, s3], small(&["--n", "6"]), " is not part of the sweep (N 6 × ρ 0.002,0.001 × fat,reverse × 3 trials)".to_string()),
-        (vec![s1, s2, &malformed], flags.clone(), format!("{malformed}:{}: 2 fields, expected 18", s3_rows + 2)),
+        (vec![s1, s2, &malformed], flags.clone(), format!("{malformed}:{}: 2 fields, expected 22", s3_rows + 2)),
         (vec![s1, &empty], flags.clone(), format!("{empty}: empty file, not a runs CSV")),
         (vec![&header_only], none.clone(), format!("no runs in {header_only}: only header lines")),
         (vec![s1, &out], flags.clone(), format!("--out {out} is also an input")),
@@ -1423,7 +1423,7 @@ fn report_names_the_settings_that_differ() {
     let trial_1: String = std::fs::read_to_string(&c)
         .unwrap()
         .lines()
-        .filter(|l| l.split(',').nth(9) != Some("0"))
+        .filter(|l| l.split(',').nth(13) != Some("0"))
         .map(|l| l.replace(&version, ",0.0.1,") + "\n")
         .collect();
     let old = dir.file("old.csv", trial_1.as_bytes());

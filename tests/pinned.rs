@@ -65,7 +65,12 @@ fn proposed_reverse_pinned_on_the_papers_case() {
 /// (Cargo.toml) or, if it changes a setting, a new hash; either way a new line here (see `src/experiment/
 /// record.rs`, "The producer identity"). The probe runs every method under every model reading, so a change of
 /// the dynamics, the guidance or a solver shows here as well as in the pinned runs above.
-const RESULTS: &[(&str, u64, u64)] = &[("0.1.0", 0x113d_2d28_14f2_1cde, 0x1111_0e5b_71af_388f)];
+/// (The second line: the same results, with the dog-start and re-planning configuration columns in the probe's
+/// text and those settings in the hashed configuration.)
+const RESULTS: &[(&str, u64, u64)] = &[
+    ("0.1.0", 0x113d_2d28_14f2_1cde, 0x1111_0e5b_71af_388f),
+    ("0.1.0", 0xfef5_cc19_1ff8_ce5a, 0x06d0_e45b_3753_0a5f),
+];
 
 /// The probe: N = 10, ρ = 0.001, every method (by name, so adding one to the list does not change it), 2
 /// trials, T = 300, 200 RLS iterations, under each model reading; the digest covers every column but the

@@ -731,7 +731,7 @@ mod tests {
         };
         assert!(c
             .to_string()
-            .ends_with(" replan_every=100 replan_drift=20 replan_from=dog"));
+            .ends_with(" replan_every=100 replan_drift=20 replan_from=destination"));
         let off = Config {
             replan: ReplanOptions {
                 every: None,
@@ -742,7 +742,7 @@ mod tests {
         assert!(off.to_string().contains(" replan_every= replan_drift=20 "));
         assert!(off
             .describe()
-            .contains("re-planning every off / drift 20 / from dog"));
+            .contains("re-planning every off / drift 20 / from destination"));
         assert!(off < c, "an off trigger sorts first");
         let mut all: Vec<Config> = ModelPreset::ALL
             .iter()

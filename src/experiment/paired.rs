@@ -216,6 +216,7 @@ mod tests {
             distance,
             route_cost: None,
             initial_route_cost: None,
+            producer: crate::experiment::identity::Producer::of(&Config::default()),
         }
     }
 

@@ -526,7 +526,10 @@ pub fn read_located_from<R: Read>(reader: R, source: &str) -> Result<Vec<(u64, R
                  run the sweep again"
             )));
         }
-        if record.iter().eq(HEADER_WITHOUT_PRODUCER.split(',')) {
+        // Before the producer columns: their first header, or this one without them.
+        if record.iter().eq(HEADER_WITHOUT_PRODUCER.split(','))
+            || record.iter().eq(HEADER[..HEADER.len() - 2].iter().copied())
+        {
             return Err(ExperimentError::Input(format!(
                 "{at}: a runs CSV without the producer columns version and config_hash (written by an older \
                  sheepdog): which code and settings produced its runs cannot be known; run the sweep again"

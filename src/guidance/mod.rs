@@ -316,7 +316,7 @@ mod tests {
             Some(ReplanOptions {
                 every: Some(50),
                 drift: None,
-                from: ReplanFrom::Dog
+                from: ReplanFrom::Destination
             })
         );
         assert!(serde_json::from_str::<Method>(
