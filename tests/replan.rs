@@ -669,7 +669,7 @@ fn the_sweep_records_the_triggers_and_the_dog_start_and_the_report_compares_tria
     assert!(index.contains("R1. replan-reverse succeeds more often than reverse"));
     assert!(index.contains("R2. J(replan-reverse) < J(reverse) on the same flocks"));
     assert!(
-        index.contains("dog start random, re-planning every off / drift 15 / from dog"),
+        index.contains("dog start random, re-planning every off / drift 15 / from destination"),
         "{index}"
     );
     std::fs::remove_dir_all(&dir).unwrap();
