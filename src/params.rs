@@ -548,6 +548,17 @@ impl Choice for DogStart {
 
 impl_choice!(serde: DogStart);
 
+impl DogStart {
+    /// Whether this is Table 1's fixed start (the default). The start mode is serialised only when it is
+    /// random (`skip_serializing_if`), so the JSON of every configuration with the fixed start, and the
+    /// `config_hash` of its runs, is what it was before the option existed.
+    #[must_use]
+    #[allow(clippy::trivially_copy_pass_by_ref)] // serde's skip_serializing_if passes a reference
+    pub fn is_fixed(&self) -> bool {
+        *self == DogStart::Fixed
+    }
+}
+
 /// Every parameter of a simulation except the seed and the guidance method.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -573,7 +584,8 @@ pub struct Params {
     /// x_d\[0\]: the dog's initial position.
     #[serde(alias = "x_d0")]
     pub dog_start: DVec2,
-    /// Whether x_d\[0\] is `dog_start` or drawn per seed ([`DogStart`]).
+    /// Whether x_d\[0\] is `dog_start` or drawn per seed ([`DogStart`]; serialised only when random).
+    #[serde(skip_serializing_if = "DogStart::is_fixed")]
     pub dog_start_mode: DogStart,
     /// r_s: the sheep interaction radius.
     #[serde(alias = "r_s")]

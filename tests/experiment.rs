@@ -728,7 +728,8 @@ fn committed_replan_reports_regenerate_and_share_the_flocks_of_the_model_sweeps(
         assert_eq!(rows.len(), 25 * 100 * 3, "{name}");
         assert!(rows
             .iter()
-            .all(|r| r.config.model == model && r.config.dog_start.name() == start));
+            .all(|r| r.config.model == ModelOptions::preset(model)
+                && r.config.dog_start.name() == start));
         for f in report_files(&rows).unwrap() {
             let committed = std::fs::read_to_string(dir.join(&f.name))
                 .unwrap_or_else(|e| panic!("{name}/{}: {e}", f.name));

@@ -65,19 +65,15 @@ fn proposed_reverse_pinned_on_the_papers_case() {
 /// (Cargo.toml) or, if it changes a setting, a new hash; either way a new line here (see `src/experiment/
 /// record.rs`, "The producer identity"). The probe runs every method under every model reading, so a change of
 /// the dynamics, the guidance or a solver shows here as well as in the pinned runs above.
-/// (The second line: the same results, with the dog-start and re-planning configuration columns in the probe's
-/// text and those settings in the hashed configuration.)
-const RESULTS: &[(&str, u64, u64)] = &[
-    ("0.1.0", 0x113d_2d28_14f2_1cde, 0x1111_0e5b_71af_388f),
-    ("0.1.0", 0xfef5_cc19_1ff8_ce5a, 0x06d0_e45b_3753_0a5f),
-];
+const RESULTS: &[(&str, u64, u64)] = &[("0.1.0", 0x113d_2d28_14f2_1cde, 0x1111_0e5b_71af_388f)];
 
 /// The probe: N = 10, ρ = 0.001, every method (by name, so adding one to the list does not change it), 2
 /// trials, T = 300, 200 RLS iterations, under each model reading; the digest covers every column but the
-/// producer's.
+/// producer's and the [`LATER_COLUMNS`].
 fn probe_digest(readings: &[sheepdog::params::ModelPreset]) -> u64 {
     use sheepdog::experiment::grid::{Config, Shard, Sweep};
     use sheepdog::experiment::identity::fnv1a64;
+    use sheepdog::experiment::record::HEADER;
     use sheepdog::experiment::run_job;
     use sheepdog::params::ModelOptions;
     let mut text = String::new();
@@ -92,13 +88,31 @@ fn probe_digest(readings: &[sheepdog::params::ModelPreset]) -> u64 {
         let sweep = Sweep::with_method_names(config, vec![10], vec![0.001], &methods, 2).unwrap();
         for job in sweep.jobs(Shard::WHOLE) {
             let fields = run_job(&config, &job).unwrap().fields();
-            text.push_str(&fields[..16].join(","));
+            // The columns the probe was pinned with: every column but the producer's and the dog-start and
+            // re-planning settings (added later; fixed, off here, and not in the hash at those values).
+            let pinned: Vec<&str> = HEADER
+                .iter()
+                .zip(&fields)
+                .filter(|(c, _)| {
+                    !LATER_COLUMNS.contains(c) && !["version", "config_hash"].contains(c)
+                })
+                .map(|(_, f)| f.as_str())
+                .collect();
+            text.push_str(&pinned.join(","));
             text.push('\n');
         }
     }
     assert_eq!(text.lines().count(), readings.len() * 6 * 2);
     fnv1a64(text.as_bytes())
 }
+
+/// The configuration columns added after the probe was pinned: left out of its text.
+const LATER_COLUMNS: [&str; 4] = [
+    "dog_start_mode",
+    "replan_every",
+    "replan_drift",
+    "replan_from",
+];
 
 /// The readings of the probe behind [`RESULTS`]: the four it was pinned with. A reading added later gets its own
 /// pinned digest ([`LAB_PROBE`]), so adding it leaves the digest of the others, and so its evidence, as it was.

@@ -23,7 +23,7 @@ use sheepdog::experiment::grid::{Config, Shard, Sweep, SweepMethod};
 use sheepdog::experiment::paired::compare;
 use sheepdog::experiment::RunRow;
 use sheepdog::guidance::{ReplanFrom, ReplanOptions};
-use sheepdog::params::ModelPreset;
+use sheepdog::params::{ModelOptions, ModelPreset};
 use sheepdog::route::{Operator, Solver};
 use sheepdog::World;
 
@@ -145,7 +145,7 @@ fn main() {
     );
     for &model in &args.models {
         let base = Config {
-            model,
+            model: ModelOptions::preset(model),
             base_seed: args.seed,
             ..Config::default()
         };

@@ -169,8 +169,9 @@ impl SweepMethod {
 ///
 /// Configurations are ordered as the rows of a sorted runs file: by the names of the model, the switch rule and
 /// the nearest-sheep scope, then by T, the RLS iterations, the base seed, the dog's start and the re-planning
-/// settings. Serialised whole into the [`super::identity::Settings`] that `config_hash` hashes, so a field added
-/// here joins every row's identity.
+/// settings. Serialised into the [`super::identity::Settings`] that `config_hash` hashes, so a field added here
+/// joins every row's identity (an option added later only where it is set, so existing configurations keep
+/// their hash).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
 pub struct Config {
     /// The model reading: a preset or any options (written as [`ModelOptions::name`], e.g. `lab+range=20`, in
@@ -185,10 +186,14 @@ pub struct Config {
     pub iterations: u32,
     /// The base seed the trial seeds derive from.
     pub base_seed: u64,
-    /// Where the dog starts (Table 1's fixed x_d\[0\], or drawn per seed).
+    /// Where the dog starts (Table 1's fixed x_d\[0\], or drawn per seed). Serialised only when random, so a
+    /// configuration with the fixed start keeps the `config_hash` it had before the option existed.
+    #[serde(skip_serializing_if = "DogStart::is_fixed")]
     pub dog_start: DogStart,
     /// The re-planning method's triggers and path start (recorded in every row; only the `replan-*` methods
-    /// use them, and a sweep with one needs a trigger; off in a sweep without).
+    /// use them, and a sweep with one needs a trigger; off in a sweep without). Serialised only when not
+    /// [`ReplanOptions::NEVER`], for the same reason.
+    #[serde(skip_serializing_if = "ReplanOptions::is_never")]
     pub replan: ReplanOptions,
 }
 

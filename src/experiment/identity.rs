@@ -79,7 +79,10 @@ pub struct Settings {
     pub params: Params,
     /// The guidance every method a runs CSV can name gets under this configuration ([`SweepMethod::ALL`] with
     /// the configuration's RLS iterations, through [`Config::method`]): each solver with its budget (RLS
-    /// iterations, two-opt restarts) and the proposed method's options.
+    /// iterations, two-opt restarts) and the proposed method's options. The re-planning methods (`replan-*`) are
+    /// listed only when the configuration re-plans (its re-planning settings are not
+    /// [`crate::guidance::ReplanOptions::NEVER`]): a sweep without a trigger cannot run them, so a
+    /// configuration without re-planning hashes what it hashed before they existed.
     pub methods: Vec<Method>,
 }
 
@@ -92,6 +95,7 @@ impl Settings {
             params: config.params(0, 0.0),
             methods: SweepMethod::ALL
                 .iter()
+                .filter(|m| !m.replans() || !config.replan.is_never())
                 .map(|m| config.method(&m.with_iterations(config.iterations)))
                 .collect(),
         }
@@ -220,8 +224,8 @@ impl Config {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::guidance::{ProposedOptions, SwitchRule};
-    use crate::params::{ModelOptions, ModelPreset};
+    use crate::guidance::{ProposedOptions, ReplanFrom, ReplanOptions, SwitchRule};
+    use crate::params::{DogStart, ModelOptions, ModelPreset};
 
     #[test]
     fn fnv1a64_is_the_published_function() {
@@ -290,6 +294,86 @@ mod tests {
             assert_ne!(o.hash(), c.hash(), "{o}");
         }
         assert_eq!(c.hash(), Config::default().hash());
+    }
+
+    #[test]
+    fn fixed_start_and_no_replanning_leave_the_identity_as_it_was_before_they_existed() {
+        // The settings of a configuration with Table 1's dog start and no re-planning are the JSON (and so the
+        // hash) they were before either setting existed: no `dog_start` in the configuration, no
+        // `dog_start_mode` in the parameters, no `replan` and no `replan-*` method.
+        let c = Config::default();
+        let json = c.settings().canonical_json();
+        for absent in [r#""dog_start":""#, "dog_start_mode", "replan"] {
+            assert!(!json.contains(absent), "{absent} in {json}");
+        }
+        assert_eq!(c.hash(), ConfigHash(0x113d_2d28_14f2_1cde));
+        for model in [ModelPreset::Raw, ModelPreset::Lab] {
+            let json = Config {
+                model: ModelOptions::preset(model),
+                ..c
+            }
+            .settings()
+            .canonical_json();
+            assert!(!json.contains("dog_start_mode") && !json.contains("replan"));
+        }
+        // A random start, each trigger and the path's start enter it where they are set, each on its own.
+        let random = Config {
+            dog_start: DogStart::Random,
+            ..c
+        };
+        let json = random.settings().canonical_json();
+        assert!(
+            json.contains(r#""base_seed":1,"dog_start":"random"}"#),
+            "{json}"
+        );
+        assert!(json.contains(r#""dog_start_mode":"random""#), "{json}");
+        assert!(!json.contains("replan"), "{json}");
+        let replanning = Config {
+            replan: ReplanOptions::recommended(),
+            ..c
+        };
+        let json = replanning.settings().canonical_json();
+        assert!(
+            json.contains(r#""replan":{"every":100,"drift":20.0,"from":"destination"}"#),
+            "{json}"
+        );
+        assert!(json.contains(r#"{"method":"replan","solver":"#), "{json}");
+        assert!(!json.contains("dog_start_mode"), "{json}");
+        let r = ReplanOptions::NEVER;
+        let others = [
+            random,
+            replanning,
+            Config {
+                replan: ReplanOptions {
+                    every: Some(100),
+                    ..r
+                },
+                ..c
+            },
+            Config {
+                replan: ReplanOptions {
+                    drift: Some(20.0),
+                    ..r
+                },
+                ..c
+            },
+            Config {
+                replan: ReplanOptions {
+                    from: ReplanFrom::Destination,
+                    ..r
+                },
+                ..c
+            },
+        ];
+        let mut hashes: Vec<ConfigHash> = others.iter().map(Config::hash).collect();
+        hashes.push(c.hash());
+        hashes.sort();
+        hashes.dedup();
+        assert_eq!(
+            hashes.len(),
+            others.len() + 1,
+            "every setting changes the hash"
+        );
     }
 
     #[test]

@@ -54,18 +54,25 @@
 //!   whitespace, floats in their shortest round-trip form and integers exactly, on every target, so the hash is
 //!   the same natively and in wasm32 (a browser test asserts the pinned value). [`Settings`] holds
 //!   1. `config`: the whole [`Config`] (`model`, `options` {`switch`, `nearest`}, `max_steps`, `iterations`,
-//!      `base_seed`);
+//!      `base_seed`, and `dog_start` and `replan` where they are set: below);
 //!   2. `params`: the resolved [`crate::params::Params`] every run starts from ([`Config::params`]: all gains,
 //!      radii, goal, dog start, T, settling steps and the model reading's `ModelOptions`), with `n` and
 //!      `density` set to 0: they are the row's cell and stand in its own columns;
 //!   3. `methods`: the [`crate::guidance::Method`] each method of [`SweepMethod::ALL`] gets under the
 //!      configuration ([`Config::method`]): every solver with its budget (RLS iterations, two-opt restarts)
-//!      and the proposed method's options.
+//!      and the proposed method's options; the `replan-*` methods (with their triggers) only where the
+//!      configuration re-plans.
 //!
-//!   All three are derived from the configuration by the code that runs it and serialised whole, so a setting
-//!   added later (a field of `Config`, `Params`, `ModelOptions`, a solver or a method, or a method added to
-//!   `SweepMethod::ALL`) joins the hash without a change here; it changes every configuration's hash, and the
-//!   committed runs files are then regenerated (the tests say so). `Config::default()`'s hash is pinned in `tests/common/pinned.rs` (checked natively and in
+//!   All three are derived from the configuration by the code that runs it and serialised, so a setting added
+//!   later (a field of `Config`, `Params`, `ModelOptions`, a solver or a method, or a method added to
+//!   `SweepMethod::ALL`) joins the hash without a change here. **An option added later is serialised only where
+//!   it is set** (`skip_serializing_if` at its default, the paper's value): the model options of the public
+//!   program (`distance_floor`, `alignment_sign`, `flight_range`), the dog's start (`dog_start` of `Config`,
+//!   `dog_start_mode` of `Params`, omitted when `fixed`) and the re-planning settings (`replan`, omitted when
+//!   [`ReplanOptions::NEVER`], and with it the `replan-*` methods). So every configuration that existed before
+//!   an option keeps its hash, and its committed rows stay valid; a configuration that sets the option hashes
+//!   it. A new configuration column is still written in every row (`fixed`, empty triggers, `dog` for a sweep
+//!   without them). `Config::default()`'s hash is pinned in `tests/common/pinned.rs` (checked natively and in
 //!   the browser), so an accidental change of the serialisation shows.
 //!
 //!   **Not hashed: the grid** (the N, ρ and method lists and the number of trials). It is the sweep's extent,
@@ -103,7 +110,8 @@ pub const CONFIG_COLUMNS: usize = 10;
 ///
 /// A new configuration column (a setting of [`Config`]) is added in three places: here, in [`config_fields`]
 /// (which writes it, and through which [`super::identity::differences`] names it) and in [`RunRow::parse`]. The
-/// hash needs no change: `config_hash` serialises the whole [`Config`] ([`super::identity::Settings`]).
+/// hash needs no change: `config_hash` serialises the [`Config`] ([`super::identity::Settings`]); a setting at
+/// its default is left out of it (`skip_serializing_if`) so that existing configurations keep their hash.
 pub const HEADER: [&str; 22] = [
     "model",
     "switch",
@@ -136,9 +144,10 @@ const HEADER_WITHOUT_PRODUCER: &str =
     "model,switch,nearest,max_steps,iterations,base_seed,n,rho,method,trial,seed,success,k_end,distance,route_cost,initial_route_cost";
 
 /// The header of runs files written with the producer columns but before the dog's start and the re-planning
-/// settings were recorded (version 0.1.0 without `dog_start_mode` … `replan_from`): refused by name, since their
-/// `config_hash` is of settings without those fields, so no configuration of this code has it. A past format,
-/// spelt out.
+/// settings were recorded (version 0.1.0 without `dog_start_mode` … `replan_from`): refused by name, with how to
+/// bring it up to date. Their rows are runs with the fixed start and no re-planning (those settings are not
+/// hashed at their defaults, so the `config_hash` is the same), but a file has one header: a sweep resumed into
+/// it would append rows of another width. A past format, spelt out.
 const HEADER_WITHOUT_REPLAN: &str =
     "model,switch,nearest,max_steps,iterations,base_seed,n,rho,method,trial,seed,success,k_end,distance,route_cost,initial_route_cost,version,config_hash";
 
@@ -522,8 +531,9 @@ pub fn read_located_from<R: Read>(reader: R, source: &str) -> Result<Vec<(u64, R
         if record.iter().eq(HEADER_WITHOUT_REPLAN.split(',')) {
             return Err(ExperimentError::Input(format!(
                 "{at}: a runs CSV without the configuration columns dog_start_mode, replan_every, replan_drift and \
-                 replan_from (written by an older sheepdog, whose config_hash no configuration of this one has); \
-                 run the sweep again"
+                 replan_from (written by an older sheepdog): its runs are of the fixed dog start without \
+                 re-planning, with the same config_hash; add the four columns (fixed,,,dog after base_seed) or run \
+                 the sweep again"
             )));
         }
         // Before the producer columns: their first header, or this one without them.

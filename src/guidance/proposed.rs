@@ -234,6 +234,15 @@ impl ReplanOptions {
         }
     }
 
+    /// Whether these are the settings of a configuration without re-planning ([`ReplanOptions::NEVER`]). A
+    /// configuration serialises its re-planning settings only when they are not (`skip_serializing_if`), so
+    /// every configuration that existed before re-planning keeps its `config_hash`.
+    #[must_use]
+    #[allow(clippy::trivially_copy_pass_by_ref)] // serde's skip_serializing_if passes a reference
+    pub fn is_never(&self) -> bool {
+        *self == Self::NEVER
+    }
+
     /// Checks K against 1..=T (`max_steps`) and D against (0, 10⁹].
     ///
     /// # Errors

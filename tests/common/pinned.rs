@@ -49,17 +49,17 @@ pub const PINNED: [Pinned; 3] = [
 /// so an accidental change of the hashed settings, or a target that serialises them differently, fails.
 #[allow(dead_code)]
 pub const CONFIG_HASHES: [(&str, u64); 4] = [
-    ("paper", 0xfef5_cc19_1ff8_ce5a),
-    ("raw", 0x1c7c_10ba_5a0e_cee2),
-    ("capped", 0x08c3_0e56_a990_2f1f),
-    ("raw-capped", 0xe56f_4ce7_3a42_650e),
+    ("paper", 0x113d_2d28_14f2_1cde),
+    ("raw", 0xc0d7_6c42_590b_6876),
+    ("capped", 0x48f6_9a8e_414f_ce8f),
+    ("raw-capped", 0x5131_2df1_0fa3_ba06),
 ];
 
 /// A tiny sweep written as a runs CSV, natively and in the browser: its bytes' FNV-1a 64 digest is pinned, so
 /// the browser writes exactly the CSV `sheepdog sweep --n 10 --rho 0.001 --methods fat,reverse --trials 2
 /// --max-steps 200 --iterations 100` writes (producer columns included).
 #[allow(dead_code)]
-pub const TINY_SWEEP_CSV_DIGEST: u64 = 0x93fe_be09_3834_ff17;
+pub const TINY_SWEEP_CSV_DIGEST: u64 = 0x654e_2c58_ffd4_264f;
 
 /// The runs CSV of the tiny sweep of [`TINY_SWEEP_CSV_DIGEST`], written through the library as a page would
 /// (the jobs in grid order, `run_job`, `to_csv_string`).

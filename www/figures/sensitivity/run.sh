@@ -24,7 +24,7 @@ gain() {
   name=$1
   shift
   echo "model,n,method,trial,seed,success,k_end,distance" > "$OUT/$name.csv"
-  tail -n +2 "$OUT/lab.csv" | while IFS=, read -r _ _ _ _ _ _ n rho method trial seed _; do
+  tail -n +2 "$OUT/lab.csv" | while IFS=, read -r _ _ _ _ _ _ _ _ _ _ n rho method trial seed _; do
     case $method in
       fat) m="--method fat" ;;
       *) m="--method proposed --operator $method" ;;
