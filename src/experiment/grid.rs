@@ -492,7 +492,8 @@ impl Sweep {
         if methods.iter().any(|m| m.replans()) {
             let r = config.replan;
             if r.every.is_none() && r.drift.is_none() {
-                return input(
+                return refuse(
+                    "replan_every",
                     "the replan-* methods need a trigger: set replan every K and/or drift D".into(),
                 );
             }
@@ -602,8 +603,9 @@ impl Sweep {
     /// The arguments of `sheepdog sweep` that run exactly this sweep (every setting spelled out, lists as
     /// given), before `--out FILE`: `["--n", "10,20", "--rho", "0.0006,0.001", "--methods", "fat,reverse",
     /// "--trials", "10", "--seed", "1", "--model", "paper", "--switch", "all-joined", "--nearest", "gathered",
-    /// "--max-steps", "10000", "--iterations", "10000"]`. Numbers are written as the runs CSV writes them, so
-    /// they read back to the same values.
+    /// "--max-steps", "10000", "--iterations", "10000"]`, then `--dog-start random` if the start is random, and
+    /// `--replan-every K`, `--replan-drift D` (each where set) and `--replan-from` if the sweep re-plans.
+    /// Numbers are written as the runs CSV writes them, so they read back to the same values.
     #[must_use]
     pub fn cli_args(&self) -> Vec<String> {
         fn list<T: ToString>(xs: &[T]) -> String {
@@ -624,6 +626,23 @@ impl Sweep {
             ("--iterations", c.iterations.to_string()),
         ]
         .into_iter()
+        // The settings added later only where set, as in the hashed settings: a random dog start, and the
+        // re-planning flags where the sweep re-plans (`sheepdog sweep` refuses them otherwise).
+        .chain((!c.dog_start.is_fixed()).then(|| ("--dog-start", c.dog_start.name().to_string())))
+        .chain(
+            (!c.replan.is_never())
+                .then(|| {
+                    let r = c.replan;
+                    [
+                        r.every.map(|k| ("--replan-every", k.to_string())),
+                        r.drift.map(|d| ("--replan-drift", d.to_string())),
+                        Some(("--replan-from", r.from.name().to_string())),
+                    ]
+                })
+                .into_iter()
+                .flatten()
+                .flatten(),
+        )
         .flat_map(|(flag, value)| [flag.to_string(), value])
         .collect()
     }
@@ -930,5 +949,19 @@ mod tests {
             "--n 20,10 --rho 0.0006,0.001 --methods reverse,fat --trials 3 --seed 18446744073709551615 \
              --model paper --switch all-joined --nearest gathered --max-steps 10000 --iterations 10000"
         );
+        let replanning = Config {
+            dog_start: DogStart::Random,
+            replan: ReplanOptions {
+                every: None,
+                ..ReplanOptions::recommended()
+            },
+            ..c
+        };
+        let m = vec![SweepMethod::parse_with_iterations("replan-reverse", c.iterations).unwrap()];
+        let s = Sweep::new(replanning, vec![10], vec![0.001], m, 1).unwrap();
+        assert!(s
+            .cli_args()
+            .join(" ")
+            .ends_with("--dog-start random --replan-drift 20 --replan-from destination"));
     }
 }

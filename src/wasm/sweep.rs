@@ -31,8 +31,8 @@ use crate::experiment::log::{Added, SweepLog};
 use crate::experiment::record::{header_line, parse_line, read_rows_from};
 use crate::experiment::summary::{configs, dedupe, summarize, Summary};
 use crate::experiment::ExperimentError;
-use crate::guidance::{NearestScope, ProposedOptions, SwitchRule};
-use crate::params::ModelOptions;
+use crate::guidance::{NearestScope, ProposedOptions, ReplanOptions, SwitchRule};
+use crate::params::{DogStart, ModelOptions};
 use crate::route::{Operator, Solver, DEFAULT_ITERATIONS};
 
 /// The quantity of a heatmap: the core's [`Metric`], valued by its [`Choice::index`] (the position of its
@@ -254,6 +254,10 @@ impl SweepSettings {
             max_steps: number("max-steps", text(&self.max_steps, &d.max_steps))?,
             iterations,
             base_seed: seed,
+            // The page's sweep runs the paper's protocol here: Table 1's dog start, no re-planning (the CLI's
+            // defaults; its rows carry them in their columns, byte for byte as `sheepdog sweep` writes them).
+            dog_start: DogStart::Fixed,
+            replan: ReplanOptions::NEVER,
         };
         let trials = number("trials", text(&self.trials, &d.trials))?;
         Sweep::with_method_names(config, ns, rhos, &methods, trials).map_err(|e| setting_error(&e))
