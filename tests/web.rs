@@ -1342,7 +1342,14 @@ fn sweep_run_collects_rows_in_any_order_as_the_core_writes_them() {
         wasm::heatmap_metric_names(),
         ["success", "distance", "k-end"]
     );
-    assert_eq!(wasm::sweep_method_names().len(), SweepMethod::ALL.len());
+    assert_eq!(
+        wasm::sweep_method_names(),
+        SweepMethod::ALL
+            .iter()
+            .filter(|m| !m.replans())
+            .map(|m| m.name())
+            .collect::<Vec<_>>()
+    );
 }
 
 /// Every bad setting is refused with the core's message, on its key.

@@ -66,11 +66,16 @@ pub fn heatmap_metric_names() -> Vec<String> {
 }
 
 /// The sweep's methods by name, in the report's order: `["fat", "reverse", "exchange", "jump", "two-opt",
-/// "exact"]` (the values of the `methods` list).
+/// "exact"]` (the values of the `methods` list). Not the re-planning methods (`replan-*`): the page's sweep has
+/// no re-planning triggers, without which the core refuses them (`sheepdog sweep` runs them).
 #[wasm_bindgen]
 #[must_use]
 pub fn sweep_method_names() -> Vec<String> {
-    SweepMethod::names().map(str::to_string).collect()
+    SweepMethod::ALL
+        .iter()
+        .filter(|m| !m.replans())
+        .map(|m| m.name().to_string())
+        .collect()
 }
 
 /// The runs CSV's header line (with its newline): what a saved row's format is checked against.
