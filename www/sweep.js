@@ -27,7 +27,7 @@ import { checkLabels, modelLabels } from './ui.js';
 export const TEXT = {
   title: 'The paper’s evaluation: the N × ρ sweep',
   intro: 'Every cell (N, ρ) runs each method on the same trial flocks, as in section 4 of the paper and '
-    + '`sheepdog sweep`. The runs happen in background workers; the maps fill in cell by cell.',
+    + 'the command line’s sheepdog sweep. The runs happen in background workers; the maps fill in cell by cell.',
   settings: 'Cells, methods and trials',
   fields: {
     n: ['Flock sizes N', 'comma-separated, e.g. 10,20,30 (the CLI’s --n)'],
@@ -59,9 +59,9 @@ export const TEXT = {
   clear: 'Start over',
   clearTitle: 'Forget the finished runs of these settings and start from nothing',
   download: 'Download CSV',
-  downloadTitle: 'The rows `sheepdog sweep` writes for these settings; before the end, those of the finished cells (the CLI can resume from the file)',
+  downloadTitle: 'The rows the command sheepdog sweep writes for these settings; before the end, those of the finished cells (the CLI can resume from the file)',
   open: 'Open CSV…',
-  openTitle: 'Draw the heatmaps of any runs CSV, e.g. one written by `sheepdog sweep`',
+  openTitle: 'Draw the heatmaps of any runs CSV, e.g. one written by the command sheepdog sweep',
   published: 'Published results',
   publishedOpen: 'Show',
   publishedLabel: (model) => `www/figures/${model}/runs.csv`,
