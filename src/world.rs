@@ -238,6 +238,33 @@ impl RouteDesign {
     /// # Errors
     /// [`Error::Input`] naming what does not match; as [`World::with_plan`] otherwise.
     pub fn to_world_with(&self, plan: Plan, options: ProposedOptions) -> Result<World> {
+        self.check_plan(&plan)?;
+        World::with_plan(self.params.clone(), self.flock.clone(), plan, options)
+    }
+
+    /// As [`RouteDesign::to_world_with`], re-planning with `replan` (this design's solver and seed): exactly
+    /// [`RouteDesign::to_replanning_world`]'s world once this design is finished with the same solver.
+    ///
+    /// # Errors
+    /// As [`RouteDesign::to_world_with`]; as [`ReplanOptions::validate`] for bad triggers.
+    pub fn to_replanning_world_with(
+        &self,
+        plan: Plan,
+        options: ProposedOptions,
+        replan: ReplanOptions,
+    ) -> Result<World> {
+        self.check_plan(&plan)?;
+        World::with_replanning(
+            self.params.clone(),
+            self.flock.clone(),
+            plan,
+            options,
+            self.replanning(replan),
+        )
+    }
+
+    /// Whether `plan` is this search's plan (see [`RouteDesign::to_world_with`]).
+    fn check_plan(&self, plan: &Plan) -> Result<()> {
         let search = &self.search;
         let mismatch = |what: &str| {
             Err(Error::Input(format!(
@@ -261,7 +288,7 @@ impl RouteDesign {
         if plan.cost.to_bits() != search.problem().cost(&plan.order).to_bits() {
             return mismatch("its W is not this flock's W of its order");
         }
-        World::with_plan(self.params.clone(), self.flock.clone(), plan, options)
+        Ok(())
     }
 
     /// The world that follows the finished design's plan with `options`, re-planning with `replan` (the same

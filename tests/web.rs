@@ -142,6 +142,9 @@ fn assert_snapshot(sim: &Simulation) {
             SimulationSlot::GatheredPtr => sim.gathered_ptr() as usize as f64,
             SimulationSlot::GatheredLen => sim.gathered_len() as f64,
             SimulationSlot::Nu => sim.nu() as f64,
+            SimulationSlot::Replans => sim.replan_count() as f64,
+            SimulationSlot::RouteVersion => sim.route_version() as f64,
+            SimulationSlot::ReplanStepsPtr => sim.replan_steps_ptr() as usize as f64,
         }
     };
     for slot in SimulationSlot::ALL {
@@ -449,41 +452,257 @@ fn design_snapshot_and_kept_w_equal_the_core() {
 
 /// The re-planning method (default triggers) and the random dog start through the bindings' one-call
 /// constructor: the runs pinned natively in `tests/common/pinned.rs`, bit for bit.
+/// The re-plans of a simulation read as the page reads them: the count and the steps' `Uint32Array` through the
+/// snapshot, the order followed now through its view.
+fn replans_seen(sim: &Simulation) -> (Vec<u32>, f64, Vec<u32>) {
+    let snap = f64_view(sim.snapshot_ptr(), sim.snapshot_len());
+    let count = snap[SimulationSlot::Replans as usize] as usize;
+    let ptr = snap[SimulationSlot::ReplanStepsPtr as usize] as usize as *const usize;
+    let steps = u32_view(ptr, count);
+    let order = u32_view(sim.order_ptr(), sim.order_len());
+    (steps, snap[SimulationSlot::RouteVersion as usize], order)
+}
+
+/// The re-planning method with the fixed and the random dog start, three ways through the bindings (the one-call
+/// constructor, the page's stepped design, a plan made elsewhere): each the pinned native run bit for bit
+/// (trajectory end, k_end, J, W, the step of every re-plan), and the core's in this module (its order after
+/// every re-plan, how many changed it, and the dog's whole trail).
 #[wasm_bindgen_test]
 fn re_planning_and_the_random_start_equal_the_pinned_native_runs() {
     for p in PINNED_REPLAN {
         let start = if p.random_start { "random" } else { "fixed" };
-        let params = obj(&[
-            ("n", 20.into()),
-            ("density", 0.0012.into()),
-            ("dog_start_mode", start.into()),
-        ]);
+        let params = || {
+            obj(&[
+                ("n", 20.into()),
+                ("density", 0.0012.into()),
+                ("dog_start_mode", start.into()),
+            ])
+        };
         let method = obj(&[
             ("method", "replan".into()),
             ("solver", rls("reverse", 10_000)),
         ]);
-        let mut sim = Simulation::new(params, method, SEED).unwrap();
-        assert_eq!(sim.method(), "replan");
-        assert_eq!(
-            (sim.dog_x().to_bits(), sim.dog_y().to_bits()),
-            (p.dog_start[0].to_bits(), p.dog_start[1].to_bits()),
-            "{start}"
-        );
-        sim.finish();
-        assert_eq!(summary_field(&sim, "success"), p.success, "{start}");
-        assert_eq!(sim.k(), p.steps, "{start}");
-        assert_eq!(
-            sim.distance().to_bits(),
-            p.distance.to_bits(),
-            "{start}: J = {:?}",
-            sim.distance()
-        );
-        assert_eq!(
-            sim.route_cost().to_bits(),
-            p.route_cost.to_bits(),
-            "{start}"
-        );
+        let direct = Simulation::new(params(), method, SEED).unwrap();
+        let mut design = RouteDesign::new(params(), rls("reverse", 10_000), SEED).unwrap();
+        while design.step(1234) {}
+        let paged =
+            Simulation::replanning_from_design(&design, JsValue::UNDEFINED, JsValue::UNDEFINED)
+                .unwrap();
+        let plan = wasm::plan_route(params(), rls("reverse", 10_000), SEED).unwrap();
+        let fresh = RouteDesign::new(params(), rls("reverse", 10_000), SEED).unwrap();
+        let replan = obj(&[
+            ("every", 100.into()),
+            ("drift", 20.into()),
+            ("from", "destination".into()),
+        ]);
+        let planned =
+            Simulation::replanning_from_plan(&fresh, plan, JsValue::UNDEFINED, replan).unwrap();
+        let core_params = Params {
+            dog_start_mode: start.parse().unwrap(),
+            ..Params::default()
+        };
+        let m = Method::Replan {
+            solver: Solver::paper(Operator::Reverse),
+            options: ProposedOptions::default(),
+            replan: guidance::ReplanOptions::recommended(),
+        };
+        let mut core = World::new(core_params, &m, 7).unwrap();
+        for (way, mut sim) in [("new", direct), ("design", paged), ("plan", planned)] {
+            let label = format!("{start} via {way}");
+            assert_eq!(sim.method(), "replan", "{label}");
+            assert_eq!(
+                (sim.dog_x().to_bits(), sim.dog_y().to_bits()),
+                (p.dog_start[0].to_bits(), p.dog_start[1].to_bits()),
+                "{label}"
+            );
+            assert_eq!(get(&sim.replan_options().unwrap(), "every"), 100, "{label}");
+            assert_eq!(replans_seen(&sim).0, Vec::<u32>::new(), "{label}");
+            // Stepped in uneven batches, the snapshot checked after each, the re-plans seen as they come.
+            let mut seen = 0;
+            while sim.advance(37) {
+                assert_snapshot(&sim);
+                let (steps, version, order) = replans_seen(&sim);
+                assert!(steps.len() >= seen, "{label}");
+                seen = steps.len();
+                assert_eq!(
+                    steps[..],
+                    p.replan_steps[..seen],
+                    "{label} at k = {}",
+                    sim.k()
+                );
+                assert!(version <= seen as f64, "{label}");
+                let mut sorted = order.clone();
+                sorted.sort_unstable();
+                assert_eq!(
+                    sorted,
+                    (0..20).collect::<Vec<u32>>(),
+                    "{label}: a permutation"
+                );
+            }
+            assert_snapshot(&sim);
+            assert_eq!(summary_field(&sim, "success"), p.success, "{label}");
+            assert_eq!(sim.k(), p.steps, "{label}");
+            assert_eq!(
+                sim.distance().to_bits(),
+                p.distance.to_bits(),
+                "{label}: J = {:?}",
+                sim.distance()
+            );
+            assert_eq!(
+                sim.route_cost().to_bits(),
+                p.route_cost.to_bits(),
+                "{label}"
+            );
+            let (steps, version, order) = replans_seen(&sim);
+            assert_eq!(steps, p.replan_steps, "{label}");
+            assert_eq!(
+                summary_field(&sim, "replans").as_f64(),
+                Some(p.replan_steps.len() as f64),
+                "{label}"
+            );
+            // The same as the core's run in this module, order and trail bit for bit.
+            if way == "new" {
+                core.run();
+            }
+            let adopted = core.replans().iter().filter(|r| r.adopted).count();
+            assert!(adopted > 0, "{label}: some re-plan changed the order");
+            assert_eq!(version, adopted as f64, "{label}");
+            let core_order: Vec<u32> = core.order().unwrap().iter().map(|&i| i as u32).collect();
+            assert_eq!(order, core_order, "{label}");
+            assert_eq!(
+                bits_of(&f64_view(sim.trail_ptr(), sim.trail_len())),
+                bits_of(&flat(core.dog_trail())),
+                "{label}: the dog's trail"
+            );
+            let replanner = core.guidance().proposed().unwrap().replanner().unwrap();
+            assert_eq!(
+                bits_of(&f64_view(
+                    sim.planned_positions_ptr(),
+                    sim.planned_positions_len()
+                )),
+                bits_of(&flat(replanner.planned_positions())),
+                "{label}: the positions the order was last planned on"
+            );
+            let last = core.replans().len() as u32 - 1;
+            let r = sim.replan(last).unwrap();
+            let core_last = core.replans().last().unwrap();
+            assert_eq!(get(&r, "step"), core_last.step, "{label}");
+            assert_eq!(get(&r, "cause"), core_last.cause.name(), "{label}");
+            assert_eq!(get(&r, "adopted"), core_last.adopted, "{label}");
+            assert_eq!(
+                get(&r, "solved_cost").as_f64().map(f64::to_bits),
+                Some(core_last.solved_cost.to_bits()),
+                "{label}"
+            );
+            fails_on(sim.replan(last + 1), Some("index"), "invalid index");
+        }
     }
+}
+
+/// Bad re-planning settings: the core's message (the CLI's) on the CLI's setting, never a panic.
+#[wasm_bindgen_test]
+fn replanning_settings_errors_name_their_field() {
+    let design = || {
+        let mut d = RouteDesign::new(paper_params(), rls("reverse", 100), SEED).unwrap();
+        d.finish();
+        d
+    };
+    let d = design();
+    let bad = |replan: JsValue| {
+        error(Simulation::replanning_from_design(
+            &d,
+            JsValue::UNDEFINED,
+            replan,
+        ))
+    };
+    let cases: &[(JsValue, &str, &str)] = &[
+        (
+            obj(&[("every", 0.into())]),
+            "replan_every",
+            "invalid replan_every = 0: must be a whole number of steps in 1..=10000 (T, the censoring time)",
+        ),
+        (
+            obj(&[("every", 10_001.into())]),
+            "replan_every",
+            "invalid replan_every = 10001: must be a whole number of steps in 1..=10000",
+        ),
+        (obj(&[("every", 2.5.into())]), "replan_every", "invalid replan"),
+        (obj(&[("every", "ten".into())]), "replan_every", "invalid replan"),
+        (
+            obj(&[("drift", 0.into())]),
+            "replan_drift",
+            "invalid replan_drift = 0: must be a finite distance in (0, 1e9]",
+        ),
+        (
+            obj(&[("drift", f64::NAN.into())]),
+            "replan_drift",
+            "invalid replan_drift = NaN",
+        ),
+        (
+            obj(&[("drift", 2e9.into())]),
+            "replan_drift",
+            "invalid replan_drift = 2000000000",
+        ),
+        (obj(&[("from", "goal".into())]), "replan_from", "invalid replan"),
+        (obj(&[("evry", 10.into())]), "replan", "invalid replan"),
+    ];
+    for (replan, field, start) in cases {
+        let (m, f) = bad(replan.clone());
+        assert_eq!(f.as_deref(), Some(*field), "{m}");
+        assert!(m.starts_with(start), "{m:?} should start with {start:?}");
+        let (m2, f2) = error(wasm::check_replan(replan.clone(), JsValue::UNDEFINED));
+        assert_eq!((m2, f2), (m, f), "check_replan says the same");
+    }
+    // K is checked against the run's own T.
+    let short = obj(&[("max_steps", 50.into())]);
+    fails_on(
+        wasm::check_replan(obj(&[("every", 60.into())]), short),
+        Some("replan_every"),
+        "invalid replan_every = 60: must be a whole number of steps in 1..=50",
+    );
+    // Normalised: a missing trigger is off (null), the start defaults to the destination.
+    let ok = wasm::check_replan(obj(&[("drift", 5.into())]), JsValue::UNDEFINED).unwrap();
+    assert!(get(&ok, "every").is_null());
+    assert_eq!(get(&ok, "drift"), 5);
+    assert_eq!(get(&ok, "from"), "destination");
+    let defaults = wasm::check_replan(JsValue::UNDEFINED, JsValue::UNDEFINED).unwrap();
+    assert_eq!(
+        (get(&defaults, "every"), get(&defaults, "drift")),
+        (100.into(), 20.into())
+    );
+    // An unfinished design, and a plan not made for it, are refused as for the proposed method.
+    let unfinished = RouteDesign::new(paper_params(), rls("reverse", 100), SEED).unwrap();
+    fails_on(
+        Simulation::replanning_from_design(&unfinished, JsValue::UNDEFINED, JsValue::UNDEFINED),
+        None,
+        "invalid input: the route design has not finished",
+    );
+    let other = wasm::plan_route(paper_params(), rls("reverse", 100), "8").unwrap();
+    fails_on(
+        Simulation::replanning_from_plan(
+            &unfinished,
+            other,
+            JsValue::UNDEFINED,
+            JsValue::UNDEFINED,
+        ),
+        None,
+        "invalid input: the plan was not made for this route design",
+    );
+    // A never-firing trigger is the proposed method, bit for bit, through the bindings too.
+    let mut never = Simulation::replanning_from_design(
+        &d,
+        JsValue::UNDEFINED,
+        obj(&[("every", 10_000.into())]),
+    )
+    .unwrap();
+    let mut proposed = Simulation::from_design(&d, JsValue::UNDEFINED).unwrap();
+    never.finish();
+    proposed.finish();
+    assert_eq!(never.replan_count(), 0);
+    assert_eq!(
+        (never.k(), never.distance().to_bits()),
+        (proposed.k(), proposed.distance().to_bits())
+    );
 }
 
 #[wasm_bindgen_test]
@@ -525,24 +744,19 @@ fn enums_and_lists_are_the_cores() {
     }
     check::<ModelPreset>(&choices);
     check::<Alignment>(&choices);
-    // The page's methods: the core's MethodKind names without the re-planning method, which the page does not
-    // run yet (its menu does not offer it, its URL refuses it).
-    let method = get(&choices, "method");
-    assert_eq!(strings(&get(&method, "names")), ["fat", "proposed"]);
-    assert_eq!(get(&method, "default"), MethodKind::default().name());
-    for m in [MethodKind::Fat, MethodKind::Proposed] {
-        assert_eq!(wasm::check_choice("method", m.name()).unwrap(), m.name());
-    }
-    fails_on(
-        wasm::check_choice("method", MethodKind::Replan.name()),
-        Some("method"),
-        "invalid method = replan: must be one of fat, proposed",
+    // The page's methods: every MethodKind, the re-planning method included.
+    check::<MethodKind>(&choices);
+    assert_eq!(
+        strings(&get(&get(&choices, "method"), "names")),
+        ["fat", "proposed", "replan"]
     );
     check::<Solver>(&choices);
     check::<Operator>(&choices);
     check::<SwitchRule>(&choices);
     check::<NearestScope>(&choices);
-    assert_eq!(Object::keys(choices.unchecked_ref::<Object>()).length(), 7);
+    check::<guidance::ReplanFrom>(&choices);
+    check::<sheepdog::params::DogStart>(&choices);
+    assert_eq!(Object::keys(choices.unchecked_ref::<Object>()).length(), 9);
     for &s in Solver::ALL {
         assert_eq!(wasm::solver_kind(s.name()).unwrap(), s.kind().name(), "{s}");
     }
@@ -573,6 +787,15 @@ fn enums_and_lists_are_the_cores() {
         f64::from(route::DEFAULT_ITERATIONS)
     );
     assert_eq!(num("default_restarts"), f64::from(route::DEFAULT_RESTARTS));
+    assert_eq!(
+        num("default_replan_every"),
+        f64::from(guidance::proposed::DEFAULT_REPLAN_EVERY)
+    );
+    assert_eq!(
+        num("default_replan_drift"),
+        guidance::proposed::DEFAULT_REPLAN_DRIFT
+    );
+    assert_eq!(num("max_replan_drift"), sheepdog::params::MAX_COORDINATE);
     let table1 = wasm::default_params().unwrap();
     assert_eq!(get(&table1, "n").as_f64(), Some(20.0));
     assert_eq!(get(&table1, "density").as_f64(), Some(0.0012));
@@ -1346,10 +1569,138 @@ fn sweep_run_collects_rows_in_any_order_as_the_core_writes_them() {
         wasm::sweep_method_names(),
         SweepMethod::ALL
             .iter()
-            .filter(|m| !m.replans())
             .map(|m| m.name())
             .collect::<Vec<_>>()
     );
+}
+
+/// A re-planning sweep with a random dog start: its settings under the CLI's flag names (normalised as the CLI
+/// reads them), its command line, its rows the core's, and the re-planning flags refused without a `replan-*`
+/// method, on their key.
+#[wasm_bindgen_test]
+fn a_replanning_sweep_is_the_clis() {
+    use sheepdog::experiment::grid::{Config, Shard, Sweep, SweepMethod};
+    use sheepdog::experiment::record::{to_csv_string, to_line};
+    use sheepdog::experiment::run_job;
+    use sheepdog::guidance::{ReplanFrom, ReplanOptions};
+    use sheepdog::params::DogStart;
+
+    let settings = || {
+        sweep_settings(&[
+            ("n", "6"),
+            ("rho", "0.0014"),
+            ("methods", "replan-reverse,reverse"),
+            ("trials", "2"),
+            ("seed", "3"),
+            ("max-steps", "600"),
+            ("iterations", "50"),
+            ("dog-start", "random"),
+            ("replan-every", " 40 "),
+            ("replan-from", "dog"),
+        ])
+    };
+    let normal = wasm::check_sweep(settings()).unwrap();
+    assert_eq!(get(&normal, "dog-start"), "random");
+    assert_eq!(get(&normal, "replan-every"), "40");
+    assert!(get(&normal, "replan-drift").is_null(), "off, as not given");
+    assert_eq!(get(&normal, "replan-from"), "dog");
+    let mut run = wasm::SweepRun::new(settings()).unwrap();
+    assert!(
+        run.command().ends_with(
+            "--max-steps 600 --iterations 50 --dog-start random --replan-every 40 --replan-from dog \
+             --out runs.csv"
+        ),
+        "{}",
+        run.command()
+    );
+    let config = Config {
+        max_steps: 600,
+        iterations: 50,
+        base_seed: 3,
+        dog_start: DogStart::Random,
+        replan: ReplanOptions {
+            every: Some(40),
+            drift: None,
+            from: ReplanFrom::Dog,
+        },
+        ..Config::default()
+    };
+    let methods = ["replan-reverse", "reverse"]
+        .map(|m| SweepMethod::parse_with_iterations(m, 50).unwrap())
+        .to_vec();
+    let sweep = Sweep::new(config, vec![6], vec![0.0014], methods, 2).unwrap();
+    let rows: Vec<_> = sweep
+        .jobs(Shard::WHOLE)
+        .iter()
+        .map(|j| run_job(&config, j).unwrap())
+        .collect();
+    for (i, row) in rows.iter().enumerate() {
+        assert!(run.add(i as u32, &to_line(row)).unwrap());
+    }
+    assert!(run.complete());
+    assert_eq!(run.csv(), to_csv_string(&rows));
+    // Neither trigger given: both defaults, as the CLI.
+    let defaults = wasm::check_sweep(sweep_settings(&[("methods", "replan-jump")])).unwrap();
+    assert_eq!(
+        (
+            get(&defaults, "replan-every"),
+            get(&defaults, "replan-drift")
+        ),
+        ("100".into(), "20".into())
+    );
+    assert_eq!(get(&defaults, "replan-from"), "destination");
+    let plain = wasm::check_sweep(sweep_settings(&[("replan-every", "")])).unwrap();
+    assert!(
+        get(&plain, "replan-every").is_null(),
+        "an empty text is a flag not given"
+    );
+    assert_eq!(get(&plain, "dog-start"), "fixed");
+
+    let bad = |pairs: &[(&str, &str)]| error(wasm::check_sweep(sweep_settings(pairs)));
+    /// (settings, the key the error names, how its message starts).
+    type Case<'a> = (&'a [(&'a str, &'a str)], &'a str, &'a str);
+    let cases: &[Case] = &[
+        (
+            &[("replan-drift", "5")],
+            "replan-drift",
+            "replan-every, replan-drift and replan-from apply to the re-planning method only",
+        ),
+        (
+            &[("methods", "replan-reverse"), ("replan-every", "0")],
+            "replan-every",
+            "invalid replan_every = 0: must be a whole number of steps in 1..=10000",
+        ),
+        (
+            &[("methods", "replan-reverse"), ("replan-every", "1.5")],
+            "replan-every",
+            "invalid replan-every = \"1.5\": must be a whole number of steps",
+        ),
+        (
+            &[("methods", "replan-reverse"), ("replan-drift", "-2")],
+            "replan-drift",
+            "invalid replan_drift = -2: must be a finite distance",
+        ),
+        (
+            &[("methods", "replan-reverse"), ("replan-drift", "far")],
+            "replan-drift",
+            "invalid replan-drift = \"far\"",
+        ),
+        (
+            &[("methods", "replan-reverse"), ("replan-from", "goal")],
+            "replan-from",
+            "invalid replan_from = goal",
+        ),
+        (
+            &[("dog-start", "moving")],
+            "dog-start",
+            "invalid dog_start_mode = moving",
+        ),
+    ];
+    for (pairs, field, start) in cases {
+        let (m, f) = bad(pairs);
+        assert_eq!(f.as_deref(), Some(*field), "{m}");
+        assert!(m.starts_with(start), "{m:?} should start with {start:?}");
+    }
 }
 
 /// Every bad setting is refused with the core's message, on its key.

@@ -6,8 +6,9 @@ use wasm_bindgen::prelude::*;
 use super::convert::{to_js, FieldError};
 use crate::choice::{self, Choice};
 use crate::error::Error;
-use crate::guidance::{self, MethodKind, NearestScope, SwitchRule};
-use crate::params::{self, Alignment, ModelPreset};
+use crate::guidance::proposed::{DEFAULT_REPLAN_DRIFT, DEFAULT_REPLAN_EVERY};
+use crate::guidance::{self, MethodKind, NearestScope, ReplanFrom, SwitchRule};
+use crate::params::{self, Alignment, DogStart, ModelPreset};
 use crate::route::{self, Operator, Solver};
 use crate::world::OutcomeKind;
 
@@ -93,25 +94,6 @@ impl Setting {
     }
 }
 
-/// The methods the page runs, as the `method` setting of [`choices`] and [`check_choice`]: FAT and the proposed
-/// method, the core's [`MethodKind`] names. The core's re-planning method ([`MethodKind::Replan`]) runs in the
-/// library and the CLI (and [`super::Simulation::new`] accepts its JSON); the page has no controls for its
-/// triggers nor a view of its re-plans yet, so its menu does not offer it and `?method=replan` is refused.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-struct PageMethod(MethodKind);
-
-impl Choice for PageMethod {
-    const FIELD: &'static str = MethodKind::FIELD;
-    const ALL: &'static [Self] = &[
-        PageMethod(MethodKind::Fat),
-        PageMethod(MethodKind::Proposed),
-    ];
-
-    fn name(self) -> &'static str {
-        self.0.name()
-    }
-}
-
 /// Settings by field, serialised as one object.
 struct Settings<const N: usize>([(&'static str, Setting); N]);
 
@@ -148,16 +130,20 @@ macro_rules! settings {
 settings!(
     ModelPreset,
     Alignment,
-    PageMethod,
+    MethodKind,
     Solver,
     Operator,
     SwitchRule,
-    NearestScope
+    NearestScope,
+    ReplanFrom,
+    DogStart
 );
 
 /// Every named setting's values and default, keyed by its field: `{model: {names: ["paper", "raw", …],
-/// default: "paper"}, alignment, method, solver, operator, switch, nearest}`. `solver` lists the route solvers
-/// by name (the RLS operators, then `exact` and `two-opt`).
+/// default: "paper"}, alignment, method, solver, operator, switch, nearest, replan_from, dog_start_mode}`.
+/// `method` is the core's [`MethodKind`] (`fat`, `proposed`, `replan`); `solver` lists the route solvers by name
+/// (the RLS operators, then `exact` and `two-opt`); `replan_from` is where a re-planned path starts
+/// ([`ReplanFrom`]) and `dog_start_mode` the dog's start ([`DogStart`]: `fixed`, Table 1's, or `random`).
 ///
 /// # Errors
 /// None in practice (a conversion failure would be a bug).
@@ -205,10 +191,14 @@ struct Limits {
     max_restarts: u32,
     default_iterations: u32,
     default_restarts: u32,
+    default_replan_every: u32,
+    default_replan_drift: f64,
+    max_replan_drift: f64,
 }
 
 /// `{n_max, route_max_sheep, exact_max_sheep, density_min, density_max, max_iterations, max_restarts,
-/// default_iterations, default_restarts}` (the core's `MAX_*` and `DEFAULT_*` constants).
+/// default_iterations, default_restarts, default_replan_every, default_replan_drift, max_replan_drift}` (the
+/// core's `MAX_*` and `DEFAULT_*` constants; K ranges over 1..=T, D over (0, `max_replan_drift`]).
 ///
 /// # Errors
 /// None in practice (a conversion failure would be a bug).
@@ -224,5 +214,8 @@ pub fn limits() -> Result<JsValue, FieldError> {
         max_restarts: route::MAX_RESTARTS,
         default_iterations: route::DEFAULT_ITERATIONS,
         default_restarts: route::DEFAULT_RESTARTS,
+        default_replan_every: DEFAULT_REPLAN_EVERY,
+        default_replan_drift: DEFAULT_REPLAN_DRIFT,
+        max_replan_drift: params::MAX_COORDINATE,
     })
 }

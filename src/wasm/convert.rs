@@ -6,7 +6,7 @@ use wasm_bindgen::prelude::*;
 
 use super::strict::{Path, Strict};
 use crate::error::Error;
-use crate::guidance::Method;
+use crate::guidance::{Method, ReplanOptions};
 use crate::params::Params;
 
 /// An error on its way to JS, thrown by the generated glue as a JS `Error` whose `message` is the text and
@@ -127,6 +127,27 @@ pub(crate) fn parse_method(value: JsValue) -> Result<Method, FieldError> {
         });
     }
     strictly(value, "method")
+}
+
+/// A re-planning object, `{every: 500, drift: 5, from: "destination"}` (a missing or null trigger is off;
+/// `undefined`/`null`: [`ReplanOptions::recommended`], as a method object without `replan`), checked against
+/// T = `max_steps` as [`ReplanOptions::validate`] checks it. An error names the CLI's setting: `replan_every`
+/// (K), `replan_drift` (D) or `replan_from`, whether the value has the wrong type or is out of range.
+pub(crate) fn parse_replan(value: JsValue, max_steps: u32) -> Result<ReplanOptions, FieldError> {
+    if value.is_undefined() || value.is_null() {
+        return Ok(ReplanOptions::recommended());
+    }
+    let replan: ReplanOptions = strictly(value, "replan").map_err(|mut e| {
+        e.field = match e.field {
+            Some("every") => Some("replan_every"),
+            Some("drift") => Some("replan_drift"),
+            Some("from") => Some("replan_from"),
+            other => other,
+        };
+        e
+    })?;
+    replan.validate(max_steps)?;
+    Ok(replan)
 }
 
 /// A seed as decimal text: the full u64 range of the CLI's `--seed`.

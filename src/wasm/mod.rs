@@ -15,7 +15,15 @@
 //!   unknown fields refused, then [`Params::validate`]); `undefined`/`null` means all defaults.
 //!   Solvers are the core's [`Solver`] JSON form, e.g. `{solver: "rls", operator: "reverse", iterations: 10000}`,
 //!   `{solver: "two-opt", restarts: 2000}`, `{solver: "exact"}`; methods the core's
-//!   [`crate::guidance::Method`] form, `{method: "fat"}` or `{method: "proposed", solver: {…}, options: {…}}`.
+//!   [`crate::guidance::Method`] form, `{method: "fat"}`, `{method: "proposed", solver: {…}, options: {…}}` or
+//!   `{method: "replan", solver: {…}, options: {…}, replan: {every: 100, drift: 20, from: "destination"}}`.
+//!   The re-planning settings alone (the page's phase-1 design followed by
+//!   [`Simulation::replanning_from_design`]) cross as the `replan` object, checked by [`check_replan`]; their
+//!   errors name the CLI's settings `replan_every` (K), `replan_drift` (D) and `replan_from`. The dog's start
+//!   is a parameter (`dog_start_mode: "fixed" | "random"`, the CLI's `--dog-start`).
+//! * **Re-plans** of a run: their count, how many changed the order, and a `Uint32Array` of their steps are
+//!   snapshot slots (`Replans`, `RouteVersion`, `ReplanStepsPtr`); the order followed now is the view at
+//!   [`Simulation::order_ptr`] (stable), and [`Simulation::replan`] gives one re-plan's record.
 //! * **Names, defaults and limits** come from the core: [`choices`] (every named option's values and default,
 //!   from [`Choice`](crate::Choice)), [`limits`] (the `MAX_*` constants), [`default_params`] (Table 1),
 //!   [`phase_names`] and [`outcome_names`]; [`check_choice`] validates a name as the core does, and
@@ -83,7 +91,7 @@ pub use terms::{
 };
 pub use worker::{plan_route, worker_main};
 
-use convert::{from_js, parse_params, parse_seed, to_js};
+use convert::{from_js, parse_params, parse_replan, parse_seed, to_js};
 
 /// Installs the panic hook (runs once when the module is instantiated).
 #[wasm_bindgen(start)]
@@ -147,6 +155,19 @@ pub fn check_params(params: JsValue) -> Result<(), FieldError> {
 pub fn check_solver(solver: JsValue) -> Result<(), FieldError> {
     let solver: Solver = from_js(solver, "solver")?;
     Ok(solver.validate()?)
+}
+
+/// Validates a re-planning object (`{every, drift, from}`; `undefined`: the defaults) for a run with the
+/// parameters `params` (K must be at most their T) and returns it normalised (`{every, drift, from}`, a trigger
+/// that is off null).
+///
+/// # Errors
+/// As [`check_params`] for the parameters; a bad K, D or start on `replan_every`, `replan_drift` or
+/// `replan_from`, with the core's message (the CLI's).
+#[wasm_bindgen]
+pub fn check_replan(replan: JsValue, params: JsValue) -> Result<JsValue, FieldError> {
+    let params = parse_params(params)?;
+    to_js(&parse_replan(replan, params.max_steps)?)
 }
 
 /// The model options of a named reading (a [`ModelPreset`] name, as the CLI's `--model`), as the plain object

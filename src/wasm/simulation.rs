@@ -4,11 +4,12 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 use super::convert::{
-    f64s, from_js, parse_method, parse_params, parse_seed, sheep_index, strictly, to_js,
+    f64s, from_js, parse_method, parse_params, parse_replan, parse_seed, sheep_index, strictly,
+    to_js,
 };
 use super::{FieldError, Outcome, Phase, RouteDesign};
 use crate::choice::Choice;
-use crate::guidance::ProposedOptions;
+use crate::guidance::{ProposedOptions, Replanner};
 use crate::route::Plan;
 use crate::world::World;
 
@@ -52,11 +53,17 @@ pub enum SimulationSlot {
     GatheredLen = 16,
     /// [`Simulation::nu`]: ν (1-based; N + 1 once every sheep joined), 0 under FAT.
     Nu = 17,
+    /// [`Simulation::replan_count`]: the re-plans so far (0 unless the method re-plans).
+    Replans = 18,
+    /// [`Simulation::route_version`]: the re-plans that changed the order (redraw the route when it changes).
+    RouteVersion = 19,
+    /// [`Simulation::replan_steps_ptr`] (its length is the `Replans` slot).
+    ReplanStepsPtr = 20,
 }
 
 impl SimulationSlot {
     /// Every slot, in snapshot order.
-    pub const ALL: [SimulationSlot; 18] = [
+    pub const ALL: [SimulationSlot; 21] = [
         SimulationSlot::K,
         SimulationSlot::Distance,
         SimulationSlot::InGoal,
@@ -75,6 +82,9 @@ impl SimulationSlot {
         SimulationSlot::GatheredPtr,
         SimulationSlot::GatheredLen,
         SimulationSlot::Nu,
+        SimulationSlot::Replans,
+        SimulationSlot::RouteVersion,
+        SimulationSlot::ReplanStepsPtr,
     ];
 }
 
@@ -93,6 +103,18 @@ struct SimulationSummary {
     route_cost: Option<f64>,
     route_initial_cost: Option<f64>,
     joins: usize,
+    replans: usize,
+    replan_steps: Vec<u32>,
+}
+
+/// One re-plan, for the inspector ([`Simulation::replan`]).
+#[derive(Serialize)]
+struct ReplanView {
+    step: u32,
+    cause: &'static str,
+    current_cost: f64,
+    solved_cost: f64,
+    adopted: bool,
 }
 
 /// Phase 2: the herding world (sections 2 and 3.2), advanced by fixed steps; wraps one core [`World`].
@@ -100,6 +122,10 @@ struct SimulationSummary {
 pub struct Simulation {
     inner: World,
     snapshot: [f64; SimulationSlot::ALL.len()],
+    /// The step of each re-plan so far (the core's records, copied as they appear: one push per re-plan).
+    replan_steps: Vec<u32>,
+    /// How many of them changed the order.
+    route_version: usize,
 }
 
 impl Simulation {
@@ -112,16 +138,27 @@ impl Simulation {
         let mut sim = Self {
             inner,
             snapshot: [0.0; SimulationSlot::ALL.len()],
+            replan_steps: Vec::new(),
+            route_version: 0,
         };
         sim.refresh();
         sim
     }
 
-    /// Brings the snapshot up to date after a change.
+    /// Brings the snapshot (and the re-plan steps) up to date after a change.
     fn refresh(&mut self) {
+        let replans = self.inner.replans();
+        for r in &replans[self.replan_steps.len()..] {
+            self.replan_steps.push(r.step);
+            self.route_version += usize::from(r.adopted);
+        }
         for slot in SimulationSlot::ALL {
             self.snapshot[slot as usize] = self.value(slot);
         }
+    }
+
+    fn replanner(&self) -> Option<&Replanner> {
+        self.inner.guidance().proposed().and_then(|p| p.replanner())
     }
 
     fn value(&self, slot: SimulationSlot) -> f64 {
@@ -144,14 +181,18 @@ impl Simulation {
             SimulationSlot::GatheredPtr => self.gathered_ptr() as usize as f64,
             SimulationSlot::GatheredLen => self.gathered_len() as f64,
             SimulationSlot::Nu => self.nu() as f64,
+            SimulationSlot::Replans => self.replan_count() as f64,
+            SimulationSlot::RouteVersion => self.route_version() as f64,
+            SimulationSlot::ReplanStepsPtr => self.replan_steps_ptr() as usize as f64,
         }
     }
 }
 
 #[wasm_bindgen]
 impl Simulation {
-    /// The settled flock of (`params`, `seed`) guided by `method` (`{method: "fat"}` or
-    /// `{method: "proposed", solver: {…}}`); the proposed method plans its route to the end here.
+    /// The settled flock of (`params`, `seed`) guided by `method` (`{method: "fat"}`,
+    /// `{method: "proposed", solver: {…}}` or `{method: "replan", solver: {…}, replan: {every, drift, from}}`);
+    /// the proposed and the re-planning method plan their route to the end here.
     ///
     /// # Errors
     /// Invalid parameters, method or seed; a solver that cannot handle the instance.
@@ -201,6 +242,47 @@ impl Simulation {
         let plan: Plan = strictly(plan, "plan")?;
         let options: ProposedOptions = from_js(options, "options")?;
         Ok(Self::wrap(design.core().to_world_with(plan, options)?))
+    }
+
+    /// The re-planning method along the route `design` found, on the same settled flock, re-planning with
+    /// `replan` (`{every: K, drift: D, from: "dog" | "destination"}`, a missing trigger off; `undefined`: the
+    /// defaults, as `{method: "replan"}`) with the design's solver and seed: exactly
+    /// `new Simulation(params, {method: "replan", solver, options, replan}, seed)`, the CLI's
+    /// `sheepdog simulate --method replan` run.
+    ///
+    /// # Errors
+    /// As [`Simulation::from_design`]; bad triggers (field `replan_every`, `replan_drift` or `replan_from`, with
+    /// the core's message, as the CLI's).
+    pub fn replanning_from_design(
+        design: &RouteDesign,
+        options: JsValue,
+        replan: JsValue,
+    ) -> Result<Simulation, FieldError> {
+        let options: ProposedOptions = from_js(options, "options")?;
+        let core = design.core();
+        let replan = parse_replan(replan, core.params().max_steps)?;
+        Ok(Self::wrap(core.to_replanning_world(options, replan)?))
+    }
+
+    /// As [`Simulation::from_plan`] for the re-planning method (`replan` as in
+    /// [`Simulation::replanning_from_design`]): with the plan of the same solver, exactly
+    /// [`Simulation::replanning_from_design`] once the design has finished.
+    ///
+    /// # Errors
+    /// As [`Simulation::from_plan`] and [`Simulation::replanning_from_design`].
+    pub fn replanning_from_plan(
+        design: &RouteDesign,
+        plan: JsValue,
+        options: JsValue,
+        replan: JsValue,
+    ) -> Result<Simulation, FieldError> {
+        let plan: Plan = strictly(plan, "plan")?;
+        let options: ProposedOptions = from_js(options, "options")?;
+        let core = design.core();
+        let replan = parse_replan(replan, core.params().max_steps)?;
+        Ok(Self::wrap(
+            core.to_replanning_world_with(plan, options, replan)?,
+        ))
     }
 
     /// One step k → k + 1; returns whether the run is still going.
@@ -343,7 +425,8 @@ impl Simulation {
         self.inner.distance_trail().len()
     }
 
-    /// The planned order π (`Uint32Array`); length 0 under FAT.
+    /// The order π followed now (`Uint32Array`; stable pointer): the planned order, as rewritten by each re-plan
+    /// that changed it ([`Simulation::route_version`]); length 0 under FAT.
     pub fn order_ptr(&self) -> *const usize {
         self.inner
             .guidance()
@@ -351,7 +434,7 @@ impl Simulation {
             .map_or(std::ptr::null(), |p| p.order().as_ptr())
     }
 
-    /// N under the proposed method, else 0.
+    /// N under the proposed and the re-planning method, else 0.
     pub fn order_len(&self) -> usize {
         self.inner
             .guidance()
@@ -411,13 +494,77 @@ impl Simulation {
         self.inner.guidance().proposed().map_or(0, |p| p.nu())
     }
 
+    /// The sheep positions the order followed now was planned on (`Float64Array`, 2N values; stable pointer):
+    /// x_i\[0\] until the first re-plan, then the positions at the last re-plan (the drift trigger's reference);
+    /// null unless the method re-plans.
+    pub fn planned_positions_ptr(&self) -> *const f64 {
+        self.replanner()
+            .map_or(std::ptr::null(), |r| f64s(r.planned_positions()))
+    }
+
+    /// 2N if the method re-plans, else 0.
+    pub fn planned_positions_len(&self) -> usize {
+        self.replanner()
+            .map_or(0, |r| 2 * r.planned_positions().len())
+    }
+
+    /// The re-plans so far (0 unless the method re-plans).
+    pub fn replan_count(&self) -> usize {
+        self.replan_steps.len()
+    }
+
+    /// The re-plans so far that changed the order: the route to draw changes exactly when this does.
+    pub fn route_version(&self) -> usize {
+        self.route_version
+    }
+
+    /// The step k of each re-plan so far, in order (`Uint32Array` of [`Simulation::replan_count`] values; the
+    /// pointer may move when a re-plan is added, so read it from the snapshot's `ReplanStepsPtr`).
+    pub fn replan_steps_ptr(&self) -> *const u32 {
+        self.replan_steps.as_ptr()
+    }
+
+    /// Re-plan `i` (0-based, in order): `{step, cause, current_cost, solved_cost, adopted}` (`cause`: `every`,
+    /// `drift` or `both`; both W on the re-plan's instance; `adopted`: whether the solved order replaced the
+    /// current one).
+    ///
+    /// # Errors
+    /// If there is no re-plan `i` (field `index`).
+    pub fn replan(&self, i: u32) -> Result<JsValue, FieldError> {
+        let replans = self.inner.replans();
+        let r = replans.get(i as usize).ok_or_else(|| {
+            FieldError::from(crate::Error::out_of_range(
+                "index",
+                i,
+                format!("a re-plan index in 0..{}", replans.len()),
+            ))
+        })?;
+        to_js(&ReplanView {
+            step: r.step,
+            cause: r.cause.name(),
+            current_cost: r.current_cost,
+            solved_cost: r.solved_cost,
+            adopted: r.adopted,
+        })
+    }
+
+    /// The re-planning settings in use, `{every, drift, from}` (a trigger that is off is null); null unless the
+    /// method re-plans.
+    ///
+    /// # Errors
+    /// None in practice (a conversion failure would be a bug).
+    pub fn replan_options(&self) -> Result<JsValue, FieldError> {
+        let options = self.replanner().map(Replanner::options);
+        to_js(&options)
+    }
+
     /// W of the planned route; NaN under FAT.
     pub fn route_cost(&self) -> f64 {
         self.inner.plan().map_or(f64::NAN, |p| p.cost)
     }
 
     /// `{success, steps, distance, outcome, k_end, phase, in_goal, n, method, route_cost, route_initial_cost,
-    /// joins}` (`steps`/`success`/`distance` as the CLI's `--json`; names as [`outcome_names`](super::outcome_names),
+    /// joins, replans, replan_steps}` (`steps`/`success`/`distance` as the CLI's `--json`; names as [`outcome_names`](super::outcome_names),
     /// [`phase_names`](super::phase_names) and `choices().method.names`).
     ///
     /// # Errors
@@ -439,6 +586,8 @@ impl Simulation {
             route_cost: plan.map(|p| p.cost),
             route_initial_cost: plan.map(|p| p.initial_cost),
             joins: w.guidance().proposed().map_or(0, |p| p.joins().len()),
+            replans: self.replan_steps.len(),
+            replan_steps: self.replan_steps.clone(),
         })
     }
 

@@ -3,8 +3,12 @@
 //!
 //! * **Settings** are a plain object of *text* values keyed by `sheepdog sweep`'s flag names, which are also the
 //!   page's URL keys: `{n: "10,20", rho: "0.0006,0.001", methods: "fat,reverse", trials: "10", seed: "1",
-//!   model: "paper", "max-steps": "10000", iterations: "10000", switch: "all-joined", nearest: "gathered"}`.
-//!   Every key is optional (the CLI's default, [`sweep_defaults`]); an unknown key is refused. Values are
+//!   model: "paper", "max-steps": "10000", iterations: "10000", switch: "all-joined", nearest: "gathered",
+//!   "dog-start": "fixed", "replan-every": "500", "replan-drift": "5", "replan-from": "destination"}`.
+//!   Every key is optional (the CLI's default, [`sweep_defaults`]; an empty text is a flag not given); an unknown
+//!   key is refused. The re-planning keys are the CLI's: they apply only when `methods` lists a `replan-*`
+//!   method (otherwise they are refused, as `sheepdog sweep` refuses them), and with neither trigger given the
+//!   re-planning method's defaults apply (K = 100 and D = 20, from the destination). Values are
 //!   parsed as the CLI parses them (lists split at commas; surrounding spaces are ignored), so the rows are the
 //!   rows of `sheepdog sweep` with the same flags ([`SweepRun::command`] spells them out). An error names the
 //!   setting at fault by its key (`rho`, not the core's `density`; `methods`, `max-steps`).
@@ -31,7 +35,7 @@ use crate::experiment::log::{Added, SweepLog};
 use crate::experiment::record::{header_line, parse_line, read_rows_from};
 use crate::experiment::summary::{configs, dedupe, summarize, Summary};
 use crate::experiment::ExperimentError;
-use crate::guidance::{NearestScope, ProposedOptions, ReplanOptions, SwitchRule};
+use crate::guidance::{NearestScope, ProposedOptions, ReplanFrom, ReplanOptions, SwitchRule};
 use crate::params::{DogStart, ModelOptions};
 use crate::route::{Operator, Solver, DEFAULT_ITERATIONS};
 
@@ -66,14 +70,13 @@ pub fn heatmap_metric_names() -> Vec<String> {
 }
 
 /// The sweep's methods by name, in the report's order: `["fat", "reverse", "exchange", "jump", "two-opt",
-/// "exact"]` (the values of the `methods` list). Not the re-planning methods (`replan-*`): the page's sweep has
-/// no re-planning triggers, without which the core refuses them (`sheepdog sweep` runs them).
+/// "exact", "replan-reverse", …]` (the values of the `methods` list; the `replan-*` methods re-plan with the
+/// settings' triggers).
 #[wasm_bindgen]
 #[must_use]
 pub fn sweep_method_names() -> Vec<String> {
     SweepMethod::ALL
         .iter()
-        .filter(|m| !m.replans())
         .map(|m| m.name().to_string())
         .collect()
 }
@@ -109,6 +112,14 @@ pub(crate) struct SweepSettings {
     switch: Option<String>,
     #[serde(default)]
     nearest: Option<String>,
+    #[serde(default, rename = "dog-start")]
+    dog_start: Option<String>,
+    #[serde(default, rename = "replan-every")]
+    replan_every: Option<String>,
+    #[serde(default, rename = "replan-drift")]
+    replan_drift: Option<String>,
+    #[serde(default, rename = "replan-from")]
+    replan_from: Option<String>,
 }
 
 fn join<T: ToString>(xs: &[T]) -> String {
@@ -121,6 +132,10 @@ fn setting_key(field: &'static str) -> &'static str {
         "density" => "rho",
         "method" | "solver" | "restarts" => "methods",
         "max_steps" => "max-steps",
+        "dog_start_mode" => "dog-start",
+        "replan_every" => "replan-every",
+        "replan_drift" => "replan-drift",
+        "replan_from" => "replan-from",
         other => other,
     }
 }
@@ -184,6 +199,10 @@ impl SweepSettings {
             ("iterations", &self.iterations),
             ("switch", &self.switch),
             ("nearest", &self.nearest),
+            ("dog-start", &self.dog_start),
+            ("replan-every", &self.replan_every),
+            ("replan-drift", &self.replan_drift),
+            ("replan-from", &self.replan_from),
         ];
         all.iter()
             .map(|(k, v)| format!("{k}={}", v.as_deref().unwrap_or("")))
@@ -248,6 +267,10 @@ impl SweepSettings {
             method_text.split(',').collect()
         };
         let seed = parse_seed(&text(&self.seed, &d.seed)).map_err(model_error)?;
+        let replanning = methods.iter().any(|m| {
+            SweepMethod::parse_with_iterations(m.trim(), 1).is_ok_and(SweepMethod::replans)
+        });
+        let replan = self.replan(replanning)?;
         let config = Config {
             model: ModelOptions::from_name(&text(&self.model, &d.model)).map_err(model_error)?,
             options: ProposedOptions {
@@ -259,13 +282,82 @@ impl SweepSettings {
             max_steps: number("max-steps", text(&self.max_steps, &d.max_steps))?,
             iterations,
             base_seed: seed,
-            // The page's sweep runs the paper's protocol here: Table 1's dog start, no re-planning (the CLI's
-            // defaults; its rows carry them in their columns, byte for byte as `sheepdog sweep` writes them).
-            dog_start: DogStart::Fixed,
-            replan: ReplanOptions::NEVER,
+            dog_start: choice::parse::<DogStart>(&text(&self.dog_start, &d.dog_start))
+                .map_err(model_error)?,
+            replan,
         };
         let trials = number("trials", text(&self.trials, &d.trials))?;
         Sweep::with_method_names(config, ns, rhos, &methods, trials).map_err(|e| setting_error(&e))
+    }
+}
+
+impl SweepSettings {
+    /// The re-planning settings as `sheepdog sweep` reads its flags: refused unless the sweep re-plans
+    /// (`replanning`), off if it does not; the triggers given (the others off), or both defaults if none is.
+    /// (K and D are checked against T by the sweep itself.)
+    fn replan(&self, replanning: bool) -> Result<ReplanOptions, FieldError> {
+        let given = |v: &Option<String>| {
+            v.as_deref()
+                .map(str::trim)
+                .filter(|t| !t.is_empty())
+                .map(str::to_string)
+        };
+        let (every, drift, from) = (
+            given(&self.replan_every),
+            given(&self.replan_drift),
+            given(&self.replan_from),
+        );
+        if !replanning {
+            let keys = [
+                ("replan-every", &every),
+                ("replan-drift", &drift),
+                ("replan-from", &from),
+            ];
+            if let Some(&(key, _)) = keys.iter().find(|(_, v)| v.is_some()) {
+                return Err(FieldError::on(
+                    key,
+                    "replan-every, replan-drift and replan-from apply to the re-planning method only \
+                     (methods lists no replan-* method)",
+                ));
+            }
+            return Ok(ReplanOptions::NEVER);
+        }
+        let every = every
+            .map(|t| {
+                t.parse::<u32>().map_err(|_| {
+                    FieldError::on(
+                        "replan-every",
+                        format!("invalid replan-every = {t:?}: must be a whole number of steps ≥ 1 (and at most T)"),
+                    )
+                })
+            })
+            .transpose()?;
+        let drift = drift
+            .map(|t| {
+                t.parse::<f64>().map_err(|_| {
+                    FieldError::on(
+                        "replan-drift",
+                        format!(
+                            "invalid replan-drift = {t:?}: must be a distance (a positive number)"
+                        ),
+                    )
+                })
+            })
+            .transpose()?;
+        let triggers = if every.is_none() && drift.is_none() {
+            ReplanOptions::recommended()
+        } else {
+            ReplanOptions {
+                every,
+                drift,
+                ..ReplanOptions::NEVER
+            }
+        };
+        let from = match from {
+            Some(t) => choice::parse::<ReplanFrom>(&t).map_err(model_error)?,
+            None => ReplanFrom::default(),
+        };
+        Ok(ReplanOptions { from, ..triggers })
     }
 }
 
@@ -640,6 +732,11 @@ impl SweepSettings {
             iterations: Some(c.iterations.to_string()),
             switch: Some(c.options.switch.name().to_string()),
             nearest: Some(c.options.nearest.name().to_string()),
+            dog_start: Some(c.dog_start.name().to_string()),
+            // Only where the sweep re-plans (a trigger that is off stays unset, as a flag not given).
+            replan_every: c.replan.every.map(|k| k.to_string()),
+            replan_drift: c.replan.drift.map(|d| d.to_string()),
+            replan_from: (!c.replan.is_never()).then(|| c.replan.from.name().to_string()),
             ..Self::default()
         }
     }

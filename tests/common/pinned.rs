@@ -105,7 +105,7 @@ pub struct PinnedReplan {
     pub distance: f64,
     /// W of the route planned at k = 0, bit for bit.
     pub route_cost: f64,
-    /// The step of each re-plan (checked natively; the bindings do not expose the re-plans yet).
+    /// The step of each re-plan (checked natively and through the bindings, `tests/web.rs`).
     #[allow(dead_code)]
     pub replan_steps: &'static [u32],
 }
