@@ -10,7 +10,8 @@
 //          data-weighted: K_sl v_i,l), velocity (v_i[k]), neighbours (|S_i|), position, inspect-k
 //   dog:   dog-attraction, dog-repulsion, dog-push (unweighted; data-weighted), dog-velocity (v_d[k]), target,
 //          nearest (sheep numbers), push-point, join-test (capture | gather | none), join-distance, join-radius,
-//          join-passed, inspect-k
+//          join-passed, inspect-k; for the re-planning method also replans (the count; data-steps: the step k
+//          of each re-plan, space-separated)
 //
 // Every user-visible word is in TEXT (one place, for translation).
 
@@ -29,6 +30,9 @@ const TEXT = {
   sheep: (i) => `Sheep ${i}`,
   dogTitle: 'The dog',
   side: { fat: ' (FAT run)', proposed: ' (proposed run)' },
+  replans: (count, steps, more) => (count === 0
+    ? 'Re-plans so far: none (the route is the one planned at k = 0)'
+    : `Re-plans so far: ${count}, at k = ${steps.join(', ')}${more ? `, … (${more} more)` : ''}`),
   routePos: (p, n) => `position ${p} of ${n} in the planned route (π${sub(p)} = this sheep)`,
   gathered: 'in the gathered group I',
   atStep: (k) => `Next step: from k = ${k} to k = ${k + 1}. Computed by the model from the state at k.`,
@@ -229,8 +233,9 @@ export class Inspector {
       e.joinDistance = h('span', { metric: 'join-distance', hidden: '' });
       e.joinRadius = h('span', { metric: 'join-radius', hidden: '' });
       e.joinPassed = h('span', { metric: 'join-passed', hidden: '' });
+      e.replans = h('p', { class: 'inspect-replans', metric: 'replans', hidden: '' });
       const facts = h('dl', { class: 'inspect-facts' }, h('dt', {}, rich(TEXT.dogPosition)), e.position, e.targetLabel, e.target, e.nearestLabel, e.nearest, e.pushLabel, e.push);
-      this.body.replaceChildren(e.who, e.phase, e.k, facts, this.termTable(rows), e.join, e.joinDistance, e.joinRadius, e.joinPassed, e.note);
+      this.body.replaceChildren(e.who, e.phase, e.k, e.replans, facts, this.termTable(rows), e.join, e.joinDistance, e.joinRadius, e.joinPassed, e.note);
     }
   }
 
@@ -293,13 +298,27 @@ export class Inspector {
     put(e.velocity, `${vec(vx, vy)}  ${TEXT.size(num(Math.hypot(vx, vy)))}`, exact(vx, vy));
   }
 
+  /** The re-planning method's re-plans (count and steps) in the dog's view; hidden for the other methods. */
+  showReplans(r) {
+    const el = this.el.replans;
+    el.hidden = !r;
+    if (!r) return;
+    const key = r.count ? `${r.count}:${r.steps[0]}:${r.steps[r.count - 1]}` : '0';
+    if (el.replanKey === key) return;   // rebuilt only when a re-plan has happened (or another run is shown)
+    el.replanKey = key;
+    const shown = Math.min(r.count, 40);
+    const steps = Array.from(r.steps.subarray(0, shown));
+    put(el, TEXT.replans(r.count, steps, r.count - shown), String(r.count), { steps: Array.from(r.steps.subarray(0, r.count)).join(' ') });
+  }
+
   /**
    * Shows the dog. `d`: {side, k, dogX, dogY, phaseName, terms: null | {dog (14 f64), snap (TermsSlot values),
-   * slots}, params, n, table}.
+   * slots}, params, n, table, replans: null | {count, steps (Uint32Array of the re-plans' steps)}}.
    */
   showDog(d) {
     this.layout('dog', d.table);
     const e = this.el;
+    this.showReplans(d.replans);
     this.root.dataset.inspect = 'dog';
     this.root.dataset.inspectSide = d.side;
     this.showSelection('dog');

@@ -3,8 +3,10 @@
 // The wasm module (www/pkg, built by `make wasm`) holds the model; this file only drives it and draws:
 // * phase 1 (route design): a RouteDesign runs a batch of RLS iterations per frame; the dashed route and the
 //   W plot follow it;
-// * phase 2 (herding): a Simulation advances by fixed steps; in compare mode a FAT and a proposed run herd
-//   the same settled flock in lockstep.
+// * phase 2 (herding): a Simulation advances by fixed steps; in compare mode a FAT and a proposed (or
+//   re-planning) run herd the same settled flock in lockstep. The re-planning method designs its first route
+//   as the proposed method does; its re-plans happen inside the steps: their count and steps are snapshot
+//   slots, and the route on the canvas is redrawn from the order followed now whenever a re-plan happens.
 // The simulation rate is fixed in simulated units per second (the speed control), independent of the frame
 // rate: an accumulator converts elapsed time into whole steps, a per-frame time budget caps the work (the
 // backlog is dropped rather than letting frames pile up), and "Run to end" / speed "max" run as many steps as
@@ -50,11 +52,22 @@ const KICK_PER_STEP = 100;
 
 /** Every user-visible string of this file. */
 const TEXT = {
-  title: { fat: 'FAT — farthest agent targeting', proposed: 'Proposed — TSP route, then gather' },
+  title: {
+    fat: 'FAT — farthest agent targeting',
+    proposed: 'Proposed — TSP route, then gather',
+    replan: 'Re-planning — proposed, route re-solved while herding',
+  },
   canvas: {
     fat: 'Herding with the FAT method: sheep, dog, goal and the dog’s trail',
     proposed: 'Route design and herding with the proposed method: sheep, dog, goal, the planned route and the dog’s trail',
+    replan: 'Route design and herding with the re-planning method: sheep, dog, goal, the route as last planned and the dog’s trail',
   },
+  // The re-planning method's line under its stage's metrics.
+  replanNone: 'No re-plan yet',
+  replanned: (k, count) => `Route re-planned at k = ${k} (re-plan ${count}: a shorter order, redrawn)`,
+  replanKept: (k, count, lastK) => `Re-plan ${count} at k = ${k} kept the order (none shorter)${lastK >= 0 ? `; route last re-planned at k = ${lastK}` : ''}`,
+  methodName: { fat: 'FAT', proposed: 'Proposed', replan: 'Re-planning' },
+  replans: (n) => `, ${n} re-plan${n === 1 ? '' : 's'}`,
   unit: { 'two-opt': 'round', exact: 'solved', rls: 'iteration' },
   wUnit: { 'two-opt': 'round', exact: 'solve', rls: 'iteration' },
   success: (n, k) => `All ${n} sheep in the goal at k = ${k}`,
@@ -71,12 +84,11 @@ const TEXT = {
   jPlotEmpty: 'press Play',
   jX: 'step k',
   wNote: (w, w0) => `W = ${fmt.cost(w)} (start ${fmt.cost(w0)})`,
-  fatLabel: 'FAT',
-  proposedLabel: 'proposed',
+  seriesLabel: { fat: 'FAT', proposed: 'proposed', replan: 're-planning' },
   phaseDesign: 'design',
   outcomeDesign: 'designing',
   progress: (k, t, secs) => `k = ${fmt.big(k)} of T = ${fmt.big(t)}${Number.isFinite(secs) ? `, about ${secs < 90 ? `${Math.max(1, Math.round(secs))} s` : `${Math.round(secs / 60)} min`} left` : ''}`,
-  line: (r) => `${r.kind === 'fat' ? 'FAT' : 'Proposed'}: ${r.success ? `success at k = ${r.steps}` : 'censored'}, dog travelled J = ${fmt.dist(r.distance)}`,
+  line: (r) => `${TEXT.methodName[r.method]}: ${r.success ? `success at k = ${r.steps}` : 'censored'}, dog travelled J = ${fmt.dist(r.distance)}${r.method === 'replan' ? TEXT.replans(r.replans) : ''}`,
   saving: (saving) => `${saving >= 0 ? 'The route saved' : 'The route cost'} <strong><span data-metric="saving" data-value="${saving}">${Math.abs(saving).toFixed(1)}</span> %</strong> of the FAT dog’s travel.`,
   fatUnfinished: (t, kp, jp, jf) => `FAT did not gather the flock within T = ${t} steps. At k = ${kp}, when the proposed dog was done (J = ${fmt.dist(jp)}), the FAT dog had travelled J = ${fmt.dist(jf)}.`,
   stopped: (m) => `Stopped: ${m}`,
@@ -95,12 +107,19 @@ const fmt = {
   cost: (v) => (Number.isFinite(v) ? v.toFixed(2) : '–'),
 };
 
-/** One run on screen: a proposed run (design, then simulation) or a FAT run (simulation only). */
-/** One run on screen: a proposed run (design, then simulation) or a FAT run (simulation only). */
+/**
+ * One run on screen: a proposed run (design, then simulation) or a FAT run (simulation only). `kind` is
+ * 'fat' or 'proposed'; `method` says which: 'fat', 'proposed' or 'replan' (a proposed-kind run whose
+ * simulation re-plans with `replan`, the core's {every, drift, from}).
+ */
 class Side {
   constructor(memory, kind, settings, controls) {
     this.kind = kind;
-    const params = { n: settings.n, density: settings.rho, model: core.model_options(settings.model) };
+    this.method = kind === 'proposed' && settings.method === 'replan' ? 'replan' : kind;
+    this.replan = this.method === 'replan' ? controls.replanOf(settings) : null;
+    const params = {
+      n: settings.n, density: settings.rho, model: core.model_options(settings.model), dog_start_mode: settings.dogStart,
+    };
     this.v = {
       designSnap: new View(memory, Float64Array),
       designSheep: new View(memory, Float64Array),
@@ -111,7 +130,13 @@ class Side {
       trail: new View(memory, Float64Array),
       jtrail: new View(memory, Float64Array),
       gathered: new View(memory, Uint32Array),
+      replanSteps: new View(memory, Uint32Array),
+      planned: new View(memory, Float64Array),
     };
+    // The re-plans seen so far, for the line under the metrics (read once per re-plan, not per frame).
+    this.replanSeen = -1;
+    this.lastReplanned = -1;
+    this.replanText = '';
     this.design = null;
     this.sim = null;
     if (kind === 'proposed') {
@@ -196,8 +221,38 @@ class Side {
 
   /** Ends phase 1: the simulation along the designed route (the CLI's run for this seed). */
   startHerding() {
-    this.attach(core.Simulation.from_design(this.design, undefined));
+    this.attach(this.replan
+      ? core.Simulation.replanning_from_design(this.design, undefined, this.replan)
+      : core.Simulation.from_design(this.design, undefined));
     this.stage = 'herd';
+  }
+
+  /** The re-plans so far: {count, steps (a Uint32Array view of their steps k)} (one reused object), or null
+   *  unless re-planning. */
+  replans() {
+    if (!this.replan || !this.sim) return null;
+    const ss = this.ss, r = this.replanView || (this.replanView = { count: 0, steps: null });
+    r.count = ss[S.Replans];
+    r.steps = this.v.replanSteps.get(ss[S.ReplanStepsPtr], r.count);
+    return r;
+  }
+
+  /** The line about the last re-plan, rebuilt only when a re-plan has happened. */
+  replanLine() {
+    if (!this.replan || !this.sim) return '';
+    const count = this.ss[S.Replans];
+    if (count === this.replanSeen) return this.replanText;
+    for (let i = Math.max(0, this.replanSeen); i < count; i++) {
+      const r = this.sim.replan(i);
+      if (r.adopted) this.lastReplanned = r.step;
+    }
+    this.replanSeen = count;
+    if (count === 0) this.replanText = TEXT.replanNone;
+    else {
+      const last = this.sim.replan(count - 1);
+      this.replanText = last.adopted ? TEXT.replanned(last.step, count) : TEXT.replanKept(last.step, count, this.lastReplanned);
+    }
+    return this.replanText;
   }
 
   /** Whether this side waits for its plan from the worker. */
@@ -207,7 +262,9 @@ class Side {
     if (this.offThread) {
       if (this.planError) throw this.planError;
       if (!this.plan) return true;   // still planning in the worker
-      this.attach(core.Simulation.from_plan(this.design, this.plan, undefined));
+      this.attach(this.replan
+        ? core.Simulation.replanning_from_plan(this.design, this.plan, undefined, this.replan)
+        : core.Simulation.from_plan(this.design, this.plan, undefined));
       this.stage = 'herd';
       return false;
     }
@@ -357,6 +414,14 @@ class Side {
       s.order = this.v.order.get(this.sim.order_ptr(), s.orderLen);
       s.routeVersion = -2;
     }
+    if (this.sim && this.replan) {
+      // Re-planning: the order followed now, on the positions it was (last) planned on; a new version per re-plan.
+      const sim = this.sim;
+      s.orderLen = sim.order_len();
+      s.order = this.v.order.get(sim.order_ptr(), s.orderLen);
+      s.routeXY = this.v.planned.get(sim.planned_positions_ptr(), sim.planned_positions_len());
+      s.routeVersion = -3 - this.ss[S.Replans];
+    }
     if (this.sim) {
       const ss = this.ss;
       s.trail = this.trail();
@@ -407,20 +472,23 @@ function countOutside(xy, v) {
 
 /** One stage element (canvas, banners, metrics) for a side. */
 class Stage {
-  constructor(container, kind, palette, camera, compare, solverKind) {
+  constructor(container, kind, palette, camera, compare, solverKind, method = kind) {
     const tpl = document.getElementById('stage-template');
     this.root = tpl.content.firstElementChild.cloneNode(true);
     this.root.dataset.side = kind;
-    this.root.querySelector('.stage-title').textContent = TEXT.title[kind];
+    this.root.dataset.method = method;
+    this.root.querySelector('.stage-title').textContent = TEXT.title[method];
     if (!compare) this.root.classList.add('single');
     container.appendChild(this.root);
     const canvas = this.root.querySelector('canvas');
-    canvas.setAttribute('aria-label', TEXT.canvas[kind]);
+    canvas.setAttribute('aria-label', TEXT.canvas[method]);
     this.renderer = new StageRenderer(canvas, palette, camera);
     this.detach = attachPointer(canvas, camera, this.renderer.view);
     this.bannerEl = this.root.querySelector('.stage-banner');
     this.noticeEl = this.root.querySelector('.stage-notice');
     this.outsideEl = this.root.querySelector('.stage-outside');
+    this.replanEl = this.root.querySelector('.stage-replan');
+    this.root.querySelector('.m-replan').hidden = method !== 'replan';
     this.metrics = {};
     for (const el of this.root.querySelectorAll('[data-metric]')) this.metrics[el.dataset.metric] = el;
     if (kind === 'fat') for (const el of this.root.querySelectorAll('.m-design')) el.hidden = true;
@@ -522,7 +590,9 @@ class App {
    * the field they concern in `error.field`).
    */
   apply(settings) {
-    const kinds = settings.compare ? ['fat', 'proposed'] : [settings.method];
+    // The re-planning method is a proposed-kind run (design, then herding) that re-plans; compare puts FAT
+    // beside the proposed or the re-planning method.
+    const kinds = settings.compare ? ['fat', 'proposed'] : [settings.method === 'fat' ? 'fat' : 'proposed'];
     const sides = [];
     try {
       for (const k of kinds) sides.push(new Side(this.memory, k, settings, this.controls));
@@ -536,7 +606,7 @@ class App {
     this.settings = settings;
     this.stagesEl.classList.toggle('compare', settings.compare);
     const solverKind = this.controls.kinds[settings.operator];
-    this.stages = kinds.map((k) => new Stage(this.stagesEl, k, this.palette, this.camera, settings.compare, solverKind));
+    this.stages = sides.map((side) => new Stage(this.stagesEl, side.kind, this.palette, this.camera, settings.compare, solverKind, side.method));
     this.teach.attach(sides, this.stages);
     this.wPlot.opts.xLabel = TEXT.wUnit[solverKind] || TEXT.wUnit.rls;
     this.acc = 0;
@@ -769,12 +839,20 @@ class App {
       st.set('in-goal', fmt.int(ss[S.InGoal]), ss[S.InGoal]);
       st.set('gathered', side.kind === 'proposed' ? fmt.int(ss[S.GatheredLen]) : '–');
       st.set('outcome', this.names.outcome[ss[S.Outcome]]);
+      if (side.replan) {
+        st.set('replans', fmt.int(ss[S.Replans]), ss[S.Replans]);
+        st.show(st.replanEl, 'replan', side.replanLine(), '');
+      }
     } else {
       st.set('step', '0', 0);
       st.set('distance', fmt.dist(0), 0);
       st.set('in-goal', '–');
       st.set('gathered', '0');
       st.set('outcome', TEXT.outcomeDesign);
+      if (side.replan) {
+        st.set('replans', '0', 0);
+        st.show(st.replanEl, 'replan', '', '');
+      }
     }
   }
 
@@ -802,7 +880,7 @@ class App {
       const j = s.jTrail();
       if (!j) continue;
       j.color = s.kind === 'fat' ? c.sheep : c.dog;
-      j.label = this.sides.length > 1 ? (s.kind === 'fat' ? TEXT.fatLabel : TEXT.proposedLabel) : undefined;
+      j.label = this.sides.length > 1 ? TEXT.seriesLabel[s.method] : undefined;
       j.key = s.kind;
       j.done = !s.running;
       series.push(j);
@@ -823,7 +901,7 @@ class App {
       return;
     }
     this.verdict.dataset.done = '1';
-    const sums = this.sides.map((s) => ({ kind: s.kind, ...s.sim.summary() }));
+    const sums = this.sides.map((s) => ({ ...s.sim.summary(), kind: s.kind, method: s.method }));
     let html = sums.map((r) => `<p>${TEXT.line(r)}</p>`).join('');
     const fat = sums.find((r) => r.kind === 'fat'), prop = sums.find((r) => r.kind === 'proposed');
     if (fat && prop && fat.success && prop.success) {

@@ -2,7 +2,9 @@
 //
 // The settings are `sheepdog sweep`'s, under its flag names, in the form and in the URL:
 //   ?view=sweep&n=10,20,30&rho=0.0006,0.001&methods=fat,reverse&trials=10&seed=1&model=paper
-// (+ max-steps, iterations, switch, nearest when they differ from the CLI's defaults). The core parses and
+// (+ max-steps, iterations, switch, nearest, dog-start when they differ from the CLI's defaults, and with a
+// replan-* method its triggers replan-every, replan-drift and replan-from, as `sheepdog sweep`'s flags: with
+// neither trigger both defaults apply, and the form then shows them). The core parses and
 // checks them (check_sweep, SweepRun); the page never computes a run, a seed or a CSV row itself:
 // * the runs go to the worker pool (www/pool.js), one CSV line back per run; SweepRun.add checks each line is
 //   its job's run and keeps the CLI's CSV so far (complete cells in grid order), so "Download CSV" gives the
@@ -39,6 +41,10 @@ export const TEXT = {
     iterations: ['RLS iterations', 'for Reverse, Exchange and Jump (--iterations)'],
     switch: ['Switch rule', 'when Operation B starts (--switch)'],
     nearest: ['Nearest-sheep scope', 'over which sheep “nearest” ranges in Operation A (--nearest)'],
+    'dog-start': ['Dog’s start', 'fixed: Table 1’s (−30, 50); random: drawn per trial, uniformly on the disk the sheep are placed on (--dog-start)'],
+    'replan-every': ['Re-plan every K steps', 'empty: this trigger off; both empty: K = 100 and D = 20 (--replan-every)'],
+    'replan-drift': ['Re-plan when a sheep drifts more than D', 'empty: this trigger off (--replan-drift)'],
+    'replan-from': ['Re-planned path starts at', 'the provisional destination (kept) or the dog (--replan-from)'],
     workers: ['Workers', (cores, max) => `background threads running the sweep: this computer reports ${cores} cores; 1 to ${max}`],
   },
   methodsLegend: 'Methods (--methods)',
@@ -49,7 +55,15 @@ export const TEXT = {
     jump: 'Proposed, RLS Jump',
     'two-opt': 'Proposed, 2-opt + Or-opt',
     exact: 'Proposed, exact (Held–Karp, N ≤ 20)',
+    'replan-reverse': 'Re-planning, RLS Reverse',
+    'replan-exchange': 'Re-planning, RLS Exchange',
+    'replan-jump': 'Re-planning, RLS Jump',
+    'replan-two-opt': 'Re-planning, 2-opt + Or-opt',
+    'replan-exact': 'Re-planning, exact (N ≤ 20)',
   },
+  replanLegend: 'Re-planning (for the re-planning methods)',
+  dogStart: { fixed: 'fixed (−30, 50), Table 1', random: 'random per trial' },
+  replanFrom: { destination: 'the provisional destination', dog: 'the dog' },
   more: 'More settings',
   newSeed: 'New seed',
   run: 'Run sweep',
@@ -94,12 +108,16 @@ export const TEXT = {
     unknown: (keys) => `The link has ${keys.length === 1 ? 'a setting' : 'settings'} the sweep does not know, ignored: ${keys.join(', ')}.`,
     twice: (key, values) => `The link gives ${key} ${values.length} times (${values.join(', ')}); the first is used.`,
     refused: (why, used) => `From the link: ${why}; “${used}” is used instead.`,
+    replanOnly: (key) => `From the link: ${key} applies to the replan-* methods only, and none is chosen; ignored.`,
   },
   seconds: (s) => (s < 60 ? `${Math.max(1, Math.round(s))} s` : `${Math.floor(s / 60)} min ${Math.round(s % 60)} s`),
 };
 
 /** The settings keys: the CLI's flag names, the URL's keys and the core's settings object's keys. */
-const KEYS = ['n', 'rho', 'methods', 'trials', 'seed', 'model', 'max-steps', 'iterations', 'switch', 'nearest'];
+const KEYS = ['n', 'rho', 'methods', 'trials', 'seed', 'model', 'max-steps', 'iterations', 'switch', 'nearest',
+  'dog-start', 'replan-every', 'replan-drift', 'replan-from'];
+/** The re-planning keys: given only when a replan-* method is chosen (`sheepdog sweep` refuses them otherwise). */
+const REPLAN_KEYS = ['replan-every', 'replan-drift', 'replan-from'];
 /** Keys always written into the URL; the others only when they differ from the CLI's defaults. */
 const URL_ALWAYS = ['n', 'rho', 'methods', 'trials', 'seed', 'model'];
 /** While a sweep runs, the least time between two redraws of the heatmaps (about 4 ms for 100 cells a map). */
@@ -133,7 +151,12 @@ export class SweepView {
     this.metricNames = core.heatmap_metric_names();
     this.metrics = this.metricNames.map((_, i) => i);   // HeatmapMetric values, in order
     const choices = core.choices();
-    this.choiceNames = { model: choices.model.names, switch: choices.switch.names, nearest: choices.nearest.names };
+    this.choiceNames = {
+      model: choices.model.names, switch: choices.switch.names, nearest: choices.nearest.names,
+      'dog-start': choices.dog_start_mode.names, 'replan-from': choices.replan_from.names,
+    };
+    /** A select's value when the settings leave it unset (the core's default). */
+    this.choiceDefaults = { 'replan-from': choices.replan_from.default };
     this.header = core.runs_header();
     this.run = null;
     this.status = 'invalid';
@@ -211,11 +234,16 @@ export class SweepView {
       methods.append(row);
     }
     methods.append(el('p', { id: 'sw-methods-msg', class: 'msg', role: 'alert', 'aria-live': 'polite' }));
-    settings.append(methods, text('trials', 'numeric'));
+    const replan = el('fieldset', { class: 'field methods', id: 'sw-replan' });
+    replan.append(el('legend', {}, TEXT.replanLegend), text('replan-every', 'numeric'), text('replan-drift', 'decimal'),
+      select('replan-from', this.choiceNames['replan-from'], TEXT.replanFrom));
+    this.replanBox = replan;
+    settings.append(methods, replan, text('trials', 'numeric'));
     const seed = text('seed', 'numeric');
     const newSeed = el('button', { type: 'button', id: 'sw-new-seed' }, TEXT.newSeed);
     seed.querySelector('input').after(newSeed);
-    settings.append(seed, select('model', this.choiceNames.model, modelLabels(this.core)));
+    settings.append(seed, select('model', this.choiceNames.model, modelLabels(this.core)),
+      select('dog-start', this.choiceNames['dog-start'], TEXT.dogStart));
     const more = el('details', { class: 'more' });
     more.append(el('summary', {}, TEXT.more), text('max-steps', 'numeric'), text('iterations', 'numeric'),
       select('switch', this.choiceNames.switch), select('nearest', this.choiceNames.nearest));
@@ -285,7 +313,7 @@ export class SweepView {
         input.addEventListener('keydown', (e) => { if (e.key === 'Enter') { e.preventDefault(); apply(); } });
       }
     }
-    for (const box of Object.values(this.methodBoxes)) box.addEventListener('change', apply);
+    for (const box of Object.values(this.methodBoxes)) box.addEventListener('change', () => { this.syncReplan(); apply(); });
     newSeed.addEventListener('click', () => { this.inputs.seed.value = this.core.random_seed(); apply(); });
     this.form.addEventListener('submit', (e) => { e.preventDefault(); apply(); });
     this.workersInput.addEventListener('change', () => {
@@ -315,11 +343,25 @@ export class SweepView {
 
   // ------------------------------------------------------------------ settings
 
-  /** The settings in the form: the core's settings object (text values). */
+  /** Whether a replan-* method is chosen. */
+  replanning() {
+    return this.methodNames.some((m) => m.startsWith('replan-') && this.methodBoxes[m].checked);
+  }
+
+  /** The re-planning settings are shown only with a replan-* method. */
+  syncReplan() {
+    const hide = !this.replanning();
+    if (this.replanBox.hidden !== hide) this.replanBox.hidden = hide;
+  }
+
+  /** The settings in the form: the core's settings object (text values; the re-planning ones only with a
+   *  replan-* method, as the CLI takes them). */
   readForm() {
     const s = {};
+    const replanning = this.replanning();
     for (const k of KEYS) {
       if (k === 'methods') s.methods = this.methodNames.filter((m) => this.methodBoxes[m].checked).join(',');
+      else if (REPLAN_KEYS.includes(k) && !replanning) s[k] = '';
       else s[k] = this.inputs[k].value;
     }
     return s;
@@ -332,11 +374,12 @@ export class SweepView {
         const on = new Set(String(v).split(',').map((x) => x.trim()));
         for (const m of this.methodNames) this.methodBoxes[m].checked = on.has(m);
       } else if (this.inputs[k].tagName === 'SELECT') {
-        this.inputs[k].value = this.choiceNames[k].includes(v) ? v : this.defaults[k];
+        this.inputs[k].value = this.choiceNames[k].includes(v) ? v : this.defaults[k] ?? this.choiceDefaults[k];
       } else {
-        this.inputs[k].value = String(v);
+        this.inputs[k].value = v === null || v === undefined ? '' : String(v);
       }
     }
+    this.syncReplan();
     this.more.open = ['max-steps', 'iterations', 'switch', 'nearest'].some((k) => s[k] !== undefined && s[k] !== this.defaults[k]);
   }
 
@@ -372,10 +415,14 @@ export class SweepView {
         return String(e.message || e);
       }
     };
-    for (const k of ['model', 'switch', 'nearest']) {
+    for (const k of ['model', 'switch', 'nearest', 'dog-start', 'replan-from']) {
       if (fromUrl[k] !== undefined && !this.choiceNames[k].includes(fromUrl[k])) {
-        add(k, TEXT.link.refused(refused(k, fromUrl[k]) ?? fromUrl[k], this.defaults[k]));
+        add(k, TEXT.link.refused(refused(k, fromUrl[k]) ?? fromUrl[k], this.defaults[k] ?? this.choiceDefaults[k]));
       }
+    }
+    const chosen = String(fromUrl.methods ?? this.defaults.methods).split(',').map((x) => x.trim());
+    if (!chosen.some((m) => m.startsWith('replan-'))) {
+      for (const k of REPLAN_KEYS) if (fromUrl[k] !== undefined && fromUrl[k].trim() !== '') add('_', TEXT.link.replanOnly(k));
     }
     if (fromUrl.methods !== undefined) {
       const names = String(fromUrl.methods).split(',').map((x) => x.trim());
@@ -417,6 +464,11 @@ export class SweepView {
       return false;
     }
     this.showErrors(this.linkErrors);
+    // With a replan-* method, the triggers that run (both defaults when neither was given) are shown.
+    const normal = run.settings();
+    for (const k of ['replan-every', 'replan-drift']) {
+      if (this.replanning()) this.inputs[k].value = normal[k] ?? '';
+    }
     if (this.run && this.run.key() === run.key()) { run.free(); return true; }
     let kept = 0;
     if (this.run) {

@@ -502,7 +502,7 @@ export class Teach {
       this.inspector.showDog({
         side: side.kind, compare, k, n: side.n, params: side.params, table: this.table,
         dogX: side.sim ? side.ss[S.DogX] : side.params.dog_start[0], dogY: side.sim ? side.ss[S.DogY] : side.params.dog_start[1],
-        phaseName: side.phaseName(this.app.names), terms: t,
+        phaseName: side.phaseName(this.app.names), terms: t, replans: side.replans(),
       });
     }
   }

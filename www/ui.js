@@ -1,10 +1,15 @@
 // Controls: the settings form, its inline validation messages and the URL query (both ways).
 //
 // The page's state is a settings object {n, rho, method, operator, iterations, restarts, seed, model, speed,
-// compare}. Every setting lives in the URL query, so a copied address reproduces the run:
+// compare, replanEvery, replanDrift, replanFrom, dogStart}. Every setting lives in the URL query, so a copied
+// address reproduces the run:
 //   ?n=20&rho=0.0012&method=proposed&operator=reverse&iterations=10000&seed=7&model=paper&speed=60
-// (+ compare=1, restarts=… for two-opt, play=1 to start playing on load). A missing seed gets a fresh random
-// one (written back into the address at once), so every run on screen has its seed in the URL.
+// (+ compare=1, restarts=… for two-opt, play=1 to start playing on load, dog_start=random for a random dog
+// start; with method=replan its triggers under the CLI's names: replan_every=K and/or replan_drift=D, and
+// replan_from=dog|destination). As with the CLI, method=replan without either trigger runs both defaults
+// (K = 100, D = 20), and a trigger not given is off; the re-planning keys without method=replan are refused.
+// A missing seed gets a fresh random one (written back into the address at once), so every run on screen has
+// its seed in the URL.
 //
 // What the options are, their defaults and their limits come from the core (`choices()`, `limits()`,
 // `default_params()`): this file only holds their human labels, keyed by the core's names. The select menus are
@@ -24,10 +29,15 @@
 // run (`?n=21&operator=exact`, `?n=5000&method=proposed`), a speed that is not one of the slider's, a `compare`
 // or `play` that is not 1/0/true/false, a key given twice, and a key the page does not know.
 
+import { putRich } from './text.js';
+
 export const SPEEDS = [1, 2, 5, 10, 20, 30, 60, 120, 240, 480, 1000, 2000, 5000, Infinity];
 
 /** The URL keys of this form. */
-const FORM_KEYS = ['n', 'rho', 'seed', 'method', 'operator', 'iterations', 'restarts', 'model', 'speed', 'compare', 'play'];
+const FORM_KEYS = ['n', 'rho', 'seed', 'method', 'operator', 'iterations', 'restarts', 'model', 'speed', 'compare', 'play',
+  'replan_every', 'replan_drift', 'replan_from', 'dog_start'];
+/** The re-planning method's URL keys (the CLI's --replan-every, --replan-drift, --replan-from). */
+const REPLAN_KEYS = ['replan_every', 'replan_drift', 'replan_from'];
 /** The teaching tools' URL keys: written by the `query` handler (teach.js), which owns them. */
 const TEACH_KEYS = ['overlay', 'inspect', 'lesson'];
 /** URL keys read (and checked: a repeated one is said, as for the form's) by other parts of the page: the teaching
@@ -74,6 +84,26 @@ const TEXT = {
   unknown: (keys) => `The link has ${keys.length === 1 ? 'a setting' : 'settings'} this page does not know, ignored: ${keys.join(', ')}.`,
   copied: 'Link copied',
   copyFallback: 'Copy the link below (Ctrl+C)',
+  // The re-planning method's settings and the dog's start.
+  methodHelp: {
+    fat: 'the baseline: always chase the sheep farthest from the goal',
+    proposed: 'plan the visiting order once (phase 1), then gather the sheep in that order',
+    replan: 'the proposed method, re-solving the order of the sheep not yet gathered while herding (the paper’s future work)',
+  },
+  replanTitle: 'When to re-plan (either trigger, or both)',
+  replanEvery: 'Every K steps',
+  replanEveryHelp: (k, t) => `re-plan once K steps have passed since the last plan; 1 to T = ${t}; empty: this trigger is off (default ${k})`,
+  replanDrift: 'When a sheep drifts more than D',
+  replanDriftHelp: (d) => `re-plan when a sheep not yet gathered is more than D from where it was at the last plan; empty: off (default ${d})`,
+  replanFrom: 'Re-planned path starts at',
+  replanFromHelp: 'each re-plan keeps the order only if the new one is not shorter',
+  everySyntax: (t) => `K must be a whole number of steps from 1 to T = ${t}, or empty (off)`,
+  driftSyntax: 'D must be a positive distance, e.g. 20, or empty (off)',
+  noTrigger: (k, d) => `give K, D or both: re-planning needs a trigger (the defaults are K = ${k} and D = ${d})`,
+  compareHelp: 'FAT beside the proposed method, or beside the re-planning method when that is the method chosen',
+  dogStart: 'Dog’s start x_d[0]',
+  dogStartHelp: (r) => (r ? `random: drawn per seed, uniformly on the disk the sheep are placed on (radius R_init = ${r}, eq. 27)` : 'random: drawn per seed, uniformly on the disk the sheep are placed on (radius R_init, eq. 27)'),
+  replanOnly: (key) => `${key} applies to the re-planning method only (method=replan) — from the link; ignored.`,
 };
 
 /** The page's own starting choices: the speed, and the method (where it differs from the core on purpose). */
@@ -95,6 +125,15 @@ const LABELS = {
   method: {
     fat: 'FAT: farthest agent targeting',
     proposed: 'Proposed: TSP route, then gather',
+    replan: 'Re-planning: proposed, re-solving the route while herding',
+  },
+  replan_from: {
+    destination: 'the provisional destination (kept), then the rest',
+    dog: 'the dog (π_ν may change)',
+  },
+  dog_start_mode: {
+    fixed: 'fixed at (−30, 50), as Table 1',
+    random: 'random, per seed',
   },
   solver: {
     exchange: 'RLS · Exchange',
@@ -127,10 +166,18 @@ const SOLVER_HELP = {
 const FORM_FIELD = {
   n: 'n', density: 'rho', seed: 'seed', iterations: 'iterations', restarts: 'iterations',
   solver: 'operator', operator: 'operator', method: 'method', model: 'model',
+  replan_every: 'replan-every', replan_drift: 'replan-drift', replan_from: 'replan-from', dog_start_mode: 'dog-start',
 };
 
 /** The form field that shows a message about a URL key. */
-const FIELD_OF_KEY = { n: 'n', rho: 'rho', seed: 'seed', method: 'method', operator: 'operator', iterations: 'iterations', restarts: 'iterations', model: 'model', speed: 'speed', compare: 'compare' };
+const FIELD_OF_KEY = {
+  n: 'n', rho: 'rho', seed: 'seed', method: 'method', operator: 'operator', iterations: 'iterations', restarts: 'iterations',
+  model: 'model', speed: 'speed', compare: 'compare', replan_every: 'replan-every', replan_drift: 'replan-drift',
+  replan_from: 'replan-from', dog_start: 'dog-start',
+};
+/** The form fields the page shows messages at (each has an element `<field>-msg`). */
+const MSG_FIELDS = ['n', 'rho', 'seed', 'model', 'method', 'operator', 'iterations', 'compare', 'speed', 'replan-every',
+  'replan-drift', 'replan-from', 'dog-start'];
 
 const INT = /^\s*\+?\d+\s*$/;
 const DEC = /^\s*\+?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?\s*$/;
@@ -169,7 +216,8 @@ export function checkLabels(what, table, names) {
   for (const name of Object.keys(table)) if (!names.includes(name)) console.error(`a label for a ${what} the core does not have: "${name}"`);
 }
 
-const RUN_KEYS = ['n', 'rho', 'seed', 'method', 'compare', 'operator', 'iterations', 'restarts', 'model'];
+const RUN_KEYS = ['n', 'rho', 'seed', 'method', 'compare', 'operator', 'iterations', 'restarts', 'model', 'dogStart',
+  'replanEvery', 'replanDrift', 'replanFrom'];
 
 function sameRun(a, b) {
   return RUN_KEYS.every((k) => a[k] === b[k]);
@@ -195,18 +243,26 @@ export class Controls {
     this.defaults = Object.freeze({
       n: table1.n, rho: table1.density, method: PAGE_START.method, operator: this.choices.solver.default,
       iterations: this.limits.default_iterations, restarts: this.limits.default_restarts, seed: '', speed: PAGE_START.speed,
-      compare: false, model: this.choices.model.default,
+      compare: false, model: this.choices.model.default, dogStart: this.choices.dog_start_mode.default,
+      replanEvery: this.limits.default_replan_every, replanDrift: this.limits.default_replan_drift,
+      replanFrom: this.choices.replan_from.default,
     });
+    /** T, the censoring time K is checked against (the page runs Table 1's). */
+    this.maxSteps = table1.max_steps;
     this.form = document.getElementById('controls');
     this.el = {};
     for (const id of ['n', 'rho', 'seed', 'method', 'model', 'compare', 'operator', 'iterations', 'speed', 'speed-out',
       'r-init', 'play', 'step', 'reset', 'finish', 'new-seed', 'preset-paper', 'preset-help', 'form-msg', 'share',
-      'share-status', 'share-url', 'iterations-label', 'operator-help', 'n-help', 'zoom-in', 'zoom-out', 'fit', 'follow']) {
+      'share-status', 'share-url', 'iterations-label', 'operator-help', 'n-help', 'zoom-in', 'zoom-out', 'fit', 'follow',
+      'method-help', 'replan-box', 'replan-title', 'replan-every', 'replan-drift', 'replan-from', 'replan-every-label',
+      'replan-drift-label', 'replan-from-label', 'replan-every-help', 'replan-drift-help', 'replan-from-help',
+      'compare-help', 'dog-start', 'dog-start-label', 'dog-start-help']) {
       this.el[id] = document.getElementById(id);
     }
     this.buildMenus();
     this.el.speed.max = String(SPEEDS.length - 1);
     this.el['n-help'].textContent = TEXT.nHelp(this.context);
+    this.writeReplanTexts();
     // The paper's example (Table 1, section 4): both methods on one flock, RLS Reverse, the default budget, under
     // the model reading that reproduces the paper's success figures best (lab when the core has it).
     const presetModel = this.choices.model.names.includes('lab') ? 'lab' : 'raw-capped';
@@ -228,6 +284,9 @@ export class Controls {
     checkLabels('method', LABELS.method, c.method.names);
     checkLabels('solver', LABELS.solver, c.solver.names);
     checkLabels('solver help', SOLVER_HELP, c.solver.names);
+    checkLabels('method help', TEXT.methodHelp, c.method.names);
+    checkLabels('re-planned path start', LABELS.replan_from, c.replan_from.names);
+    checkLabels('dog start', LABELS.dog_start_mode, c.dog_start_mode.names);
     const option = (table, name) => {
       const o = document.createElement('option');
       o.value = name;
@@ -236,6 +295,8 @@ export class Controls {
     };
     this.el.model.replaceChildren(...c.model.names.map((m) => option(LABELS.model, m)));
     this.el.method.replaceChildren(...c.method.names.map((m) => option(LABELS.method, m)));
+    this.el['replan-from'].replaceChildren(...c.replan_from.names.map((m) => option(LABELS.replan_from, m)));
+    this.el['dog-start'].replaceChildren(...c.dog_start_mode.names.map((m) => option(LABELS.dog_start_mode, m)));
     // The solvers in two groups: the paper's RLS operators, then the stronger solvers.
     const rls = document.createElement('optgroup');
     rls.label = TEXT.rlsGroup;
@@ -243,6 +304,34 @@ export class Controls {
     strong.label = TEXT.strongGroup;
     for (const s of c.solver.names) (this.kinds[s] === 'rls' ? rls : strong).append(option(LABELS.solver, s));
     this.el.operator.replaceChildren(rls, strong);
+  }
+
+  /** The fixed texts of the re-planning settings and the dog's start (labels with symbols, help lines). */
+  writeReplanTexts() {
+    const { el, limits: l } = this;
+    el['replan-title'].textContent = TEXT.replanTitle;
+    putRich(el['replan-every-label'], TEXT.replanEvery);
+    el['replan-every-help'].textContent = TEXT.replanEveryHelp(l.default_replan_every, this.maxSteps);
+    putRich(el['replan-drift-label'], TEXT.replanDrift);
+    el['replan-drift-help'].textContent = TEXT.replanDriftHelp(l.default_replan_drift);
+    el['replan-from-label'].textContent = TEXT.replanFrom;
+    el['replan-from-help'].textContent = TEXT.replanFromHelp;
+    el['compare-help'].textContent = TEXT.compareHelp;
+    putRich(el['dog-start-label'], TEXT.dogStart);
+  }
+
+  /** Whether settings `s` run the re-planning method (alone, or beside FAT in compare view). */
+  replanning(s) {
+    return s.method === 'replan';
+  }
+
+  /** The re-planning object of the core (`{every, drift, from}`, a trigger that is off null) for settings `s`. */
+  replanOf(s) {
+    return {
+      every: s.replanEvery === '' ? null : s.replanEvery,
+      drift: s.replanDrift === '' ? null : s.replanDrift,
+      from: s.replanFrom,
+    };
   }
 
   /**
@@ -271,6 +360,12 @@ export class Controls {
       // Enter applies (the form has several text fields and no submit button, so no implicit submission).
       el[id].addEventListener('keydown', (e) => { if (e.key === 'Enter') { e.preventDefault(); apply(); } });
     }
+    for (const id of ['replan-every', 'replan-drift']) {
+      el[id].addEventListener('change', apply);
+      el[id].addEventListener('keydown', (e) => { if (e.key === 'Enter') { e.preventDefault(); apply(); } });
+    }
+    el['replan-from'].addEventListener('change', apply);
+    el['dog-start'].addEventListener('change', apply);
     el.method.addEventListener('change', apply);
     el.model.addEventListener('change', apply);
     el.compare.addEventListener('change', apply);
@@ -371,9 +466,10 @@ export class Controls {
   syncEnabled() {
     const { el } = this;
     const op = el.operator.value;
-    const proposed = el.method.value === 'proposed' || el.compare.checked;
+    const proposed = el.method.value !== 'fat' || el.compare.checked;
     el.operator.disabled = !proposed;
-    el.method.disabled = el.compare.checked;
+    el['replan-box'].hidden = el.method.value !== 'replan';
+    el['method-help'].textContent = TEXT.methodHelp[el.method.value] ?? '';
     el.iterations.disabled = !proposed || this.slotOf(op) === null;
     el['iterations-label'].textContent = this.budgetLabel(op);
     el['operator-help'].textContent = textOf(SOLVER_HELP, op, this.context) ?? '';
@@ -392,6 +488,11 @@ export class Controls {
     this.slots = { rls: String(s.iterations), 'two-opt': String(s.restarts) };
     el.iterations.value = this.slots[this.slotOf(el.operator.value) || 'rls'];
     el.compare.checked = !!s.compare;
+    el['replan-every'].value = String(s.replanEvery);
+    el['replan-drift'].value = String(s.replanDrift);
+    el['replan-from'].value = c.replan_from.names.includes(s.replanFrom) ? s.replanFrom : d.replanFrom;
+    el['dog-start'].value = c.dog_start_mode.names.includes(s.dogStart) ? s.dogStart : d.dogStart;
+    this.writeDogStartHelp();
     const si = nearestSpeedIndex(s.speed);
     el.speed.value = String(si);
     el['speed-out'].textContent = speedLabel(SPEEDS[si]);
@@ -430,13 +531,32 @@ export class Controls {
     for (const [key, slot] of [['iterations', 'rls'], ['restarts', 'two-opt']]) {
       if (!q.has(key)) continue;
       s[key] = q.get(key);
-      if (slot === active && (s.method === 'proposed' || q.has('compare'))) continue;
+      if (slot === active && (s.method !== 'fat' || q.has('compare'))) continue;
       const max = slot === 'two-opt' ? this.limits.max_restarts : this.limits.max_iterations;
       const label = slot === 'two-opt' ? TEXT.restartsShort : TEXT.rlsBudget;
       if (!INT.test(s[key]) || Number(s[key]) > max) {
         note('_', TEXT.refused(TEXT.budgetSyntax(label, max), TEXT.used.iterations(this.defaults[key], label)));
         s[key] = this.defaults[key];
       } else s[key] = parseInt(s[key], 10);
+    }
+    // The dog's start and where a re-planned path starts: named settings, [URL key, core field].
+    for (const [key, field, prop] of [['dog_start', 'dog_start_mode', 'dogStart'], ['replan_from', 'replan_from', 'replanFrom']]) {
+      if (!q.has(key)) continue;
+      if (key === 'replan_from' && s.method !== 'replan') continue;
+      try { s[prop] = this.core.check_choice(field, q.get(key)); } catch (e) {
+        const table = key === 'dog_start' ? LABELS.dog_start_mode : LABELS.replan_from;
+        note(FIELD_OF_KEY[key], TEXT.refused(e.message, TEXT.used.choice(textOf(table, this.defaults[prop], this.context))));
+      }
+    }
+    // The triggers, kept raw (read() checks them as typed). As the CLI: neither given, both defaults; one
+    // given, the other off. Without method=replan they are refused.
+    if (s.method === 'replan') {
+      if (q.has('replan_every') || q.has('replan_drift')) {
+        s.replanEvery = q.has('replan_every') ? q.get('replan_every') : '';
+        s.replanDrift = q.has('replan_drift') ? q.get('replan_drift') : '';
+      }
+    } else {
+      for (const key of REPLAN_KEYS) if (q.has(key)) note('_', TEXT.replanOnly(key));
     }
     if (q.has('compare')) {
       const v = flag(q.get('compare'));
@@ -458,9 +578,12 @@ export class Controls {
     return { settings: s, messages, play };
   }
 
-  /** The human label of a named setting's value (`key`: method, operator or model). */
+  /** The human label of a named setting's value (`key`: method, operator, model, replan-from or dog-start). */
   choiceLabel(key, name) {
-    const table = { method: LABELS.method, operator: LABELS.solver, model: LABELS.model }[key];
+    const table = {
+      method: LABELS.method, operator: LABELS.solver, model: LABELS.model, 'replan-from': LABELS.replan_from,
+      'dog-start': LABELS.dog_start_mode,
+    }[key];
     return textOf(table, name, this.context) ?? name;
   }
 
@@ -517,6 +640,14 @@ export class Controls {
         s[key] = d[key];
         return TEXT.used.iterations(d[key], this.budgetLabel(s.operator, true));
       }
+      case 'replan-every': case 'replan-drift': {
+        // A refused trigger: both defaults, as a link without triggers.
+        s.replanEvery = d.replanEvery;
+        s.replanDrift = d.replanDrift;
+        return TEXT.used.choice(`K = ${d.replanEvery}, D = ${d.replanDrift}`);
+      }
+      case 'replan-from': s.replanFrom = d.replanFrom; return TEXT.used.choice(this.choiceLabel(field, d.replanFrom));
+      case 'dog-start': s.dogStart = d.dogStart; return TEXT.used.choice(this.choiceLabel(field, d.dogStart));
       default:   // method, operator, model
         s[field] = d[field];
         return TEXT.used.choice(this.choiceLabel(field, d[field]));
@@ -557,7 +688,7 @@ export class Controls {
     const toInt = (text, fallback) => (INT.test(text) ? parseInt(text, 10) : fallback);
     s.iterations = toInt(this.slots.rls, last.iterations);
     s.restarts = toInt(this.slots['two-opt'], last.restarts);
-    if (slot && (s.method === 'proposed' || s.compare)) {
+    if (slot && (s.method !== 'fat' || s.compare)) {
       const max = slot === 'two-opt' ? limits.max_restarts : limits.max_iterations;
       const text = this.slots[slot];
       if (!INT.test(text) || Number(text) > max) {
@@ -567,8 +698,45 @@ export class Controls {
         if (m) errors.iterations = m;
       }
     }
+    s.dogStart = el['dog-start'].value;
+    s.replanFrom = el['replan-from'].value;
+    this.readReplan(s, errors, last);
     s.speed = SPEEDS[Number(el.speed.value)];
     return Object.keys(errors).length ? { errors } : { settings: s };
+  }
+
+  /**
+   * Reads the triggers K and D into `s` (an empty box: that trigger is off), checked by the core
+   * (`check_replan`: the CLI's message on its field) when the re-planning method runs; `last`: the settings to
+   * keep when it does not run and a box holds no number.
+   */
+  readReplan(s, errors, last) {
+    const { el } = this;
+    const kText = el['replan-every'].value.trim(), dText = el['replan-drift'].value.trim();
+    const kOk = kText === '' || INT.test(kText), dOk = dText === '' || DEC.test(dText);
+    s.replanEvery = kText === '' ? '' : kOk ? parseInt(kText, 10) : last.replanEvery;
+    s.replanDrift = dText === '' ? '' : dOk ? Number(dText) : last.replanDrift;
+    if (!this.replanning(s)) return;
+    if (!kOk) errors['replan-every'] = TEXT.everySyntax(this.maxSteps);
+    if (!dOk) errors['replan-drift'] = TEXT.driftSyntax;
+    if (!kOk || !dOk) return;
+    if (kText === '' && dText === '') {
+      errors['replan-every'] = TEXT.noTrigger(this.defaults.replanEvery, this.defaults.replanDrift);
+      return;
+    }
+    try { this.core.check_replan(this.replanOf(s), { max_steps: this.maxSteps }); } catch (e) {
+      errors[FORM_FIELD[e.field] || 'replan-every'] = String(e.message || e);
+    }
+  }
+
+  /** The help line under the dog's start, with R_init of the flock in the form when it is valid. */
+  writeDogStartHelp() {
+    const { el } = this;
+    let r = '';
+    if (INT.test(el.n.value) && DEC.test(el.rho.value)) {
+      try { r = this.core.initial_radius({ n: parseInt(el.n.value, 10), density: Number(el.rho.value) }).toFixed(2); } catch { /* shown on apply */ }
+    }
+    putRich(el['dog-start-help'], TEXT.dogStartHelp(r));
   }
 
   /**
@@ -576,7 +744,7 @@ export class Controls {
    * values that were replaced by what runs (the fields hold valid values, so they are not marked invalid).
    */
   showMessages(messages, refused = false) {
-    for (const field of ['n', 'rho', 'seed', 'model', 'method', 'operator', 'iterations', 'compare', 'speed']) {
+    for (const field of MSG_FIELDS) {
       const input = this.el[field];
       const msg = document.getElementById(`${field}-msg`);
       const text = messages[field] || '';
@@ -629,6 +797,7 @@ export class Controls {
       try { text = this.core.initial_radius(params).toFixed(2); } catch { /* shown on apply */ }
     }
     if (el['r-init'].textContent !== text) el['r-init'].textContent = text;
+    this.writeDogStartHelp();
   }
 
   /** The query string of the applied settings (and the current speed). */
@@ -647,6 +816,12 @@ export class Controls {
     const v = SPEEDS[Number(this.el.speed.value)];
     q.set('speed', v === Infinity ? 'max' : String(v));
     if (s.compare) q.set('compare', '1');
+    if (s.dogStart !== this.defaults.dogStart) q.set('dog_start', s.dogStart);
+    if (this.replanning(s)) {
+      if (s.replanEvery !== '') q.set('replan_every', String(s.replanEvery));
+      if (s.replanDrift !== '') q.set('replan_drift', String(s.replanDrift));
+      q.set('replan_from', s.replanFrom);
+    }
     if (this.h.query) this.h.query(q);   // the teaching tools' keys (teach.js): overlay, inspect, lesson
     return '?' + q.toString();
   }

@@ -162,6 +162,51 @@ test('a small sweep through the controls: the downloaded CSV is `sheepdog sweep`
   await page.context().close();
 });
 
+test('a re-planning sweep with a random dog start, set through the controls: its CSV is `sheepdog sweep`\'s', async () => {
+  const page = await open('?view=sweep');
+  assert.equal(await page.isHidden('#sw-replan'), true, 'the triggers are shown only with a replan-* method');
+  await setText(page, 'sw-n', 8);
+  await setText(page, 'sw-rho', '0.0012');
+  for (const m of ['fat', 'exchange', 'jump']) await page.uncheck(`#sw-method-${m}`);
+  await page.check('#sw-method-replan-reverse');
+  await page.waitForSelector('#sw-replan', { state: 'visible' });
+  // Neither trigger given: both defaults run, and the form shows them.
+  assert.deepEqual([await page.inputValue('#sw-replan-every'), await page.inputValue('#sw-replan-drift')], ['100', '20']);
+  await setText(page, 'sw-replan-drift', '');
+  await setText(page, 'sw-replan-every', 50);
+  await page.selectOption('#sw-replan-from', 'dog');
+  await page.selectOption('#sw-dog-start', 'random');
+  await setText(page, 'sw-trials', 2);
+  await setText(page, 'sw-seed', 3);
+  await page.click('#sweep-form details.more summary');
+  await setText(page, 'sw-max-steps', 800);
+  await setText(page, 'sw-iterations', 200);
+  await setText(page, 'sw-replan-every', 0);
+  assert.match(await page.textContent('#sw-replan-every-msg'), /invalid replan_every = 0: must be a whole number of steps in 1\.\.=800/);
+  await setText(page, 'sw-replan-every', 50);
+  assert.equal(await page.textContent('#sw-replan-every-msg'), '');
+  const settings = {
+    n: '8', rho: '0.0012', methods: 'reverse,replan-reverse', trials: 2, seed: 3, model: 'paper', switch: 'all-joined',
+    nearest: 'gathered', 'max-steps': 800, iterations: 200, 'dog-start': 'random', 'replan-every': 50, 'replan-from': 'dog',
+  };
+  assert.equal(await page.textContent('#sw-command'), `sheepdog sweep ${sweepArgs(settings).join(' ')} --out runs.csv`);
+  const q = new URL(page.url()).searchParams;
+  assert.deepEqual(['methods', 'dog-start', 'replan-every', 'replan-drift', 'replan-from'].map((k) => q.get(k)),
+    ['reverse,replan-reverse', 'random', '50', null, 'dog']);
+  await page.click('#sw-run');
+  await waitDone(page);
+  const csv = await download(page);
+  const expected = cliSweep(t.cli, sweepArgs(settings));
+  assert.ok(expected.length > 300);
+  assert.ok(csv.equals(expected), 'Download CSV = sheepdog sweep, byte for byte');
+  await page.context().close();
+
+  // Re-planning flags without a replan-* method are refused from the link, as the CLI refuses them.
+  const link = await open('?view=sweep&methods=fat&replan-every=50');
+  assert.match(await link.textContent('#sw-msg'), /replan-every applies to the replan-\* methods only/);
+  await link.context().close();
+});
+
 test('Open CSV: a committed runs CSV draws its heatmaps at once; a malformed or foreign file changes nothing', async () => {
   const page = await open('?view=sweep&n=10&rho=0.001&methods=fat&trials=1');
   const model = 'raw-capped';
