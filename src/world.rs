@@ -254,13 +254,7 @@ impl RouteDesign {
         replan: ReplanOptions,
     ) -> Result<World> {
         self.check_plan(&plan)?;
-        World::with_replanning(
-            self.params.clone(),
-            self.flock.clone(),
-            plan,
-            options,
-            self.replanning(replan),
-        )
+        self.replanning_world(plan, options, replan)
     }
 
     /// Whether `plan` is this search's plan (see [`RouteDesign::to_world_with`]).
@@ -317,6 +311,16 @@ impl RouteDesign {
         replan: ReplanOptions,
     ) -> Result<World> {
         let plan = self.finished_plan()?;
+        self.replanning_world(plan, options, replan)
+    }
+
+    /// The re-planning world on a copy of this design's flock, following `plan`.
+    fn replanning_world(
+        &self,
+        plan: Plan,
+        options: ProposedOptions,
+        replan: ReplanOptions,
+    ) -> Result<World> {
         World::with_replanning(
             self.params.clone(),
             self.flock.clone(),

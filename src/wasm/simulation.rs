@@ -9,7 +9,7 @@ use super::convert::{
 };
 use super::{FieldError, Outcome, Phase, RouteDesign};
 use crate::choice::Choice;
-use crate::guidance::{ProposedOptions, Replanner};
+use crate::guidance::{ProposedOptions, ReplanOptions, Replanner};
 use crate::route::Plan;
 use crate::world::World;
 
@@ -157,6 +157,18 @@ impl Simulation {
         }
     }
 
+    /// The proposed options and the re-planning settings (K checked against the design's T) of a re-planning
+    /// world built from `design`.
+    fn replanning_settings(
+        design: &RouteDesign,
+        options: JsValue,
+        replan: JsValue,
+    ) -> Result<(ProposedOptions, ReplanOptions), FieldError> {
+        let options: ProposedOptions = from_js(options, "options")?;
+        let replan = parse_replan(replan, design.core().params().max_steps)?;
+        Ok((options, replan))
+    }
+
     fn replanner(&self) -> Option<&Replanner> {
         self.inner.guidance().proposed().and_then(|p| p.replanner())
     }
@@ -258,10 +270,10 @@ impl Simulation {
         options: JsValue,
         replan: JsValue,
     ) -> Result<Simulation, FieldError> {
-        let options: ProposedOptions = from_js(options, "options")?;
-        let core = design.core();
-        let replan = parse_replan(replan, core.params().max_steps)?;
-        Ok(Self::wrap(core.to_replanning_world(options, replan)?))
+        let (options, replan) = Self::replanning_settings(design, options, replan)?;
+        Ok(Self::wrap(
+            design.core().to_replanning_world(options, replan)?,
+        ))
     }
 
     /// As [`Simulation::from_plan`] for the re-planning method (`replan` as in
@@ -277,11 +289,11 @@ impl Simulation {
         replan: JsValue,
     ) -> Result<Simulation, FieldError> {
         let plan: Plan = strictly(plan, "plan")?;
-        let options: ProposedOptions = from_js(options, "options")?;
-        let core = design.core();
-        let replan = parse_replan(replan, core.params().max_steps)?;
+        let (options, replan) = Self::replanning_settings(design, options, replan)?;
         Ok(Self::wrap(
-            core.to_replanning_world_with(plan, options, replan)?,
+            design
+                .core()
+                .to_replanning_world_with(plan, options, replan)?,
         ))
     }
 
