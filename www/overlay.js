@@ -227,20 +227,27 @@ export function drawMove(ctx, r, pal, xy, params, before, tried, len, posI, posJ
   }
 }
 
+/** How many stops of the route ahead phase 2 draws: the next 40 sheep are what a reader follows, and a dashed,
+ *  translucent path through all of a 2000-sheep route, redrawn every frame, cost about 90 ms a frame to
+ *  rasterise in software (9.5 fps at N = 2000; `npm --prefix tests/e2e run perf`). */
+export const AHEAD_STOPS = 40;
+
 /**
  * Phase 2: the route ahead through the sheep's current positions: the dog → π_ν → … → π_N → G, from position
- * `from` (0-based, ν − 1) of the plan; the next sheep labelled.
+ * `from` (0-based, ν − 1) of the plan, at most AHEAD_STOPS stops (then without the goal); the next sheep
+ * labelled.
  */
 export function drawRouteAhead(ctx, r, pal, xy, order, len, from, dogX, dogY, params, nextLabel, dotR) {
   if (from >= len) return;
   const dpr = r.dpr;
   ctx.beginPath();
   ctx.moveTo(r.sx(dogX), r.sy(dogY));
-  for (let p = from; p < len; p++) {
+  const end = Math.min(len, from + AHEAD_STOPS);
+  for (let p = from; p < end; p++) {
     const i = order[p];
     ctx.lineTo(r.sx(xy[2 * i]), r.sy(xy[2 * i + 1]));
   }
-  ctx.lineTo(r.sx(params.goal[0]), r.sy(params.goal[1]));
+  if (end === len) ctx.lineTo(r.sx(params.goal[0]), r.sy(params.goal[1]));
   ctx.strokeStyle = pal.ahead;
   ctx.globalAlpha = 0.7;
   ctx.lineWidth = 1.4 * dpr;
