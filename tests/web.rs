@@ -89,6 +89,52 @@ fn fails_on<T>(r: Result<T, FieldError>, field: Option<&str>, start: &str) {
     assert!(m.starts_with(start), "{m:?} should start with {start:?}");
 }
 
+/// The thrown JS `Error`'s `code` and `value` properties (`None` for null).
+#[track_caller]
+fn code_of<T>(r: Result<T, FieldError>) -> (String, Option<String>) {
+    let Err(e) = r else {
+        panic!("expected an error")
+    };
+    let v: JsValue = e.into();
+    let value = get(&v, "value");
+    assert!(
+        value.is_null() || value.is_string(),
+        "value is a string or null: {value:?}"
+    );
+    (
+        get(&v, "code").as_string().expect("code is a string"),
+        value.as_string(),
+    )
+}
+
+/// Every error carries a stable code and the refused value, so the page can word it in any language (the
+/// message stays the core's English one, the CLI's).
+#[wasm_bindgen_test]
+fn errors_carry_a_code_and_the_refused_value() {
+    let n0 = || wasm::check_params(obj(&[("n", 0.into())]));
+    assert_eq!(
+        code_of(n0()),
+        ("out_of_range".to_string(), Some("0".to_string()))
+    );
+    assert_eq!(
+        message(n0()),
+        format!("invalid n = 0: must be an integer in 1..={MAX_N}")
+    );
+    assert_eq!(
+        code_of(wasm::check_seed("x")),
+        ("out_of_range".to_string(), Some("\"x\"".to_string()))
+    );
+    assert_eq!(
+        code_of(wasm::check_choice("model", "literal")),
+        ("out_of_range".to_string(), Some("literal".to_string()))
+    );
+    assert_eq!(
+        code_of(wasm::check_params(obj(&[("density", "abc".into())]))),
+        ("shape".to_string(), None)
+    );
+    assert_eq!(code_of(wasm::check_choice("colour", "red")).0, "general");
+}
+
 fn buffer() -> js_sys::ArrayBuffer {
     wasm_bindgen::memory()
         .dyn_into::<WebAssembly::Memory>()

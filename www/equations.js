@@ -4,53 +4,23 @@
 //
 // Every user-visible word is in TEXT below (one place, for translation); the MathML is notation.
 
-/** The panel's words. */
+/** The panel's words (www/i18n/<lang>.js, under `equations`). */
 const TEXT = {
-  title: 'Equations of this run',
-  intro: 'The paper’s equations for the method on screen (numbers as in the paper). A highlighted row is drawn now: by the force arrows (outlined) or by the inspector (filled).',
-  groups: {
-    sheep: 'Each sheep (section 2.1)',
-    goal: 'Goal and cost (section 2.2)',
-    dog: 'The dog’s control law (section 2.3)',
-    fat: 'FAT: which sheep the dog looks at',
-    route: 'Phase 1: the route (section 3.1)',
-    proposed: 'Phase 2: gathering along the route (section 3.2)',
-  },
-  words: {
-    1: 'the neighbours of sheep i: every other sheep within r_s',
-    2: 'a sheep moves by its velocity',
-    3: 'its velocity: four pushes, each times its gain',
-    4: 'separation: away from close neighbours (1 / distance²)',
-    5: 'alignment: the neighbours’ headings one step ago',
-    6: 'cohesion: towards the neighbours',
-    7: 'flight: away from the dog (1 / distance²)',
-    8: 'success: every sheep within g_r of the goal',
-    9: 'J: the length of the dog’s path',
-    10: 'the dog moves by its velocity',
-    11: 'its velocity: three pulls and pushes, each times its gain',
-    12: 'attraction to the target sheep',
-    13: 'repulsion from the nearest sheep (1 / distance²)',
-    14: 'push: away from the goal, so the sheep are driven towards it',
-    15: 'target: the sheep farthest from the goal',
-    16: 'nearest: the sheep closest to the dog',
-    17: 'W: the length of the planned path S → π₁ → … → π_N → G',
-    19: 'capture test: the dog has reached the first sheep of the route (ν = 1)',
-    21: 'gather test: every gathered sheep is within g_r of the next sheep π_ν',
-    24: 'target while gathering: the gathered sheep farthest from π_ν',
-    25: 'nearest while gathering: the gathered sheep closest to the dog',
-    26: 'push while gathering: away from π_ν, so the group is driven towards it',
-  },
+  intro: msg('equations.intro'),
+  group: (g) => msg(`equations.groups.${g}`),
+  words: (eq) => msg(`equations.words.e${eq}`),
   modelNote: {
-    alignment: { raw: 'this run’s model reading: eq. 5 averages the neighbours’ velocities themselves, not their unit vectors' },
-    step_cap: (v) => `this run’s model reading: a sheep’s step is cut to length ${v} at most`,
-    settle_with_dog: { false: 'this run’s model reading: the dog does not repel the sheep while they settle before k = 0' },
-    other: (key, value) => `this run’s model reading: ${key} = ${value}`,
+    alignment: { raw: msg('equations.modelNote.alignmentRaw') },
+    step_cap: (v) => msg('equations.modelNote.stepCap', { v }),
+    settle_with_dog: { false: msg('equations.modelNote.settleWithoutDog') },
+    other: (key, value) => msg('equations.modelNote.otherKey', { key, value }),
   },
-  symbols: 'Symbols: x_i[k] sheep i at step k; x_d the dog; x_g the goal; π the planned order; I the gathered sheep; ν the route position being gathered (π_ν the sheep there).',
+  symbols: msg('equations.symbols'),
 };
 
 /** The model options that are the literal reading's (no note). */
 import { richHtml } from './text.js';
+import { msg, onLang } from './i18n.js';
 
 const LITERAL = { alignment: 'unit', step_cap: null, settle_with_dog: true };
 
@@ -167,34 +137,43 @@ export class EquationPanel {
     this.rows = new Map();
     this.key = '';
     this.lit = '';
+    // A switch of language: the same rows again, in the new words (and lit as they were).
+    onLang(() => {
+      if (!this.run) return;
+      const lit = this.lastLit;
+      this.key = '';
+      this.setRun(...this.run);
+      if (lit) this.highlight(...lit);
+    });
   }
 
   /** Builds the rows of `method` ('fat' | 'proposed', or both in compare view) with the run's parameters. */
   setRun(methods, params) {
     const key = JSON.stringify([methods, params]);
     if (key === this.key) return;
+    this.run = [methods, params];
     this.key = key;
     this.lit = '';
     const wanted = new Set(methods.flatMap((m) => METHOD_ROWS[m] || []));
     const order = methods.includes('proposed') ? METHOD_ROWS.proposed : METHOD_ROWS.fat;
     const notes = modelNotes(params.model);
     const byEq = new Map(ROWS.map((r) => [r[0], r]));
-    const parts = [`<p class="eq-intro">${richHtml(TEXT.intro)}</p>`];
+    const parts = [`<p class="eq-intro">${richHtml(String(TEXT.intro))}</p>`];
     let group = '';
     for (const eq of order) {
       if (!wanted.has(eq)) continue;
       const [, g, body] = byEq.get(eq);
       if (g !== group) {
         if (group) parts.push('</tbody></table>');
-        parts.push(`<h3>${richHtml(TEXT.groups[g])}</h3><table class="eq-table"><tbody>`);
+        parts.push(`<h3>${richHtml(String(TEXT.group(g)))}</h3><table class="eq-table"><tbody>`);
         group = g;
       }
       const values = table1(eq, params).map((s) => `<span class="t1">${richHtml(s)}</span>`).join(' ');
-      const note = (notes[eq] || []).map((s) => `<span class="eq-note">${richHtml(s)}</span>`).join('');
-      parts.push(`<tr data-eq="${eq}"><th scope="row">(${eq})</th><td>${math(body)}<span class="eq-words">${richHtml(TEXT.words[eq])}</span>${values ? `<span class="eq-t1">${values}</span>` : ''}${note}</td></tr>`);
+      const note = (notes[eq] || []).map((s) => `<span class="eq-note">${richHtml(String(s))}</span>`).join('');
+      parts.push(`<tr data-eq="${eq}"><th scope="row">(${eq})</th><td>${math(body)}<span class="eq-words">${richHtml(String(TEXT.words(eq)))}</span>${values ? `<span class="eq-t1">${values}</span>` : ''}${note}</td></tr>`);
     }
     if (group) parts.push('</tbody></table>');
-    parts.push(`<p class="eq-intro">${richHtml(TEXT.symbols)}</p>`);
+    parts.push(`<p class="eq-intro">${richHtml(String(TEXT.symbols))}</p>`);
     this.root.innerHTML = parts.join('');
     this.rows.clear();
     for (const tr of this.root.querySelectorAll('tr[data-eq]')) this.rows.set(Number(tr.dataset.eq), tr);
@@ -206,6 +185,7 @@ export class EquationPanel {
    */
   highlight(drawn, inspected) {
     const key = `${drawn.join(',')}|${inspected.join(',')}`;
+    this.lastLit = [drawn, inspected];
     if (key === this.lit) return;
     this.lit = key;
     const d = new Set(drawn), s = new Set(inspected);

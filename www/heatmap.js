@@ -8,44 +8,32 @@
 // focusing a cell shows the same text in a tooltip. Below the maps, a plain table holds every number.
 // DOM updates touch only the cells whose text or colour changed.
 
-/** User-visible strings of this module. */
+import { t, msg, has, bind, onLang } from './i18n.js';
+
+/** This module's messages (www/i18n/<lang>.js, under `heatmap`), as strings in the language on screen (the maps
+ *  are drawn again after a switch). */
 export const TEXT = {
-  titles: {
-    success: 'Success rate (%)',
-    distance: 'Mean distance J of the dog, over the successful runs',
-    'k-end': 'Mean time to gather k_end, over the successful runs',
-  },
-  short: { success: 'success', distance: 'mean J', 'k-end': 'mean k_end' },
-  methods: {
-    fat: 'FAT',
-    reverse: 'proposed (Reverse)',
-    exchange: 'proposed (Exchange)',
-    jump: 'proposed (Jump)',
-    'two-opt': 'proposed (2-opt)',
-    exact: 'proposed (exact)',
-    'replan-reverse': 're-planning (Reverse)',
-    'replan-exchange': 're-planning (Exchange)',
-    'replan-jump': 're-planning (Jump)',
-    'replan-two-opt': 're-planning (2-opt)',
-    'replan-exact': 're-planning (exact)',
-  },
+  title: (metric) => t(`heatmap.titles.${metric}`),
+  hasTitle: (metric) => has(`heatmap.titles.${metric}`),
+  short: (metric) => t(`heatmap.short.${metric}`),
+  method: (m) => (has(`heatmap.methods.${m}`) ? t(`heatmap.methods.${m}`) : m),
   axisN: 'N',
   axisRho: 'ρ (×10⁻⁴)',
   corner: 'N \\ ρ',
-  scale: (title, lo, hi, log) => (log
-    ? `Colour scale of “${title}”: logarithmic, from ${lo} (dark purple) to ${hi} (yellow)`
-    : `Colour scale of “${title}”: from 0 % (dark purple) to 100 % (yellow)`),
-  panel: (title, method) => `${title}: ${method}`,
-  where: (method, n, rho) => `${method}, N = ${n}, ρ = ${rho}`,
-  notRun: 'not run (Held–Karp takes N ≤ 20 only)',
-  waiting: 'no run yet',
-  running: (done, total) => `${done} of ${total} runs done`,
-  runs: (runs, ok) => `${runs} runs, ${ok} successful (${runs ? Math.round((100 * ok) / runs) : 0} %)`,
-  mean: (name, mean, sd, ok) => `${name} = ${mean}${sd === null ? '' : ` ± ${sd}`} over the ${ok} successful run${ok === 1 ? '' : 's'}`,
-  noMean: (name) => `no ${name}: no successful run`,
+  scale: (title, lo, hi, log) => t(log ? 'heatmap.scaleLog' : 'heatmap.scale', { title, lo, hi }),
+  panel: (title, method) => t('heatmap.panel', { title, method }),
+  where: (method, n, rho) => t('heatmap.where', { method, n, rho }),
+  notRun: () => t('heatmap.notRun'),
+  waiting: () => t('heatmap.waiting'),
+  running: (done, total) => t('heatmap.running', { done, count: total }),
+  runs: (runs, ok) => t('heatmap.runs', { count: runs, ok, pct: runs ? Math.round((100 * ok) / runs) : 0 }),
+  mean: (name, mean, sd, ok) => t(sd === null ? 'heatmap.meanNoSd' : 'heatmap.mean', { name, mean, sd: sd ?? '', count: ok }),
+  noMean: (name) => t('heatmap.noMean', { name }),
+  cell: (where, what) => t('heatmap.cell', { where, what }),
+  parts: (parts) => (parts.length === 2 ? t('heatmap.twoParts', { a: parts[0], b: parts[1] }) : parts[0]),
   partial: (k) => `n = ${k}`,
-  tableSummary: 'Every number of the heatmaps as a table',
-  tableHead: ['method', 'N', 'ρ', 'runs', 'successful', 'success (%)', 'mean J ± sd', 'mean k_end ± sd'],
+  tableSummary: () => t('heatmap.tableSummary'),
+  tableHead: () => ['method', 'n', 'rho', 'runs', 'successful', 'success', 'distance', 'kEnd'].map((k) => t(`heatmap.tableHead.${k}`)),
 };
 
 const DIGITS = { distance: 1, 'k-end': 1 };
@@ -62,18 +50,18 @@ function fixed(v, metric) {
 
 /** The summary of one cell (its accessible name and its tooltip). */
 export function cellSummary(metric, cell) {
-  const where = TEXT.where(TEXT.methods[cell.method] ?? cell.method, cell.n, cell.rho);
-  if (cell.total === 0) return `${where}: ${TEXT.notRun}`;
+  const where = TEXT.where(TEXT.method(cell.method), cell.n, cell.rho);
+  if (cell.total === 0) return TEXT.cell(where, TEXT.notRun());
   if (cell.value === null && cell.done < cell.total) {
-    return `${where}: ${cell.done === 0 ? TEXT.waiting : TEXT.running(cell.done, cell.total)}`;
+    return TEXT.cell(where, cell.done === 0 ? TEXT.waiting() : TEXT.running(cell.done, cell.total));
   }
   const parts = [TEXT.runs(cell.runs, cell.successes)];
   if (metric !== 'success') {
     parts.push(cell.value === null
-      ? TEXT.noMean(TEXT.short[metric])
-      : TEXT.mean(TEXT.short[metric], fixed(cell.value, metric), fixed(cell.sd, metric), cell.successes));
+      ? TEXT.noMean(TEXT.short(metric))
+      : TEXT.mean(TEXT.short(metric), fixed(cell.value, metric), fixed(cell.sd, metric), cell.successes));
   }
-  return `${where}: ${parts.join('; ')}`;
+  return TEXT.cell(where, TEXT.parts(parts));
 }
 
 /** A new element: `attrs` as attributes (`class` as its class name), `text` as its text. */
@@ -82,7 +70,7 @@ export function el(tag, attrs = {}, text) {
   for (const [k, v] of Object.entries(attrs)) {
     if (k === 'class') e.className = v; else e.setAttribute(k, v);
   }
-  if (text !== undefined) e.textContent = text;
+  if (text !== undefined) bind(e, text);
   return e;
 }
 
@@ -92,7 +80,7 @@ class MetricMaps {
     this.metric = metric;
     this.tooltip = tooltip;
     this.root = el('section', { class: 'heat-metric', 'data-metric-map': metric });
-    this.title = el('h3', {}, TEXT.titles[metric] ?? metric);
+    this.title = el('h3', {}, TEXT.hasTitle(metric) ? msg(`heatmap.titles.${metric}`) : metric);
     this.panels = el('div', { class: 'heat-panels' });
     this.bar = el('div', { class: 'heat-bar', role: 'img' });
     this.gradient = el('div', { class: 'heat-gradient' });
@@ -120,8 +108,8 @@ class MetricMaps {
     this.last = new Array(map.cells.length).fill('');
     const per = map.ns.length * map.rhos.length;
     map.methods.forEach((method, k) => {
-      const name = TEXT.methods[method] ?? method;
-      const table = el('table', { class: 'heat-panel', role: 'grid', 'aria-label': TEXT.panel(TEXT.titles[this.metric], name), 'data-method': method });
+      const name = TEXT.method(method);
+      const table = el('table', { class: 'heat-panel', role: 'grid', 'aria-label': TEXT.panel(TEXT.title(this.metric), name), 'data-method': method });
       table.append(el('caption', {}, name));
       const body = el('tbody');
       // N ascends upwards, as in the report: the largest N is the first row.
@@ -217,7 +205,7 @@ class MetricMaps {
       return tick;
     }));
     const first = s.ticks[0]?.label ?? '', last = s.ticks[s.ticks.length - 1]?.label ?? '';
-    this.bar.setAttribute('aria-label', TEXT.scale(TEXT.titles[this.metric], first, last, s.log));
+    this.bar.setAttribute('aria-label', TEXT.scale(TEXT.title(this.metric), first, last, s.log));
     this.bar.hidden = s.log && s.empty;
   }
 }
@@ -254,17 +242,24 @@ export class Heatmaps {
    */
   constructor(container, metrics) {
     this.container = container;
-    for (const m of metrics) if (!(m in TEXT.titles)) console.error(`no title for the heatmap metric "${m}"`);
+    for (const m of metrics) if (!TEXT.hasTitle(m)) console.error(`no title for the heatmap metric "${m}"`);
     this.tooltip = new Tooltip(container);
     this.maps = metrics.map((m) => new MetricMaps(container, m, this.tooltip));
     this.details = el('details', { class: 'heat-table' });
-    this.details.append(el('summary', {}, TEXT.tableSummary));
+    this.details.append(el('summary', {}, msg('heatmap.tableSummary')));
     this.table = el('table');
     this.details.append(this.table);
     container.append(this.details);
     this.latest = null;
     this.tableKey = '';
     this.details.addEventListener('toggle', () => this.fillTable());
+    // A switch of language: every panel, cell summary and the table are built again in the new words.
+    onLang(() => {
+      for (const m of this.maps) m.shape = '';
+      this.tableKey = '';
+      this.tooltip.hide();
+      if (this.latest) this.update(this.latest);
+    });
   }
 
   /** Draws `maps` (one heatmap object per metric, in the constructor's order). */
@@ -284,7 +279,7 @@ export class Heatmaps {
     if (key === this.tableKey) return;
     this.tableKey = key;
     const head = el('tr');
-    for (const h of TEXT.tableHead) head.append(el('th', { scope: 'col' }, h));
+    for (const h of TEXT.tableHead()) head.append(el('th', { scope: 'col' }, h));
     const thead = el('thead');
     thead.append(head);
     const body = el('tbody');
@@ -293,8 +288,8 @@ export class Heatmaps {
       const d = distance.cells[i], k = steps.cells[i];
       const pm = (x, metric) => (x.value === null ? '—' : `${fixed(x.value, metric)}${x.sd === null ? '' : ` ± ${fixed(x.sd, metric)}`}`);
       const complete = c.total > 0 && c.value !== null;
-      const values = [TEXT.methods[c.method] ?? c.method, String(c.n), String(c.rho),
-        complete ? String(c.runs) : (c.total ? TEXT.running(c.done, c.total) : TEXT.notRun),
+      const values = [TEXT.method(c.method), String(c.n), String(c.rho),
+        complete ? String(c.runs) : (c.total ? TEXT.running(c.done, c.total) : TEXT.notRun()),
         complete ? String(c.successes) : '—', complete ? c.text : '—',
         complete ? pm(d, 'distance') : '—', complete ? pm(k, 'k-end') : '—'];
       values.forEach((v, j) => tr.append(el(j === 0 ? 'th' : 'td', j === 0 ? { scope: 'row' } : {}, v)));

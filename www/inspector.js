@@ -17,69 +17,56 @@
 
 import { Phase, JoinKind } from './pkg/sheepdog.js';
 import { rich, putRich, h, put } from './text.js';
+import { msg } from './i18n.js';
+import { codes } from './core-errors.js';
 
+/** This module's messages (www/i18n/<lang>.js, under `inspector`). */
 const TEXT = {
-  title: 'Inspect an agent',
-  pickLabel: (n) => `Sheep number (1 to ${n}) or “dog”`,
-  prev: 'Previous sheep',
-  next: 'Next sheep',
-  dog: 'Dog',
-  close: 'Close',
-  hint: 'Click or tap a sheep or the dog on the map, or type a sheep number. With the map focused (Tab to it): ↑ / ↓ next or previous sheep, D the dog, Esc closes.',
-  numbering: 'Sheep are numbered 1 to N, as in the paper. The small numbers next to the sheep in phase 1 are something else: each sheep’s position in the planned route π, which changes as the route improves.',
-  sheep: (i) => `Sheep ${i}`,
-  dogTitle: 'The dog',
-  side: { fat: ' (FAT run)', proposed: ' (proposed run)' },
-  replans: (count, steps, more) => (count === 0
-    ? 'Re-plans so far: none (the route is the one planned at k = 0)'
-    : `Re-plans so far: ${count}, at k = ${steps.join(', ')}${more ? `, … (${more} more)` : ''}`),
-  routePos: (p, n) => `position ${p} of ${n} in the planned route (π${sub(p)} = this sheep)`,
-  gathered: 'in the gathered group I',
-  atStep: (k) => `Next step: from k = ${k} to k = ${k + 1}. Computed by the model from the state at k.`,
-  position: 'position x_i[k]',
-  dogPosition: 'position x_d[k]',
-  neighbours: 'neighbours |S_i| (eq. 1)',
-  neighbourList: (r, list) => `within r_s = ${r}: ${list.length ? `sheep ${list.join(', ')}` : 'none'}`,
-  neighbourMore: (shown, all) => `, … (${all - shown} more)`,
-  head: ['term', 'unweighted', 'weighted (× gain)'],
-  sheepTerms: {
-    separation: 'separation',
-    alignment: 'alignment',
-    cohesion: 'cohesion',
-    flight: 'flight from the dog',
-  },
-  dogTerms: { attraction: 'attraction to the target', repulsion: 'repulsion from the nearest', push: 'push' },
-  eq: (n) => `eq. ${n}`,
-  velocity: 'velocity v_i[k], the sum (eq. 3)',
-  velocityCapped: (cap) => `velocity v_i[k]: the sum (eq. 3), cut to length ${cap} at most`,
-  dogVelocity: 'velocity v_d[k], the sum (eq. 11)',
-  size: (s) => `size ${s}`,
-  target: {
-    fat: 't[k], the sheep farthest from the goal (eq. 15)',
-    approach: 'π₁, the first sheep of the route (ν = 1)',
-    gather: 't̃[k], the gathered sheep farthest from π_ν (eq. 24)',
-    drive: 't[k], the sheep farthest from the goal (eq. 15)',
-  },
-  nearest: {
-    fat: 'n[k], the sheep nearest the dog (eq. 16)',
-    approach: 'ñ[k], the nearest sheep of I, or π₁ while I is empty (eq. 25)',
-    gather: 'ñ[k], the gathered sheep nearest the dog (eq. 25)',
-    drive: 'n[k], the sheep nearest the dog (eq. 16)',
-  },
-  targetLabel: 'target',
-  nearestLabel: 'nearest',
-  pushLabel: 'push point',
-  pushPoint: { 14: 'the goal x_g (eq. 14)', 26: 'x_{πν}, where the next sheep of the route is (eq. 26)' },
-  sheepNo: (i) => `sheep ${i}`,
-  phase: (name, nu, n) => (nu > 0 ? `phase: ${name}, ν = ${nu > n ? `${n} (all joined)` : nu}` : `phase: ${name}`),
+  title: msg('inspector.title'),
+  pickLabel: (n) => msg('inspector.pickLabel', { n }),
+  prev: msg('inspector.prev'),
+  next: msg('inspector.next'),
+  dog: msg('inspector.dog'),
+  close: msg('inspector.close'),
+  hint: msg('inspector.hint'),
+  numbering: msg('inspector.numbering'),
+  sheepTitle: (i, side, facts) => msg(facts.length ? 'inspector.sheepTitleFacts' : 'inspector.sheepTitle', { i, side, facts }),
+  dogTitle: (side) => msg('inspector.dogTitle', { side }),
+  side: (compare, side) => (compare ? msg(`inspector.side.${side}`) : ''),
+  replans: (count, steps, more) => (count === 0 ? msg('inspector.replansNone')
+    : msg(more ? 'inspector.replansMore' : 'inspector.replans', { count, steps, more })),
+  routePos: (p, n) => msg('inspector.routePos', { p, n, pi: `π${sub(p)}` }),
+  gathered: msg('inspector.gathered'),
+  atStep: (k) => msg('inspector.atStep', { k, next: k + 1 }),
+  position: msg('inspector.position'),
+  dogPosition: msg('inspector.dogPosition'),
+  neighbours: msg('inspector.neighbours'),
+  neighbourList: (r, list, more) => msg(!list.length ? 'inspector.neighbourNone' : more ? 'inspector.neighbourMore' : 'inspector.neighbourList',
+    { r, list, more }),
+  head: ['term', 'unweighted', 'weighted'].map((k) => msg(`inspector.head.${k}`)),
+  sheepTerms: (name) => msg(`inspector.sheepTerms.${name}`),
+  dogTerms: (name) => msg(`inspector.dogTerms.${name}`),
+  eq: (n) => msg('inspector.eq', { n }),
+  velocity: msg('inspector.velocity'),
+  velocityCapped: (cap) => msg('inspector.velocityCapped', { cap }),
+  dogVelocity: msg('inspector.dogVelocity'),
+  size: (s) => msg('inspector.size', { s }),
+  vectorSize: (v, s) => msg('inspector.vectorSize', { v, s }),
+  target: (key, sheep) => msg(`inspector.target.${key}`, { sheep }),
+  nearest: (key, sheep) => msg(`inspector.nearest.${key}`, { sheep }),
+  targetLabel: msg('inspector.targetLabel'),
+  nearestLabel: msg('inspector.nearestLabel'),
+  pushLabel: msg('inspector.pushLabel'),
+  pushPoint: (eq, v) => msg(eq === 26 ? 'inspector.pushPoint.route' : 'inspector.pushPoint.goal', { v }),
+  phase: (name, nu, n) => (nu > 0 ? msg(nu > n ? 'inspector.phaseAllJoined' : 'inspector.phaseNu', { phase: msg(`main.phase.${name}`), nu: Math.min(nu, n) })
+    : msg('inspector.phase', { phase: msg(`main.phase.${name}`) })),
   join: {
-    none: 'No join test in this step (FAT, or every sheep has joined).',
-    capture: (d, r, passed) => `Capture test (eq. 19): distance from the dog to π₁ = ${d}, r_d = ${r}: ${passed ? 'within r_d, so π₁ joins I in this step' : 'not yet within r_d'}`,
-    gather: (d, r, who, passed) => `Gather test (eq. 21): the gathered sheep farthest from π_ν (${who}) is ${d} from it, g_r = ${r}: ${passed ? 'all within g_r, so π_ν joins I in this step' : 'not yet within g_r'}`,
+    none: msg('inspector.join.none'),
+    capture: (d, r, passed) => msg(passed ? 'inspector.join.capturePassed' : 'inspector.join.capture', { d, r }),
+    gather: (d, r, who, passed) => msg(passed ? 'inspector.join.gatherPassed' : 'inspector.join.gather', { d, r, who }),
   },
-  noForces: 'The forces appear when herding starts (phase 2): in phase 1 nothing moves yet.',
-  waitingDog: 'The dog waits at its start S while the route is planned.',
-  invalid: (m) => m,
+  noForces: msg('inspector.noForces'),
+  waitingDog: msg('inspector.waitingDog'),
 };
 
 const SUPERS = '⁰¹²³⁴⁵⁶⁷⁸⁹';
@@ -157,13 +144,13 @@ export class Inspector {
   }
 
   setN(n) {
-    const text = TEXT.pickLabel(n || 'N');
-    if (this.el.label.textContent !== text) this.el.label.textContent = text;
+    put(this.el.label, TEXT.pickLabel(n || 'N'));
   }
 
   /** Shows a refused value (from the box or the URL) next to the box. */
   showError(text, value) {
     put(this.el.msg, text || '');
+    codes(this.el.msg, text);
     if (value !== undefined) this.el.input.value = value;
     if (text) this.el.input.setAttribute('aria-invalid', 'true'); else this.el.input.removeAttribute('aria-invalid');
   }
@@ -192,7 +179,7 @@ export class Inspector {
     const rows = [];
     const termRow = (key, info, label, metric) => {
       const name = h('th', { scope: 'row' });
-      name.append(h('span', { class: `fkey f-${key}` }), `${label} `, symbol(info.symbol, 'sym'));
+      name.append(h('span', { class: `fkey f-${key}` }), rich(label), ' ', symbol(info.symbol, 'sym'));
       const eq = h('span', { class: 'eqno' });
       const gain = symbol(info.gain_symbol, 'gain');
       gain.append(` = ${info.gain}`);
@@ -209,7 +196,7 @@ export class Inspector {
       e.neighbourLabel = h('dt');
       e.neighbours = h('dd', { metric: 'neighbours' });
       e.neighbourList = h('span', { class: 'inspect-list' });
-      for (const info of table.sheep) termRow(info.name, info, TEXT.sheepTerms[info.name], `term-${info.name}`);
+      for (const info of table.sheep) termRow(info.name, info, TEXT.sheepTerms(info.name), `term-${info.name}`);
       e.velocityLabel = h('th', { scope: 'row', colspan: '1' });
       e.velocity = h('td', { metric: 'velocity', colspan: '2' });
       rows.push(h('tr', { class: 'sum' }, e.velocityLabel, e.velocity));
@@ -225,7 +212,7 @@ export class Inspector {
       e.nearest = h('dd', { metric: 'nearest' });
       e.pushLabel = h('dt');
       e.push = h('dd', { metric: 'push-point' });
-      for (const info of table.dog) termRow(info.name, info, TEXT.dogTerms[info.name], `dog-${info.name}`);
+      for (const info of table.dog) termRow(info.name, info, TEXT.dogTerms(info.name), `dog-${info.name}`);
       e.velocityLabel = h('th', { scope: 'row' }, rich(TEXT.dogVelocity));
       e.velocity = h('td', { metric: 'dog-velocity', colspan: '2' });
       rows.push(h('tr', { class: 'sum' }, e.velocityLabel, e.velocity));
@@ -264,8 +251,8 @@ export class Inspector {
     this.root.dataset.inspect = String(i + 1);
     this.root.dataset.inspectSide = d.side;
     this.showSelection(String(i + 1));
-    const extra = [d.routePos > 0 ? TEXT.routePos(d.routePos, d.n) : '', d.gathered ? TEXT.gathered : ''].filter(Boolean).join('; ');
-    put(e.who, `${TEXT.sheep(i + 1)}${d.compare ? TEXT.side[d.side] : ''}${extra ? ` — ${extra}` : ''}`, String(i + 1));
+    const facts = [d.routePos > 0 ? TEXT.routePos(d.routePos, d.n) : '', d.gathered ? TEXT.gathered : ''].filter(Boolean);
+    put(e.who, TEXT.sheepTitle(i + 1, TEXT.side(d.compare, d.side), facts), String(i + 1));
     const x = d.xy[2 * i], y = d.xy[2 * i + 1];
     put(e.position, vec(x, y), exact(x, y));
     putR(e.neighbourLabel, TEXT.neighbours);
@@ -290,12 +277,12 @@ export class Inspector {
     const shown = Math.min(t.listLen, 24);
     const names = [];
     for (let j = 0; j < shown; j++) names.push(t.list[j] + 1);
-    putR(e.neighbourList, TEXT.neighbourList(d.params.interaction_radius, names) + (t.listLen > shown ? TEXT.neighbourMore(shown, t.listLen) : ''));
+    putR(e.neighbourList, TEXT.neighbourList(d.params.interaction_radius, names, t.listLen - shown));
     d.table.sheep.forEach((info, tIdx) => this.term(e[`term-${info.name}`], info.equation, t.unweighted, t.weighted, 8 * i + 2 * tIdx));
     const cap = d.params.model && d.params.model.step_cap;
     putR(e.velocityLabel, cap ? TEXT.velocityCapped(cap) : TEXT.velocity);
     const vx = t.velocities[2 * i], vy = t.velocities[2 * i + 1];
-    put(e.velocity, `${vec(vx, vy)}  ${TEXT.size(num(Math.hypot(vx, vy)))}`, exact(vx, vy));
+    put(e.velocity, TEXT.vectorSize(vec(vx, vy), num(Math.hypot(vx, vy))), exact(vx, vy));
   }
 
   /** The re-planning method's re-plans (count and steps) in the dog's view; hidden for the other methods. */
@@ -322,7 +309,7 @@ export class Inspector {
     this.root.dataset.inspect = 'dog';
     this.root.dataset.inspectSide = d.side;
     this.showSelection('dog');
-    put(e.who, `${TEXT.dogTitle}${d.compare ? TEXT.side[d.side] : ''}`, 'dog');
+    put(e.who, TEXT.dogTitle(TEXT.side(d.compare, d.side)), 'dog');
     put(e.position, vec(d.dogX, d.dogY), exact(d.dogX, d.dogY));
     const t = d.terms;
     if (!t) {
@@ -345,17 +332,17 @@ export class Inspector {
     put(e.note, '');
     put(e.phase, TEXT.phase(d.phaseName, s[S.Nu], d.n));
     put(e.targetLabel, TEXT.targetLabel);
-    putR(e.target, `${TEXT.sheepNo(s[S.Target] + 1)}: ${TEXT.target[key]}`, String(s[S.Target] + 1));
+    putR(e.target, TEXT.target(key, s[S.Target] + 1), String(s[S.Target] + 1));
     put(e.nearestLabel, TEXT.nearestLabel);
-    putR(e.nearest, `${TEXT.sheepNo(s[S.Nearest] + 1)}: ${TEXT.nearest[key]}`, String(s[S.Nearest] + 1));
+    putR(e.nearest, TEXT.nearest(key, s[S.Nearest] + 1), String(s[S.Nearest] + 1));
     const pushEq = s[S.PushEquation];
     put(e.pushLabel, TEXT.pushLabel);
-    putR(e.push, `${vec(s[S.PushX], s[S.PushY])}: ${TEXT.pushPoint[pushEq] || ''}`, exact(s[S.PushX], s[S.PushY]));
+    putR(e.push, TEXT.pushPoint(pushEq, vec(s[S.PushX], s[S.PushY])), exact(s[S.PushX], s[S.PushY]));
     d.table.dog.forEach((info, tIdx) => {
       const eq = tIdx === 2 ? pushEq : info.equation;
       this.term(e[`dog-${info.name}`], eq, dog, dog.subarray(6), 2 * tIdx);
     });
-    put(e.velocity, `${vec(dog[12], dog[13])}  ${TEXT.size(num(Math.hypot(dog[12], dog[13])))}`, exact(dog[12], dog[13]));
+    put(e.velocity, TEXT.vectorSize(vec(dog[12], dog[13]), num(Math.hypot(dog[12], dog[13]))), exact(dog[12], dog[13]));
     const kind = s[S.JoinKind];
     if (kind < 0) {
       putR(e.join, TEXT.join.none, 'none');
@@ -364,7 +351,7 @@ export class Inspector {
       const dist = s[S.JoinDistance], rad = s[S.JoinRadius], passed = s[S.JoinPassed] === 1;
       const text = kind === JoinKind.Capture
         ? TEXT.join.capture(num(dist), num(rad), passed)
-        : TEXT.join.gather(num(dist), num(rad), TEXT.sheepNo(s[S.JoinFarthest] + 1), passed);
+        : TEXT.join.gather(num(dist), num(rad), s[S.JoinFarthest] + 1, passed);
       putR(e.join, text, kind === JoinKind.Capture ? 'capture' : 'gather');
       put(e.joinDistance, num(dist), f64(dist));
       put(e.joinRadius, num(rad), f64(rad));

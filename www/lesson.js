@@ -6,29 +6,32 @@
 // page's own metrics (data-metric elements), and shows the answer when asked. Back and Next move between steps;
 // entering a step applies its settings. The format is documented in www/lessons/index.js.
 //
-// Every user-visible word of the runner is in TEXT; the lessons' words are in their data.
+// The runner's words and the lessons' are in the catalogue (www/i18n/<lang>.js: `lesson`, `lessons.<id>`).
 
 import { LESSONS } from './lessons/index.js';
 import { rich, h } from './text.js';
+import { msg, bind } from './i18n.js';
+import { codes } from './core-errors.js';
 
+/** The runner's messages (www/i18n/<lang>.js, under `lesson`). */
 const TEXT = {
-  pick: 'Lessons',
-  none: 'Choose a lesson…',
-  heading: (title) => `Lesson: ${title}`,
-  count: (i, n) => `Step ${i} of ${n}`,
-  predict: 'Predict first:',
-  reveal: 'Show the answer',
-  hide: 'Hide the answer',
-  task: 'To do:',
-  done: 'Done ✓',
-  doIt: 'Do it for me',
-  waiting: 'waiting…',
-  back: '◀ Back',
-  next: 'Next ▶',
-  finish: 'Finish lesson',
-  leave: 'Leave lesson',
-  correct: 'this was the answer',
-  unknown: (name, names) => `invalid lesson = ${JSON.stringify(name)}: must be one of ${names.join(', ')}`,
+  none: msg('lesson.none'),
+  heading: (title) => msg('lesson.heading', { title }),
+  count: (i, n) => msg('lesson.count', { i, n }),
+  predict: msg('lesson.predict'),
+  reveal: msg('lesson.reveal'),
+  hide: msg('lesson.hide'),
+  task: msg('lesson.task'),
+  done: msg('lesson.done'),
+  doIt: msg('lesson.doIt'),
+  waiting: msg('lesson.waiting'),
+  back: msg('lesson.back'),
+  next: msg('lesson.next'),
+  finish: msg('lesson.finish'),
+  leave: msg('lesson.leave'),
+  steps: msg('lesson.steps'),
+  correct: msg('lesson.correct'),
+  unknown: (name, names) => msg('lesson.unknown', { name: JSON.stringify(name), names }),
 };
 
 /** Whether metric text `t` satisfies condition `c` ({op, value}). */
@@ -94,7 +97,8 @@ export class LessonRunner {
   }
 
   showError(text) {
-    if (this.msg.textContent !== text) this.msg.textContent = text;
+    bind(this.msg, text);
+    codes(this.msg, text);
     if (text) this.select.setAttribute('aria-invalid', 'true'); else this.select.removeAttribute('aria-invalid');
   }
 
@@ -145,7 +149,7 @@ export class LessonRunner {
     if (step.task) {
       this.status = h('span', { class: 'lesson-status', text: step.until ? TEXT.waiting : '' });
       this.taskEl = h('p', { class: 'lesson-task', 'data-metric': 'lesson-done', 'data-value': step.until ? 'false' : 'true' },
-        h('strong', { text: `${TEXT.task} ` }), rich(step.task), ' ', this.status);
+        h('strong', { text: TEXT.task }), ' ', rich(step.task), ' ', this.status);
       if (step.do) {
         const doIt = h('button', { type: 'button', class: 'lesson-do', text: TEXT.doIt });
         doIt.addEventListener('click', () => {
@@ -164,14 +168,14 @@ export class LessonRunner {
     const last = index === n - 1;
     const next = h('button', { type: 'button', class: 'lesson-next', text: last ? TEXT.finish : TEXT.next });
     next.addEventListener('click', () => (last ? this.stop() : this.go(index + 1)));
-    parts.push(h('nav', { class: 'lesson-nav', 'aria-label': 'Lesson steps' }, back, next));
+    parts.push(h('nav', { class: 'lesson-nav', 'aria-label': TEXT.steps }, back, next));
     this.panel.replaceChildren(...parts);
     this.panel.setAttribute('aria-labelledby', 'lesson-title');
   }
 
   question(q) {
     const box = h('div', { class: 'lesson-question' });
-    box.append(h('p', { class: 'lesson-prompt' }, h('strong', { text: `${TEXT.predict} ` }), rich(q.prompt)));
+    box.append(h('p', { class: 'lesson-prompt' }, h('strong', { text: TEXT.predict }), ' ', rich(q.prompt)));
     const buttons = [];
     if (q.choices) {
       const group = h('div', { class: 'lesson-choices', role: 'group', 'aria-label': q.prompt });
@@ -188,12 +192,12 @@ export class LessonRunner {
     const reveal = h('button', { type: 'button', class: 'lesson-reveal', 'aria-expanded': 'false', text: TEXT.reveal });
     reveal.addEventListener('click', () => {
       answer.hidden = !answer.hidden;
-      reveal.textContent = answer.hidden ? TEXT.reveal : TEXT.hide;
+      bind(reveal, answer.hidden ? TEXT.reveal : TEXT.hide);
       reveal.setAttribute('aria-expanded', String(!answer.hidden));
       if (q.correct !== undefined) {
         const b = buttons[q.correct];
         b.classList.toggle('correct', !answer.hidden);
-        b.title = answer.hidden ? '' : TEXT.correct;
+        bind(b, answer.hidden ? '' : TEXT.correct, { attr: 'title' });
       }
     });
     box.append(reveal, answer);
@@ -211,7 +215,7 @@ export class LessonRunner {
       this.auto = false;
       this.taskEl.dataset.value = 'true';
       this.taskEl.classList.add('done');
-      this.status.textContent = TEXT.done;
+      bind(this.status, TEXT.done);
     } else if (this.auto) {
       this.host.act('step');
     }

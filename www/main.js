@@ -30,6 +30,10 @@ import { LinePlot } from './plots.js';
 import { Controls, SPEEDS, speedLabel } from './ui.js';
 import { Teach } from './teach.js';
 import { Planner, plansInWorker, longTasks } from './pool.js';
+import { coreError, setErrorContext } from './core-errors.js';
+import {
+  msg, joined, concat, tHtml, Html, formatFixed, bind, relabel, onLang, currentLang, escapeHtml, setLang, chooseLang, LANGS, CATALOGUES,
+} from './i18n.js';
 
 const { Outcome, SimulationSlot: S, DesignSlot: D } = core;
 
@@ -50,61 +54,58 @@ const HOLD_MS = 900;
  */
 const KICK_PER_STEP = 100;
 
-/** Every user-visible string of this file. */
+/** This file's messages (www/i18n/<lang>.js, under `main`). */
 const TEXT = {
-  title: {
-    fat: 'FAT — farthest agent targeting',
-    proposed: 'Proposed — TSP route, then gather',
-    replan: 'Re-planning — proposed, route re-solved while herding',
-  },
-  canvas: {
-    fat: 'Herding with the FAT method: sheep, dog, goal and the dog’s trail',
-    proposed: 'Route design and herding with the proposed method: sheep, dog, goal, the planned route and the dog’s trail',
-    replan: 'Route design and herding with the re-planning method: sheep, dog, goal, the route as last planned and the dog’s trail',
-  },
+  title: (kind) => msg(`main.title.${kind}`),
+  canvas: (kind) => msg(`main.canvas.${kind}`),
+  unit: (kind) => msg(`main.unit.${UNITS.includes(kind) ? kind : 'rls'}`),
+  wUnit: (kind) => msg(`main.wUnit.${UNITS.includes(kind) ? kind : 'rls'}`),
+  success: (n, k) => msg('main.success', { count: n, k }),
+  censored: (k) => msg('main.censored', { k }),
+  waiting: msg('main.waiting'),
+  kicked: (d, steps, k, following) => joined(
+    steps === 0 ? msg('main.kickedSettling', { d: Math.round(d) }) : msg('main.kicked', { d: Math.round(d), count: steps, k }),
+    msg('main.kickedWhy'),
+    msg(following ? 'main.kickedFollowing' : 'main.kickedFitting')),
+  outside: (n) => msg('main.outside', { count: n }),
+  speedHelp: (it, rounds) => msg('main.speedHelp', { it, rounds }),
+  wPlotEmpty: msg('main.wPlotEmpty'),
+  jPlotEmpty: msg('main.jPlotEmpty'),
+  jX: msg('main.jX'),
+  wNote: (w, w0) => msg('main.wNote', { w: fmt.cost(w), w0: fmt.cost(w0) }),
+  seriesLabel: (method) => msg(`main.seriesLabel.${method}`),
+  phase: (name) => msg(`main.phase.${name}`),
+  outcome: (name) => msg(`main.outcome.${name}`),
+  progress: (k, t, secs) => (!Number.isFinite(secs) ? msg('main.progress', { k, t })
+    : secs < 90 ? msg('main.progressSeconds', { k, t, s: Math.max(1, Math.round(secs)) })
+      : msg('main.progressMinutes', { k, t, m: Math.round(secs / 60) })),
+  line: (r) => concat(msg(r.success ? 'main.lineSuccess' : 'main.lineCensored',
+    { who: msg(`main.who.${r.method}`), k: r.steps, j: fmt.dist(r.distance) }),
+  r.method === 'replan' ? msg('main.replans', { count: r.replans }) : ''),
   // The re-planning method's line under its stage's metrics.
-  replanNone: 'No re-plan yet',
-  replanned: (k, count) => `Route re-planned at k = ${k} (re-plan ${count}: a shorter order, redrawn)`,
-  replanKept: (k, count, lastK) => `Re-plan ${count} at k = ${k} kept the order (none shorter)${lastK >= 0 ? `; route last re-planned at k = ${lastK}` : ''}`,
-  methodName: { fat: 'FAT', proposed: 'Proposed', replan: 'Re-planning' },
-  replans: (n) => `, ${n} re-plan${n === 1 ? '' : 's'}`,
-  unit: { 'two-opt': 'round', exact: 'solved', rls: 'iteration' },
-  wUnit: { 'two-opt': 'round', exact: 'solve', rls: 'iteration' },
-  success: (n, k) => `All ${n} sheep in the goal at k = ${k}`,
-  censored: (k) => `Censored at T = ${k}: not all sheep in the goal`,
-  waiting: 'Waiting for the route design (FAT plans none)',
-  kicked: (d, steps, k, following) => (steps === 0
-    ? `A sheep was thrown ${fmt.big(d)} units beyond the placement disk while the flock settled (before k = 0). `
-    : `A sheep was thrown ${fmt.big(d)} units ${steps === 1 ? 'in one step' : `within ${steps} steps`} (k = ${k}). `)
-    + 'Read literally, the sheep law’s inverse-square terms (separation, eq. 4; flight from the dog, eq. 7) have no cap: at a tiny distance one step throws a sheep far away. '
-    + (following ? 'The view follows the flock and leaves it out.' : 'The view grows to fit it: “Follow flock” stays on the flock.'),
-  outside: (n) => (n === 1 ? '1 sheep outside the view' : `${fmt.big(n)} sheep outside the view`),
-  speedHelp: (it, rounds) => `herding steps per second; the route search runs ${it} RLS iterations or ${rounds} two-opt rounds per step`,
-  wPlotEmpty: 'FAT plans no route',
-  jPlotEmpty: 'press Play',
-  jX: 'step k',
-  wNote: (w, w0) => `W = ${fmt.cost(w)} (start ${fmt.cost(w0)})`,
-  seriesLabel: { fat: 'FAT', proposed: 'proposed', replan: 're-planning' },
-  phaseDesign: 'design',
-  outcomeDesign: 'designing',
-  progress: (k, t, secs) => `k = ${fmt.big(k)} of T = ${fmt.big(t)}${Number.isFinite(secs) ? `, about ${secs < 90 ? `${Math.max(1, Math.round(secs))} s` : `${Math.round(secs / 60)} min`} left` : ''}`,
-  line: (r) => `${TEXT.methodName[r.method]}: ${r.success ? `success at k = ${r.steps}` : 'censored'}, dog travelled J = ${fmt.dist(r.distance)}${r.method === 'replan' ? TEXT.replans(r.replans) : ''}`,
-  saving: (saving) => `${saving >= 0 ? 'The route saved' : 'The route cost'} <strong><span data-metric="saving" data-value="${saving}">${Math.abs(saving).toFixed(1)}</span> %</strong> of the FAT dog’s travel.`,
-  fatUnfinished: (t, kp, jp, jf) => `FAT did not gather the flock within T = ${t} steps. At k = ${kp}, when the proposed dog was done (J = ${fmt.dist(jp)}), the FAT dog had travelled J = ${fmt.dist(jf)}.`,
-  stopped: (m) => `Stopped: ${m}`,
-  noStart: (m) => `The simulation could not start: ${m}`,
-  badView: (v) => `The link's view = "${v}" is not a view of this page (run, sweep): the single run is shown.`,
+  replanNone: msg('main.replanNone'),
+  replanned: (k, count) => msg('main.replanned', { k, count }),
+  replanKept: (k, count, lastK) => (lastK >= 0 ? msg('main.replanKeptLast', { k, count, last: lastK }) : msg('main.replanKept', { k, count })),
+  saving: (saving) => tHtml(saving >= 0 ? 'main.saved' : 'main.costMore', {
+    pct: new Html(`<strong><span data-metric="saving" data-value="${saving}">${formatFixed(Math.abs(saving), 1)}</span> %</strong>`),
+  }),
+  fatUnfinished: (t, kp, jp, jf) => tHtml('main.fatUnfinished', { t, kp, jp: fmt.dist(jp), jf: fmt.dist(jf) }),
+  stopped: (m) => msg('main.stopped', { why: m }),
+  noStart: (m) => msg('main.noStart', { why: m }),
+  badView: (v) => msg('main.badView', { v }),
 };
+
+/** The solver families that name their phase-1 unit. */
+const UNITS = ['two-opt', 'exact', 'rls'];
 
 /** Route plans that may take longer than a frame (Held–Karp; two-opt on a large flock) are made here. */
 const planner = new Planner();
 
 const fmt = {
   int: (v) => String(v),
-  /** A whole number with thin spaces between thousands (12 345). */
-  big: (v) => String(Math.round(v)).replace(/\B(?=(\d{3})+(?!\d))/g, '\u2009'),
-  dist: (v) => (Number.isFinite(v) ? v.toFixed(1) : '–'),
-  cost: (v) => (Number.isFinite(v) ? v.toFixed(2) : '–'),
+  /** J to 0.1 and W to 0.01, as the language writes decimals (Intl.NumberFormat). */
+  dist: (v) => formatFixed(v, 1),
+  cost: (v) => formatFixed(v, 2),
 };
 
 /**
@@ -327,8 +328,7 @@ class Side {
   }
 
   phaseName(names) {
-    if (this.stage === 'design') return TEXT.phaseDesign;
-    return names.phase[this.ss[S.Phase]];
+    return this.stage === 'design' ? 'design' : names.phase[this.ss[S.Phase]];
   }
 
   /**
@@ -477,11 +477,12 @@ class Stage {
     this.root = tpl.content.firstElementChild.cloneNode(true);
     this.root.dataset.side = kind;
     this.root.dataset.method = method;
-    this.root.querySelector('.stage-title').textContent = TEXT.title[method];
+    relabel(this.root);   // the template's words, in the language on screen
+    bind(this.root.querySelector('.stage-title'), TEXT.title(method));
     if (!compare) this.root.classList.add('single');
     container.appendChild(this.root);
     const canvas = this.root.querySelector('canvas');
-    canvas.setAttribute('aria-label', TEXT.canvas[method]);
+    bind(canvas, TEXT.canvas(method), { attr: 'aria-label' });
     this.renderer = new StageRenderer(canvas, palette, camera);
     this.detach = attachPointer(canvas, camera, this.renderer.view);
     this.bannerEl = this.root.querySelector('.stage-banner');
@@ -493,7 +494,7 @@ class Stage {
     for (const el of this.root.querySelectorAll('[data-metric]')) this.metrics[el.dataset.metric] = el;
     if (kind === 'fat') for (const el of this.root.querySelectorAll('.m-design')) el.hidden = true;
     // The unit of phase 1's progress, by solver family: RLS iterations, two-opt rounds, or the one exact solve.
-    this.metrics.iteration.previousElementSibling.textContent = TEXT.unit[solverKind] || TEXT.unit.rls;
+    bind(this.metrics.iteration.previousElementSibling, TEXT.unit(solverKind));
     this.last = {};
   }
 
@@ -503,11 +504,15 @@ class Stage {
     this.root.remove();
   }
 
-  /** Writes a metric (text only when it changed); `exact` goes to data-value (full precision). */
-  set(name, text, exact) {
+  /**
+   * Writes a metric (text only when it changed); `exact` goes to data-value (full precision), `id` (a core
+   * name such as the phase's, the same in every language) to data-name.
+   */
+  set(name, text, exact, id) {
     const el = this.metrics[name];
     if (!el) return;
     if (this.last[name] !== text) { el.textContent = text; this.last[name] = text; }
+    if (id !== undefined && el.dataset.name !== id) el.dataset.name = id;
     if (exact !== undefined) {
       const v = String(exact);
       if (el.dataset.value !== v) el.dataset.value = v;
@@ -546,7 +551,7 @@ class App {
     this.verdict = document.getElementById('verdict');
     this.progress = { root: document.getElementById('finish-status'), bar: document.getElementById('finish-progress'), text: document.getElementById('finish-text'), t0: 0, k0: 0 };
     this.wPlot = new LinePlot(document.getElementById('plot-w'), this.palette,
-      { xLabel: TEXT.wUnit.rls, empty: TEXT.wPlotEmpty });
+      { xLabel: TEXT.wUnit('rls'), empty: TEXT.wPlotEmpty });
     this.jPlot = new LinePlot(document.getElementById('plot-j'), this.palette,
       { xLabel: TEXT.jX, empty: TEXT.jPlotEmpty, inset: 'proposed' });
     this.controls = new Controls(core, {
@@ -561,9 +566,17 @@ class App {
     });
     this.teach = new Teach(core, this);
     this.speed = this.controls.defaults.speed;
-    document.getElementById('speed-help').textContent = TEXT.speedHelp(ITERATIONS_PER_STEP, ROUNDS_PER_STEP);
+    bind(document.getElementById('speed-help'), TEXT.speedHelp(ITERATIONS_PER_STEP, ROUNDS_PER_STEP));
     const media = window.matchMedia('(prefers-color-scheme: dark)');
     media.addEventListener('change', () => this.repaint());
+    // A switch of language: every text written per frame is written again (the run itself is untouched).
+    onLang(() => {
+      for (const st of this.stages) { st.last = {}; st.kick = undefined; st.outside = -1; }
+      for (const s of this.sides) s.bannerKey = -1;
+      this.verdict.dataset.done = '0';
+      this.wNoteCost = NaN;
+      this.dirty = true;
+    });
     // Per-frame timings for the frame-time script (tests/e2e/perf.mjs, through window.__sheepdog):
     // rAF deltas, the simulation part and the whole work of each frame, in ms (ring buffers).
     this.frameTimes = new Float64Array(1200);
@@ -608,7 +621,7 @@ class App {
     const solverKind = this.controls.kinds[settings.operator];
     this.stages = sides.map((side) => new Stage(this.stagesEl, side.kind, this.palette, this.camera, settings.compare, solverKind, side.method));
     this.teach.attach(sides, this.stages);
-    this.wPlot.opts.xLabel = TEXT.wUnit[solverKind] || TEXT.wUnit.rls;
+    this.wPlot.opts.xLabel = TEXT.wUnit(solverKind);
     this.acc = 0;
     this.finishing = false;
     this.holdUntil = 0;
@@ -815,11 +828,12 @@ class App {
     const rate = (k - p.k0) / Math.max(1e-3, (now - p.t0) / 1000);
     p.bar.max = T;
     p.bar.value = k;
-    p.text.textContent = TEXT.progress(k, T, rate > 0 && !this.designing() ? (T - k) / rate : NaN);
+    p.text.textContent = String(TEXT.progress(k, T, rate > 0 && !this.designing() ? (T - k) / rate : NaN));
   }
 
   writeMetrics(side, st) {
-    st.set('phase', side.phaseName(this.names));
+    const phase = side.phaseName(this.names);
+    st.set('phase', String(TEXT.phase(phase)), undefined, phase);
     if (side.offThread && side.sim) {
       // Planned in a worker: the plan's figures (exact: its one solve).
       const dc = side.designConst, w = side.sim.route_cost();
@@ -838,7 +852,8 @@ class App {
       st.set('distance', fmt.dist(ss[S.Distance]), ss[S.Distance]);
       st.set('in-goal', fmt.int(ss[S.InGoal]), ss[S.InGoal]);
       st.set('gathered', side.kind === 'proposed' ? fmt.int(ss[S.GatheredLen]) : '–');
-      st.set('outcome', this.names.outcome[ss[S.Outcome]]);
+      const outcome = this.names.outcome[ss[S.Outcome]];
+      st.set('outcome', String(TEXT.outcome(outcome)), undefined, outcome);
       if (side.replan) {
         st.set('replans', fmt.int(ss[S.Replans]), ss[S.Replans]);
         st.show(st.replanEl, 'replan', side.replanLine(), '');
@@ -848,7 +863,7 @@ class App {
       st.set('distance', fmt.dist(0), 0);
       st.set('in-goal', '–');
       st.set('gathered', '0');
-      st.set('outcome', TEXT.outcomeDesign);
+      st.set('outcome', String(TEXT.outcome('designing')), undefined, 'designing');
       if (side.replan) {
         st.set('replans', '0', 0);
         st.show(st.replanEl, 'replan', '', '');
@@ -865,7 +880,7 @@ class App {
       t.color = c.dog;
       const dc = proposed.designConst;
       const w = proposed.offThread && proposed.sim ? proposed.sim.route_cost() : proposed.ds[D.Cost];
-      if (w !== this.wNoteCost) { this.wNoteCost = w; this.wNote = TEXT.wNote(w, dc.initialCost); }
+      if (w !== this.wNoteCost || this.wNoteLang !== currentLang()) { this.wNoteCost = w; this.wNoteLang = currentLang(); this.wNote = String(TEXT.wNote(w, dc.initialCost)); }
       this.wSeries[0] = t;
       this.wSeries.length = 1;
       this.wPlot.draw(this.wSeries, dc.budget, this.wNote);
@@ -880,7 +895,7 @@ class App {
       const j = s.jTrail();
       if (!j) continue;
       j.color = s.kind === 'fat' ? c.sheep : c.dog;
-      j.label = this.sides.length > 1 ? TEXT.seriesLabel[s.method] : undefined;
+      j.label = this.sides.length > 1 ? String(TEXT.seriesLabel(s.method)) : undefined;
       j.key = s.kind;
       j.done = !s.running;
       series.push(j);
@@ -902,7 +917,7 @@ class App {
     }
     this.verdict.dataset.done = '1';
     const sums = this.sides.map((s) => ({ ...s.sim.summary(), kind: s.kind, method: s.method }));
-    let html = sums.map((r) => `<p>${TEXT.line(r)}</p>`).join('');
+    let html = sums.map((r) => `<p>${escapeHtml(TEXT.line(r))}</p>`).join('');
     const fat = sums.find((r) => r.kind === 'fat'), prop = sums.find((r) => r.kind === 'proposed');
     if (fat && prop && fat.success && prop.success) {
       const saving = (1 - prop.distance / fat.distance) * 100;
@@ -929,8 +944,33 @@ async function startSweep() {
   document.body.dataset.ready = '1';
 }
 
+/** The language menu in the header: every catalogue by its own name; a choice switches the page in place (the run
+ *  goes on) and puts `lang=` in the address. */
+function languageMenu() {
+  const select = document.getElementById('lang-select');
+  select.replaceChildren(...LANGS.map((l) => {
+    const o = document.createElement('option');
+    o.value = l;
+    o.lang = l;
+    o.textContent = CATALOGUES[l].name;
+    return o;
+  }));
+  // Labelled in every language at once, so that anyone finds it.
+  document.getElementById('lang-label').textContent = LANGS.map((l) => CATALOGUES[l].languageLabel).join(' / ');
+  select.value = currentLang();
+  select.addEventListener('change', () => {
+    setLang(select.value);
+    const q = new URLSearchParams(location.search);
+    q.set('lang', select.value);
+    history.replaceState(history.state, '', `${location.pathname}?${q.toString().replaceAll('%2C', ',')}${location.hash}`);
+  });
+}
+
 async function main() {
+  setLang(chooseLang(location.search).lang);
+  languageMenu();
   const wasm = await init();
+  setErrorContext(core);
   const view = new URLSearchParams(location.search).get('view');
   if (view === 'sweep') return startSweep();
   const app = new App(wasm.memory);
@@ -939,7 +979,8 @@ async function main() {
   app.teach.start(search);
   if (view !== null && view !== 'run') {
     const msg = document.getElementById('form-msg');
-    msg.textContent = [TEXT.badView(view), msg.textContent].filter(Boolean).join(' ');
+    const before = app.controls.generalMessage();
+    app.controls.showMessages({ ...app.controls.shownMessages, _: joined(TEXT.badView(view), before) }, true);
   }
   if (play) app.togglePlay();
   // The loop survives anything a frame throws: the run pauses and the message is shown (never a dead page).
@@ -951,7 +992,7 @@ async function main() {
       console.error(e);
       app.playing = app.finishing = false;
       app.controls.setPlaying(false);
-      app.controls.showMessages({ _: TEXT.stopped(e && e.message || e) });
+      app.controls.showMessages({ _: TEXT.stopped(coreError(e)) });
     }
   };
   requestAnimationFrame(loop);
@@ -978,6 +1019,6 @@ async function main() {
 main().catch((e) => {
   console.error(e);
   const msg = document.getElementById('form-msg');
-  if (msg) msg.textContent = TEXT.noStart(e && e.message || e);
+  if (msg) bind(msg, TEXT.noStart(coreError(e)));
   document.body.dataset.ready = 'error';
 });

@@ -12,11 +12,12 @@
 // magnified region.
 
 import { niceStep } from './render.js';
+import { msg, currentLang } from './i18n.js';
 
 /** Every user-visible string of this file. */
 const TEXT = {
-  empty: 'no data yet',
-  inset: 'zoom',
+  empty: msg('plots.empty'),
+  inset: msg('plots.inset'),
 };
 
 function fmtTick(v) {
@@ -84,7 +85,7 @@ export class LinePlot {
   draw(series, xMax, note) {
     const resized = this.sync();
     // Nothing new since the last drawing: keep it (the series only grow, so length and last value tell).
-    let sig = `${xMax}|${note}|${this.opts.xLabel}|${this.palette.text}|`;
+    let sig = `${currentLang()}|${xMax}|${note}|${this.opts.xLabel}|${this.palette.text}|`;
     for (const s of series) sig += s ? `${s.len}:${s.len ? s.data[s.len - 1] : ''}:${s.color}:${s.label};` : '-;';
     if (!resized && sig === this.signature) return;
     this.signature = sig;
@@ -107,12 +108,12 @@ export class LinePlot {
     ctx.textAlign = 'right';
     ctx.textBaseline = 'bottom';
     ctx.fillStyle = c.muted;
-    ctx.fillText(this.opts.xLabel, left + pw, H - 0.5 * dpr);
+    ctx.fillText(String(this.opts.xLabel), left + pw, H - 0.5 * dpr);
 
     if (!any) {
       ctx.textAlign = 'center';
       ctx.textBaseline = 'middle';
-      ctx.fillText(this.opts.empty || TEXT.empty, left + pw / 2, top + ph / 2);
+      ctx.fillText(String(this.opts.empty || TEXT.empty), left + pw / 2, top + ph / 2);
       this.insetShown = false;
       return;
     }
@@ -230,7 +231,7 @@ export class LinePlot {
     ctx.fillStyle = c.muted;
     ctx.textAlign = 'right';
     ctx.textBaseline = 'top';
-    ctx.fillText(TEXT.inset, b.left + b.pw, b.top);
+    ctx.fillText(String(TEXT.inset), b.left + b.pw, b.top);
     this.insetShown = true;
   }
 }

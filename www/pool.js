@@ -14,10 +14,12 @@
 // * Planner: one worker for route plans (Held–Karp, two-opt on large flocks); a new request terminates an
 //   unfinished one.
 
+import { msg } from './i18n.js';
 /** User-visible strings of this module. */
 export const TEXT = {
-  noWorkers: 'This browser cannot start Web Workers for the wasm module (module workers are needed).',
-  workerFailed: (what) => `A background worker failed: ${what}`,
+  noWorkers: msg('pool.noWorkers'),
+  workerFailed: (what) => msg('pool.workerFailed', { what }),
+  noWasm: msg('pool.noWasm'),
 };
 
 /** The most workers the pool starts (each holds a wasm instance of a few MB). */
@@ -39,7 +41,7 @@ function spawn(name, onMessage, onFailure) {
   try {
     worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module', name });
   } catch (e) {
-    return Promise.reject(new Error(TEXT.noWorkers));
+    return Promise.reject(new Error(String(TEXT.noWorkers)));
   }
   return new Promise((resolve, reject) => {
     let ready = false;
@@ -49,7 +51,7 @@ function spawn(name, onMessage, onFailure) {
     };
     worker.onerror = (e) => {
       e.preventDefault();
-      const err = new Error(TEXT.workerFailed(e.message || 'it could not load the wasm module'));
+      const err = new Error(String(TEXT.workerFailed(e.message || TEXT.noWasm)));
       if (!ready) reject(err); else onFailure(err);
     };
   });
@@ -161,7 +163,7 @@ export class SweepPool {
         this.on.idle();
       }
     } else if (m.type === 'error') {
-      this.fail(Object.assign(new Error(m.message), { field: m.field, job: m.job }), generation);
+      this.fail(Object.assign(new Error(m.message), { field: m.field, code: m.code, job: m.job }), generation);
     }
   }
 
@@ -220,7 +222,7 @@ export class Planner {
     if (!p || m.id !== p.id) return;
     if (m.type === 'planning') p.progress(m);
     else if (m.type === 'planned') { this.pending = null; p.resolve({ plan: m.plan, ms: m.ms }); }
-    else if (m.type === 'error') { this.pending = null; p.reject(Object.assign(new Error(m.message), { field: m.field })); }
+    else if (m.type === 'error') { this.pending = null; p.reject(Object.assign(new Error(m.message), { field: m.field, code: m.code })); }
   }
 
   failAll(err) {
@@ -245,7 +247,7 @@ export async function openRunsInWorker(text, name) {
   const done = new Promise((resolve, reject) => { settle = { resolve, reject }; });
   const worker = await spawn('open-csv', (m) => {
     if (m.type === 'opened') settle.resolve(m.file);
-    else if (m.type === 'error') settle.reject(Object.assign(new Error(m.message), { field: m.field }));
+    else if (m.type === 'error') settle.reject(Object.assign(new Error(m.message), { field: m.field, code: m.code }));
   }, (err) => settle.reject(err));
   worker.postMessage({ type: 'open', id: 1, text, name });
   try { return await done; } finally { worker.terminate(); }

@@ -26,6 +26,7 @@
 //   state changed (a checkbox, a hovered sheep) calls `requestRedraw()`; the next animation frame redraws.
 // * Clicks on a stage that did not drag fire a `worldclick` event on its canvas (see camera.js).
 
+import { t, currentLang } from './i18n.js';
 import { Phase } from './pkg/sheepdog.js';
 import { SheepLayer } from './sheep-layer.js';
 import { Viewport } from './camera.js';
@@ -36,7 +37,7 @@ export { Bounds } from './camera.js';
 export const TEXT = {
   goal: 'G',
   start: 'S',
-  scale: (step) => `${step} units`,
+  scale: (step) => t('render.scale', { count: step }),
 };
 
 const TAU = Math.PI * 2;
@@ -400,7 +401,7 @@ export class StageRenderer {
     ctx.fillStyle = this.palette.text;
     ctx.textAlign = 'left';
     ctx.textBaseline = 'bottom';
-    if (this.scaleStep !== step) { this.scaleStep = step; this.scaleText = TEXT.scale(step); }
+    if (this.scaleStep !== step || this.scaleLang !== currentLang()) { this.scaleStep = step; this.scaleLang = currentLang(); this.scaleText = TEXT.scale(step); }
     ctx.fillText(this.scaleText, x + len + 6 * dpr, y + 2 * dpr);
   }
 

@@ -12,8 +12,10 @@
 // had not been written when the page went away is simply pending again).
 
 /** User-visible strings of this module. */
+import { msg } from './i18n.js';
+
 export const TEXT = {
-  unavailable: 'This browser keeps no data for this page (private mode?): an unfinished sweep will not survive a reload.',
+  unavailable: msg('store.unavailable'),
 };
 
 const DB = 'sheepdog-sweep';

@@ -24,93 +24,74 @@ import { SweepPool, defaultWorkers, MAX_WORKERS, openRunsInWorker } from './pool
 import { SweepStore, TEXT as STORE_TEXT } from './store.js';
 import { Heatmaps, el } from './heatmap.js';
 import { checkLabels, modelLabels } from './ui.js';
+import { msg, has, bind, joined, concat, currentLang, onLang, LANGS, CATALOGUES, formatFixed, keysUnder } from './i18n.js';
+import { coreError, codes } from './core-errors.js';
 
-/** User-visible strings of this module. */
+/** This module's messages (www/i18n/<lang>.js, under `sweep`). */
+const FIELD_KEYS = ['n', 'rho', 'trials', 'seed', 'model', 'max-steps', 'iterations', 'switch', 'nearest', 'workers'];
 export const TEXT = {
-  title: 'The paper’s evaluation: the N × ρ sweep',
-  intro: 'Every cell (N, ρ) runs each method on the same trial flocks, as in section 4 of the paper and '
-    + 'the command line’s sheepdog sweep. The runs happen in background workers; the maps fill in cell by cell.',
-  settings: 'Cells, methods and trials',
-  fields: {
-    n: ['Flock sizes N', 'comma-separated, e.g. 10,20,30 (the CLI’s --n)'],
-    rho: ['Initial densities ρ', 'comma-separated, e.g. 0.0006,0.001 (--rho)'],
-    trials: ['Trials per cell and method', 'trial t uses the same flock for every method (--trials)'],
-    seed: ['Base seed', 'the trial seeds derive from it (--seed)'],
-    model: ['Model reading', 'how eqs. 1–7 are read (--model)'],
-    'max-steps': ['T: censoring time', 'steps before a run counts as failed (--max-steps)'],
-    iterations: ['RLS iterations', 'for Reverse, Exchange and Jump (--iterations)'],
-    switch: ['Switch rule', 'when Operation B starts (--switch)'],
-    nearest: ['Nearest-sheep scope', 'over which sheep “nearest” ranges in Operation A (--nearest)'],
-    'dog-start': ['Dog’s start', 'fixed: Table 1’s (−30, 50); random: drawn per trial, uniformly on the disk the sheep are placed on (--dog-start)'],
-    'replan-every': ['Re-plan every K steps', 'empty: this trigger off; both empty: K = 100 and D = 20 (--replan-every)'],
-    'replan-drift': ['Re-plan when a sheep drifts more than D', 'empty: this trigger off (--replan-drift)'],
-    'replan-from': ['Re-planned path starts at', 'the provisional destination (kept) or the dog (--replan-from)'],
-    workers: ['Workers', (cores, max) => `background threads running the sweep: this computer reports ${cores} cores; 1 to ${max}`],
-  },
-  methodsLegend: 'Methods (--methods)',
-  methods: {
-    fat: 'FAT (farthest agent targeting)',
-    reverse: 'Proposed, RLS Reverse',
-    exchange: 'Proposed, RLS Exchange',
-    jump: 'Proposed, RLS Jump',
-    'two-opt': 'Proposed, 2-opt + Or-opt',
-    exact: 'Proposed, exact (Held–Karp, N ≤ 20)',
-    'replan-reverse': 'Re-planning, RLS Reverse',
-    'replan-exchange': 'Re-planning, RLS Exchange',
-    'replan-jump': 'Re-planning, RLS Jump',
-    'replan-two-opt': 'Re-planning, 2-opt + Or-opt',
-    'replan-exact': 'Re-planning, exact (N ≤ 20)',
-  },
-  replanLegend: 'Re-planning (for the re-planning methods)',
-  dogStart: { fixed: 'fixed (−30, 50), Table 1', random: 'random per trial' },
-  replanFrom: { destination: 'the provisional destination', dog: 'the dog' },
-  more: 'More settings',
-  newSeed: 'New seed',
-  run: 'Run sweep',
-  resume: (left) => `Continue (${left} runs left)`,
-  finished: 'Sweep finished',
-  cancel: 'Cancel',
-  clear: 'Start over',
-  clearTitle: 'Forget the finished runs of these settings and start from nothing',
-  download: 'Download CSV',
-  downloadTitle: 'The rows the command sheepdog sweep writes for these settings; before the end, those of the finished cells (the CLI can resume from the file)',
-  open: 'Open CSV…',
-  openTitle: 'Draw the heatmaps of any runs CSV, e.g. one written by the command sheepdog sweep',
-  published: 'Published results',
-  publishedOpen: 'Show',
+  title: msg('sweep.title'),
+  intro: msg('sweep.intro'),
+  settings: msg('sweep.settings'),
+  field: (key) => msg(`sweep.fields.${key}.label`),
+  help: (key) => msg(`sweep.fields.${key}.help`),
+  workersHelp: (cores, max) => msg('sweep.fields.workers.help', { cores, max }),
+  methodsLegend: msg('sweep.methodsLegend'),
+  method: (m) => (has(`sweep.methods.${m}`) ? msg(`sweep.methods.${m}`) : m),
+  replanLegend: msg('sweep.replanLegend'),
+  dogStart: { fixed: msg('sweep.dogStart.fixed'), random: msg('sweep.dogStart.random') },
+  replanFrom: { destination: msg('sweep.replanFrom.destination'), dog: msg('sweep.replanFrom.dog') },
+  more: msg('sweep.more'),
+  newSeed: msg('sweep.newSeed'),
+  run: msg('sweep.run'),
+  resume: (left) => msg('sweep.resume', { count: left }),
+  finished: msg('sweep.finished'),
+  cancel: msg('sweep.cancel'),
+  clear: msg('sweep.clear'),
+  clearTitle: msg('sweep.clearTitle'),
+  download: msg('sweep.download'),
+  downloadTitle: msg('sweep.downloadTitle'),
+  open: msg('sweep.open'),
+  openTitle: msg('sweep.openTitle'),
+  published: msg('sweep.published'),
+  publishedColon: msg('sweep.publishedColon'),
+  publishedOpen: msg('sweep.publishedOpen'),
   publishedLabel: (model) => `www/figures/${model}/runs.csv`,
-  back: 'Back to this sweep',
-  mapsSweep: 'Heatmaps of this sweep',
-  mapsFile: (name, rows, describe) => `Heatmaps of ${name}: ${rows} runs (${describe})`,
-  command: 'The same rows from the command line:',
-  progress: 'Progress',
+  back: msg('sweep.back'),
+  mapsSweep: msg('sweep.mapsSweep'),
+  mapsFile: (name, rows, describe) => msg('sweep.mapsFile', { name, count: rows, describe }),
+  command: msg('sweep.command'),
+  progress: msg('sweep.progress'),
   status: {
-    idle: (total) => `${total} runs to do. Press “Run sweep”.`,
-    invalid: 'Fix the settings above to see this sweep.',
-    running: (done, total, left) => `${done} of ${total} runs done${left}`,
-    stopped: (done, total) => `Stopped: ${done} of ${total} runs done. “Continue” runs the rest.`,
-    done: (total, s) => `Done: all ${total} runs${s}.`,
-    restoring: (k, n) => `Reading the saved runs… ${k} of ${n}`,
+    idle: (total) => msg('sweep.status.idle', { count: total }),
+    invalid: msg('sweep.status.invalid'),
+    running: (done, total) => msg('sweep.status.running', { done, count: total }),
+    stopped: (done, total) => msg('sweep.status.stopped', { done, count: total }),
+    done: (total) => msg('sweep.status.done', { count: total }),
+    doneIn: (total, s) => msg('sweep.status.doneIn', { count: total, s }),
+    restoring: (k, n) => msg('sweep.status.restoring', { k, n }),
   },
-  left: (s) => `, about ${s} left`,
-  took: (s) => ` in ${s}`,
-  rate: (r, per) => ` · ${r} runs/s (${per} per worker)`,
-  written: (k) => ` · ${k} rows in the CSV so far`,
-  resumed: (kept, total) => `Resumed after the reload: ${kept} of ${total} runs were already done and are not run again.`,
-  kept: (kept) => `${kept} finished runs of these settings were kept from before.`,
-  discarded: 'Runs saved by another version of this page were discarded.',
-  badSaved: (why) => `The saved runs could not be read and were discarded: ${why}`,
-  skipped: (list) => `Not run (Held–Karp is limited to N ≤ 20): ${list}.`,
-  failed: (why) => `The sweep stopped: ${why}`,
-  fileFailed: (name, why) => `${name} was not opened: ${why}`,
-  reading: (name) => `Reading ${name}…`,
+  left: (s) => msg('sweep.left', { s }),
+  rate: (r, per) => msg('sweep.rate', { r, per }),
+  written: (k) => msg('sweep.written', { count: k }),
+  resumed: (kept, total) => msg('sweep.resumed', { kept, count: total }),
+  kept: (kept) => msg('sweep.kept', { count: kept }),
+  discarded: msg('sweep.discarded'),
+  badSaved: (why) => msg('sweep.badSaved', { why }),
+  skippedCell: (method, n, rho) => msg('sweep.skippedCell', { method, n, rho }),
+  skipped: (list) => msg('sweep.skipped', { list }),
+  failed: (why) => msg('sweep.failed', { why }),
+  fileFailed: (name, why) => msg('sweep.fileFailed', { name, why }),
+  reading: (name) => msg('sweep.reading', { name }),
   link: {
-    unknown: (keys) => `The link has ${keys.length === 1 ? 'a setting' : 'settings'} the sweep does not know, ignored: ${keys.join(', ')}.`,
-    twice: (key, values) => `The link gives ${key} ${values.length} times (${values.join(', ')}); the first is used.`,
-    refused: (why, used) => `From the link: ${why}; “${used}” is used instead.`,
-    replanOnly: (key) => `From the link: ${key} applies to the replan-* methods only, and none is chosen; ignored.`,
+    unknown: (keys) => msg('sweep.link.unknown', { count: keys.length, keys }),
+    twice: (key, values) => msg('sweep.link.twice', { key, count: values.length, values }),
+    refused: (why, used) => msg('sweep.link.refused', { why, used }),
+    badLang: (raw) => msg('ui.badLang', { raw, used: msg(`lang.${currentLang()}`), langs: LANGS.map((l) => `${l} (${CATALOGUES[l].name})`) }),
+    replanOnly: (key) => msg('sweep.link.replanOnly', { key }),
   },
-  seconds: (s) => (s < 60 ? `${Math.max(1, Math.round(s))} s` : `${Math.floor(s / 60)} min ${Math.round(s % 60)} s`),
+  seconds: (s) => (s < 60 ? msg('sweep.seconds', { s: Math.max(1, Math.round(s)) })
+    : msg('sweep.minutes', { m: Math.floor(s / 60), s: Math.round(s % 60) })),
 };
 
 /** The settings keys: the CLI's flag names, the URL's keys and the core's settings object's keys. */
@@ -198,18 +179,18 @@ export class SweepView {
     this.settingsBox = settings;
     this.inputs = {};
     const text = (key, mode) => {
-      const [label, help] = TEXT.fields[key];
+      const label = TEXT.field(key), help = key === 'workers' ? '' : TEXT.help(key);
       const f = el('div', { class: 'field', 'data-field': key });
       const id = `sw-${key}`;
       f.append(el('label', { for: id }, label));
       const input = el('input', { id, name: key, type: 'text', inputmode: mode, autocomplete: 'off', spellcheck: 'false', 'aria-describedby': `${id}-msg ${id}-help` });
-      f.append(input, el('small', { id: `${id}-help`, class: 'help' }, typeof help === 'function' ? '' : help),
+      f.append(input, el('small', { id: `${id}-help`, class: 'help' }, help),
         el('p', { id: `${id}-msg`, class: 'msg', role: 'alert', 'aria-live': 'polite' }));
       this.inputs[key] = input;
       return f;
     };
     const select = (key, names, labels) => {
-      const [label, help] = TEXT.fields[key];
+      const label = TEXT.field(key), help = TEXT.help(key);
       const f = el('div', { class: 'field', 'data-field': key });
       const id = `sw-${key}`;
       f.append(el('label', { for: id }, label));
@@ -221,7 +202,7 @@ export class SweepView {
       return f;
     };
     settings.append(text('n', 'numeric'), text('rho', 'decimal'));
-    checkLabels('sweep method', TEXT.methods, this.methodNames);
+    checkLabels('sweep method', Object.fromEntries(keysUnder('sweep.methods').map((m) => [m, m])), this.methodNames);
     const methods = el('fieldset', { class: 'field methods', id: 'sw-methods', 'data-field': 'methods', 'aria-describedby': 'sw-methods-msg' });
     methods.append(el('legend', {}, TEXT.methodsLegend));
     this.methodBoxes = {};
@@ -230,7 +211,7 @@ export class SweepView {
       const row = el('div', { class: 'check' });
       const box = el('input', { id, type: 'checkbox', value: m, name: 'methods' });
       this.methodBoxes[m] = box;
-      row.append(box, el('label', { for: id }, TEXT.methods[m] ?? m));
+      row.append(box, el('label', { for: id }, TEXT.method(m)));
       methods.append(row);
     }
     methods.append(el('p', { id: 'sw-methods-msg', class: 'msg', role: 'alert', 'aria-live': 'polite' }));
@@ -259,7 +240,7 @@ export class SweepView {
     this.workersInput.min = '1';
     this.workersInput.max = String(MAX_WORKERS);
     this.workersInput.value = String(defaultWorkers());
-    workers.querySelector('small').textContent = TEXT.fields.workers[1](cores || '?', MAX_WORKERS);
+    bind(workers.querySelector('small'), TEXT.workersHelp(cores || '?', MAX_WORKERS));
     form.append(workers);
 
     const buttons = el('div', { class: 'sweep-buttons' });
@@ -288,7 +269,7 @@ export class SweepView {
     this.publishedSelect = el('select', { id: 'sw-published', 'aria-label': TEXT.published });
     for (const m of this.choiceNames.model) this.publishedSelect.append(el('option', { value: m }, TEXT.publishedLabel(m)));
     this.publishedButton = el('button', { type: 'button', id: 'sw-published-open' }, TEXT.publishedOpen);
-    pub.append(el('span', {}, `${TEXT.published}:`), this.publishedSelect, this.publishedButton);
+    pub.append(el('span', {}, TEXT.publishedColon), this.publishedSelect, this.publishedButton);
     files.append(this.downloadButton, openLabel, this.openInput, pub);
     this.fileMsg = el('p', { id: 'sw-file-msg', class: 'msg', role: 'alert', 'aria-live': 'polite' });
     r.append(files, this.fileMsg);
@@ -400,8 +381,9 @@ export class SweepView {
   linkProblems(fromUrl, search) {
     const q = new URLSearchParams(search);
     const problems = {};
-    const add = (field, text) => { problems[field] = problems[field] ? `${problems[field]} ${text}` : text; };
-    const unknown = [...new Set([...q.keys()].filter((k) => k !== 'view' && !KEYS.includes(k)))];
+    const add = (field, text) => { problems[field] = problems[field] ? joined(problems[field], text) : text; };
+    const unknown = [...new Set([...q.keys()].filter((k) => k !== 'view' && k !== 'lang' && !KEYS.includes(k)))];
+    if (q.has('lang') && !LANGS.includes(q.get('lang').trim().toLowerCase())) add('_', TEXT.link.badLang(q.get('lang')));
     if (unknown.length) add('_', TEXT.link.unknown(unknown));
     for (const k of new Set(q.keys())) {
       const all = q.getAll(k);
@@ -412,7 +394,7 @@ export class SweepView {
         this.core.check_sweep({ [k]: v });
         return null;
       } catch (e) {
-        return String(e.message || e);
+        return coreError(e);
       }
     };
     for (const k of ['model', 'switch', 'nearest', 'dog-start', 'replan-from']) {
@@ -439,7 +421,8 @@ export class SweepView {
     for (const k of KEYS) {
       const msg = document.getElementById(`sw-${k}-msg`);
       const text = errors[k] || '';
-      if (msg.textContent !== text) msg.textContent = text;
+      bind(msg, text);
+      codes(msg, text);
       const control = k === 'methods' ? document.getElementById('sw-methods') : this.inputs[k];
       if (text) control.setAttribute('aria-invalid', 'true'); else control.removeAttribute('aria-invalid');
       control.closest('.field').classList.toggle('invalid', !!text);
@@ -447,7 +430,8 @@ export class SweepView {
     }
     const general = errors._ || '';
     const m = document.getElementById('sw-msg');
-    if (m.textContent !== general) m.textContent = general;
+    bind(m, general);
+    codes(m, general);
   }
 
   /**
@@ -460,7 +444,7 @@ export class SweepView {
       run = new this.core.SweepRun(settings);
     } catch (e) {
       const field = KEYS.includes(e.field) ? e.field : '_';
-      this.showErrors({ ...this.linkErrors, [field]: String(e.message || e) });
+      this.showErrors({ ...this.linkErrors, [field]: coreError(e) });
       return false;
     }
     this.showErrors(this.linkErrors);
@@ -479,7 +463,7 @@ export class SweepView {
     const skipped = run.skipped();
     this.info = {
       command: run.command(),
-      skipped: skipped.length ? TEXT.skipped(skipped.map((x) => `${x.method} at N = ${x.n}, ρ = ${x.rho}`).join('; ')) : '',
+      skipped: skipped.length ? TEXT.skipped(skipped.map((x) => TEXT.skippedCell(x.method, x.n, x.rho))) : '',
     };
     this.note = kept ? TEXT.kept(kept) : '';
     this.status = run.complete() ? 'done' : run.done() > 0 ? 'stopped' : 'idle';
@@ -499,6 +483,8 @@ export class SweepView {
     const s = this.run.settings();
     const q = new URLSearchParams();
     q.set('view', 'sweep');
+    const lang = new URLSearchParams(location.search).get('lang');   // the page's language (www/i18n.js) stays
+    if (lang !== null) q.set('lang', lang);
     for (const k of KEYS) if (URL_ALWAYS.includes(k) || s[k] !== this.defaults[k]) q.set(k, s[k]);
     const url = `${location.pathname}?${q.toString().replaceAll('%2C', ',')}${location.hash}`;
     if (location.pathname + location.search + location.hash !== url) history.replaceState(null, '', url);
@@ -516,7 +502,7 @@ export class SweepView {
   async start() {
     if (!this.run || this.pool.running || this.status === 'restoring' || this.run.complete()) return;
     this.showErrors({});
-    this.fileMsg.textContent = '';
+    bind(this.fileMsg, '');
     const run = this.run;
     if (this.store) {
       try {
@@ -603,7 +589,7 @@ export class SweepView {
     this.pool.stop();
     this.status = 'stopped';
     this.flush();
-    this.showErrors({ _: TEXT.failed(err && err.message || err) });
+    this.showErrors({ _: TEXT.failed(coreError(err)) });
     if (this.store) this.store.update({ status: 'stopped' }).catch(() => {});
     this.dirty = true;
   }
@@ -630,11 +616,11 @@ export class SweepView {
   }
 
   async openText(text, name) {
-    this.fileMsg.textContent = TEXT.reading(name);
+    bind(this.fileMsg, TEXT.reading(name));
     try {
       const file = await openRunsInWorker(text, name);
       this.file = { name, ...file };
-      this.fileMsg.textContent = '';
+      bind(this.fileMsg, '');
       this.showing = 'file';
       this.dirty = true;
     } catch (e) {
@@ -643,12 +629,12 @@ export class SweepView {
   }
 
   fileFailed(name, e) {
-    this.fileMsg.textContent = TEXT.fileFailed(name, e && e.message || e);
+    bind(this.fileMsg, TEXT.fileFailed(name, coreError(e)));
   }
 
   async openPublished(model) {
     const path = TEXT.publishedLabel(model);
-    this.fileMsg.textContent = TEXT.reading(path);
+    bind(this.fileMsg, TEXT.reading(path));
     try {
       const r = await fetch(new URL(`figures/${model}/runs.csv`, import.meta.url));
       if (!r.ok) throw new Error(`HTTP ${r.status}`);
@@ -709,7 +695,7 @@ export class SweepView {
       this.run.free();
       this.run = null;
       this.apply(s);
-      this.note = TEXT.badSaved(e.message || e);
+      this.note = TEXT.badSaved(coreError(e));
       return;
     }
     this.status = this.run.complete() ? 'done' : this.run.done() > 0 ? 'stopped' : 'idle';
@@ -752,12 +738,12 @@ export class SweepView {
     this.drawStatus();
     const run = this.run;
     if (this.showing === 'file' && this.file) {
-      this.mapsTitle.textContent = TEXT.mapsFile(this.file.name, this.file.rows, this.file.describe);
+      bind(this.mapsTitle, TEXT.mapsFile(this.file.name, this.file.rows, this.file.describe));
       this.backButton.hidden = false;
       this.heatmaps.update(this.file.heatmaps);
       this.root.dataset.showing = 'file';
     } else {
-      this.mapsTitle.textContent = TEXT.mapsSweep;
+      bind(this.mapsTitle, TEXT.mapsSweep);
       this.backButton.hidden = true;
       this.root.dataset.showing = 'sweep';
       if (run) this.heatmaps.update(this.metrics.map((m) => run.heatmap(m)));
@@ -767,7 +753,7 @@ export class SweepView {
   drawStatus() {
     this.lock();
     const run = this.run;
-    const set = (node, text) => { if (node.textContent !== text) node.textContent = text; };
+    const set = (node, text) => { bind(node, text); };
     if (!run) {
       set(this.statusText, TEXT.status.invalid);
       this.progress.value = 0;
@@ -788,15 +774,15 @@ export class SweepView {
       let left = '';
       if (elapsed > 2 && ran >= 2) left = TEXT.left(TEXT.seconds(((total - done) * elapsed) / ran));
       const rate = elapsed > 2 && ran > 0
-        ? TEXT.rate((ran / elapsed).toFixed(1), (ran / elapsed / Math.max(1, this.pool.workers)).toFixed(1)) : '';
-      text = TEXT.status.running(done, total, left) + rate;
+        ? TEXT.rate(formatFixed(ran / elapsed, 1), formatFixed(ran / elapsed / Math.max(1, this.pool.workers), 1)) : '';
+      text = concat(TEXT.status.running(done, total), left, rate);
     } else if (this.status === 'done') {
-      text = TEXT.status.done(total, this.stats.finishedIn ? TEXT.took(TEXT.seconds(this.stats.finishedIn)) : '');
+      text = this.stats.finishedIn ? TEXT.status.doneIn(total, TEXT.seconds(this.stats.finishedIn)) : TEXT.status.done(total);
     } else if (done > 0) text = TEXT.status.stopped(done, total);
     else text = TEXT.status.idle(total);
-    if (this.pool.running || done > 0) text += TEXT.written(run.written());
+    if (this.pool.running || done > 0) text = concat(text, TEXT.written(run.written()));
     set(this.statusText, text);
-    set(this.noteText, [this.note, this.info.skipped].filter(Boolean).join(' '));
+    set(this.noteText, joined(this.note, this.info.skipped));
     set(this.commandText, this.info.command);
     const locked = this.pool.running || this.status === 'restoring';
     this.runButton.disabled = locked || run.complete();

@@ -26,52 +26,51 @@ import { LessonRunner } from './lesson.js';
 import { SPEEDS } from './ui.js';
 import { addLayer, requestRedraw } from './render.js';
 import { rich, h, put } from './text.js';
+import { msg, t, bind, formatBig, onLang } from './i18n.js';
+import { coreError, codes } from './core-errors.js';
 import {
   ARROW, arrowPx, readOverlayPalette, drawSheepForces, drawDogForces, drawNeighbourhood, selectRing, drawMove,
   drawRouteAhead, pick,
 } from './overlay.js';
 
+/** This module's messages (www/i18n/<lang>.js, under `teach`). */
+const OPERATOR_NAMES = { [Operator.Exchange]: 'exchange', [Operator.Jump]: 'jump', [Operator.Reverse]: 'reverse' };
 const TEXT = {
-  forces: 'Forces',
-  forcesTitle: 'Draw the pushes on every sheep and the dog: the terms of the next step',
-  skip: 'Skip to herding',
-  skipTitle: 'Finish the route search at once (all its iterations, the same route as the command line plans) and start herding',
-  overlayBad: (v) => `invalid overlay = ${JSON.stringify(v)}: must be forces or off`,
+  forces: msg('teach.forces'),
+  forcesTitle: msg('teach.forcesTitle'),
+  skip: msg('teach.skip'),
+  skipTitle: msg('teach.skipTitle'),
+  overlayBad: (v) => msg('teach.overlayBad', { v: JSON.stringify(v) }),
   legend: {
-    title: 'Force arrows',
-    sheep: ['separation K_{s1}·v_{i,1} (eq. 4)', 'alignment K_{s2}·v_{i,2} (eq. 5)', 'cohesion K_{s3}·v_{i,3} (eq. 6)', 'flight from the dog K_{s4}·v_{i,4} (eq. 7)'],
-    sum: 'their sum v_i: the sheep’s next step (eq. 3)',
-    dog: ['attraction to the target K_{d1}·v_{d1} (eq. 12)', 'repulsion from the nearest sheep K_{d2}·v_{d2} (eq. 13)', 'push K_{d3}·v_{d3} (eq. 14; eq. 26 while gathering)'],
-    dogSum: 'their sum v_d: the dog’s next step (eq. 11)',
-    sheepHead: 'On each sheep',
-    dogHead: 'On the dog',
-    scale: `Arrow length is logarithmic: every tenfold in size adds ${ARROW.pxPerDecade} px, so the literal model’s kicks of 10 000 units a step stay on screen next to pushes of 0.5. Sizes in units of distance per step; directions are exact.`,
-    scaleLabel: 'Arrow scale',
-    all: (n) => `Arrows for all ${n} sheep.`,
-    subset: (shown, n, stride) => `Arrows for ${shown} of ${n} sheep (sheep 1, ${1 + stride}, ${1 + 2 * stride}, … every ${stride}th), so that they stay readable; inspect any sheep to see its own.`,
-    design: 'The arrows appear when herding starts (phase 2).',
+    title: msg('teach.legend.title'),
+    sheep: ['separation', 'alignment', 'cohesion', 'flight'].map((k) => msg(`teach.legend.sheep.${k}`)),
+    sum: msg('teach.legend.sum'),
+    dog: ['attraction', 'repulsion', 'push'].map((k) => msg(`teach.legend.dog.${k}`)),
+    dogSum: msg('teach.legend.dogSum'),
+    sheepHead: msg('teach.legend.sheepHead'),
+    dogHead: msg('teach.legend.dogHead'),
+    scale: msg('teach.legend.scale', { px: ARROW.pxPerDecade }),
+    scaleLabel: msg('teach.legend.scaleLabel'),
+    all: (n) => msg('teach.legend.all', { count: n }),
+    subset: (shown, n, stride) => msg('teach.legend.subset', { shown, n, second: 1 + stride, third: 1 + 2 * stride, count: stride }),
+    design: msg('teach.legend.design'),
   },
   move: {
-    operator: { [Operator.Exchange]: 'Exchange', [Operator.Jump]: 'Jump', [Operator.Reverse]: 'Reverse' },
-    what: {
-      [Operator.Exchange]: 'Exchange swaps the sheep at positions i and j of the route.',
-      [Operator.Jump]: 'Jump takes the sheep at position i out of the route and puts it back so that it ends at position j.',
-      [Operator.Reverse]: 'Reverse walks the stretch of the route from position i to position j backwards.',
-    },
-    line: (it, op, i, j, si, sj) => `Try ${it}: ${op} positions i = ${i} (sheep ${si}) and j = ${j} (sheep ${sj}).`,
-    delta: 'ΔW =',
-    kept: 'kept: the route is not longer',
-    rejected: 'rejected: the route would be longer',
-    count: (kept, all) => `${kept} of ${all} tries kept so far.`,
-    key: 'red: edges the try removes; green dashed: edges it adds.',
-    hint: (max) => `At a speed of ${max} steps/s or less, and with Step, every try is drawn on the route.`,
-    label: (p) => `pos. ${p}`,
+    operator: (op) => msg(`teach.move.operator.${OPERATOR_NAMES[op]}`),
+    what: (op) => msg(`teach.move.what.${OPERATOR_NAMES[op]}`),
+    line: (it, op, i, j, si, sj) => msg('teach.move.line', { it, op, i, j, si, sj }),
+    delta: msg('teach.move.delta'),
+    kept: msg('teach.move.kept'),
+    rejected: msg('teach.move.rejected'),
+    count: (kept, all) => msg('teach.move.count', { kept, count: all }),
+    key: msg('teach.move.key'),
+    hint: (max) => msg('teach.move.hint', { max }),
   },
   next: {
-    label: 'next in route',
-    value: (nu, n, sheep) => `π${sub(nu)}: sheep ${sheep} (${nu} of ${n})`,
-    done: 'all joined',
-    tag: (nu, sheep) => `next: π${sub(nu)} = sheep ${sheep}`,
+    label: msg('teach.next.label'),
+    value: (nu, n, sheep) => msg('teach.next.value', { pi: `π${sub(nu)}`, nu, n, sheep }),
+    done: msg('teach.next.done'),
+    tag: (nu, sheep) => t('teach.next.tag', { pi: `π${sub(nu)}`, sheep }),
   },
 };
 
@@ -101,10 +100,12 @@ export class Teach {
       skip: document.getElementById('skip'),
       legend: document.getElementById('force-legend'),
     };
-    this.el.overlay.textContent = TEXT.forces;
-    this.el.overlay.title = TEXT.forcesTitle;
-    this.el.skip.textContent = TEXT.skip;
-    this.el.skip.title = TEXT.skipTitle;
+    bind(this.el.overlay, TEXT.forces);
+    bind(this.el.overlay, TEXT.forcesTitle, { attr: 'title' });
+    bind(this.el.skip, TEXT.skip);
+    bind(this.el.skip, TEXT.skipTitle, { attr: 'title' });
+    // A switch of language: the canvas' labels (the next sheep's tag) are drawn again.
+    onLang(() => requestRedraw());
     this.el.overlay.addEventListener('click', () => { this.setOverlay(!this.overlay); this.changed(); });
     this.el.skip.addEventListener('click', () => app.skipDesign());
     this.buildLegend();
@@ -124,7 +125,7 @@ export class Teach {
       view: (v) => this.setView(v),
       metric: (name, side) => {
         const el = document.querySelector(`${side ? `[data-side="${side}"] ` : ''}[data-metric="${name}"]`);
-        return el ? el.textContent : null;
+        return el ? (el.dataset.name ?? el.textContent) : null;
       },
       act: (what) => {
         if (what === 'step') app.singleStep();
@@ -156,6 +157,7 @@ export class Teach {
 
   showOverlayError(text) {
     put(this.el.overlayMsg, text);
+    codes(this.el.overlayMsg, text);
     if (text) this.el.overlay.setAttribute('aria-invalid', 'true'); else this.el.overlay.removeAttribute('aria-invalid');
   }
 
@@ -195,7 +197,7 @@ export class Teach {
     this.app.playing = false;
     c.setPlaying(false);
     const ok = c.apply();
-    if (!ok) return new Error(document.getElementById('form-msg').textContent || 'invalid lesson settings');
+    if (!ok) return new Error(document.getElementById('form-msg').textContent || t('teach.badLesson'));
     if (reset && c.applied === before) this.app.reset();
     return null;
   }
@@ -217,9 +219,10 @@ export class Teach {
     const n = sides[0].n;
     let agent;
     try { agent = check_agent(text, n); } catch (e) {
-      this.inspector.showError(e.message, text);
-      if (fromUrl) { this.sel = null; this.inspector.clear(); this.inspector.showError(e.message, text); }
-      return e.message;
+      const m = coreError(e, { n });
+      this.inspector.showError(m, text);
+      if (fromUrl) { this.sel = null; this.inspector.clear(); this.inspector.showError(m, text); }
+      return String(m);
     }
     this.select(this.sel ? Math.min(this.sel.side, sides.length - 1) : 0, agent);
     return null;
@@ -455,12 +458,12 @@ export class Teach {
     if (key === p.moveKey) return;
     p.moveKey = key;
     const t = p.moveText, op = m[M.Operator], kept = m[M.Kept] === 1;
-    put(t.line, TEXT.move.line(m[M.Iteration], TEXT.move.operator[op], m[M.I] + 1, m[M.J] + 1, m[M.SheepI] + 1, m[M.SheepJ] + 1));
+    put(t.line, TEXT.move.line(m[M.Iteration], TEXT.move.operator(op), m[M.I] + 1, m[M.J] + 1, m[M.SheepI] + 1, m[M.SheepJ] + 1));
     const d = m[M.Delta];
     put(t.delta, (d > 0 ? '+' : '') + d.toFixed(2).replace('-', '−'), String(d));
     put(t.kept, kept ? TEXT.move.kept : TEXT.move.rejected, kept ? 'kept' : 'rejected');
     put(t.count, TEXT.move.count(m[M.Accepted], m[M.Iteration]));
-    put(t.what, TEXT.move.what[op]);
+    put(t.what, TEXT.move.what(op));
     put(t.i, '', String(m[M.I] + 1));
     put(t.j, '', String(m[M.J] + 1));
     put(t.it, '', String(m[M.Iteration]));
@@ -535,7 +538,7 @@ export class Teach {
     const width = arrowPx(ARROW.ticks[ARROW.ticks.length - 1]) + 60;
     svg.setAttribute('viewBox', `0 0 ${width} ${ARROW.ticks.length * 16 + 4}`);
     svg.setAttribute('role', 'img');
-    svg.setAttribute('aria-label', L.scaleLabel);
+    bind(svg, L.scaleLabel, { attr: 'aria-label' });
     svg.classList.add('arrow-scale');
     ARROW.ticks.forEach((v, k) => {
       const y = 10 + 16 * k, len = arrowPx(v);
@@ -544,7 +547,7 @@ export class Teach {
       const label = document.createElementNS(ns, 'text');
       label.setAttribute('x', String(len + 10));
       label.setAttribute('y', String(y + 4));
-      label.textContent = v >= 1000 ? v.toLocaleString('en-US').replace(/,/g, ' ') : String(v);
+      label.textContent = formatBig(v);
       svg.append(line, label);
     });
     this.el.subset = h('p', { class: 'help', id: 'force-subset', 'data-metric': 'arrow-sheep' });

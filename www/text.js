@@ -6,6 +6,12 @@
 // `_{…}` subscripts what the braces hold; `_c` subscripts the one character c.
 //
 // Also the teaching modules' two DOM helpers: h() builds an element, put() writes one only when it changed.
+// Both take a catalogue message (www/i18n.js' Message) wherever they take a text: the element is then bound to
+// it and re-rendered when the language changes.
+
+import { bind, setRich, Message, Joined } from './i18n.js';
+
+const isMessage = (v) => v instanceof Message || v instanceof Joined;
 
 const SUB = /_\{([^}]*)\}|_(.)/gu;
 
@@ -14,8 +20,13 @@ export function plain(text) {
   return text.replace(SUB, (_, a, b) => a ?? b);
 }
 
-/** The text as DOM nodes, subscripts as <sub>. */
+/** The text as DOM nodes, subscripts as <sub>; a message: a span bound to it (re-rendered on a switch). */
 export function rich(text) {
+  if (isMessage(text)) {
+    const span = document.createElement('span');
+    bind(span, text, { rich: true });
+    return span;
+  }
   const frag = document.createDocumentFragment();
   let last = 0;
   for (const m of text.matchAll(SUB)) {
@@ -40,12 +51,11 @@ export function richHtml(text) {
   return out + esc(text.slice(last));
 }
 
-/** Sets an element's content to `text` with subscripts, only when it changed. */
+/** Sets an element's content to `text` (a string or a message) with subscripts, only when it changed. */
 export function putRich(el, text) {
-  if (el.richText === text) return;
-  el.richText = text;
-  el.replaceChildren(rich(text));
+  bind(el, text, { rich: true });
 }
+setRich(rich);
 
 /** An element: `props` are attributes, except `class`, `text` (its textContent) and `metric` (data-metric). */
 export function h(tag, props = {}, ...children) {
@@ -53,16 +63,19 @@ export function h(tag, props = {}, ...children) {
   for (const [k, v] of Object.entries(props)) {
     if (k === 'class') el.className = v;
     else if (k === 'metric') el.dataset.metric = v;
-    else if (k === 'text') el.textContent = v;
+    else if (k === 'text') bind(el, v);
+    else if (isMessage(v)) bind(el, v, { attr: k });
     else el.setAttribute(k, v);
   }
-  el.append(...children);
+  for (const c of children) {
+    if (isMessage(c)) { const span = document.createElement('span'); bind(span, c); el.append(span); } else el.append(c);
+  }
   return el;
 }
 
 /** Writes an element's text, data-value and other data attributes (`extra`) only when they change. */
 export function put(el, text, value, extra) {
-  if (el.textContent !== text) el.textContent = text;
+  bind(el, text);
   if (value !== undefined && el.dataset.value !== value) el.dataset.value = value;
   if (extra) for (const k in extra) if (el.dataset[k] !== extra[k]) el.dataset[k] = extra[k];
 }

@@ -30,6 +30,8 @@
 // or `play` that is not 1/0/true/false, a key given twice, and a key the page does not know.
 
 import { putRich } from './text.js';
+import { msg, joined, bind, currentLang, LANGS, CATALOGUES, Verbatim, onLang } from './i18n.js';
+import { coreError, codes } from './core-errors.js';
 
 export const SPEEDS = [1, 2, 5, 10, 20, 30, 60, 120, 240, 480, 1000, 2000, 5000, Infinity];
 
@@ -42,68 +44,65 @@ const REPLAN_KEYS = ['replan_every', 'replan_drift', 'replan_from'];
 const TEACH_KEYS = ['overlay', 'inspect', 'lesson'];
 /** URL keys read (and checked: a repeated one is said, as for the form's) by other parts of the page: the teaching
  *  layer and the sweep view's `view`. */
-const OTHER_KEYS = [...TEACH_KEYS, 'view'];
+const OTHER_KEYS = [...TEACH_KEYS, 'view', 'lang'];
 
-/** Every user-visible string of this file but the option labels below. */
+/** This file's messages (www/i18n/<lang>.js, under `ui`). */
 const TEXT = {
-  nHelp: (c) => `a whole number, 1 to ${c.limits.n_max} (proposed method: up to ${c.limits.route_max_sheep})`,
-  nSyntax: (c) => `N must be a whole number (1 to ${c.limits.n_max})`,
-  rhoSyntax: (d) => `ρ must be a positive decimal number, e.g. ${d}`,
-  seedEmpty: 'a seed is needed: type a whole number or press “New seed”',
-  budgetSyntax: (label, max) => `${label} must be a whole number from 0 to ${max}`,
-  rlsBudget: 'RLS iterations',
-  restarts: 'Restarts (kicks after the first descent)',
-  restartsShort: 'Restarts',
-  rlsGroup: 'RLS mutation (the paper)',
-  strongGroup: 'Stronger solvers',
-  speed: (v) => (v === Infinity ? 'max' : `${v} steps/s`),
-  play: '▶ Play',
-  pause: '❚❚ Pause',
-  preset: (p) => `Paper example: N = ${p.n}, ρ = ${p.rho}, compare`,
-  presetHelp: {
-    lab: 'Table 1 and section 4: FAT beside the proposed method, RLS Reverse, 10 000 iterations; your seed is kept (the paper’s flock was its own draw). Model reading “lab”, two conventions of a public program with the same sheep law (whether it is the authors’ code is not known): with them FAT and Reverse succeed in nearly every run, as the paper reports, and the proposed dog travels less (read literally, the FAT dog rarely finishes).',
-    'raw-capped': 'Table 1 and section 4: FAT beside the proposed method, RLS Reverse, 10 000 iterations; your seed is kept (the paper’s flock was its own draw). Model reading “raw + capped”: read literally, the FAT dog finishes 0 of 50 such runs, the paper reports nearly all; raw + capped gives 50 of 50.',
-  },
+  nHelp: (c) => msg('ui.nHelp', { max: c.limits.n_max, route: c.limits.route_max_sheep }),
+  nSyntax: (c) => msg('ui.nSyntax', { max: c.limits.n_max }),
+  rhoSyntax: (d) => msg('ui.rhoSyntax', { d }),
+  seedEmpty: msg('ui.seedEmpty'),
+  budgetSyntax: (label, max) => msg('ui.budgetSyntax', { label, max }),
+  rlsBudget: msg('ui.rlsBudget'),
+  restarts: msg('ui.restarts'),
+  restartsShort: msg('ui.restartsShort'),
+  rlsGroup: msg('ui.rlsGroup'),
+  strongGroup: msg('ui.strongGroup'),
+  speed: (v) => (v === Infinity ? msg('ui.speedMax') : msg('ui.speed', { v })),
+  play: msg('ui.play'),
+  pause: msg('ui.pause'),
+  preset: (p) => msg('ui.preset', { n: p.n, rho: p.rho }),
+  presetHelp: (model) => msg(`ui.presetHelp.${model}`),
   // A value from the link that was refused: the same message as typed, then what runs instead.
-  refused: (why, used) => `${why} — from the link; ${used} runs instead.`,
+  refused: (why, used) => msg('ui.refused', { why, used }),
   used: {
-    n: (v) => `N = ${v} (the default)`,
-    rho: (v) => `ρ = ${v} (the default)`,
-    seed: (v) => `a fresh random seed (${v})`,
-    iterations: (v, label) => `${label}: ${v} (the default)`,
-    choice: (label) => `“${label}” (the default)`,
-    speed: (v) => `${v === Infinity ? 'max' : `${v} steps/s`} (the default)`,
-    compare: 'one method (the default)',
-    all: 'the default settings',
+    n: (v) => msg('ui.used.n', { v }),
+    rho: (v) => msg('ui.used.rho', { v }),
+    seed: (v) => msg('ui.used.seed', { v: new Verbatim(v) }),
+    iterations: (v, label) => msg('ui.used.iterations', { v, label }),
+    choice: (label) => msg('ui.used.choice', { label }),
+    speed: (v) => msg('ui.used.speed', { speed: TEXT.speed(v) }),
+    compare: msg('ui.used.compare'),
+    all: msg('ui.used.all'),
   },
-  badChoice: (why) => why,
-  badSpeed: (raw) => `speed = “${raw}” is not one of the slider’s speeds (${SPEEDS.slice(0, -1).join(', ')} steps/s or max)`,
-  badFlag: (key, raw) => `${key} = “${raw}” must be 1 or 0 (true or false)`,
-  badPlay: (raw) => `play = “${raw}” must be 1 or 0 (true or false) — from the link; the page starts paused.`,
-  twice: (key, values) => `the link gives ${key} ${values.length} times (${values.join(', ')}); the first is used.`,
-  unknown: (keys) => `The link has ${keys.length === 1 ? 'a setting' : 'settings'} this page does not know, ignored: ${keys.join(', ')}.`,
-  copied: 'Link copied',
-  copyFallback: 'Copy the link below (Ctrl+C)',
+  badSpeed: (raw) => msg('ui.badSpeed', { raw, speeds: SPEEDS.slice(0, -1) }),
+  badFlag: (key, raw) => msg('ui.badFlag', { key, raw }),
+  badPlay: (raw) => msg('ui.badPlay', { raw }),
+  badLang: (raw) => msg('ui.badLang', { raw, used: msg(`lang.${currentLang()}`), langs: LANGS.map((l) => `${l} (${CATALOGUES[l].name})`) }),
+  twice: (key, values) => msg('ui.twice', { key, count: values.length, values }),
+  unknown: (keys) => msg('ui.unknown', { count: keys.length, keys }),
+  copied: msg('ui.copied'),
+  copyFallback: msg('ui.copyFallback'),
   // The re-planning method's settings and the dog's start.
   methodHelp: {
-    fat: 'the baseline: always chase the sheep farthest from the goal',
-    proposed: 'plan the visiting order once (phase 1), then gather the sheep in that order',
-    replan: 'the proposed method, re-solving the order of the sheep not yet gathered while herding (the paper’s future work)',
+    fat: msg('ui.methodHelp.fat'),
+    proposed: msg('ui.methodHelp.proposed'),
+    replan: msg('ui.methodHelp.replan'),
   },
-  replanTitle: 'When to re-plan (either trigger, or both)',
-  replanEvery: 'Every K steps',
-  replanEveryHelp: (k, t) => `re-plan once K steps have passed since the last plan; 1 to T = ${t}; empty: this trigger is off (default ${k})`,
-  replanDrift: 'When a sheep drifts more than D',
-  replanDriftHelp: (d) => `re-plan when a sheep not yet gathered is more than D from where it was at the last plan; empty: off (default ${d})`,
-  replanFrom: 'Re-planned path starts at',
-  replanFromHelp: 'each re-plan keeps the order only if the new one is not shorter',
-  everySyntax: (t) => `K must be a whole number of steps from 1 to T = ${t}, or empty (off)`,
-  driftSyntax: 'D must be a positive distance, e.g. 20, or empty (off)',
-  noTrigger: (k, d) => `give K, D or both: re-planning needs a trigger (the defaults are K = ${k} and D = ${d})`,
-  compareHelp: 'FAT beside the proposed method, or beside the re-planning method when that is the method chosen',
-  dogStart: 'Dog’s start x_d[0]',
-  dogStartHelp: (r) => (r ? `random: drawn per seed, uniformly on the disk the sheep are placed on (radius R_init = ${r}, eq. 27)` : 'random: drawn per seed, uniformly on the disk the sheep are placed on (radius R_init, eq. 27)'),
-  replanOnly: (key) => `${key} applies to the re-planning method only (method=replan) — from the link; ignored.`,
+  replanTitle: msg('ui.replanTitle'),
+  replanEvery: msg('ui.replanEvery'),
+  replanEveryHelp: (k, t) => msg('ui.replanEveryHelp', { k, t }),
+  replanDrift: msg('ui.replanDrift'),
+  replanDriftHelp: (d) => msg('ui.replanDriftHelp', { d }),
+  replanFrom: msg('ui.replanFrom'),
+  replanFromHelp: msg('ui.replanFromHelp'),
+  everySyntax: (t) => msg('ui.everySyntax', { t }),
+  driftSyntax: msg('ui.driftSyntax'),
+  noTrigger: (k, d) => msg('ui.noTrigger', { k, d }),
+  compareHelp: msg('ui.compareHelp'),
+  dogStart: msg('ui.dogStart'),
+  dogStartHelp: (r) => (r ? msg('ui.dogStartHelpR', { r }) : msg('ui.dogStartHelp')),
+  replanOnly: (key) => msg('ui.replanOnly', { key }),
 };
 
 /** The page's own starting choices: the speed, and the method (where it differs from the core on purpose). */
@@ -113,34 +112,34 @@ const PAGE_START = {
   speed: 60,
 };
 
-/** Human labels of the core's option names; a function gets {limits, stepCap}. */
+/** Human labels of the core's option names (keys under `ui.label`); a function gets {limits, stepCap}. */
 const LABELS = {
   model: {
-    paper: 'paper: eqs. 1–7 literally',
-    raw: 'raw: alignment averages raw velocities',
-    capped: (c) => `capped: a sheep steps at most ${c.stepCap}`,
-    'raw-capped': 'raw + capped',
-    lab: 'lab: distance floor 3, alignment reversed (a public program’s conventions)',
+    paper: msg('ui.label.model.paper'),
+    raw: msg('ui.label.model.raw'),
+    capped: (c) => msg('ui.label.model.capped', { cap: c.stepCap }),
+    'raw-capped': msg('ui.label.model.raw-capped'),
+    lab: msg('ui.label.model.lab'),
   },
   method: {
-    fat: 'FAT: farthest agent targeting',
-    proposed: 'Proposed: TSP route, then gather',
-    replan: 'Re-planning: proposed, re-solving the route while herding',
+    fat: msg('ui.label.method.fat'),
+    proposed: msg('ui.label.method.proposed'),
+    replan: msg('ui.label.method.replan'),
   },
   replan_from: {
-    destination: 'the provisional destination (kept), then the rest',
-    dog: 'the dog (π_ν may change)',
+    destination: msg('ui.label.replan_from.destination'),
+    dog: msg('ui.label.replan_from.dog'),
   },
   dog_start_mode: {
-    fixed: 'fixed at (−30, 50), as Table 1',
-    random: 'random, per seed',
+    fixed: msg('ui.label.dog_start_mode.fixed'),
+    random: msg('ui.label.dog_start_mode.random'),
   },
   solver: {
-    exchange: 'RLS · Exchange',
-    jump: 'RLS · Jump',
-    reverse: 'RLS · Reverse',
-    exact: (c) => `Exact (Held–Karp, N ≤ ${c.limits.exact_max_sheep})`,
-    'two-opt': '2-opt + Or-opt (iterated local search)',
+    exchange: msg('ui.label.solver.exchange'),
+    jump: msg('ui.label.solver.jump'),
+    reverse: msg('ui.label.solver.reverse'),
+    exact: (c) => msg('ui.label.solver.exact', { max: c.limits.exact_max_sheep }),
+    'two-opt': msg('ui.label.solver.two-opt'),
   },
 };
 
@@ -155,11 +154,11 @@ export function modelLabels(core) {
 
 /** The help line under the solver menu, by solver name. */
 const SOLVER_HELP = {
-  exchange: 'swap two sheep in the order',
-  jump: 'move one sheep to another place in the order',
-  reverse: 'reverse a stretch of the route (the paper’s best)',
-  exact: (c) => `the proven optimum (Held–Karp), N ≤ ${c.limits.exact_max_sheep}`,
-  'two-opt': 'a strong heuristic, far beyond the paper’s RLS',
+  exchange: msg('ui.solverHelp.exchange'),
+  jump: msg('ui.solverHelp.jump'),
+  reverse: msg('ui.solverHelp.reverse'),
+  exact: (c) => msg('ui.solverHelp.exact', { max: c.limits.exact_max_sheep }),
+  'two-opt': msg('ui.solverHelp.two-opt'),
 };
 
 /** The form control that shows an error on a core field (`error.field`); other fields go to the form's line. */
@@ -261,7 +260,7 @@ export class Controls {
     }
     this.buildMenus();
     this.el.speed.max = String(SPEEDS.length - 1);
-    this.el['n-help'].textContent = TEXT.nHelp(this.context);
+    bind(this.el['n-help'], TEXT.nHelp(this.context));
     this.writeReplanTexts();
     // The paper's example (Table 1, section 4): both methods on one flock, RLS Reverse, the default budget, under
     // the model reading that reproduces the paper's success figures best (lab when the core has it).
@@ -270,11 +269,12 @@ export class Controls {
       n: table1.n, rho: table1.density, compare: true, operator: 'reverse', iterations: this.limits.default_iterations,
       model: presetModel,
     };
-    this.el['preset-paper'].textContent = TEXT.preset(this.preset);
-    this.el['preset-help'].textContent = TEXT.presetHelp[presetModel];
+    bind(this.el['preset-paper'], TEXT.preset(this.preset));
+    bind(this.el['preset-help'], TEXT.presetHelp(presetModel));
     this.applied = null;     // the settings of the run on screen
     this.slots = { rls: String(this.defaults.iterations), 'two-opt': String(this.defaults.restarts) };
     this.wire();
+    this.setPlaying(false);
   }
 
   /** Fills the model, method and solver menus with the core's names and this file's labels. */
@@ -290,7 +290,7 @@ export class Controls {
     const option = (table, name) => {
       const o = document.createElement('option');
       o.value = name;
-      o.textContent = textOf(table, name, context) ?? name;
+      bind(o, textOf(table, name, context) ?? name);
       return o;
     };
     this.el.model.replaceChildren(...c.model.names.map((m) => option(LABELS.model, m)));
@@ -299,9 +299,9 @@ export class Controls {
     this.el['dog-start'].replaceChildren(...c.dog_start_mode.names.map((m) => option(LABELS.dog_start_mode, m)));
     // The solvers in two groups: the paper's RLS operators, then the stronger solvers.
     const rls = document.createElement('optgroup');
-    rls.label = TEXT.rlsGroup;
+    bind(rls, TEXT.rlsGroup, { attr: 'label' });
     const strong = document.createElement('optgroup');
-    strong.label = TEXT.strongGroup;
+    bind(strong, TEXT.strongGroup, { attr: 'label' });
     for (const s of c.solver.names) (this.kinds[s] === 'rls' ? rls : strong).append(option(LABELS.solver, s));
     this.el.operator.replaceChildren(rls, strong);
   }
@@ -309,14 +309,14 @@ export class Controls {
   /** The fixed texts of the re-planning settings and the dog's start (labels with symbols, help lines). */
   writeReplanTexts() {
     const { el, limits: l } = this;
-    el['replan-title'].textContent = TEXT.replanTitle;
+    bind(el['replan-title'], TEXT.replanTitle);
     putRich(el['replan-every-label'], TEXT.replanEvery);
-    el['replan-every-help'].textContent = TEXT.replanEveryHelp(l.default_replan_every, this.maxSteps);
+    bind(el['replan-every-help'], TEXT.replanEveryHelp(l.default_replan_every, this.maxSteps));
     putRich(el['replan-drift-label'], TEXT.replanDrift);
-    el['replan-drift-help'].textContent = TEXT.replanDriftHelp(l.default_replan_drift);
-    el['replan-from-label'].textContent = TEXT.replanFrom;
-    el['replan-from-help'].textContent = TEXT.replanFromHelp;
-    el['compare-help'].textContent = TEXT.compareHelp;
+    bind(el['replan-drift-help'], TEXT.replanDriftHelp(l.default_replan_drift));
+    bind(el['replan-from-label'], TEXT.replanFrom);
+    bind(el['replan-from-help'], TEXT.replanFromHelp);
+    bind(el['compare-help'], TEXT.compareHelp);
     putRich(el['dog-start-label'], TEXT.dogStart);
   }
 
@@ -396,8 +396,8 @@ export class Controls {
     });
     el.speed.addEventListener('input', () => {
       const v = SPEEDS[Number(el.speed.value)];
-      el['speed-out'].textContent = speedLabel(v);
-      el.speed.setAttribute('aria-valuetext', speedLabel(v));
+      bind(el['speed-out'], speedLabel(v));
+      bind(el.speed, speedLabel(v), { attr: 'aria-valuetext' });
       this.h.speed(v);
       this.writeUrl();
     });
@@ -427,15 +427,15 @@ export class Controls {
     try {
       await navigator.clipboard.writeText(url);
       el['share-url'].hidden = true;
-      el['share-status'].textContent = TEXT.copied;
+      bind(el['share-status'], TEXT.copied);
     } catch {
       el['share-url'].value = url;
       el['share-url'].hidden = false;
       el['share-url'].select();
-      el['share-status'].textContent = TEXT.copyFallback;
+      bind(el['share-status'], TEXT.copyFallback);
     }
     clearTimeout(this.shareTimer);
-    this.shareTimer = setTimeout(() => { el['share-status'].textContent = ''; }, 4000);
+    this.shareTimer = setTimeout(() => { bind(el['share-status'], ''); }, 4000);
   }
 
   key(e) {
@@ -463,16 +463,27 @@ export class Controls {
     return short ? TEXT.restartsShort : TEXT.restarts;
   }
 
+  /** What a core error's message may name besides the error itself: the flock size of the run asked for. */
+  errorContext(settings) {
+    return { n: settings ? settings.n : this.defaults.n };
+  }
+
+  /** The form's general message on screen (a message, or ''). */
+  generalMessage() { return (this.shown && this.shown._) || ''; }
+
+  /** The messages on screen, by field. */
+  get shownMessages() { return { ...(this.shown || {}) }; }
+
   syncEnabled() {
     const { el } = this;
     const op = el.operator.value;
     const proposed = el.method.value !== 'fat' || el.compare.checked;
     el.operator.disabled = !proposed;
     el['replan-box'].hidden = el.method.value !== 'replan';
-    el['method-help'].textContent = TEXT.methodHelp[el.method.value] ?? '';
+    bind(el['method-help'], TEXT.methodHelp[el.method.value] ?? '');
     el.iterations.disabled = !proposed || this.slotOf(op) === null;
-    el['iterations-label'].textContent = this.budgetLabel(op);
-    el['operator-help'].textContent = textOf(SOLVER_HELP, op, this.context) ?? '';
+    bind(el['iterations-label'], this.budgetLabel(op));
+    bind(el['operator-help'], textOf(SOLVER_HELP, op, this.context) ?? '');
   }
 
   /** Puts `s` (a settings object, possibly with raw strings from a URL) into the form fields. */
@@ -495,8 +506,8 @@ export class Controls {
     this.writeDogStartHelp();
     const si = nearestSpeedIndex(s.speed);
     el.speed.value = String(si);
-    el['speed-out'].textContent = speedLabel(SPEEDS[si]);
-    el.speed.setAttribute('aria-valuetext', speedLabel(SPEEDS[si]));
+    bind(el['speed-out'], speedLabel(SPEEDS[si]));
+    bind(el.speed, speedLabel(SPEEDS[si]), { attr: 'aria-valuetext' });
     this.syncEnabled();
   }
 
@@ -510,7 +521,7 @@ export class Controls {
     const q = new URLSearchParams(search);
     const s = { ...this.defaults };
     const messages = {};
-    const note = (field, text) => { messages[field] = messages[field] ? `${messages[field]} ${text}` : text; };
+    const note = (field, text) => { messages[field] = messages[field] ? joined(messages[field], text) : text; };
     const unknown = [];
     for (const key of new Set(q.keys())) {
       if (!FORM_KEYS.includes(key) && !OTHER_KEYS.includes(key)) unknown.push(key);
@@ -523,7 +534,7 @@ export class Controls {
     for (const [key, field] of [['method', 'method'], ['operator', 'solver'], ['model', 'model']]) {
       if (!q.has(key)) continue;
       try { s[key] = this.core.check_choice(field, q.get(key)); } catch (e) {
-        note(key, TEXT.refused(e.message, TEXT.used.choice(this.choiceLabel(key, this.defaults[key]))));
+        note(key, TEXT.refused(coreError(e), TEXT.used.choice(this.choiceLabel(key, this.defaults[key]))));
       }
     }
     // The two budgets: the one the solver uses is checked by read() as if typed; the other is checked here.
@@ -545,7 +556,7 @@ export class Controls {
       if (key === 'replan_from' && s.method !== 'replan') continue;
       try { s[prop] = this.core.check_choice(field, q.get(key)); } catch (e) {
         const table = key === 'dog_start' ? LABELS.dog_start_mode : LABELS.replan_from;
-        note(FIELD_OF_KEY[key], TEXT.refused(e.message, TEXT.used.choice(textOf(table, this.defaults[prop], this.context))));
+        note(FIELD_OF_KEY[key], TEXT.refused(coreError(e), TEXT.used.choice(textOf(table, this.defaults[prop], this.context))));
       }
     }
     // The triggers, kept raw (read() checks them as typed). As the CLI: neither given, both defaults; one
@@ -569,6 +580,7 @@ export class Controls {
       if (SPEEDS.includes(x)) s.speed = x;
       else note('speed', TEXT.refused(TEXT.badSpeed(q.get('speed')), TEXT.used.speed(this.defaults.speed)));
     }
+    if (q.has('lang') && !LANGS.includes(q.get('lang').trim().toLowerCase())) note('_', TEXT.badLang(q.get('lang')));
     let play = false;
     if (q.has('play')) {
       const v = flag(q.get('play'));
@@ -593,7 +605,7 @@ export class Controls {
    */
   start(search) {
     const { settings, messages, play } = this.fromQuery(search);
-    const note = (field, text) => { messages[field] = messages[field] ? `${messages[field]} ${text}` : text; };
+    const note = (field, text) => { messages[field] = messages[field] ? joined(messages[field], text) : text; };
     let s = settings;
     if (s.seed === '' || s.seed === undefined) s.seed = this.core.random_seed();
     this.fill(s);
@@ -603,16 +615,16 @@ export class Controls {
       if (!bad) {
         const err = this.h.apply(r.settings);
         if (!err) { this.applied = r.settings; break; }
-        bad = { [FORM_FIELD[err.field] || '_']: String(err.message || err) };
+        bad = { [FORM_FIELD[err.field] || '_']: coreError(err, this.errorContext(r.settings)) };
       }
       if (attempt >= 8 || bad._) {
         // Not one field's fault (or the defaults would not do either): everything from the defaults.
-        const why = Object.values(bad).join(' ');
+        const why = joined(...Object.values(bad));
         note('_', TEXT.refused(why, TEXT.used.all));
         s = { ...this.defaults, seed: this.core.random_seed() };
         this.fill(s);
         const again = this.read();
-        const err = again.errors ? new Error(Object.values(again.errors).join(' ')) : this.h.apply(again.settings);
+        const err = again.errors ? new Error(String(joined(...Object.values(again.errors)))) : this.h.apply(again.settings);
         if (err) throw err;
         this.applied = again.settings;
         break;
@@ -659,7 +671,7 @@ export class Controls {
     const { el, core, limits } = this;
     const errors = {};
     const s = { ...this.defaults };
-    const tryCore = (f) => { try { f(); return null; } catch (e) { return String(e.message || e); } };
+    const tryCore = (f) => { try { f(); return null; } catch (e) { return coreError(e, this.errorContext(s)); } };
 
     const nText = el.n.value;
     if (!INT.test(nText)) errors.n = TEXT.nSyntax(this.context);
@@ -676,7 +688,7 @@ export class Controls {
       if (m) errors.rho = m;
     }
     try { s.seed = core.check_seed(el.seed.value); } catch (e) {
-      errors.seed = el.seed.value.trim() === '' ? TEXT.seedEmpty : e.message;
+      errors.seed = el.seed.value.trim() === '' ? TEXT.seedEmpty : coreError(e);
     }
     s.method = el.method.value;
     s.model = el.model.value;
@@ -725,7 +737,7 @@ export class Controls {
       return;
     }
     try { this.core.check_replan(this.replanOf(s), { max_steps: this.maxSteps }); } catch (e) {
-      errors[FORM_FIELD[e.field] || 'replan-every'] = String(e.message || e);
+      errors[FORM_FIELD[e.field] || 'replan-every'] = coreError(e, this.errorContext(s));
     }
   }
 
@@ -748,7 +760,8 @@ export class Controls {
       const input = this.el[field];
       const msg = document.getElementById(`${field}-msg`);
       const text = messages[field] || '';
-      if (msg.textContent !== text) msg.textContent = text;
+      bind(msg, text);
+      codes(msg, text);
       // A refused link value has been replaced by what runs: the field holds a valid value, so it is not
       // marked invalid; its message says what was refused.
       const invalid = !!text && !refused;
@@ -758,7 +771,9 @@ export class Controls {
       box.classList.toggle('refused', !!text && refused);
     }
     const general = messages._ || '';
-    if (this.el['form-msg'].textContent !== general) this.el['form-msg'].textContent = general;
+    bind(this.el['form-msg'], general);
+    codes(this.el['form-msg'], general);
+    this.shown = messages;
   }
 
   /** Validates and, if everything is valid, hands the settings to the app (which builds the run). */
@@ -777,7 +792,7 @@ export class Controls {
     const err = this.h.apply(r.settings);
     if (err) {
       const field = FORM_FIELD[err.field];
-      const text = String(err.message || err);
+      const text = coreError(err, this.errorContext(r.settings));
       this.showMessages(field ? { [field]: text } : { _: text });
       return false;
     }
@@ -843,6 +858,6 @@ export class Controls {
   setPlaying(playing) {
     const b = this.el.play;
     b.setAttribute('aria-pressed', playing ? 'true' : 'false');
-    b.textContent = playing ? TEXT.pause : TEXT.play;
+    bind(b, playing ? TEXT.pause : TEXT.play);
   }
 }

@@ -9,8 +9,15 @@ use crate::error::Error;
 use crate::guidance::{Method, ReplanOptions};
 use crate::params::Params;
 
-/// An error on its way to JS, thrown by the generated glue as a JS `Error` whose `message` is the text and
-/// whose `field` property names the field at fault (`null` when no single field is).
+/// An error on its way to JS, thrown by the generated glue as a JS `Error` whose `message` is the (English)
+/// text, whose `field` property names the field at fault (`null` when no single field is), whose `code` says
+/// what kind of error it is and whose `value` is the refused value as given (`null` when there is none), so
+/// that the page can word the message in any language without reading the English one.
+///
+/// The codes: `out_of_range` (the core's [`Error::OutOfRange`]: `value` is refused for `field`), `input`
+/// ([`Error::Input`]: the input is structurally wrong), `shape` (a value that does not have the right shape
+/// or type), `invalid` (a value the binding itself refuses, e.g. the sweep view's lists), `general` (nothing
+/// the user typed: a missing browser feature, a conversion failure).
 ///
 /// The field is the core's [`Error::field`] (`n`, `density`, `seed`, `iterations`, `restarts`, `solver`,
 /// `model`, …); for a value that does not even have the right shape, the innermost key it was found under
@@ -20,6 +27,8 @@ use crate::params::Params;
 pub struct FieldError {
     message: String,
     field: Option<&'static str>,
+    code: &'static str,
+    value: Option<String>,
 }
 
 impl FieldError {
@@ -28,6 +37,8 @@ impl FieldError {
         Self {
             message: message.into(),
             field: None,
+            code: "general",
+            value: None,
         }
     }
 
@@ -36,6 +47,8 @@ impl FieldError {
         Self {
             message: message.into(),
             field: Some(field),
+            code: "invalid",
+            value: None,
         }
     }
 
@@ -48,13 +61,24 @@ impl FieldError {
     pub(crate) fn message(&self) -> &str {
         &self.message
     }
+
+    /// The kind of error (`out_of_range`, `input`, `shape`, `invalid`, `general`).
+    pub(crate) fn code(&self) -> &'static str {
+        self.code
+    }
 }
 
 impl From<Error> for FieldError {
     fn from(e: Error) -> Self {
+        let (code, value) = match &e {
+            Error::OutOfRange { value, .. } => ("out_of_range", Some(value.clone())),
+            Error::Input(_) => ("input", None),
+        };
         Self {
             message: e.to_string(),
             field: e.field(),
+            code,
+            value,
         }
     }
 }
@@ -65,6 +89,13 @@ impl From<FieldError> for JsValue {
         let field = e.field.map_or(JsValue::NULL, JsValue::from_str);
         // Setting a property on a fresh Error object cannot fail.
         let _ = js_sys::Reflect::set(&error, &JsValue::from_str("field"), &field);
+        let value = e.value.as_deref().map_or(JsValue::NULL, JsValue::from_str);
+        let _ = js_sys::Reflect::set(
+            &error,
+            &JsValue::from_str("code"),
+            &JsValue::from_str(e.code),
+        );
+        let _ = js_sys::Reflect::set(&error, &JsValue::from_str("value"), &value);
         error.into()
     }
 }
@@ -98,6 +129,8 @@ pub(crate) fn strictly<T: for<'de> Deserialize<'de>>(
         FieldError {
             message,
             field: Some(path.first().copied().unwrap_or(what)),
+            code: "shape",
+            value: None,
         }
     })
 }
@@ -124,6 +157,8 @@ pub(crate) fn parse_method(value: JsValue) -> Result<Method, FieldError> {
                 "invalid method: expected {method: \"fat\"} or {method: \"proposed\", solver: …}"
                     .into(),
             field: Some("method"),
+            code: "shape",
+            value: None,
         });
     }
     strictly(value, "method")

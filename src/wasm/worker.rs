@@ -81,6 +81,8 @@ enum Reply {
         job: Option<u32>,
         message: String,
         field: Option<&'static str>,
+        /// The error's kind ([`FieldError`]'s codes).
+        code: &'static str,
     },
 }
 
@@ -148,6 +150,7 @@ pub fn worker_main() -> Result<(), FieldError> {
                 job,
                 message: err.message().to_string(),
                 field: err.field(),
+                code: err.code(),
             });
         }
     });

@@ -14,6 +14,25 @@ import { serve } from './server.mjs';
 import { launch, ROOT, ARTIFACTS } from './browser.mjs';
 import { findCli } from './cli.mjs';
 
+/** The page's language under test (LANG_UNDER_TEST=en|ja; the browser's locale asks for it, the URL stays as it is). */
+export const LANG = process.env.LANG_UNDER_TEST || 'en';
+const i18n = await import(path.join(ROOT, 'www/i18n.js'));
+const { plain } = await import(path.join(ROOT, 'www/text.js'));
+i18n.useLang(LANG);
+/** The catalogue's text of `key` in the language under test, as the page's textContent shows it. */
+export const tx = (key, params) => plain(i18n.t(key, params));
+/** A RegExp for the catalogue's text of `key`: the placeholders not given in `params` match any text. */
+export function txRe(key, params = {}) {
+  const raw = i18n.flatten(i18n.CATALOGUES[LANG].messages)[key];
+  const forms = typeof raw === 'object' ? Object.values(raw) : [raw];
+  const all = { ...params };
+  for (const f of forms) for (const m of String(f).matchAll(/(?<!_)\{(\w+)/g)) if (!(m[1] in all)) all[m[1]] = '\u0001';
+  const text = tx(key, all).replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
+  return new RegExp(text.replace(/\u0001/g, '.+?'));
+}
+/** The same for a Message object (a lesson's texts). */
+export const txm = (m) => plain(String(m));
+
 export const sel = (name, side) => (side ? `[data-side="${side}"] ` : '') + `[data-metric="${name}"]`;
 
 export function harness(mount) {
@@ -33,8 +52,8 @@ export function harness(mount) {
   });
 
   /** A fresh page (own context: viewport, colour scheme) that records requests and errors. */
-  t.open = async (query = '', { width = 1440, height = 900, colorScheme = 'light', acceptDownloads = false } = {}) => {
-    const context = await t.browser.newContext({ viewport: { width, height }, deviceScaleFactor: 1, colorScheme, acceptDownloads });
+  t.open = async (query = '', { width = 1440, height = 900, colorScheme = 'light', acceptDownloads = false, lang = LANG } = {}) => {
+    const context = await t.browser.newContext({ viewport: { width, height }, deviceScaleFactor: 1, colorScheme, acceptDownloads, locale: lang === 'ja' ? 'ja-JP' : 'en-US' });
     context.on('request', (r) => t.requests.push(r.url()));
     const page = await context.newPage();
     page.on('pageerror', (e) => t.problems.push(`pageerror: ${e.message}`));
@@ -45,14 +64,15 @@ export function harness(mount) {
   };
 
   /** {text, value} of a data-metric element (in `side`'s stage, if given). */
-  t.metric = (page, name, side) => page.$eval(sel(name, side), (el) => ({ text: el.textContent, value: el.dataset.value, weighted: el.dataset.weighted }));
+  t.metric = (page, name, side) => page.$eval(sel(name, side), (el) => ({ text: el.textContent, value: el.dataset.value, weighted: el.dataset.weighted, name: el.dataset.name }));
 
-  /** Waits until the metric's text satisfies `op` ('eq', 'ne' text, 'gte' number) against `want`. */
+  /** Waits until the metric's text satisfies `op` ('eq', 'ne' text, 'gte' number) against `want` (a metric with
+   *  a data-name, the phase or the outcome, is compared by that name: the same in every language). */
   t.waitMetric = (page, name, op, want, side, timeout = 60_000) => page.waitForFunction(
     ({ s, op, want }) => {
       const el = document.querySelector(s);
       if (!el) return false;
-      const v = el.textContent;
+      const v = el.dataset.name ?? el.textContent;
       return op === 'eq' ? v === want : op === 'ne' ? v !== want : Number(v) >= want;
     },
     { s: sel(name, side), op, want },

@@ -9,10 +9,9 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { harness, sel, contrast } from './harness.mjs';
+import { harness, sel, contrast, tx, txm, txRe } from './harness.mjs';
 import { ARTIFACTS } from './browser.mjs';
 import { LESSONS } from '../../www/lessons/index.js';
-import { plain } from '../../www/text.js';
 
 const t = harness('/school/sheepdog/');
 const PAPER = '?n=20&rho=0.0012&seed=7';
@@ -96,8 +95,8 @@ test('force overlay: off by default, on by the toggle and by overlay=forces, wit
   assert.ok(await page.isVisible('#force-legend'));
   await t.waitMetric(page, 'arrow-sheep', 'ne', '');
   assert.equal((await t.metric(page, 'arrow-sheep')).value, '20');
-  assert.match(await page.textContent('#force-legend'), /logarithmic/);
-  assert.match(await page.textContent('#force-legend'), /separation Ks1·vi,1 \(eq\. 4\)/);
+  assert.match(await page.textContent('#force-legend'), txRe('teach.legend.scale'));
+  assert.ok((await page.textContent('#force-legend')).includes(tx('teach.legend.sheep.separation')));
   assert.equal(await page.locator('#force-legend svg.arrow-scale path').count(), 6, 'six ticks on the scale');
   await page.waitForFunction(() => window.__sheepdog.app.frameCount > 3);
   assert.ok(await countColour(page, '--f-alignment') > 20, 'alignment arrows drawn');
@@ -111,7 +110,7 @@ test('force overlay: off by default, on by the toggle and by overlay=forces, wit
   assert.equal(await big.getAttribute('#overlay', 'aria-pressed'), 'true');
   await t.waitMetric(big, 'step', 'gte', 20);
   assert.equal((await t.metric(big, 'arrow-sheep')).value, '143');
-  assert.match(await big.textContent('#force-subset'), /Arrows for 143 of 2000 sheep \(sheep 1, 15, 29, … every 14th\)/);
+  assert.equal(await big.textContent('#force-subset'), tx('teach.legend.subset', { shown: 143, n: 2000, second: 15, third: 29, count: 14 }));
   await t.shot(big, 'overlay-n2000.png');
   await big.context().close();
 
@@ -127,7 +126,7 @@ test('force overlay: off by default, on by the toggle and by overlay=forces, wit
 test('inspector: every value equals `sheepdog placement | sheepdog step --terms`, at k = 0 and after steps', async () => {
   const page = await t.open(`${PAPER}&method=fat&speed=1&inspect=1`);
   assert.equal(await page.getAttribute('#inspector', 'data-inspect'), '1');
-  assert.match(await page.textContent('#inspector'), /Sheep 1/);
+  assert.ok((await page.textContent('#inspector')).includes(tx('inspector.sheepTitle', { i: 1, side: '' })));
   const k0 = cliState(0);
   await checkInspector(page, k0, 0, 0);
   await checkInspector(page, k0, 11, 0);
@@ -162,7 +161,7 @@ test('inspector: reached by click, tap and keyboard; the neighbour list and the 
   const mine = neighbours[11];
   const expected = neighbours.map((p, j) => [j, Math.hypot(p[0] - mine[0], p[1] - mine[1])]).filter(([j, d]) => j !== 11 && d <= 20).map(([j]) => j + 1);
   assert.equal(expected.length, cli.neighbours[11]);
-  assert.match(listed, new RegExp(`sheep ${expected.join(', ')}$`));
+  assert.equal(listed, tx('inspector.neighbourList', { r: 20, list: expected }));
   // The weighted terms are the unweighted times Table 1's gains (the core's products, shown as they are).
   const gains = { separation: 100, alignment: 0.5, cohesion: 2, flight: 500 };
   for (const [name, g] of Object.entries(gains)) {
@@ -194,12 +193,12 @@ test('inspector: reached by click, tap and keyboard; the neighbour list and the 
   await phone.goto(`${t.server.base}${PAPER}&method=fat`);
   await phone.waitForFunction(() => document.body.dataset.ready === '1');
   await phone.locator('.stage canvas').scrollIntoViewIfNeeded();
-  const [tx, ty] = await phone.evaluate(() => {
+  const [tapX, tapY] = await phone.evaluate(() => {
     const app = window.__sheepdog.app, r = app.stages[0].renderer, xy = app.sides[0].sheepXY();
     const rect = document.querySelector('.stage canvas').getBoundingClientRect();
     return [rect.left + r.sx(xy[4]) / r.dpr, rect.top + r.sy(xy[5]) / r.dpr];
   });
-  await phone.touchscreen.tap(tx, ty);
+  await phone.touchscreen.tap(tapX, tapY);
   await phone.waitForFunction(() => document.getElementById('inspector').dataset.inspect === '3');
   await touch.close();
 });
@@ -208,7 +207,7 @@ test('inspect=, overlay= and lesson= values that are not valid are refused with 
   for (const bad of ['0', '21', 'abc', '-1', '2.5', '']) {
     const page = await t.open(`${PAPER}&method=fat&inspect=${encodeURIComponent(bad)}`);
     await page.waitForFunction(() => document.getElementById('inspect-msg').textContent.length > 0);
-    assert.equal(await page.textContent('#inspect-msg'), `invalid inspect = ${JSON.stringify(bad)}: must be a sheep number in 1..=20 or "dog"`);
+    assert.equal(await page.textContent('#inspect-msg'), tx('error.out_of_range.inspect', { value: JSON.stringify(bad), n: 20 }));
     assert.equal(await page.getAttribute('#inspect-input', 'aria-invalid'), 'true');
     assert.equal(await page.inputValue('#inspect-input'), bad);
     assert.equal(await page.getAttribute('#inspector', 'data-inspect'), null, 'nothing is inspected');
@@ -218,7 +217,7 @@ test('inspect=, overlay= and lesson= values that are not valid are refused with 
       // Typed into the box: the same message; a good value clears it.
       await page.fill('#inspect-input', '99');
       await page.press('#inspect-input', 'Enter');
-      assert.match(await page.textContent('#inspect-msg'), /invalid inspect = "99"/);
+      assert.equal(await page.textContent('#inspect-msg'), tx('error.out_of_range.inspect', { value: '"99"', n: 20 }));
       await page.fill('#inspect-input', 'Dog');
       await page.press('#inspect-input', 'Enter');
       assert.equal(await page.textContent('#inspect-msg'), '');
@@ -227,12 +226,12 @@ test('inspect=, overlay= and lesson= values that are not valid are refused with 
     await page.context().close();
   }
   const page = await t.open(`${PAPER}&overlay=arrows&lesson=sheep-101`);
-  assert.equal(await page.textContent('#overlay-msg'), 'invalid overlay = "arrows": must be forces or off');
+  assert.equal(await page.textContent('#overlay-msg'), tx('teach.overlayBad', { v: '"arrows"' }));
   assert.equal(await page.getAttribute('#overlay', 'aria-pressed'), 'false');
-  assert.equal(await page.textContent('#lesson-msg'), `invalid lesson = "sheep-101": must be one of ${LESSONS.map((l) => l.id).join(', ')}`);
+  assert.equal(await page.textContent('#lesson-msg'), tx('lesson.unknown', { name: '"sheep-101"', names: LESSONS.map((l) => l.id) }));
   assert.equal(await page.isVisible('#lesson'), false);
   // The page runs on.
-  assert.equal((await t.metric(page, 'phase')).text, 'design');
+  assert.equal((await t.metric(page, 'phase')).name, 'design');
   await page.click('#overlay');
   assert.equal(await page.textContent('#overlay-msg'), '', 'the message goes once the overlay is set');
   await page.context().close();
@@ -242,7 +241,7 @@ test('inspect=, overlay= and lesson= values that are not valid are refused with 
   await off.context().close();
   // A teaching key given twice is said, as a form key's is (the first is used).
   const twice = await t.open(`${PAPER}&overlay=forces&overlay=off`);
-  assert.match(await twice.textContent('#form-msg'), /the link gives overlay 2 times \(forces, off\); the first is used\./);
+  assert.equal(await twice.textContent('#form-msg'), tx('ui.twice', { key: 'overlay', count: 2, values: ['forces', 'off'] }));
   assert.equal(await twice.getAttribute('#overlay', 'aria-pressed'), 'true');
   await twice.context().close();
 });
@@ -253,7 +252,7 @@ test('phase 1 one move at a time: i, j, ΔW and kept/rejected are the CLI\'s RLS
   t.run(['route', '--from-placement', '--n', '20', '--rho', '0.0012', '--seed', '7', '--solver', 'rls', '--operator', 'reverse', '--iterations', '10000', '--trace', file]);
   const trace = fs.readFileSync(file, 'utf8').split('\n').filter((l) => /^\d+,/.test(l)).map((l) => Number(l.split(',')[1]));
   assert.ok(trace.length > 10000);
-  assert.match(await page.textContent('.move-hint'), /every try is drawn/);
+  assert.equal(await page.textContent('.move-hint'), tx('teach.move.hint', { max: 5 }));
   let kept = 0, sawKept = false, sawRejected = false;
   for (let it = 1; it <= 40; it++) {
     await page.click('#step');
@@ -270,8 +269,8 @@ test('phase 1 one move at a time: i, j, ΔW and kept/rejected are the CLI\'s RLS
     kept += isKept;
     assert.equal((await t.metric(page, 'move-accepted')).value, String(kept));
     assert.equal((await t.metric(page, 'accepted')).text, String(kept), 'the running count is the accepted counter');
-    assert.match(await page.textContent('.move-line'), new RegExp(`Try ${it}: Reverse positions i = ${i} \\(sheep \\d+\\) and j = ${j}`));
-    assert.match(await page.textContent('.move-line'), /Reverse walks the stretch of the route from position i to position j backwards\./);
+    assert.match(await page.textContent('.move-line'), txRe('teach.move.line', { it, op: tx('teach.move.operator.reverse'), i, j }));
+    assert.ok((await page.textContent('.move-line')).includes(tx('teach.move.what.reverse')));
     if (isKept && !sawKept) { sawKept = true; await t.shot(page, 'rls-move-kept.png'); }
     if (!isKept && !sawRejected) { sawRejected = true; await t.shot(page, 'rls-move-rejected.png'); }
   }
@@ -316,7 +315,7 @@ test('phase 2: the dog\'s decision and join test (gather, eq. 21), the route ahe
   assert.equal((await t.metric(page, 'join-radius')).value, '20', 'g_r');
   const d = Number((await t.metric(page, 'join-distance')).value);
   assert.equal((await t.metric(page, 'join-passed')).value, String(d <= 20));
-  assert.match(await page.textContent('#inspector'), /t̃\[k\], the gathered sheep farthest from πν \(eq\. 24\)/);
+  assert.match(await page.textContent('#inspector'), txRe('inspector.target.gather'));
   const next = Number((await t.metric(page, 'next')).value);
   const cli = t.json(['simulate', '--method', 'proposed', '--operator', 'reverse', '--n', '20', '--rho', '0.0012', '--seed', '7', '--json']);
   assert.equal(next, cli.planned_order[1] + 1, 'next is π₂');
@@ -342,8 +341,8 @@ test('phase 2: the dog\'s decision and join test (gather, eq. 21), the route ahe
   await fat.click('#equations summary');
   const feqs = await fat.$$eval('#equations tr[data-eq]', (trs) => trs.map((tr) => Number(tr.dataset.eq)));
   assert.deepEqual(feqs, [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16]);
-  assert.match(await fat.textContent('#equations tr[data-eq="5"]'), /velocities themselves, not their unit vectors/);
-  assert.match(await fat.textContent('#equations tr[data-eq="3"]'), /cut to length 10/);
+  assert.ok((await fat.textContent('#equations tr[data-eq="5"]')).includes(tx('equations.modelNote.alignmentRaw')));
+  assert.ok((await fat.textContent('#equations tr[data-eq="3"]')).includes(tx('equations.modelNote.stepCap', { v: 10 })));
   assert.match(await fat.getAttribute('#equations tr[data-eq="4"]', 'class'), /inspected/);
   await fat.context().close();
 });
@@ -406,7 +405,7 @@ for (const lesson of LESSONS) {
     for (let i = 0; i < lesson.steps.length; i++) {
       const step = lesson.steps[i];
       await page.waitForFunction((i) => document.getElementById('lesson').dataset.step === String(i), i);
-      assert.equal(await page.textContent('#lesson .lesson-text'), plain(step.text));
+      assert.equal(await page.textContent('#lesson .lesson-text'), txm(step.text));
       if (step.question) {
         assert.equal(await page.isVisible('#lesson .lesson-answer'), false, 'the answer waits');
         if (step.question.choices) {
@@ -415,7 +414,7 @@ for (const lesson of LESSONS) {
           assert.equal(await page.getAttribute('#lesson .lesson-choices button >> nth=0', 'aria-pressed'), 'true');
         }
         await page.click('#lesson .lesson-reveal');
-        assert.equal(await page.textContent('#lesson .lesson-answer'), plain(step.question.answer));
+        assert.equal(await page.textContent('#lesson .lesson-answer'), txm(step.question.answer));
         if (step.question.correct !== undefined) {
           assert.match(await page.getAttribute(`#lesson .lesson-choices button >> nth=${step.question.correct}`, 'class'), /correct/);
         }
@@ -426,7 +425,8 @@ for (const lesson of LESSONS) {
         await page.waitForFunction((s) => document.querySelector(s).dataset.value === 'true', sel('lesson-done'), { timeout: 120_000 });
       }
       for (const e of step.expect || []) {
-        assert.equal((await t.metric(page, e.metric, e.side)).text, e.value, `${lesson.id} step ${i + 1}: ${e.metric}`);
+        const m = await t.metric(page, e.metric, e.side);
+        assert.equal(m.name ?? m.text, e.value, `${lesson.id} step ${i + 1}: ${e.metric}`);
       }
       if (i === 0) await t.shot(page, `lesson-${lesson.id}.png`);
       await page.click('#lesson .lesson-next');
