@@ -23,10 +23,10 @@
 // string is left inline in index.html or www/*.js.
 
 import en from './i18n/en.js';
-// (ja follows in the next commit)
+import ja from './i18n/ja.js';
 
 /** The catalogues by language tag; the first is the fallback. */
-export const CATALOGUES = { en };
+export const CATALOGUES = { en, ja };
 export const LANGS = Object.keys(CATALOGUES);
 
 const flat = {};
