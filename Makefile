@@ -41,22 +41,22 @@ CARGO_LOCKED      ?= $(if $(CI),--locked,)
 
 export WASM_PACK_VERSION WASM_TARGET E2E_DIR
 
-.PHONY: help tools tools-rust tools-wasm-pack tools-wasm-bindgen tools-chromium tools-node \
-        tools-slurm wasm demo serve test fmt-check clippy test-native clippy-wasm test-web test-e2e \
+.PHONY: help tools tools-rust tools-wasm-pack tools-wasm-bindgen tools-chromium tools-fonts tools-node \
+        tools-slurm wasm demo serve test fmt-check clippy test-native clippy-wasm test-web test-i18n test-e2e \
         test-cluster bench bench-browser clean
 
 help:
 	@echo 'make demo    build the WebAssembly page and serve it on http://127.0.0.1:$(PORT)/ (PORT=...)'
 	@echo 'make test    fmt, clippy, cargo test, browser tests, wasm build, page e2e, Slurm job array'
 	@echo 'make test-cluster  the sweep as a Slurm job array on a one-node cluster started here (root; installs slurm-wlm, munge)'
-	@echo 'make tools   install what is missing (rust wasm target, wasm-pack, wasm-bindgen-cli, chromium, node deps, slurm)'
+	@echo 'make tools   install what is missing (rust wasm target, wasm-pack, wasm-bindgen-cli, chromium, a Japanese font, node deps, slurm)'
 	@echo 'make wasm    wasm-pack build into $(WASM_OUT) + wasm-opt'
 	@echo 'make bench   cargo bench'
 	@echo 'make bench-browser   one step natively (criterion) and in headless Chromium (wasm), side by side'
 	@echo 'make clean   remove build outputs'
 
 # ---------------------------------------------------------------- tools
-tools: tools-rust tools-wasm-pack tools-wasm-bindgen tools-chromium tools-node tools-slurm
+tools: tools-rust tools-wasm-pack tools-wasm-bindgen tools-chromium tools-fonts tools-node tools-slurm
 
 tools-rust:
 	@.ci/tools rust
@@ -66,6 +66,8 @@ tools-wasm-bindgen:
 	@.ci/tools wasm-bindgen
 tools-chromium:
 	@.ci/tools chromium
+tools-fonts:
+	@.ci/tools fonts
 tools-node:
 	@.ci/tools node
 tools-slurm:
@@ -94,7 +96,7 @@ serve:
 # ---------------------------------------------------------------- test
 # Steps run in this order; `make -k test` (as .ci/run does) runs every step even
 # after one fails, skips only what depends on the failure, and still exits non-zero.
-test: tools fmt-check clippy test-native clippy-wasm test-web wasm test-e2e test-cluster
+test: tools fmt-check clippy test-native clippy-wasm test-web test-i18n wasm test-e2e test-cluster
 	@echo 'make test: all steps passed'
 
 fmt-check: tools-rust
@@ -120,12 +122,17 @@ test-web: tools-rust tools-wasm-pack tools-wasm-bindgen tools-chromium
 	  CHROMEDRIVER_BIN=$(CHROMEDRIVER) CHROMIUM_BIN=$(CHROMIUM) WASM_TEST_FLAGS="$(WASM_TEST_FLAGS)" .ci/wasm-browser-test -- $(CARGO_LOCKED) --test web; \
 	else echo 'test-web: no tests/web.rs yet: SKIPPED'; fi
 
+# The page's message catalogues (www/i18n/): the same keys and placeholders in every language, every key used,
+# no user-visible string left inline in index.html or www/*.js (tests/i18n/check.mjs; node only, no browser).
+test-i18n:
+	node tests/i18n/check.mjs
+
 # The page test drives /usr/bin/chromium with playwright-core against the built page
 # and compares it with the native CLI. It gets: SHEEPDOG_ROOT (the directory it serves:
 # index.html, www/), SHEEPDOG_BIN (the CLI, built here from the current sources so a
 # stale target/release binary is never used), CHROMIUM_PATH, and ARTIFACTS_DIR
 # (screenshots, under target/ so they are git-ignored).
-test-e2e: wasm tools-node tools-chromium
+test-e2e: wasm tools-node tools-chromium tools-fonts
 	@if [ -f $(E2E_DIR)/package.json ]; then \
 	  $(CARGO) build $(CARGO_LOCKED) $(CARGO_TEST_FLAGS) --bin sheepdog; \
 	  mkdir -p $(ARTIFACTS); \

@@ -60,13 +60,19 @@ fn rls(operator: &str, iterations: u32) -> JsValue {
     ])
 }
 
-/// The thrown JS `Error`'s message and `field` property (`None` for null).
+/// The JS value thrown for `r`'s error.
 #[track_caller]
-fn error<T>(r: Result<T, FieldError>) -> (String, Option<String>) {
+fn thrown<T>(r: Result<T, FieldError>) -> JsValue {
     let Err(e) = r else {
         panic!("expected an error")
     };
-    let v: JsValue = e.into();
+    e.into()
+}
+
+/// The thrown JS `Error`'s message and `field` property (`None` for null).
+#[track_caller]
+fn error<T>(r: Result<T, FieldError>) -> (String, Option<String>) {
+    let v = thrown(r);
     let field = get(&v, "field");
     assert!(
         field.is_null() || field.is_string(),
@@ -92,10 +98,7 @@ fn fails_on<T>(r: Result<T, FieldError>, field: Option<&str>, start: &str) {
 /// The thrown JS `Error`'s `code` and `value` properties (`None` for null).
 #[track_caller]
 fn code_of<T>(r: Result<T, FieldError>) -> (String, Option<String>) {
-    let Err(e) = r else {
-        panic!("expected an error")
-    };
-    let v: JsValue = e.into();
+    let v = thrown(r);
     let value = get(&v, "value");
     assert!(
         value.is_null() || value.is_string(),
