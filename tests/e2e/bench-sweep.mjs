@@ -119,7 +119,7 @@ async function main() {
       await page.waitForFunction(() => document.body.dataset.ready === '1');
       const t0 = await page.evaluate(() => performance.now());
       await page.click('#finish');
-      await page.waitForFunction(() => ['success', 'censored'].includes(document.querySelector('[data-metric="outcome"]').textContent), undefined, { timeout: 120_000 });
+      await page.waitForFunction(() => ['success', 'censored'].includes(document.querySelector('[data-metric="outcome"]').dataset.name), undefined, { timeout: 120_000 });
       const after = await page.evaluate((t0) => window.__sheepdog.longTasks(t0), t0);
       const before = await page.evaluate(async () => {
         const core = await import('./www/pkg/sheepdog.js');

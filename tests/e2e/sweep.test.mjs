@@ -344,7 +344,7 @@ test('exact planning at N = 20 runs in a worker and gives the CLI\'s run', async
   const page = await open('?n=20&rho=0.0012&operator=exact&seed=7&speed=max');
   assert.equal(await page.evaluate(() => window.__sheepdog.app.sides[0].offThread), true);
   await page.click('#finish');
-  await page.waitForFunction(() => ['success', 'censored'].includes(document.querySelector('[data-metric="outcome"]').textContent), undefined, { timeout: 60_000 });
+  await page.waitForFunction(() => ['success', 'censored'].includes(document.querySelector('[data-metric="outcome"]').dataset.name), undefined, { timeout: 60_000 });
   const expected = JSON.parse(execFileSync(t.cli, ['simulate', '--method', 'proposed', '--operator', 'exact', '--n', '20', '--rho', '0.0012', '--seed', '7', '--json'], { encoding: 'utf8' }));
   const value = (name) => page.$eval(`[data-metric="${name}"]`, (e) => e.dataset.value);
   assert.equal(Number(await value('cost')), expected.route_cost, 'W of the plan = CLI route_cost');

@@ -4,6 +4,8 @@
 // A lesson: {id, title, goal, settings, view, steps}.
 // * settings: the run it starts from (any of n, rho, seed, model, method, operator, iterations, compare,
 //   speed: the page's URL keys); view: {overlay: true|false, inspect: "7" | "dog" | null}.
+// * title, goal and every step's text, task, question prompt, choices and answer are catalogue messages
+//   (`T('s1.text')`, www/lessons/text.js: the words are in www/i18n/<lang>.js under `lessons.<id>`).
 // * steps: [{text, task?, set?, view?, reset?, until?, question?, expect?}]
 //   text: what to look at (plain classroom wording); task: what to do ("Press Step until k = 40"), and do: the
 //   same as an action ('step' | 'finish' | 'skip'), which the runner's "Do it for me" button performs;
@@ -13,7 +15,8 @@
 //   (metrics are the page's data-metric elements: step, iteration, accepted, phase, outcome, gathered, …);
 //   question: {prompt, choices?: [...], correct?: index, answer} — asked before the task, answer shown on request;
 //   expect: [{metric, value, side?}] — what the answer says the page will show once the task is done (the page
-//   test checks it, so an answer can never quietly go wrong).
+//   test checks it, so an answer can never quietly go wrong). Conditions and expectations on the phase or the
+//   outcome compare the core's name (data-name: `design`, `gather`, `success`, …), the same in every language.
 
 import oneSheep from './one-sheep.js';
 import literalFat from './literal-fat.js';
