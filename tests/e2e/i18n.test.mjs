@@ -73,6 +73,19 @@ test(`the page in ${LANG}: every view, no words of the other language`, async ()
   t.assertClean();
 });
 
+test(`the re-planning method in ${LANG}: its settings, stage line and counter`, async () => {
+  const page = await t.open('?n=20&seed=7&method=replan&replan_every=50&speed=max&play=1');
+  assert.equal(await page.textContent('#replan-title'), tx('ui.replanTitle'));
+  assert.equal(await page.textContent('.stage-title'), tx('main.title.replan'));
+  await page.waitForFunction(() => document.body.dataset.state === 'done', null, { timeout: 120_000 });
+  assert.equal(await page.textContent('.m-replan dt'), tx('page.metric.replans'));
+  assertNoLeftovers(await leftovers(page), 'the re-planning method');
+  const bad = await t.open('?n=20&seed=7&method=replan&replan_every=0');
+  await bad.waitForFunction(() => document.getElementById('replan-every-msg').textContent.length > 0);
+  assert.match(await bad.getAttribute('#replan-every-msg', 'data-code'), /error\.out_of_range\.replan_every/);
+  t.assertClean();
+});
+
 test(`errors in ${LANG}: each refusal the page can meet has its catalogue message`, async () => {
   // [query, message element, catalogue key]: a refused link value (the core's code + field, or the page's own).
   const cases = [

@@ -215,8 +215,8 @@ export default {
       noTrigger: 'give K, D or both: re-planning needs a trigger (the defaults are K = {k} and D = {d})',
       compareHelp: 'FAT beside the proposed method, or beside the re-planning method when that is the method chosen',
       dogStart: 'Dog’s start x_d[0]',
-      dogStartHelpR: 'random: drawn per seed, uniformly on the disk the sheep are placed on (radius R_init = {r}, eq. 27)',
-      dogStartHelp: 'random: drawn per seed, uniformly on the disk the sheep are placed on (radius R_init, eq. 27)',
+      dogStartHelpR: 'random: drawn per seed, uniformly on the disk the sheep are placed on (radius R_{init} = {r}, eq. 27)',
+      dogStartHelp: 'random: drawn per seed, uniformly on the disk the sheep are placed on (radius R_{init}, eq. 27)',
       replanOnly: '{key} applies to the re-planning method only (method=replan) — from the link; ignored.',
       label: {
         model: {

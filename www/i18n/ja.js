@@ -207,8 +207,8 @@ export default {
       noTrigger: 'K か D、または両方を指定してください。再計画にはきっかけが必要です（既定値は K = {k}、D = {d}）',
       compareHelp: 'FAT を提案手法と並べます。手法に再計画を選んでいるときは、再計画する手法と並べます',
       dogStart: '牧羊犬の出発点 x_d[0]',
-      dogStartHelpR: 'ランダム：シードごとに、羊を配置する円（半径 R_init = {r}、式 27）の中から一様に選びます',
-      dogStartHelp: 'ランダム：シードごとに、羊を配置する円（半径 R_init、式 27）の中から一様に選びます',
+      dogStartHelpR: 'ランダム：シードごとに、羊を配置する円（半径 R_{init} = {r}、式 27）の中から一様に選びます',
+      dogStartHelp: 'ランダム：シードごとに、羊を配置する円（半径 R_{init}、式 27）の中から一様に選びます',
       replanOnly: '{key} は再計画する手法（method=replan）にだけ使えます — リンクの値のため、無視します。',
       label: {
         model: {
