@@ -22,7 +22,9 @@ const OTHER = LANG === 'ja' ? 'en' : 'ja';
 const KEPT = new Set(['FAT', 'RLS', 'TSP', 'Exchange', 'Jump', 'Reverse', 'Held', 'Karp', 'opt', 'Or', 'CSV', 'CLI', 'paper', 'raw',
   'capped', 'lab', 'sheepdog', 'simulate', 'sweep', 'seed', 'model', 'Space', 'Shift', 'Esc', 'Escape', 'Tab', 'Ctrl', 'px', 'max',
   'dog', 'English', 'init', 'end', 'forces', 'off', 'Operation', 'wasm', 'Web', 'Worker', 'true', 'false', 'view', 'run', 'www',
-  'figures', 'runs', 'csv', 'lang', 'en', 'ja', 'methods', 'trials', 'rho', 'steps', 'iterations', 'switch', 'nearest']);
+  'figures', 'runs', 'csv', 'lang', 'en', 'ja', 'methods', 'trials', 'rho', 'steps', 'iterations', 'switch', 'nearest',
+  // the CLI's flag names and values, quoted in help lines (--dog-start fixed | random, --replan-every …)
+  'fixed', 'random', 'start', 'replan', 'every', 'drift', 'from', 'destination']);
 
 /** The visible text of the page, element by element (hidden ones left out), with the words of the other language. */
 async function leftovers(page) {

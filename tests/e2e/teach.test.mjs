@@ -145,7 +145,9 @@ test('inspector: every value equals `sheepdog placement | sheepdog step --terms`
 
 test('inspector: reached by click, tap and keyboard; the neighbour list and the weighted terms are the core\'s', async () => {
   const page = await t.open(`${PAPER}&method=fat&speed=1`);
-  // Click sheep 12 where the renderer draws it.
+  // Click sheep 12 where the renderer draws it (the map scrolled into view: the form above it is taller in some
+  // languages).
+  await page.locator('.stage canvas').scrollIntoViewIfNeeded();
   const at = (i) => page.evaluate((i) => {
     const app = window.__sheepdog.app, r = app.stages[0].renderer, xy = app.sides[0].sheepXY();
     const rect = document.querySelector('.stage canvas').getBoundingClientRect();
