@@ -4,7 +4,11 @@
 // Pure drawing: every function takes the canvas context, the stage renderer `r` (its world→screen transform
 // r.sx(x), r.sy(y), its scale in pixels per unit and r.dpr) and typed-array views of what the core computed
 // (www/teach.js reads them from wasm memory). Nothing here computes a force or a cost. Arrows are batched: one
-// path per colour, whatever the number of sheep.
+// path per colour, whatever the number of sheep, and drawn as 1-pixel strands: an arrow w device pixels wide is
+// round(w) parallel 1-pixel lines one pixel apart. Skia's software rasteriser (headless Chromium, and any
+// canvas without GPU raster) draws 1-pixel lines by a fast hairline path, while a wide stroke of many contours
+// is outlined and filled: 750 arrows took 35–115 ms as wide round-capped strokes and 2–7 ms as strands, under
+// the same load (tests/e2e/trace.mjs shows where a frame's time goes).
 //
 // Arrow length is logarithmic in the vector's size, because the literal model's sizes span eight decades
 // (alignment 0.5 a step, a separation kick of 10⁴ between two sheep 0.1 apart):
@@ -43,25 +47,36 @@ export function readOverlayPalette(el = document.documentElement) {
   };
 }
 
+/** The perpendicular offsets (device px) of the 1-px strands of a line `width` device px wide. */
+export function strandOffsets(width) {
+  const n = Math.max(1, Math.round(width));
+  return Array.from({ length: n }, (_, k) => k - (n - 1) / 2);
+}
+
 /**
  * Adds to the current path an arrow from screen point (x, y) along the world vector (vx, vy), with the
- * logarithmic length. World y is up, screen y down.
+ * logarithmic length, as one strand per offset of `offsets` (device px across the arrow). World y is up, screen
+ * y down.
  */
-function arrowPath(ctx, x, y, vx, vy, dpr) {
+function arrowPath(ctx, x, y, vx, vy, dpr, offsets) {
   const len = Math.hypot(vx, vy);
   const px = arrowPx(len) * dpr;
   if (!(px >= 0.75 * dpr)) return;
   const ux = vx / len, uy = -vy / len;
-  const ex = x + ux * px, ey = y + uy * px;
-  ctx.moveTo(x, y);
-  ctx.lineTo(ex, ey);
   const h = Math.min(ARROW.head * dpr, 0.45 * px);
   // Two barbs at ±28° from the shaft.
   const c = 0.8829, s = 0.4695;
-  ctx.moveTo(ex, ey);
-  ctx.lineTo(ex - h * (ux * c - uy * s), ey - h * (uy * c + ux * s));
-  ctx.moveTo(ex, ey);
-  ctx.lineTo(ex - h * (ux * c + uy * s), ey - h * (uy * c - ux * s));
+  const ax = h * (ux * c - uy * s), ay = h * (uy * c + ux * s);
+  const bx = h * (ux * c + uy * s), by = h * (uy * c - ux * s);
+  for (const o of offsets) {
+    const x0 = x - uy * o, y0 = y + ux * o;
+    const ex = x0 + ux * px, ey = y0 + uy * px;
+    ctx.moveTo(x0, y0);
+    ctx.lineTo(ex, ey);
+    ctx.moveTo(ex - ax, ey - ay);
+    ctx.lineTo(ex, ey);
+    ctx.lineTo(ex - bx, ey - by);
+  }
 }
 
 /**
@@ -75,22 +90,21 @@ function arrowPath(ctx, x, y, vx, vy, dpr) {
  */
 export function drawSheepForces(ctx, r, pal, xy, weighted, vel, n, stride, extra) {
   const dpr = r.dpr;
-  ctx.lineCap = 'round';
+  ctx.lineWidth = 1;
   // The sum first, wide, so that a term lying along it (in a settled flock v_i ≈ K_s2 v_i,2) stays visible on it.
   for (const t of [4, 0, 1, 2, 3]) {
+    const offsets = strandOffsets((t < 4 ? 1.6 : 3.4) * dpr);
     ctx.beginPath();
     const visit = (i) => {
       const x = r.sx(xy[2 * i]), y = r.sy(xy[2 * i + 1]);
-      if (t < 4) arrowPath(ctx, x, y, weighted[8 * i + 2 * t], weighted[8 * i + 2 * t + 1], dpr);
-      else arrowPath(ctx, x, y, vel[2 * i], vel[2 * i + 1], dpr);
+      if (t < 4) arrowPath(ctx, x, y, weighted[8 * i + 2 * t], weighted[8 * i + 2 * t + 1], dpr, offsets);
+      else arrowPath(ctx, x, y, vel[2 * i], vel[2 * i + 1], dpr, offsets);
     };
     for (let i = 0; i < n; i += stride) visit(i);
     if (extra >= 0 && extra % stride !== 0) visit(extra);
     ctx.strokeStyle = t < 4 ? pal.sheep[t] : pal.sum;
-    ctx.lineWidth = (t < 4 ? 1.6 : 3.4) * dpr;
     ctx.stroke();
   }
-  ctx.lineCap = 'butt';
 }
 
 /**
@@ -100,16 +114,15 @@ export function drawSheepForces(ctx, r, pal, xy, weighted, vel, n, stride, extra
 export function drawDogForces(ctx, r, pal, dogX, dogY, dog) {
   const dpr = r.dpr;
   const x = r.sx(dogX), y = r.sy(dogY);
-  ctx.lineCap = 'round';
+  ctx.lineWidth = 1;
   for (const t of [3, 0, 1, 2]) {   // the sum first, wide (see drawSheepForces)
+    const offsets = strandOffsets((t < 3 ? 2 : 4) * dpr);
     ctx.beginPath();
-    if (t < 3) arrowPath(ctx, x, y, dog[6 + 2 * t], dog[7 + 2 * t], dpr);
-    else arrowPath(ctx, x, y, dog[12], dog[13], dpr);
+    if (t < 3) arrowPath(ctx, x, y, dog[6 + 2 * t], dog[7 + 2 * t], dpr, offsets);
+    else arrowPath(ctx, x, y, dog[12], dog[13], dpr, offsets);
     ctx.strokeStyle = t < 3 ? pal.dog[t] : pal.dogSum;
-    ctx.lineWidth = (t < 3 ? 2 : 4) * dpr;
     ctx.stroke();
   }
-  ctx.lineCap = 'butt';
 }
 
 /**
