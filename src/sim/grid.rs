@@ -241,15 +241,24 @@ fn all_pairs_with<const FLOOR: bool>(
     for i in 0..n {
         let xi = positions[i];
         let vi = aligned[i];
-        for j in i + 1..n {
-            let offset = positions[j] - xi;
+        // Sheep i's own sums stay in registers (not re-read and re-stored through `out` at every pair), and they
+        // are complete here (the pairs with j < i came earlier, in increasing j), so they are finished at once.
+        // The same operations in the same order as the per-sheep reference: bit-identical (tested below).
+        // (Measured and dropped: a branch-free first pass compacting the neighbours, so that the pairs'
+        // divisions overlap: 40 % slower on the paper sweep's N = 50 flocks, where most pairs are neighbours
+        // and the divider is the bottleneck.)
+        let (done, rest) = out.split_at_mut(i + 1);
+        let mut ti = done[i];
+        for (tj, (&xj, &aj)) in rest
+            .iter_mut()
+            .zip(positions[i + 1..].iter().zip(&aligned[i + 1..]))
+        {
+            let offset = xj - xi;
             if law.is_neighbour(offset) {
                 let sep = separation::<FLOOR>(offset, floor);
                 let coh = cohesion_summand(offset);
-                let (a, b) = out.split_at_mut(j);
-                let (ti, tj) = (&mut a[i], &mut b[0]);
                 ti.separation -= sep;
-                ti.alignment += aligned[j];
+                ti.alignment += aj;
                 ti.cohesion += coh;
                 ti.neighbours += 1;
                 tj.separation += sep;
@@ -258,9 +267,7 @@ fn all_pairs_with<const FLOOR: bool>(
                 tj.neighbours += 1;
             }
         }
-    }
-    for t in out.iter_mut() {
-        *t = t.finish();
+        done[i] = ti.finish();
     }
 }
 
