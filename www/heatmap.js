@@ -6,7 +6,8 @@
 // Each panel is a table (role="grid"): every cell is focusable (one tab stop per panel, arrow keys move
 // inside it) and carries its summary (runs, successes, mean ± sd) as its accessible name; hovering or
 // focusing a cell shows the same text in a tooltip. Below the maps, a plain table holds every number.
-// DOM updates touch only the cells whose text or colour changed.
+// DOM updates touch only the cells whose text or colour changed, and each cell's text sits in a box of fixed
+// size, so a changed cell is laid out alone (a sweep changes some cells several times a second).
 
 /** User-visible strings of this module. */
 export const TEXT = {
@@ -86,6 +87,17 @@ export function el(tag, attrs = {}, text) {
   return e;
 }
 
+/** Sets an element's text where it differs, changing its text node in place (no node made or dropped, so the
+ *  browser re-lays out that text only). */
+function setText(node, text) {
+  const t = node.firstChild;
+  if (t && t.nodeType === Node.TEXT_NODE && !t.nextSibling) {
+    if (t.data !== text) t.data = text;
+  } else if (node.textContent !== text) {
+    node.textContent = text;
+  }
+}
+
 /** One metric's panels and colour bar. */
 class MetricMaps {
   constructor(parent, metric, tooltip) {
@@ -118,11 +130,15 @@ class MetricMaps {
     this.panels.replaceChildren();
     this.cells = new Array(map.cells.length);
     this.last = new Array(map.cells.length).fill('');
+    this.tables = [];
+    this.chars = [];       // per panel: the longest text of its cells, in characters (its cells' width)
     const per = map.ns.length * map.rhos.length;
     map.methods.forEach((method, k) => {
       const name = TEXT.methods[method] ?? method;
       const table = el('table', { class: 'heat-panel', role: 'grid', 'aria-label': TEXT.panel(TEXT.titles[this.metric], name), 'data-method': method });
       table.append(el('caption', {}, name));
+      this.tables.push(table);
+      this.chars.push(0);
       const body = el('tbody');
       // N ascends upwards, as in the report: the largest N is the first row.
       for (let j = map.ns.length - 1; j >= 0; j--) {
@@ -131,6 +147,14 @@ class MetricMaps {
         for (let i = 0; i < map.rhos.length; i++) {
           const index = k * per + j * map.rhos.length + i;
           const td = el('td', { tabindex: '-1', 'data-n': String(map.ns[j]), 'data-rho': String(map.rhos[i]), 'data-cell': String(index) });
+          // The cell's two lines in a box of fixed size (style.css: contain: strict), made once: an update only
+          // changes their text, and a changed text lays out that box alone, not the table and the page.
+          const box = el('div', { class: 'heat-cell' });
+          const value = el('span', { class: 'heat-value' }), partial = el('span', { class: 'heat-partial' });
+          value.append('');   // the text nodes that setText changes
+          partial.append('');
+          box.append(value, partial);
+          td.append(box);
           this.cells[index] = td;
           tr.append(td);
         }
@@ -181,24 +205,33 @@ class MetricMaps {
 
   update(map) {
     this.build(map);
+    const per = map.ns.length * map.rhos.length;
+    const chars = this.chars.map(() => 3);
     map.cells.forEach((cell, i) => {
       const td = this.cells[i];
-      const label = cellSummary(this.metric, cell);
       let text = cell.text, fill = cell.fill, ink = cell.ink, state = 'value';
       if (cell.total === 0) { text = '—'; state = 'not-run'; }
       else if (cell.value === null && cell.done < cell.total) { text = cell.done ? `${cell.done}/${cell.total}` : ''; state = 'waiting'; }
       else if (cell.value === null) state = 'none';   // every run done, none successful: the report's grey, no value
-      const key = `${text}|${fill}|${ink}|${label}|${cell.partial}`;
+      const k = Math.floor(i / per);
+      if (text.length > chars[k]) chars[k] = text.length;
+      // Everything the cell shows and says (its summary is made of these): only a changed cell is touched.
+      const key = `${text}|${fill}|${ink}|${cell.done}|${cell.runs}|${cell.successes}|${cell.value}|${cell.sd}|${cell.partial}`;
       if (this.last[i] === key) return;
       this.last[i] = key;
-      td.dataset.state = state;
+      if (td.dataset.state !== state) td.dataset.state = state;
       const filled = state === 'value' || state === 'none';
       td.style.background = filled ? fill : '';
       td.style.color = filled ? ink : '';
-      td.setAttribute('aria-label', label);
+      td.setAttribute('aria-label', cellSummary(this.metric, cell));
       if (state === 'value') td.dataset.value = String(cell.value ?? ''); else delete td.dataset.value;
-      td.replaceChildren(el('span', { class: 'heat-value' }, text));
-      if (state === 'value' && cell.partial !== null) td.append(el('span', { class: 'heat-partial' }, TEXT.partial(cell.partial)));
+      const [value, partial] = td.firstChild.children;
+      setText(value, text);
+      setText(partial, state === 'value' && cell.partial !== null ? TEXT.partial(cell.partial) : '');
+    });
+    // A panel's cells are as wide as its longest text (in whole characters: this changes rarely).
+    chars.forEach((n, k) => {
+      if (n !== this.chars[k]) { this.chars[k] = n; this.tables[k].style.setProperty('--heat-chars', String(n)); }
     });
     this.drawBar(map);
   }
@@ -269,16 +302,26 @@ export class Heatmaps {
 
   /** Draws `maps` (one heatmap object per metric, in the constructor's order). */
   update(maps) {
-    this.latest = maps;
-    maps.forEach((m, i) => this.maps[i].update(m));
-    this.container.dataset.cells = String(maps[0]?.cells.filter((c) => c.value !== null).length ?? 0);
+    maps.forEach((m, i) => this.updateOne(i, m, false));
     if (this.details.open) this.fillTable();
+  }
+
+  /** Draws the heatmap of the constructor's `i`-th metric alone (a running sweep redraws one map a frame, so no
+   *  frame does the work of all three); the table, if open, follows once every map is drawn. */
+  updateOne(i, map, table = true) {
+    this.latest = Object.assign([...(this.latest ?? this.maps.map(() => null))], { [i]: map });
+    this.maps[i].update(map);
+    if (i === 0) {
+      const cells = String(map.cells.filter((c) => c.value !== null).length);
+      if (this.container.dataset.cells !== cells) this.container.dataset.cells = cells;
+    }
+    if (table && this.details.open && i === this.maps.length - 1) this.fillTable();
   }
 
   /** The table of every number (built only while open). */
   fillTable() {
     const maps = this.latest;
-    if (!maps || !this.details.open) return;
+    if (!maps || maps.includes(null) || !this.details.open) return;
     const [success, distance, steps] = maps;
     const key = success.cells.map((c) => `${c.done}/${c.runs}`).join() + distance.cells.map((c) => c.text).join();
     if (key === this.tableKey) return;

@@ -29,7 +29,7 @@ import { Camera, Bounds, flockCore, attachPointer } from './camera.js';
 import { LinePlot } from './plots.js';
 import { Controls, SPEEDS, speedLabel } from './ui.js';
 import { Teach } from './teach.js';
-import { Planner, plansInWorker, longTasks } from './pool.js';
+import { Planner, plansInWorker, longTasks, compileModule } from './pool.js';
 
 const { Outcome, SimulationSlot: S, DesignSlot: D } = core;
 
@@ -930,7 +930,7 @@ async function startSweep() {
 }
 
 async function main() {
-  const wasm = await init();
+  const wasm = await init({ module_or_path: await compileModule() });
   const view = new URLSearchParams(location.search).get('view');
   if (view === 'sweep') return startSweep();
   const app = new App(wasm.memory);

@@ -3,8 +3,9 @@
 // draws.
 //
 // * No SharedArrayBuffer, no threads inside wasm: each worker is a separate instance that gets small plain
-//   messages (job numbers in, one CSV line per finished run out; see src/wasm/worker.rs). So the page needs no
-//   cross-origin isolation headers and runs on any static host and from a subfolder.
+//   messages (job numbers in, the finished runs' CSV lines out, a group at most every 50 ms; see
+//   src/wasm/worker.rs). So the page needs no cross-origin isolation headers and runs on any static host and
+//   from a subfolder.
 // * SweepPool: as many workers as the user chose (default: navigator.hardwareConcurrency, at most
 //   MAX_WORKERS). Jobs are handed out in grid order in small batches, sized to about BATCH_MS of work each
 //   from the measured time per run; every worker holds two batches, so it never waits for the main thread
@@ -27,6 +28,27 @@ const BATCH_MS = 200;
 /** The largest batch (jobs). */
 const MAX_BATCH = 64;
 
+/** The compiled wasm module (compileModule()), shared with every worker. */
+let wasmModule = null;
+
+/**
+ * Compiles the wasm module once, for the page and its workers: the page instantiates it (`init({module_or_path})`)
+ * and every worker is sent the same compiled WebAssembly.Module, so no worker fetches or compiles it again (on
+ * two cores, four compilations of the module at a sweep's start took the main thread's core too).
+ */
+export async function compileModule() {
+  const url = new URL('./pkg/sheepdog_bg.wasm', import.meta.url);
+  try {
+    wasmModule = await WebAssembly.compileStreaming(fetch(url));
+  } catch {
+    // A host that serves .wasm without its MIME type: compile from the bytes.
+    const r = await fetch(url);
+    if (!r.ok) throw new Error(`failed to fetch ${url}: HTTP ${r.status}`);
+    wasmModule = await WebAssembly.compile(await r.arrayBuffer());
+  }
+  return wasmModule;
+}
+
 /** The pool's default size: one worker per logical core, at most MAX_WORKERS. */
 export function defaultWorkers() {
   const n = Number(navigator.hardwareConcurrency) || 2;
@@ -41,6 +63,8 @@ function spawn(name, onMessage, onFailure) {
   } catch (e) {
     return Promise.reject(new Error(TEXT.noWorkers));
   }
+  // The first message: the compiled module (www/worker.js waits for it; null: the worker fetches its own).
+  worker.postMessage({ type: 'module', module: wasmModule });
   return new Promise((resolve, reject) => {
     let ready = false;
     worker.onmessage = (e) => {
@@ -148,11 +172,13 @@ export class SweepPool {
 
   message(slot, m, generation) {
     if (generation !== this.generation || !this.slots.includes(slot)) return;
-    if (m.type === 'row') {
-      slot.open.delete(m.job);
-      this.runs++;
-      this.msPerJob += (m.ms - this.msPerJob) / Math.min(this.runs, 50);
-      this.on.row(m.job, m.line, m.ms);
+    if (m.type === 'rows') {
+      for (let i = 0; i < m.jobs.length; i++) {
+        slot.open.delete(m.jobs[i]);
+        this.runs++;
+        this.msPerJob += (m.ms[i] - this.msPerJob) / Math.min(this.runs, 50);
+        this.on.row(m.jobs[i], m.lines[i], m.ms[i]);
+      }
     } else if (m.type === 'ran') {
       slot.batches.shift();
       this.feed(slot);

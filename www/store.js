@@ -6,7 +6,7 @@
 //         version and header: the page's crate version and the runs CSV's header line, so rows saved by
 //         another version of the page are never mixed into this one's);
 //   rows  one record per finished run: its CSV line exactly as the core wrote it (auto-increment keys).
-// Rows are written as they arrive, a frame's worth in one transaction. What identifies a run is the core's
+// Rows are written as they arrive, those of a tenth of a second in one transaction. What identifies a run is the core's
 // resume key, read back from the line by the core (SweepRun.restore), so a reload restores every saved run
 // once and the pool runs only the jobs still pending: nothing runs twice, nothing is lost (a run whose row
 // had not been written when the page went away is simply pending again).

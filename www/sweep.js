@@ -120,8 +120,9 @@ const KEYS = ['n', 'rho', 'methods', 'trials', 'seed', 'model', 'max-steps', 'it
 const REPLAN_KEYS = ['replan-every', 'replan-drift', 'replan-from'];
 /** Keys always written into the URL; the others only when they differ from the CLI's defaults. */
 const URL_ALWAYS = ['n', 'rho', 'methods', 'trials', 'seed', 'model'];
-/** While a sweep runs, the least time between two redraws of the heatmaps (about 4 ms for 100 cells a map). */
-const MAPS_EVERY_MS = 250;
+/** While a sweep runs, the time between two updates of the progress line, of one heatmap (in turn: each map
+ *  every three) and writes of the rows that arrived in between. */
+const STATUS_EVERY_MS = 100;
 /** Rows restored per frame from IndexedDB (about 2 ms of parsing each). */
 const RESTORE_CHUNK = 250;
 
@@ -140,6 +141,11 @@ function* chunks(text, lines) {
 }
 
 const nextFrame = () => new Promise((r) => requestAnimationFrame(r));
+
+/** Sets a node's text where it differs (writing the same text again still replaces the node: a layout). */
+function setText(node, text) {
+  if (node.textContent !== text) node.textContent = text;
+}
 
 /** The sweep view (see the file comment). */
 export class SweepView {
@@ -181,7 +187,9 @@ export class SweepView {
     this.rowMax = 0;
     this.frameCount = 0;
     this.lastFrame = performance.now();
-    this.lastDraw = -Infinity;
+    this.lastStatus = -Infinity;
+    this.stale = [];        // the metrics whose map is older than the last change
+    this.drawnKind = null;  // what the maps show: 'sweep' or 'file'
     this.build();
   }
 
@@ -727,14 +735,19 @@ export class SweepView {
       this.frameTimes[slot] = now - this.lastFrame;
       this.lastFrame = now;
       this.frameCount++;
-      this.flush();
-      // While the runs arrive, the maps are redrawn a few times a second (the progress every frame).
-      if (this.dirty && !(this.pool.running && now - this.lastDraw < MAPS_EVERY_MS)) {
-        this.dirty = false;
-        this.lastDraw = now;
-        this.draw();
-      } else if (this.pool.running) {
-        this.drawStatus();   // the time left moves on
+      // While the runs arrive, the progress line and one of the maps (in turn) are redrawn ten times a second,
+      // and the rows that arrived in between are saved in one transaction: most frames do nothing at all, and
+      // none does the work of all three maps.
+      const running = this.pool.running;
+      if (!running || now - this.lastStatus >= STATUS_EVERY_MS) {
+        this.flush();
+        if (this.dirty) {
+          this.dirty = false;
+          for (const m of this.metrics) if (!this.stale.includes(m)) this.stale.push(m);
+        }
+        if (running) this.draw(true);   // the time left moves on, and the next map
+        else if (this.stale.length) this.draw(false);
+        this.lastStatus = now;
       }
       this.workTimes[slot] = performance.now() - t0;
     };
@@ -748,26 +761,37 @@ export class SweepView {
     if (this.root.dataset.status !== this.status) this.root.dataset.status = this.status;
   }
 
-  draw() {
+  /** Draws the status and the maps that are stale (`one`: only the next of them, while a sweep runs). */
+  draw(one) {
     this.drawStatus();
     const run = this.run;
-    if (this.showing === 'file' && this.file) {
-      this.mapsTitle.textContent = TEXT.mapsFile(this.file.name, this.file.rows, this.file.describe);
-      this.backButton.hidden = false;
+    // Only what changed is written (an unchanged text or attribute written again would cost a layout).
+    const file = this.showing === 'file' && this.file;
+    const kind = file ? 'file' : 'sweep';
+    setText(this.mapsTitle, file ? TEXT.mapsFile(this.file.name, this.file.rows, this.file.describe) : TEXT.mapsSweep);
+    if (this.backButton.hidden !== !file) this.backButton.hidden = !file;
+    if (this.root.dataset.showing !== kind) this.root.dataset.showing = kind;
+    if (!this.stale.length) return;
+    if (file) {
+      this.stale = [];
       this.heatmaps.update(this.file.heatmaps);
-      this.root.dataset.showing = 'file';
+    } else if (!run) {
+      this.stale = [];
+      return;
+    } else if (one && this.drawnKind === kind) {
+      const m = this.stale.shift();
+      this.heatmaps.updateOne(this.metrics.indexOf(m), run.heatmap(m));
     } else {
-      this.mapsTitle.textContent = TEXT.mapsSweep;
-      this.backButton.hidden = true;
-      this.root.dataset.showing = 'sweep';
-      if (run) this.heatmaps.update(this.metrics.map((m) => run.heatmap(m)));
+      this.stale = [];
+      this.heatmaps.update(this.metrics.map((m) => run.heatmap(m)));
     }
+    this.drawnKind = kind;
   }
 
   drawStatus() {
     this.lock();
     const run = this.run;
-    const set = (node, text) => { if (node.textContent !== text) node.textContent = text; };
+    const set = setText;
     if (!run) {
       set(this.statusText, TEXT.status.invalid);
       this.progress.value = 0;
@@ -776,10 +800,10 @@ export class SweepView {
       return;
     }
     const done = run.done(), total = run.total();
-    this.progress.max = Math.max(1, total);
-    this.progress.value = done;
-    this.progress.dataset.done = String(done);
-    this.progress.dataset.total = String(total);
+    if (this.progress.max !== Math.max(1, total)) this.progress.max = Math.max(1, total);
+    if (this.progress.value !== done) this.progress.value = done;
+    if (this.progress.dataset.done !== String(done)) this.progress.dataset.done = String(done);
+    if (this.progress.dataset.total !== String(total)) this.progress.dataset.total = String(total);
     let text;
     if (this.status === 'restoring') text = TEXT.status.restoring(...(this.restoreProgress || [0, 0]));
     else if (this.pool.running) {
@@ -799,11 +823,12 @@ export class SweepView {
     set(this.noteText, [this.note, this.info.skipped].filter(Boolean).join(' '));
     set(this.commandText, this.info.command);
     const locked = this.pool.running || this.status === 'restoring';
-    this.runButton.disabled = locked || run.complete();
+    const disable = (button, off) => { if (button.disabled !== off) button.disabled = off; };
+    disable(this.runButton, locked || run.complete());
     set(this.runButton, run.complete() ? TEXT.finished : done > 0 ? TEXT.resume(total - done) : TEXT.run);
-    this.cancelButton.disabled = !this.pool.running;
-    this.clearButton.disabled = this.status === 'restoring' || (done === 0 && !this.pool.running);
-    this.downloadButton.disabled = false;
+    disable(this.cancelButton, !this.pool.running);
+    disable(this.clearButton, this.status === 'restoring' || (done === 0 && !this.pool.running));
+    disable(this.downloadButton, false);
   }
 
   /** Read-only handles for the tests and the measurement script. */

@@ -5,9 +5,11 @@
 //! # Messages (plain objects)
 //! In, from the page:
 //! * `{type: "run", settings, jobs}`: run the jobs numbered `jobs` (numbers into the sweep's jobs in grid order,
-//!   as [`super::SweepRun::pending`] gives them) of the sweep of `settings` (see [`super::sweep`]). Out: one
-//!   `{type: "row", job, line, ms}` per job as it finishes (`line`: the CSV row the core writes, `ms`: the run's
-//!   time in this worker), then `{type: "ran", jobs, ms}`.
+//!   as [`super::SweepRun::pending`] gives them) of the sweep of `settings` (see [`super::sweep`]). Out: the
+//!   finished runs in groups, `{type: "rows", jobs, lines, ms}` (`jobs[i]`'s CSV row as the core writes it in
+//!   `lines[i]`, its run's time in this worker in `ms[i]`), one group at most every [`ROWS_EVERY_MS`] and the
+//!   last at the end of the batch, then `{type: "ran", jobs, ms}`. (One message a group, not a run: a fast run
+//!   takes under a millisecond, and every message is a task on the page's main thread.)
 //! * `{type: "plan", id, params, solver, seed}`: plan the route of (params, seed) with `solver` to the end, as
 //!   [`crate::RouteDesign`] does. Out: `{type: "planned", id, plan, ms}` (`plan`: the core's
 //!   [`crate::route::Plan`], `{order, cost, initial_cost, initial_order}`), for
@@ -56,10 +58,10 @@ enum Reply {
     Ready {
         version: &'static str,
     },
-    Row {
-        job: u32,
-        line: String,
-        ms: f64,
+    Rows {
+        jobs: Vec<u32>,
+        lines: Vec<String>,
+        ms: Vec<f64>,
     },
     Ran {
         jobs: usize,
@@ -82,6 +84,31 @@ enum Reply {
         message: String,
         field: Option<&'static str>,
     },
+}
+
+/// The least time between two groups of finished rows sent to the page, in milliseconds of the worker's clock.
+const ROWS_EVERY_MS: f64 = 50.0;
+
+/// Finished rows not sent yet (see [`ROWS_EVERY_MS`]).
+#[derive(Default)]
+struct Outbox {
+    jobs: Vec<u32>,
+    lines: Vec<String>,
+    ms: Vec<f64>,
+}
+
+impl Outbox {
+    /// Sends the rows held, if any, and empties the box.
+    fn send(&mut self, me: &Scope) {
+        if self.jobs.is_empty() {
+            return;
+        }
+        me.post(&Reply::Rows {
+            jobs: std::mem::take(&mut self.jobs),
+            lines: std::mem::take(&mut self.lines),
+            ms: std::mem::take(&mut self.ms),
+        });
+    }
 }
 
 /// The worker's scope and clock.
@@ -206,7 +233,9 @@ fn run(me: &Scope, data: &JsValue) -> Result<(), (Option<u32>, FieldError)> {
         CURRENT.set(Some(current));
     }
     let start = me.now();
-    CURRENT.with_borrow(|current| {
+    let mut outbox = Outbox::default();
+    let mut sent = start;
+    let result = CURRENT.with_borrow(|current| {
         let current = current.as_ref().expect("set above");
         for &job in &jobs {
             let Some(j) = current.jobs.get(job as usize) else {
@@ -221,14 +250,20 @@ fn run(me: &Scope, data: &JsValue) -> Result<(), (Option<u32>, FieldError)> {
             let t = me.now();
             let row = run_job(&current.config, j)
                 .map_err(|e| (Some(job), FieldError::general(e.to_string())))?;
-            me.post(&Reply::Row {
-                job,
-                line: to_line(&row),
-                ms: me.now() - t,
-            });
+            let now = me.now();
+            outbox.jobs.push(job);
+            outbox.lines.push(to_line(&row));
+            outbox.ms.push(now - t);
+            if now - sent >= ROWS_EVERY_MS {
+                outbox.send(me);
+                sent = now;
+            }
         }
         Ok(())
-    })?;
+    });
+    // The rows finished before a failure are results too.
+    outbox.send(me);
+    result?;
     me.post(&Reply::Ran {
         jobs: jobs.len(),
         ms: me.now() - start,
