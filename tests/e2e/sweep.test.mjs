@@ -7,8 +7,8 @@
 // downloaded CSV with `sheepdog sweep` byte for byte (and its heatmaps with `sheepdog report`'s summary and
 // colours); open a committed runs CSV and check its heatmaps against the committed report; refuse a malformed
 // file and change nothing; cancel a sweep and finish it later without running a job twice; reload in the
-// middle of a sweep and check that it resumes where it stopped, with no run done twice or lost; and plan an
-// exact route in a worker, equal to the CLI's run. No fixed sleeps: every wait is on the page's state.
+// middle of a sweep and check that it resumes where it stopped, with no run done twice or lost; plan an
+// exact route in a worker, equal to the CLI's run; and plan two-opt on 400 sheep in a worker, the CLI's order. No fixed sleeps: every wait is on the page's state.
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -350,6 +350,27 @@ test('exact planning at N = 20 runs in a worker and gives the CLI\'s run', async
   assert.equal(Number(await value('cost')), expected.route_cost, 'W of the plan = CLI route_cost');
   assert.equal(Number(await value('distance')), expected.distance, 'J = CLI distance');
   assert.equal(Number(await value('step')), expected.steps);
+  await page.context().close();
+});
+
+test('two-opt on more than 300 sheep plans in a worker: the page follows the order `sheepdog route` plans', async () => {
+  const n = 400, restarts = 100;
+  const page = await open(`?n=${n}&rho=0.0012&operator=two-opt&restarts=${restarts}&seed=7&speed=max`);
+  assert.equal(await page.evaluate(() => window.__sheepdog.app.sides[0].offThread), true, 'N > 300: the plan is made in a worker');
+  await page.click('#finish');
+  await page.waitForFunction(() => window.__sheepdog.app.sides[0].stage === 'herd', undefined, { timeout: 120_000 });
+  // The route on the stage: the frame after the plan arrived draws the order the simulation follows.
+  const drawn = await page.evaluate(() => window.__sheepdog.drawCount());
+  await page.waitForFunction((d) => window.__sheepdog.drawCount() > d, drawn);
+  const onPage = await page.evaluate(() => {
+    const side = window.__sheepdog.app.sides[0];
+    return { plan: side.plan.order, shown: Array.from(side.scene.order), cost: Number(document.querySelector('[data-metric="cost"]').dataset.value) };
+  });
+  const cli = t.json(['route', '--from-placement', '--n', String(n), '--rho', '0.0012', '--seed', '7', '--solver', 'two-opt', '--restarts', String(restarts)]);
+  assert.equal(onPage.plan.length, n);
+  assert.deepEqual(onPage.plan, cli.order, 'the worker\'s plan = the CLI\'s order');
+  assert.deepEqual(onPage.shown, cli.order, 'the route drawn and followed = the CLI\'s order');
+  assert.equal(onPage.cost, cli.cost, 'W of the plan = the CLI\'s cost, to the last bit');
   await page.context().close();
 });
 
