@@ -18,7 +18,7 @@
 //    ran ('long-animation-frame' entries with their script attribution), and, from a Chromium trace, the
 //    longest task's wall and CPU time and what the long tasks were (tasks.mjs).
 // 3. Exact planning at N = 20 (Held–Karp, ?operator=exact&n=20): the page while the plan is made in a worker
-//    (from the Run-to-end click until the herding starts: longest task, fps, trace), then herding to the end
+//    (from the Run-to-end click until the plan reaches the page: longest task, fps, trace), then herding to the end
 //    ("Run to end" steps the simulation on the main thread, about 40 ms a frame by design), and, for
 //    comparison, the same solve on the main thread as the page did it before (RouteDesign.finish()).
 // `uptime` is printed with each figure: the machine may be shared, and a loaded machine stretches every task's
@@ -38,7 +38,7 @@ const REPEAT = Number(process.env.REPEAT || 3);
  *  machine). */
 const PARTS = new Set((process.env.PARTS || 'throughput,frames,exact').split(','));
 const TRACE = process.env.TRACE !== '0';
-const GRID = process.env.GRID || 'n=10,20&rho=0.0008,0.0012&methods=fat,reverse&trials=10&model=paper';
+const GRID = process.env.GRID || 'n=10,20,30,40&rho=0.0008,0.0012&methods=fat,reverse&trials=10&model=paper';
 const settings = Object.fromEntries(new URLSearchParams(GRID));
 /** The sweep of part 2: the paper's layout (5 × 5 cells × 4 methods = 100 heatmap cells a map), few trials. */
 const FRAMES_GRID = process.env.FRAMES_GRID || 'n=10,20,30,40,50&rho=0.0006,0.0008,0.001,0.0012,0.0014&methods=fat,reverse,exchange,jump&trials=2&model=raw-capped';
@@ -175,15 +175,28 @@ async function main() {
       await page.goto(`${server.base}?n=20&rho=0.0012&operator=exact&seed=7&speed=max`);
       await page.waitForFunction(() => document.body.dataset.ready === '1');
       const stop = TRACE ? await startTrace(browser, page) : null;
-      const [t0, f0] = await page.evaluate(() => [performance.now(), window.__sheepdog.app.frameCount]);
+      const [t0, f0] = await page.evaluate(() => {
+        // The moment the worker's plan reaches the page (the side's plan is set): the end of the planning.
+        const app = window.__sheepdog.app, side = app.sides[0];
+        let plan = side.plan;
+        Object.defineProperty(side, 'plan', {
+          get: () => plan,
+          set: (v) => {
+            plan = v;
+            if (v) { window.__planned = { at: performance.now(), frames: app.frameCount }; performance.mark('sheepdog-planned'); }
+          },
+        });
+        return [performance.now(), app.frameCount];
+      });
       await page.click('#finish');
-      await page.waitForFunction(() => window.__sheepdog.app.sides[0].stage === 'herd', undefined, { timeout: 120_000, polling: 'raf' });
+      await page.waitForFunction(() => window.__planned, undefined, { timeout: 120_000 });
       const plan = await page.evaluate(({ t0, f0 }) => {
-        const app = window.__sheepdog.app;
+        const app = window.__sheepdog.app, { at, frames } = window.__planned;
         const f = window.__sheepdog.frameStats(Math.min(1200, app.frameCount - f0));
-        return { ms: performance.now() - t0, deltas: f.deltas.slice(1), long: window.__sheepdog.longTasks(t0), loaf: window.__loaf.filter((x) => x.start >= t0), t1: performance.now() };
+        const deltas = f.deltas.slice(1, Math.max(1, frames - f0));
+        return { ms: at - t0, deltas, long: window.__sheepdog.longTasks(t0).filter((x) => x.start < at), loaf: window.__loaf.filter((x) => x.start >= t0 && x.start < at), t1: at };
       }, { t0, f0 });
-      const planTrace = stop ? analyse(await stop()) : null;
+      const planTrace = stop ? analyse(await stop(), { until: 'sheepdog-planned' }) : null;
       await page.waitForFunction(() => ['success', 'censored'].includes(document.querySelector('[data-metric="outcome"]').textContent), undefined, { timeout: 120_000 });
       const herd = await page.evaluate((t1) => window.__sheepdog.longTasks(t1), plan.t1);
       const before = await page.evaluate(async () => {
@@ -199,7 +212,7 @@ async function main() {
       await ctx.close();
       const fr = frameSummary(plan.deltas);
       console.log(`\nexact planning (Held–Karp) at N = 20, seed 7, ${uptime()}`);
-      console.log(`  in a worker (the page now), from the click until herding starts (${f1(plan.ms)} ms): longest main-thread task ${longTaskLine(plan.long)}; ${fr.n} frames, ${f1(fr.fps)} fps, max delta ${f1(fr.max)} ms`);
+      console.log(`  in a worker (the page now), from the click until the plan arrives (${f1(plan.ms)} ms): longest main-thread task ${longTaskLine(plan.long)}; ${fr.n} frames, ${f1(fr.fps)} fps, max delta ${f1(fr.max)} ms`);
       for (const l of loafLines(plan.loaf)) console.log(l);
       if (planTrace) console.log(describe(planTrace, 3));
       console.log(`  then herding to the end ("Run to end", 40 ms of steps a frame): longest main-thread task ${longTaskLine(herd)}`);

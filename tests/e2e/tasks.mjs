@@ -96,14 +96,16 @@ function label(e) {
 }
 
 /**
- * Reads a trace: the top-level tasks of the page's main thread, and for each task over `threshold` ms the events
- * inside it that took at least `share` of it.
+ * Reads a trace: the top-level tasks of the page's main thread (those started before the performance mark
+ * `until`, if given), and for each task over `threshold` ms the events inside it that took at least `share` of it.
  */
-export function analyse(trace, { threshold = 50, share = 0.05 } = {}) {
+export function analyse(trace, { threshold = 50, share = 0.05, until = null } = {}) {
   const all = trace.traceEvents ?? trace;
   const [main] = mainThreads(all);
   if (!main) return { tasks: [], long: [] };
-  const events = threadEvents(all, main.pid, main.tid);
+  // `until`: a performance.mark() name; only what started before it counts.
+  const mark = until && all.find((e) => e.name === until);
+  const events = threadEvents(all, main.pid, main.tid).filter((e) => !mark || e.ts < mark.ts);
   const tasks = events.filter((e) => e.name === 'RunTask' && e.depth === 0);
   const long = [];
   for (const t of tasks) {
@@ -138,7 +140,7 @@ export function analyse(trace, { threshold = 50, share = 0.05 } = {}) {
     cpu: cpu.reduce((a, b) => a + b, 0),
     p99Cpu: sorted[Math.floor(0.99 * (sorted.length - 1))] ?? 0,
     byKind,
-    workers: workerTimes(all, main.pid),
+    workers: workerTimes(mark ? all.filter((e) => e.ph === 'M' || e.ts < mark.ts) : all, main.pid),
     longestWall: wall.length ? Math.max(...wall) : 0,
     longestCpu: cpu.length ? Math.max(...cpu) : 0,
     long,
