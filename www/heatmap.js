@@ -130,15 +130,14 @@ class MetricMaps {
     this.panels.replaceChildren();
     this.cells = new Array(map.cells.length);
     this.last = new Array(map.cells.length).fill('');
-    this.tables = [];
-    this.chars = [];       // per panel: the longest text of its cells, in characters (its cells' width)
+    this.columns = [];     // per panel and ρ: the cell boxes of that column
+    this.chars = [];       // per column: the longest text of its cells, in characters (its cells' width)
     const per = map.ns.length * map.rhos.length;
     map.methods.forEach((method, k) => {
       const name = TEXT.methods[method] ?? method;
       const table = el('table', { class: 'heat-panel', role: 'grid', 'aria-label': TEXT.panel(TEXT.titles[this.metric], name), 'data-method': method });
       table.append(el('caption', {}, name));
-      this.tables.push(table);
-      this.chars.push(0);
+      for (let i = 0; i < map.rhos.length; i++) { this.columns.push([]); this.chars.push(0); }
       const body = el('tbody');
       // N ascends upwards, as in the report: the largest N is the first row.
       for (let j = map.ns.length - 1; j >= 0; j--) {
@@ -155,6 +154,7 @@ class MetricMaps {
           partial.append('');
           box.append(value, partial);
           td.append(box);
+          this.columns[k * map.rhos.length + i].push(box);
           this.cells[index] = td;
           tr.append(td);
         }
@@ -205,7 +205,7 @@ class MetricMaps {
 
   update(map) {
     this.build(map);
-    const per = map.ns.length * map.rhos.length;
+    const per = map.ns.length * map.rhos.length, nr = map.rhos.length;
     const chars = this.chars.map(() => 3);
     map.cells.forEach((cell, i) => {
       const td = this.cells[i];
@@ -213,8 +213,8 @@ class MetricMaps {
       if (cell.total === 0) { text = '—'; state = 'not-run'; }
       else if (cell.value === null && cell.done < cell.total) { text = cell.done ? `${cell.done}/${cell.total}` : ''; state = 'waiting'; }
       else if (cell.value === null) state = 'none';   // every run done, none successful: the report's grey, no value
-      const k = Math.floor(i / per);
-      if (text.length > chars[k]) chars[k] = text.length;
+      const col = Math.floor(i / per) * nr + (i % per) % nr;
+      if (text.length > chars[col]) chars[col] = text.length;
       // Everything the cell shows and says (its summary is made of these): only a changed cell is touched.
       const key = `${text}|${fill}|${ink}|${cell.done}|${cell.runs}|${cell.successes}|${cell.value}|${cell.sd}|${cell.partial}`;
       if (this.last[i] === key) return;
@@ -229,9 +229,11 @@ class MetricMaps {
       setText(value, text);
       setText(partial, state === 'value' && cell.partial !== null ? TEXT.partial(cell.partial) : '');
     });
-    // A panel's cells are as wide as its longest text (in whole characters: this changes rarely).
-    chars.forEach((n, k) => {
-      if (n !== this.chars[k]) { this.chars[k] = n; this.tables[k].style.setProperty('--heat-chars', String(n)); }
+    // A column's cells are as wide as its longest text (in whole characters: this changes rarely).
+    chars.forEach((n, col) => {
+      if (n === this.chars[col]) return;
+      this.chars[col] = n;
+      for (const box of this.columns[col]) box.style.setProperty('--heat-chars', String(n));
     });
     this.drawBar(map);
   }
