@@ -182,7 +182,10 @@ export function bind(el, m, { attr = null, rich = false } = {}) {
   const slot = attr || '#text';
   if (typeof m === 'string' || m === null || m === undefined) entries.delete(slot);
   else entries.set(slot, { m, rich });
-  if (entries.size) el.setAttribute('data-i18n-bound', ''); else el.removeAttribute('data-i18n-bound');
+  // The marker only where it changes (setting an attribute, even to its value, invalidates the element's style).
+  const marked = el.hasAttribute('data-i18n-bound');
+  if (entries.size && !marked) el.setAttribute('data-i18n-bound', '');
+  else if (!entries.size && marked) el.removeAttribute('data-i18n-bound');
   return write(el, slot, m, rich);
 }
 

@@ -29,7 +29,7 @@ import { Camera, Bounds, flockCore, attachPointer } from './camera.js';
 import { LinePlot } from './plots.js';
 import { Controls, SPEEDS, speedLabel } from './ui.js';
 import { Teach } from './teach.js';
-import { Planner, plansInWorker, longTasks } from './pool.js';
+import { Planner, plansInWorker, longTasks, compileModule } from './pool.js';
 import { coreError, setErrorContext } from './core-errors.js';
 import {
   msg, joined, concat, tHtml, Html, formatFixed, bind, relabel, onLang, currentLang, escapeHtml, setLang, chooseLang, LANGS, CATALOGUES,
@@ -969,7 +969,7 @@ function languageMenu() {
 async function main() {
   setLang(chooseLang(location.search).lang);
   languageMenu();
-  const wasm = await init();
+  const wasm = await init({ module_or_path: await compileModule() });
   setErrorContext(core);
   const view = new URLSearchParams(location.search).get('view');
   if (view === 'sweep') return startSweep();
