@@ -242,8 +242,9 @@ export function drawMove(ctx, r, pal, xy, params, before, tried, len, posI, posJ
 
 /** How many stops of the route ahead phase 2 draws: the next 40 sheep are what a reader follows, and a dashed,
  *  translucent path through all of a 2000-sheep route, redrawn every frame, cost about 90 ms a frame to
- *  rasterise in software (9.5 fps at N = 2000; `npm --prefix tests/e2e run perf`). */
-export const AHEAD_STOPS = 40;
+ *  rasterise in software (9.5 fps at N = 2000; `npm --prefix tests/e2e run perf`). The legend states the number
+ *  in words (`html.legend.ahead` in www/i18n/en.js and ja.js, a static text of index.html): change it there too. */
+const AHEAD_STOPS = 40;
 
 /**
  * Phase 2: the route ahead through the sheep's current positions: the dog → π_ν → … → π_N → G, from position
