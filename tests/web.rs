@@ -138,6 +138,78 @@ fn errors_carry_a_code_and_the_refused_value() {
     assert_eq!(code_of(wasm::check_choice("colour", "red")).0, "general");
 }
 
+/// The sweep's refusals carry the field of the control at fault, the code, the refused value and the reason
+/// that picks the page's message (`error.<code>.<reason>`): what is wrong for the binding's own refusals, the
+/// core's field for a core error shown on a sweep control (`density` on `rho`).
+#[wasm_bindgen_test]
+fn sweep_errors_carry_their_reason() {
+    let sweep = |k: &str, v: &str| wasm::check_sweep(obj(&[(k, v.into())]));
+    let all = |k: &str, v: &str| {
+        let e = thrown(sweep(k, v));
+        let s = |p: &str| get(&e, p).as_string();
+        (s("field"), s("code"), s("value"), s("reason"))
+    };
+    let some = |x: &str| Some(x.to_string());
+    assert_eq!(
+        all("n", "10,abc"),
+        (
+            some("n"),
+            some("invalid"),
+            some("10,abc"),
+            some("whole_list")
+        )
+    );
+    assert_eq!(
+        all("rho", "0.001,x"),
+        (
+            some("rho"),
+            some("invalid"),
+            some("0.001,x"),
+            some("decimal_list")
+        )
+    );
+    assert_eq!(
+        all("trials", "abc"),
+        (some("trials"), some("invalid"), some("abc"), some("whole"))
+    );
+    assert_eq!(
+        all("trials", "0"),
+        (some("trials"), some("invalid"), None, some("zero"))
+    );
+    assert_eq!(
+        all("n", "10,10"),
+        (some("n"), some("invalid"), some("10"), some("twice"))
+    );
+    assert_eq!(
+        all("n", ""),
+        (some("n"), some("invalid"), None, some("empty"))
+    );
+    assert_eq!(
+        all("rho", "5"),
+        (
+            some("rho"),
+            some("out_of_range"),
+            some("5"),
+            some("density")
+        )
+    );
+    assert_eq!(
+        all("max-steps", "0"),
+        (
+            some("max-steps"),
+            some("out_of_range"),
+            some("0"),
+            some("max_steps")
+        )
+    );
+    // The English message is unchanged (it is the CLI's).
+    assert_eq!(
+        message(sweep("n", "10,abc")),
+        "invalid n = \"10,abc\": must be whole numbers separated by commas, e.g. 10,20,30"
+    );
+    assert_eq!(message(sweep("trials", "0")), "--trials must be at least 1");
+}
+
 fn buffer() -> js_sys::ArrayBuffer {
     wasm_bindgen::memory()
         .dyn_into::<WebAssembly::Memory>()

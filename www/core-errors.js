@@ -1,8 +1,9 @@
 // The core's errors in the page's words.
 //
 // The wasm layer throws a JS Error with the core's English `message` and, for the page, `code` (its kind:
-// out_of_range, input, shape, invalid, general), `field` (the field at fault) and `value` (the refused value
-// as given); see src/wasm/convert.rs. coreError() turns one into the catalogue's message `error.<code>.<field>`
+// out_of_range, input, shape, invalid, general), `field` (the field at fault), `value` (the refused value
+// as given) and `reason` (which message of the code applies, where the field does not say it); see
+// src/wasm/convert.rs. coreError() turns one into the catalogue's message `error.<code>.<reason or field>`
 // (www/i18n/<lang>.js, under `error`), filled with the value and the core's limits, so it reads in the
 // language on screen. An error whose code and field the catalogue does not know keeps the core's English
 // message (tests/e2e/i18n.test.mjs lists the errors the page can meet and checks that each has its message).
@@ -28,11 +29,15 @@ export function setErrorContext(core) {
 /** The catalogue key of a core error, or null if the catalogue has none. */
 export function errorKey(e) {
   if (!e || typeof e !== 'object' || !e.code || !e.field) return null;
+  // The reason, where the error has one, picks the message: what is wrong for an `invalid` value (a sweep's
+  // list that does not parse, an empty or repeated list…), the core's own field for an error shown on another
+  // control (the sweep's rho for the core's density).
+  const base = e.reason || e.field;
   // The exact solver refused for a flock too big for it (the other solver errors: an unknown name); a flock size
   // the parameters take but the route planner does not (the other n errors: outside 1..=n_max).
   const n = Number(e.value);
-  const field = e.field === 'solver' && e.value === 'exact' ? 'solverExact'
-    : e.field === 'n' && n >= 1 && n <= context.max ? 'nRoute' : e.field;
+  const field = base === 'solver' && e.value === 'exact' ? 'solverExact'
+    : base === 'n' && e.code === 'out_of_range' && n >= 1 && n <= context.max ? 'nRoute' : base;
   const key = `error.${e.code}.${field}`;
   return has(key) ? key : null;
 }
@@ -44,7 +49,7 @@ export function errorKey(e) {
 export function coreError(e, extra = {}) {
   if (e instanceof Message || e instanceof Joined || e instanceof Verbatim) return e;
   const key = errorKey(e);
-  if (key) return msg(key, { ...context, n: '', ...extra, value: new Verbatim(e.value ?? '') });
+  if (key) return msg(key, { ...context, n: '', ...extra, field: new Verbatim(e.field), value: new Verbatim(e.value ?? '') });
   return new Verbatim(String((e && e.message) || e));
 }
 

@@ -443,29 +443,51 @@ impl Sweep {
         trials: u32,
     ) -> Result<Self> {
         let refuse =
-            |field: &'static str, message: String| Err(ExperimentError::Setting { field, message });
+            |field: &'static str, reason: &'static str, value: Option<String>, message: String| {
+                Err(ExperimentError::Setting {
+                    field,
+                    reason,
+                    value,
+                    message,
+                })
+            };
         for (field, empty, what) in [
             ("n", ns.is_empty(), "N"),
             ("density", rhos.is_empty(), "ρ"),
             ("method", methods.is_empty(), "method"),
         ] {
             if empty {
-                return refuse(field, format!("the {what} list must not be empty"));
+                return refuse(
+                    field,
+                    "empty",
+                    None,
+                    format!("the {what} list must not be empty"),
+                );
             }
         }
         if trials == 0 {
-            return refuse("trials", "--trials must be at least 1".into());
+            return refuse("trials", "zero", None, "--trials must be at least 1".into());
         }
         for (i, n) in ns.iter().enumerate() {
             params::validate_n(*n)?;
             if ns[..i].contains(n) {
-                return refuse("n", format!("N = {n} is listed twice"));
+                return refuse(
+                    "n",
+                    "twice",
+                    Some(n.to_string()),
+                    format!("N = {n} is listed twice"),
+                );
             }
         }
         for (i, rho) in rhos.iter().enumerate() {
             params::validate_density(*rho)?;
             if rhos[..i].iter().any(|r| r.to_bits() == rho.to_bits()) {
-                return refuse("density", format!("ρ = {rho} is listed twice"));
+                return refuse(
+                    "density",
+                    "twice",
+                    Some(rho.to_string()),
+                    format!("ρ = {rho} is listed twice"),
+                );
             }
         }
         for (i, m) in methods.iter().enumerate() {
@@ -473,12 +495,19 @@ impl Sweep {
                 solver.validate()?;
             }
             if methods[..i].iter().any(|o| o.name() == m.name()) {
-                return refuse("method", format!("method {} is listed twice", m.name()));
+                return refuse(
+                    "method",
+                    "twice",
+                    Some(m.name().to_string()),
+                    format!("method {} is listed twice", m.name()),
+                );
             }
             if let Some(Solver::Rls { iterations, .. }) = m.solver() {
                 if iterations != config.iterations {
                     return refuse(
                         "iterations",
+                        "mismatch",
+                        Some(iterations.to_string()),
                         format!(
                             "method {} has {iterations} RLS iterations but the sweep records {}",
                             m.name(),
@@ -494,6 +523,8 @@ impl Sweep {
             if r.every.is_none() && r.drift.is_none() {
                 return refuse(
                     "replan_every",
+                    "no_trigger",
+                    None,
                     "the replan-* methods need a trigger: set replan every K and/or drift D".into(),
                 );
             }

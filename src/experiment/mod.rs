@@ -93,11 +93,17 @@ pub enum ExperimentError {
     #[error("{0}")]
     Input(String),
     /// A setting of a sweep is refused (a repeated or empty list, zero trials): `field` names it as
-    /// [`crate::Error::field`] does (`n`, `density`, `method`, `trials`, `iterations`).
+    /// [`crate::Error::field`] does (`n`, `density`, `method`, `trials`, `iterations`), `reason` says what is
+    /// wrong with it as a stable code (`empty`, `twice`, `zero`, `mismatch`, `no_trigger`) that bindings word
+    /// in their own language, and `value` is the refused entry, if one is.
     #[error("{message}")]
     Setting {
         /// The setting at fault.
         field: &'static str,
+        /// What is wrong, as a stable code.
+        reason: &'static str,
+        /// The refused entry (a repeated N, ρ or method), if one is.
+        value: Option<String>,
         /// What is wrong, in words.
         message: String,
     },

@@ -17,7 +17,11 @@ use crate::params::Params;
 /// The codes: `out_of_range` (the core's [`Error::OutOfRange`]: `value` is refused for `field`), `input`
 /// ([`Error::Input`]: the input is structurally wrong), `shape` (a value that does not have the right shape
 /// or type), `invalid` (a value the binding itself refuses, e.g. the sweep view's lists), `general` (nothing
-/// the user typed: a missing browser feature, a conversion failure).
+/// the user typed: a missing browser feature, a conversion failure). Its `reason` (`null` when there is none)
+/// says which of the code's messages applies when `field` alone does not: for `invalid`, what is wrong
+/// (`list`, `whole`, `empty`, `twice`, `zero`, …; the page's catalogue words it as `error.invalid.<reason>`);
+/// for an error shown on another control than the core's field (the sweep's `rho` for `density`), the core's
+/// field.
 ///
 /// The field is the core's [`Error::field`] (`n`, `density`, `seed`, `iterations`, `restarts`, `solver`,
 /// `model`, …); for a value that does not even have the right shape, the innermost key it was found under
@@ -29,6 +33,7 @@ pub struct FieldError {
     field: Option<&'static str>,
     code: &'static str,
     value: Option<String>,
+    reason: Option<&'static str>,
 }
 
 impl FieldError {
@@ -39,6 +44,7 @@ impl FieldError {
             field: None,
             code: "general",
             value: None,
+            reason: None,
         }
     }
 
@@ -49,7 +55,33 @@ impl FieldError {
             field: Some(field),
             code: "invalid",
             value: None,
+            reason: None,
         }
+    }
+
+    /// An `invalid` error on `field` for the refused text `value` (if one is), `reason` saying what is wrong
+    /// with it (the page's catalogue words it as `error.invalid.<reason>`).
+    pub(crate) fn refused(
+        field: &'static str,
+        reason: &'static str,
+        value: Option<&str>,
+        message: impl Into<String>,
+    ) -> Self {
+        Self {
+            value: value.map(str::to_string),
+            reason: Some(reason),
+            ..Self::on(field, message)
+        }
+    }
+
+    /// This error reported on the form control `field` (a sweep's `rho` for the core's `density`), keeping the
+    /// core's field as its reason, so the page still words it as the core's error.
+    pub(crate) fn shown_on(mut self, field: &'static str) -> Self {
+        if self.reason.is_none() {
+            self.reason = self.field;
+        }
+        self.field = Some(field);
+        self
     }
 
     /// The field at fault.
@@ -79,6 +111,7 @@ impl From<Error> for FieldError {
             field: e.field(),
             code,
             value,
+            reason: None,
         }
     }
 }
@@ -96,6 +129,8 @@ impl From<FieldError> for JsValue {
             &JsValue::from_str(e.code),
         );
         let _ = js_sys::Reflect::set(&error, &JsValue::from_str("value"), &value);
+        let reason = e.reason.map_or(JsValue::NULL, JsValue::from_str);
+        let _ = js_sys::Reflect::set(&error, &JsValue::from_str("reason"), &reason);
         error.into()
     }
 }
@@ -131,6 +166,7 @@ pub(crate) fn strictly<T: for<'de> Deserialize<'de>>(
             field: Some(path.first().copied().unwrap_or(what)),
             code: "shape",
             value: None,
+            reason: None,
         }
     })
 }
@@ -159,6 +195,7 @@ pub(crate) fn parse_method(value: JsValue) -> Result<Method, FieldError> {
             field: Some("method"),
             code: "shape",
             value: None,
+            reason: None,
         });
     }
     strictly(value, "method")

@@ -140,17 +140,32 @@ fn setting_key(field: &'static str) -> &'static str {
     }
 }
 
-/// An experiment error, its field renamed to the setting's key.
-fn setting_error(e: &ExperimentError) -> FieldError {
-    match e.field() {
-        Some(field) => FieldError::on(setting_key(field), e.to_string()),
-        None => FieldError::general(e.to_string()),
+/// An experiment error, shown on the setting's key: a model error keeps its code, value and (as its reason)
+/// the core's field; a refused setting is `invalid` with the setting's reason and value.
+fn setting_error(e: ExperimentError) -> FieldError {
+    match e {
+        ExperimentError::Model(e) => model_error(e),
+        ExperimentError::Setting {
+            field,
+            reason,
+            ref value,
+            ref message,
+        } => FieldError::refused(
+            setting_key(field),
+            reason,
+            value.as_deref(),
+            message.clone(),
+        ),
+        other => FieldError::general(other.to_string()),
     }
 }
 
-/// A model error, its field renamed to the setting's key.
+/// A model error (its code and value kept), shown on the setting's key.
 fn model_error(e: crate::Error) -> FieldError {
-    setting_error(&ExperimentError::Model(e))
+    match e.field() {
+        Some(field) => FieldError::from(e).shown_on(setting_key(field)),
+        None => FieldError::from(e),
+    }
 }
 
 impl SweepSettings {
@@ -221,16 +236,23 @@ impl SweepSettings {
                 .trim()
                 .to_string()
         };
-        let invalid = |key: &'static str, value: &str, expected: &str| {
-            FieldError::on(
+        let invalid = |key: &'static str, reason: &'static str, value: &str, expected: &str| {
+            FieldError::refused(
                 key,
+                reason,
+                Some(value),
                 format!("invalid {key} = {value:?}: must be {expected}"),
             )
         };
         let number = |key: &'static str, value: String| -> Result<u32, FieldError> {
-            value
-                .parse()
-                .map_err(|_| invalid(key, &value, &format!("a whole number in 0..={}", u32::MAX)))
+            value.parse().map_err(|_| {
+                invalid(
+                    key,
+                    "whole",
+                    &value,
+                    &format!("a whole number in 0..={}", u32::MAX),
+                )
+            })
         };
         /// The comma-separated values of `text` (none for an empty text: the core refuses an empty list).
         fn list<T: std::str::FromStr>(text: &str) -> Option<Vec<T>> {
@@ -243,6 +265,7 @@ impl SweepSettings {
         let ns: Vec<usize> = list(&n_text).ok_or_else(|| {
             invalid(
                 "n",
+                "whole_list",
                 &n_text,
                 "whole numbers separated by commas, e.g. 10,20,30",
             )
@@ -251,6 +274,7 @@ impl SweepSettings {
         let rhos: Vec<f64> = list(&rho_text).ok_or_else(|| {
             invalid(
                 "rho",
+                "decimal_list",
                 &rho_text,
                 "decimal numbers separated by commas, e.g. 0.0006,0.001",
             )
@@ -287,7 +311,7 @@ impl SweepSettings {
             replan,
         };
         let trials = number("trials", text(&self.trials, &d.trials))?;
-        Sweep::with_method_names(config, ns, rhos, &methods, trials).map_err(|e| setting_error(&e))
+        Sweep::with_method_names(config, ns, rhos, &methods, trials).map_err(setting_error)
     }
 }
 
@@ -313,9 +337,11 @@ impl SweepSettings {
                 ("replan-drift", &drift),
                 ("replan-from", &from),
             ];
-            if let Some(&(key, _)) = keys.iter().find(|(_, v)| v.is_some()) {
-                return Err(FieldError::on(
+            if let Some(&(key, value)) = keys.iter().find(|(_, v)| v.is_some()) {
+                return Err(FieldError::refused(
                     key,
+                    "replan_only",
+                    value.as_deref(),
                     "replan-every, replan-drift and replan-from apply to the re-planning method only \
                      (methods lists no replan-* method)",
                 ));
@@ -325,8 +351,10 @@ impl SweepSettings {
         let every = every
             .map(|t| {
                 t.parse::<u32>().map_err(|_| {
-                    FieldError::on(
+                    FieldError::refused(
                         "replan-every",
+                        "steps",
+                        Some(&t),
                         format!("invalid replan-every = {t:?}: must be a whole number of steps ≥ 1 (and at most T)"),
                     )
                 })
@@ -335,8 +363,10 @@ impl SweepSettings {
         let drift = drift
             .map(|t| {
                 t.parse::<f64>().map_err(|_| {
-                    FieldError::on(
+                    FieldError::refused(
                         "replan-drift",
+                        "distance",
+                        Some(&t),
                         format!(
                             "invalid replan-drift = {t:?}: must be a distance (a positive number)"
                         ),

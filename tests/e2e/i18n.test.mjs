@@ -161,6 +161,44 @@ test(`the sweep view in ${LANG}`, async () => {
   t.assertClean();
 });
 
+test(`the sweep view's refusals in ${LANG}: each has its catalogue message`, async () => {
+  // [link, message element, catalogue key]: what the sweep's binding refuses (a list or number that does not
+  // parse, an empty or repeated list, zero trials) and what the core refuses on a sweep's control.
+  const cases = [
+    ['n=10,abc', 'sw-n-msg', 'error.invalid.whole_list'],
+    ['rho=0.001,x', 'sw-rho-msg', 'error.invalid.decimal_list'],
+    ['trials=abc', 'sw-trials-msg', 'error.invalid.whole'],
+    ['max-steps=-1', 'sw-max-steps-msg', 'error.invalid.whole'],
+    ['max-steps=0', 'sw-max-steps-msg', 'error.out_of_range.max_steps'],
+    ['trials=0', 'sw-trials-msg', 'error.invalid.zero'],
+    ['n=', 'sw-n-msg', 'error.invalid.empty'],
+    ['n=10,10', 'sw-n-msg', 'error.invalid.twice'],
+    ['n=100000', 'sw-n-msg', 'error.out_of_range.n'],
+    ['rho=5', 'sw-rho-msg', 'error.out_of_range.density'],
+    ['seed=abc', 'sw-seed-msg', 'error.out_of_range.seed'],
+    ['methods=replan-reverse&replan-every=abc', 'sw-replan-every-msg', 'error.invalid.steps'],
+    ['methods=replan-reverse&replan-drift=x', 'sw-replan-drift-msg', 'error.invalid.distance'],
+    ['methods=replan-reverse&replan-drift=-3', 'sw-replan-drift-msg', 'error.out_of_range.replan_drift'],
+  ];
+  const page = await t.open('?view=sweep');
+  for (const [query, id, key] of cases) {
+    await page.goto(`${t.server.base}?view=sweep&${query}`);
+    await page.waitForFunction(() => document.body.dataset.ready === '1');
+    await page.waitForFunction((i) => document.getElementById(i)?.textContent.length > 0, id);
+    const code = (await page.getAttribute(`#${id}`, 'data-code')) || '';
+    assert.ok(code.split(' ').includes(key), `${query}: #${id} shows ${key} (data-code "${code}")`);
+    if (LANG === 'ja') assert.doesNotMatch(await page.textContent(`#${id}`), /invalid|must be|listed/, `${query}: no English`);
+  }
+  // A typed list that does not parse gets the same message, and the run button does nothing with it.
+  await page.goto(`${t.server.base}?view=sweep&n=10&rho=0.001&methods=fat&trials=1`);
+  await page.waitForFunction(() => document.getElementById('sw-status')?.textContent);
+  await t.setField(page, 'sw-n', '10,2x');
+  await page.waitForFunction(() => document.getElementById('sw-n-msg').textContent.length > 0);
+  assert.equal(await page.getAttribute('#sw-n-msg', 'data-code'), 'error.invalid.whole_list');
+  assert.equal(await page.textContent('#sw-n-msg'), tx('error.invalid.whole_list', { field: 'n', value: '10,2x' }));
+  t.assertClean();
+});
+
 test('the language switch keeps the run, changes the words, <html lang> and the address', async () => {
   const page = await t.open('?n=20&seed=7&method=fat&speed=30');
   await page.click('#play');

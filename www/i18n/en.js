@@ -268,6 +268,20 @@ export default {
         replan_drift: 'invalid replan_drift = {value}: must be a finite distance in (0, 1e9]',
         dog_start_mode: 'invalid dog_start_mode = {value}: must be one of {starts}',
         replan_from: 'invalid replan_from = {value}: must be one of {froms}',
+        max_steps: 'invalid max-steps = {value}: must be an integer in 1..=1000000',
+      },
+      // A value the page's binding refuses before the core sees it ({field}: the setting's name, as in links).
+      invalid: {
+        whole: 'invalid {field} = {value}: must be a whole number in 0..=4294967295',
+        whole_list: 'invalid {field} = {value}: must be whole numbers separated by commas, e.g. 10,20,30',
+        decimal_list: 'invalid {field} = {value}: must be decimal numbers separated by commas, e.g. 0.0006,0.001',
+        steps: 'invalid {field} = {value}: must be a whole number of steps ≥ 1 (and at most T)',
+        distance: 'invalid {field} = {value}: must be a distance (a positive number)',
+        replan_only: '{field} applies to the re-planning methods only, and the method list has no replan-* method',
+        empty: 'the {field} list must not be empty',
+        twice: '{field} = {value} is listed twice',
+        zero: '{field} must be at least 1',
+        no_trigger: 'the replan-* methods need a trigger: set replan-every (K) and/or replan-drift (D)',
       },
     },
     teach: {

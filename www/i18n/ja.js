@@ -259,6 +259,20 @@ export default {
         replan_drift: 'replan_drift = {value} は使えません：0 より大きく 1e9 以下の距離で指定してください',
         dog_start_mode: 'dog_start_mode = {value} は使えません：{starts} のいずれかを指定してください',
         replan_from: 'replan_from = {value} は使えません：{froms} のいずれかを指定してください',
+        max_steps: 'max-steps = {value} は使えません：1〜1000000 の整数で指定してください',
+      },
+      // 項目名 {field} はリンクと同じ英語の名前のままです。
+      invalid: {
+        whole: '{field} = {value} は使えません：0〜4294967295 の整数で指定してください',
+        whole_list: '{field} = {value} は使えません：整数をカンマで区切って指定してください（例：10,20,30）',
+        decimal_list: '{field} = {value} は使えません：小数をカンマで区切って指定してください（例：0.0006,0.001）',
+        steps: '{field} = {value} は使えません：1 以上（T 以下）の整数のステップ数で指定してください',
+        distance: '{field} = {value} は使えません：正の数の距離で指定してください',
+        replan_only: '{field} は再計画の手法（replan-*）にだけ使えますが、手法の一覧にありません',
+        empty: '{field} の一覧を空にすることはできません',
+        twice: '{field} = {value} が二回指定されています',
+        zero: '{field} は 1 以上にしてください',
+        no_trigger: 'replan-* の手法にはきっかけが必要です：replan-every（K）か replan-drift（D）、または両方を指定してください',
       },
     },
     teach: {
