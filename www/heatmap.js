@@ -3,11 +3,12 @@
 // panel per method, N upwards, ρ to the right, the value in each cell) and its colour scale (plotters'
 // viridis; the core computes every fill, text colour and tick). This file only puts them on the page.
 //
-// Each panel is a table (role="grid"): every cell is focusable (one tab stop per panel, arrow keys move
-// inside it) and carries its summary (runs, successes, mean ± sd) as its accessible name; hovering or
-// focusing a cell shows the same text in a tooltip. Below the maps, a plain table holds every number.
-// DOM updates touch only the cells whose text or colour changed, and each cell's text sits in a box of fixed
-// size, so a changed cell is laid out alone (a sweep changes some cells several times a second).
+// Each panel is a <canvas> (one per method and metric): a sweep redraws a map ten times a second while its runs
+// arrive, and a canvas redraws only the cells that changed, with no style, layout or DOM work (as a table of
+// 100 cells a map, the redraws took most of the main thread's frame on a 2-core machine with both workers
+// busy). Each canvas is one tab stop: the arrow keys move a focus ring from cell to cell (N upwards, ρ to the
+// right), and the focused cell's summary (runs, successes, mean ± sd) goes to an aria-live readout and to the
+// tooltip; hovering a cell shows the same tooltip. Below the maps, a plain table holds every number.
 
 import { t, msg, has, bind, onLang } from './i18n.js';
 
@@ -20,9 +21,9 @@ export const TEXT = {
   method: (m) => (has(`heatmap.methods.${m}`) ? t(`heatmap.methods.${m}`) : m),
   axisN: 'N',
   axisRho: 'ρ (×10⁻⁴)',
-  corner: 'N \\ ρ',
   scale: (title, lo, hi, log) => t(log ? 'heatmap.scaleLog' : 'heatmap.scale', { title, lo, hi }),
   panel: (title, method) => t('heatmap.panel', { title, method }),
+  grid: (panel) => t('heatmap.grid', { panel }),
   where: (method, n, rho) => t('heatmap.where', { method, n, rho }),
   notRun: () => t('heatmap.notRun'),
   waiting: () => t('heatmap.waiting'),
@@ -75,22 +76,31 @@ export function el(tag, attrs = {}, text) {
   return e;
 }
 
-/** Sets an element's text where it differs, changing its text node in place (no node made or dropped, so the
- *  browser re-lays out that text only). */
-function setText(node, text) {
-  const t = node.firstChild;
-  if (t && t.nodeType === Node.TEXT_NODE && !t.nextSibling) {
-    if (t.data !== text) t.data = text;
-  } else if (node.textContent !== text) {
-    node.textContent = text;
-  }
+/** The canvas colours and fonts: the page's (style.css, light or dark), read again when the scheme changes. */
+function readPalette() {
+  const root = getComputedStyle(document.documentElement);
+  const v = (name) => root.getPropertyValue(name).trim();
+  return {
+    panel2: v('--panel-2'), line: v('--line'), muted: v('--muted'), focus: v('--focus'),
+    font: getComputedStyle(document.body).fontFamily, rem: parseFloat(root.fontSize) || 16,
+  };
 }
 
-/** One metric's panels and colour bar. */
+/** What one cell shows: its state, text and colours, from the core's cell. */
+function shown(cell) {
+  let text = cell.text, state = 'value';
+  if (cell.total === 0) { text = '—'; state = 'not-run'; }
+  else if (cell.value === null && cell.done < cell.total) { text = cell.done ? `${cell.done}/${cell.total}` : ''; state = 'waiting'; }
+  else if (cell.value === null) state = 'none';   // every run done, none successful: the report's grey, no value
+  return { state, text, partial: state === 'value' && cell.partial !== null ? TEXT.partial(cell.partial) : '' };
+}
+
+/** One metric's panels (a canvas each) and colour bar. */
 class MetricMaps {
-  constructor(parent, metric, tooltip) {
+  constructor(parent, metric, tooltip, readout) {
     this.metric = metric;
     this.tooltip = tooltip;
+    this.readout = readout;
     this.root = el('section', { class: 'heat-metric', 'data-metric-map': metric });
     this.title = el('h3', {}, TEXT.hasTitle(metric) ? msg(`heatmap.titles.${metric}`) : metric);
     this.panels = el('div', { class: 'heat-panels' });
@@ -101,129 +111,236 @@ class MetricMaps {
     this.root.append(this.title, this.panels, this.bar);
     parent.append(this.root);
     this.shape = '';
-    this.cells = [];       // td elements, in the map's cell order
-    this.last = [];        // what each td shows: text|fill|ink|label
+    this.map = null;
+    this.last = [];        // per cell: the key of what it shows (a cell is drawn again only when it changes)
     this.barKey = '';
-    this.panels.addEventListener('pointerover', (e) => this.hover(e.target));
-    this.panels.addEventListener('pointerout', () => this.tooltip.hide());
-    this.panels.addEventListener('focusin', (e) => this.hover(e.target));
-    this.panels.addEventListener('focusout', () => this.tooltip.hide());
+    this.palette = null;
+    this.geom = null;
+    this.hot = null;       // the cell whose summary the tooltip shows: {k, index, focused}
   }
 
-  /** Builds the panels for the map's axes (when they change). */
+  /** Builds the panels for the map's axes (when they change): a caption, a canvas and the ρ axis's name each. */
   build(map) {
     const shape = `${map.methods}|${map.ns}|${map.rhos}`;
-    if (shape === this.shape) return;
+    if (shape === this.shape) return false;
     this.shape = shape;
     this.panels.replaceChildren();
-    this.cells = new Array(map.cells.length);
+    this.hot = null;
     this.last = new Array(map.cells.length).fill('');
-    this.columns = [];     // per panel and ρ: the cell boxes of that column
-    this.chars = [];       // per column: the longest text of its cells, in characters (its cells' width)
-    const per = map.ns.length * map.rhos.length;
-    map.methods.forEach((method, k) => {
+    this.chars = 3;
+    this.geom = null;
+    this.per = map.ns.length * map.rhos.length;
+    this.canvases = map.methods.map((method, k) => {
       const name = TEXT.method(method);
-      const table = el('table', { class: 'heat-panel', role: 'grid', 'aria-label': TEXT.panel(TEXT.title(this.metric), name), 'data-method': method });
-      table.append(el('caption', {}, name));
-      for (let i = 0; i < map.rhos.length; i++) { this.columns.push([]); this.chars.push(0); }
-      const body = el('tbody');
-      // N ascends upwards, as in the report: the largest N is the first row.
-      for (let j = map.ns.length - 1; j >= 0; j--) {
-        const tr = el('tr');
-        tr.append(el('th', { scope: 'row' }, String(map.ns[j])));
-        for (let i = 0; i < map.rhos.length; i++) {
-          const index = k * per + j * map.rhos.length + i;
-          const td = el('td', { tabindex: '-1', 'data-n': String(map.ns[j]), 'data-rho': String(map.rhos[i]), 'data-cell': String(index) });
-          // The cell's two lines in a box of fixed size (style.css: contain: strict), made once: an update only
-          // changes their text, and a changed text lays out that box alone, not the table and the page.
-          const box = el('div', { class: 'heat-cell' });
-          const value = el('span', { class: 'heat-value' }), partial = el('span', { class: 'heat-partial' });
-          value.append('');   // the text nodes that setText changes
-          partial.append('');
-          box.append(value, partial);
-          td.append(box);
-          this.columns[k * map.rhos.length + i].push(box);
-          this.cells[index] = td;
-          tr.append(td);
-        }
-        body.append(tr);
-      }
-      const foot = el('tr', { class: 'heat-axis' });
-      foot.append(el('th', { scope: 'col', class: 'heat-corner', 'aria-label': TEXT.corner }, TEXT.axisN));
-      for (const rho of map.rhos) foot.append(el('th', { scope: 'col' }, rhoLabel(rho)));
-      body.append(foot);
-      table.append(body);
-      const note = el('p', { class: 'heat-axis-name', 'aria-hidden': 'true' }, TEXT.axisRho);
-      const wrap = el('div', { class: 'heat-panel-box' });
-      wrap.append(table, note);
+      const canvas = el('canvas', {
+        class: 'heat-canvas', tabindex: '0', role: 'img', 'data-method': method, 'aria-describedby': 'heat-readout',
+        'aria-label': TEXT.grid(TEXT.panel(TEXT.title(this.metric), name)),
+      });
+      const wrap = el('div', { class: 'heat-panel-box', 'data-method': method });
+      wrap.append(el('div', { class: 'heat-caption', 'aria-hidden': 'true' }, name), canvas,
+        el('p', { class: 'heat-axis-name', 'aria-hidden': 'true' }, TEXT.axisRho));
       this.panels.append(wrap);
-      // One tab stop per panel: its top-left cell; arrow keys move inside.
-      const first = this.cells[k * per + (map.ns.length - 1) * map.rhos.length];
-      if (first) first.tabIndex = 0;
-      table.addEventListener('keydown', (e) => this.key(e, table));
+      canvas.addEventListener('pointermove', (e) => this.pointer(k, e));
+      canvas.addEventListener('pointerleave', () => { if (this.hot && !this.hot.focused) this.unhot(); });
+      canvas.addEventListener('focus', () => this.focus(k));
+      canvas.addEventListener('blur', () => this.unhot());
+      canvas.addEventListener('keydown', (e) => this.key(k, e));
+      return canvas;
     });
+    // The keyboard's cell in each panel: its top-left one (the largest N, the smallest ρ) to start with.
+    this.active = map.methods.map((_, k) => k * this.per + (map.ns.length - 1) * map.rhos.length);
+    return true;
   }
 
-  hover(target) {
-    const td = target && target.closest ? target.closest('td[data-cell]') : null;
-    if (!td) return;
-    this.tooltip.show(td, td.getAttribute('aria-label'));
+  /** The cells' sizes (CSS px) for the current palette and longest text: as the table's were (a cell 2.3 em high
+   *  and its map's longest text wide, in whole characters, so it changes rarely), 1 px apart. */
+  layout(map) {
+    const p = this.palette, em = 0.8 * p.rem, small = 0.78 * p.rem;
+    const cw = Math.round(Math.max(3.1 * em, this.chars * 0.7 * em + 0.2 * em)), ch = Math.round(2.3 * em);
+    const ctx = this.canvases[0]?.getContext('2d');
+    let head = 0;
+    if (ctx) {
+      ctx.font = `500 ${small}px ${p.font}`;
+      for (const n of [...map.ns.map(String), TEXT.axisN]) head = Math.max(head, ctx.measureText(n).width);
+    }
+    head = Math.ceil(head) + 8;
+    const foot = Math.ceil(1.5 * small) + 2;
+    const width = head + map.rhos.length * (cw + 1) + 1, height = map.ns.length * (ch + 1) + 1 + foot;
+    return { em, small, cw, ch, head, foot, width, height, dpr: window.devicePixelRatio || 1, nr: map.rhos.length, nn: map.ns.length };
   }
 
-  key(e, table) {
-    const td = e.target.closest('td[data-cell]');
-    if (!td) return;
-    const tr = td.parentElement;
-    const col = [...tr.children].indexOf(td);
-    const rows = [...table.tBodies[0].rows].filter((r) => !r.classList.contains('heat-axis'));
-    const row = rows.indexOf(tr);
-    const moves = { ArrowLeft: [0, -1], ArrowRight: [0, 1], ArrowUp: [-1, 0], ArrowDown: [1, 0] };
-    const m = moves[e.key];
-    if (!m) return;
-    e.preventDefault();
-    const r = Math.max(0, Math.min(rows.length - 1, row + m[0]));
-    const c = Math.max(1, Math.min(tr.children.length - 1, col + m[1]));
-    const next = rows[r].children[c];
-    if (next && next !== td) {
-      td.tabIndex = -1;
-      next.tabIndex = 0;
-      next.focus();
+  /** Cell `index`'s box in its panel's canvas (CSS px): {k, x, y, w, h}. */
+  box(index) {
+    const g = this.geom, k = Math.floor(index / this.per), r = index % this.per;
+    const i = r % g.nr, j = Math.floor(r / g.nr);
+    return { k, x: g.head + 1 + i * (g.cw + 1), y: 1 + (g.nn - 1 - j) * (g.ch + 1), w: g.cw, h: g.ch };
+  }
+
+  /** The cell under (x, y) of panel `k`'s canvas, or -1. */
+  hit(k, x, y) {
+    const g = this.geom;
+    const i = Math.floor((x - g.head - 1) / (g.cw + 1)), row = Math.floor((y - 1) / (g.ch + 1));
+    if (i < 0 || i >= g.nr || row < 0 || row >= g.nn) return -1;
+    return k * this.per + (g.nn - 1 - row) * g.nr + i;
+  }
+
+  /** Draws `map`: only the cells whose text or colour changed, unless the panels, sizes or palette changed. */
+  update(map, palette) {
+    let full = this.build(map) || this.palette !== palette;
+    this.palette = palette;
+    this.map = map;
+    const views = map.cells.map(shown);
+    let chars = 3;
+    for (const v of views) if (v.text.length > chars) chars = v.text.length;
+    if (chars !== this.chars) { this.chars = chars; full = true; }
+    if (!this.geom || (window.devicePixelRatio || 1) !== this.geom.dpr) full = true;
+    if (full) this.resize(map);
+    const hot = this.hot ? this.hot.index : -1;
+    let hotChanged = false;
+    map.cells.forEach((cell, i) => {
+      const v = views[i];
+      // Everything the cell shows and says (its summary is made of these): only a changed cell is drawn.
+      const key = `${v.text}|${cell.fill}|${cell.ink}|${cell.done}|${cell.runs}|${cell.successes}|${cell.value}|${cell.sd}|${cell.partial}`;
+      if (!full && this.last[i] === key) return;
+      this.last[i] = key;
+      this.drawCell(i, cell, v);
+      if (i === hot) hotChanged = true;
+    });
+    if (hotChanged) this.showHot();
+    this.drawBar(map);
+  }
+
+  /** Sizes every canvas to the layout (backing store × devicePixelRatio) and draws its axes. */
+  resize(map) {
+    const g = this.geom = this.layout(map), p = this.palette;
+    for (const canvas of this.canvases) {
+      const w = Math.round(g.width * g.dpr), h = Math.round(g.height * g.dpr);
+      if (canvas.width !== w) canvas.width = w;
+      if (canvas.height !== h) canvas.height = h;
+      canvas.style.width = `${g.width}px`;
+      canvas.style.height = `${g.height}px`;
+      const ctx = canvas.getContext('2d');
+      ctx.setTransform(g.dpr, 0, 0, g.dpr, 0, 0);
+      ctx.clearRect(0, 0, g.width, g.height);
+      ctx.fillStyle = p.muted;
+      ctx.font = `500 ${g.small}px ${p.font}`;
+      ctx.textBaseline = 'middle';
+      // N upwards on the left, ρ (×10⁻⁴) to the right along the bottom, as the report's axes.
+      ctx.textAlign = 'right';
+      map.ns.forEach((n, j) => ctx.fillText(String(n), g.head - 4, 1 + (g.nn - 1 - j) * (g.ch + 1) + g.ch / 2));
+      const axisY = g.height - g.foot / 2;
+      ctx.fillText(TEXT.axisN, g.head - 4, axisY);
+      ctx.textAlign = 'center';
+      map.rhos.forEach((rho, i) => ctx.fillText(rhoLabel(rho), g.head + 1 + i * (g.cw + 1) + g.cw / 2, axisY));
     }
   }
 
-  update(map) {
-    this.build(map);
-    const per = map.ns.length * map.rhos.length, nr = map.rhos.length;
-    const chars = this.chars.map(() => 3);
-    map.cells.forEach((cell, i) => {
-      const td = this.cells[i];
-      let text = cell.text, fill = cell.fill, ink = cell.ink, state = 'value';
-      if (cell.total === 0) { text = '—'; state = 'not-run'; }
-      else if (cell.value === null && cell.done < cell.total) { text = cell.done ? `${cell.done}/${cell.total}` : ''; state = 'waiting'; }
-      else if (cell.value === null) state = 'none';   // every run done, none successful: the report's grey, no value
-      const col = Math.floor(i / per) * nr + (i % per) % nr;
-      if (text.length > chars[col]) chars[col] = text.length;
-      // Everything the cell shows and says (its summary is made of these): only a changed cell is touched.
-      const key = `${text}|${fill}|${ink}|${cell.done}|${cell.runs}|${cell.successes}|${cell.value}|${cell.sd}|${cell.partial}`;
-      if (this.last[i] === key) return;
-      this.last[i] = key;
-      if (td.dataset.state !== state) td.dataset.state = state;
-      const filled = state === 'value' || state === 'none';
-      td.style.background = filled ? fill : '';
-      td.style.color = filled ? ink : '';
-      td.setAttribute('aria-label', cellSummary(this.metric, cell));
-      if (state === 'value') td.dataset.value = String(cell.value ?? ''); else delete td.dataset.value;
-      const [value, partial] = td.firstChild.children;
-      setText(value, text);
-      setText(partial, state === 'value' && cell.partial !== null ? TEXT.partial(cell.partial) : '');
+  /** Draws cell `index` (`v`: what it shows), with the keyboard's ring if it is the focused one. */
+  drawCell(index, cell, v) {
+    const b = this.box(index), g = this.geom, p = this.palette;
+    const ctx = this.canvases[b.k].getContext('2d');
+    const filled = v.state === 'value' || v.state === 'none';
+    ctx.fillStyle = filled ? cell.fill : p.panel2;
+    ctx.fillRect(b.x, b.y, b.w, b.h);
+    if (v.state === 'not-run') {
+      // Hatched, as the report leaves a cell it did not run.
+      ctx.save();
+      ctx.beginPath();
+      ctx.rect(b.x, b.y, b.w, b.h);
+      ctx.clip();
+      ctx.strokeStyle = p.line;
+      ctx.lineWidth = 2;
+      ctx.beginPath();
+      for (let d = -b.h; d < b.w; d += 8.5) { ctx.moveTo(b.x + d, b.y + b.h); ctx.lineTo(b.x + d + b.h, b.y); }
+      ctx.stroke();
+      ctx.restore();
+    }
+    ctx.fillStyle = filled ? cell.ink : p.muted;
+    ctx.textAlign = 'center';
+    ctx.textBaseline = 'middle';
+    const cx = b.x + b.w / 2, line = 1.05 * g.em, small = 0.62 * g.em;
+    ctx.font = `${v.state === 'value' ? 600 : 400} ${g.em}px ${p.font}`;
+    if (v.partial) {
+      const top = b.y + (b.h - line - 1.05 * small) / 2;
+      ctx.fillText(v.text, cx, top + line / 2);
+      ctx.font = `500 ${small}px ${p.font}`;
+      ctx.fillText(v.partial, cx, top + line + (1.05 * small) / 2);
+    } else if (v.text) {
+      ctx.fillText(v.text, cx, b.y + b.h / 2);
+    }
+    if (this.hot && this.hot.focused && this.hot.index === index) {
+      ctx.strokeStyle = p.focus;
+      ctx.lineWidth = 3;
+      ctx.strokeRect(b.x + 1.5, b.y + 1.5, b.w - 3, b.h - 3);
+    }
+  }
+
+  /** Draws cell `index` again as it is (after the ring moved). */
+  redraw(index) {
+    if (index < 0 || !this.map) return;
+    this.drawCell(index, this.map.cells[index], shown(this.map.cells[index]));
+  }
+
+  /** Shows the hot cell's summary in the tooltip (and, from the keyboard, in the live readout). */
+  showHot() {
+    const h = this.hot;
+    if (!h || !this.map) return;
+    const text = cellSummary(this.metric, this.map.cells[h.index]);
+    const b = this.box(h.index), r = this.canvases[h.k].getBoundingClientRect();
+    this.tooltip.show({ left: r.left + b.x, top: r.top + b.y, width: b.w, bottom: r.top + b.y + b.h }, text);
+    if (h.focused && this.readout.textContent !== text) this.readout.textContent = text;
+  }
+
+  /** Makes cell `index` of panel `k` the hot one. */
+  setHot(k, index, focused) {
+    const before = this.hot;
+    this.hot = { k, index, focused };
+    if (before && before.focused && (before.index !== index || !focused)) this.redraw(before.index);
+    if (focused) this.redraw(index);
+    this.showHot();
+  }
+
+  unhot() {
+    const before = this.hot;
+    this.hot = null;
+    this.tooltip.hide();
+    if (before && before.focused) this.redraw(before.index);
+  }
+
+  pointer(k, e) {
+    if (!this.geom || (this.hot && this.hot.focused)) return;
+    const index = this.hit(k, e.offsetX, e.offsetY);
+    if (index < 0) { if (this.hot) this.unhot(); return; }
+    if (!this.hot || this.hot.index !== index) this.setHot(k, index, false);
+  }
+
+  focus(k) {
+    if (this.geom) this.setHot(k, this.active[k], true);
+  }
+
+  key(k, e) {
+    const moves = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
+    const m = moves[e.key];
+    if (!m || !this.geom) return;
+    e.preventDefault();
+    const g = this.geom, r = this.active[k] % this.per;
+    const i = Math.max(0, Math.min(g.nr - 1, (r % g.nr) + m[0])), j = Math.max(0, Math.min(g.nn - 1, Math.floor(r / g.nr) + m[1]));
+    this.active[k] = k * this.per + j * g.nr + i;
+    this.setHot(k, this.active[k], true);
+  }
+
+  /** What every cell shows, in the map's order, with its box in its panel's canvas (for the tests). */
+  drawn() {
+    if (!this.map) return [];
+    return this.map.cells.map((cell, i) => {
+      const v = shown(cell), b = this.box(i);
+      return {
+        method: cell.method, n: cell.n, rho: cell.rho, state: v.state, text: v.text, partial: v.partial,
+        fill: v.state === 'value' || v.state === 'none' ? cell.fill : null, ink: cell.ink,
+        value: v.state === 'value' ? String(cell.value ?? '') : undefined, label: cellSummary(this.metric, cell),
+        box: { x: b.x, y: b.y, w: b.w, h: b.h },
+      };
     });
-    // A column's cells are as wide as its longest text (in whole characters: this changes rarely).
-    chars.forEach((n, col) => {
-      if (n === this.chars[col]) return;
-      this.chars[col] = n;
-      for (const box of this.columns[col]) box.style.setProperty('--heat-chars', String(n));
-    });
-    this.drawBar(map);
   }
 
   drawBar(map) {
@@ -253,10 +370,10 @@ class Tooltip {
     parent.append(this.el);
   }
 
-  show(anchor, text) {
-    this.el.textContent = text;
+  /** Shows `text` under `box` (viewport coordinates: left, top, width, bottom). */
+  show(box, text) {
+    if (this.el.textContent !== text) this.el.textContent = text;
     this.el.hidden = false;
-    const box = anchor.getBoundingClientRect();
     const host = this.el.offsetParent ? this.el.offsetParent.getBoundingClientRect() : { left: 0, top: 0 };
     const w = this.el.offsetWidth;
     const left = Math.max(4, Math.min(box.left - host.left + box.width / 2 - w / 2, (this.el.offsetParent?.clientWidth ?? innerWidth) - w - 4));
@@ -279,7 +396,11 @@ export class Heatmaps {
     this.container = container;
     for (const m of metrics) if (!TEXT.hasTitle(m)) console.error(`no title for the heatmap metric "${m}"`);
     this.tooltip = new Tooltip(container);
-    this.maps = metrics.map((m) => new MetricMaps(container, m, this.tooltip));
+    // The keyboard's readout: the focused cell's summary, said by a screen reader as the arrow keys move.
+    this.readout = el('p', { id: 'heat-readout', class: 'visually-hidden', 'aria-live': 'polite' });
+    container.append(this.readout);
+    this.palette = readPalette();
+    this.maps = metrics.map((m) => new MetricMaps(container, m, this.tooltip, this.readout));
     this.details = el('details', { class: 'heat-table' });
     this.details.append(el('summary', {}, msg('heatmap.tableSummary')));
     this.table = el('table');
@@ -295,11 +416,16 @@ export class Heatmaps {
       this.tooltip.hide();
       if (this.latest) this.update(this.latest);
     });
+    // A switch of colour scheme: the canvases are drawn again in the new palette.
+    matchMedia('(prefers-color-scheme: dark)').addEventListener('change', () => {
+      this.palette = readPalette();
+      if (this.latest) this.update(this.latest);
+    });
   }
 
   /** Draws `maps` (one heatmap object per metric, in the constructor's order). */
   update(maps) {
-    maps.forEach((m, i) => this.updateOne(i, m, false));
+    maps.forEach((m, i) => m && this.updateOne(i, m, false));
     if (this.details.open) this.fillTable();
   }
 
@@ -307,12 +433,18 @@ export class Heatmaps {
    *  frame does the work of all three); the table, if open, follows once every map is drawn. */
   updateOne(i, map, table = true) {
     this.latest = Object.assign([...(this.latest ?? this.maps.map(() => null))], { [i]: map });
-    this.maps[i].update(map);
+    this.maps[i].update(map, this.palette);
     if (i === 0) {
       const cells = String(map.cells.filter((c) => c.value !== null).length);
       if (this.container.dataset.cells !== cells) this.container.dataset.cells = cells;
     }
     if (table && this.details.open && i === this.maps.length - 1) this.fillTable();
+  }
+
+  /** What the map of `metric` shows, cell by cell in the core's order (see MetricMaps.drawn; for the tests). */
+  drawn(metric) {
+    const m = this.maps.find((x) => x.metric === metric);
+    return m ? m.drawn() : [];
   }
 
   /** The table of every number (built only while open). */

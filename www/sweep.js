@@ -829,6 +829,8 @@ export class SweepView {
         };
       },
       csv: () => (view.run ? view.run.csv() : null),
+      /** What the map of `metric` shows, cell by cell (www/heatmap.js: Heatmaps.drawn). */
+      maps: (metric) => view.heatmaps.drawn(metric),
       /** The last `count` frames (oldest first): rAF deltas and JS work, in ms; the longest row handling. */
       frameStats(count = 300) {
         const cap = view.frameTimes.length, n = Math.min(count, view.frameCount, cap);

@@ -43,15 +43,35 @@ async function download(page) {
   return fs.readFileSync(await dl.path());
 }
 
-/** The success-rate cells of the map on screen: [{method, n, rho, text, fill, value}] in the core's order. */
+/** The cells of a map on screen: [{method, n, rho, state, text, value, label, fill, box}] in the core's order, as
+ *  the page says it drew them, with `fill` the colour its canvas holds inside the cell (its pixel one in from the
+ *  cell's top-left corner, off the centred text). */
 async function cells(page, metric) {
-  return page.$$eval(`[data-metric-map="${metric}"] td[data-cell]`, (tds) => tds
-    .sort((a, b) => Number(a.dataset.cell) - Number(b.dataset.cell))
-    .map((td) => ({
-      method: td.closest('table').dataset.method, n: Number(td.dataset.n), rho: Number(td.dataset.rho),
-      state: td.dataset.state, text: td.querySelector('.heat-value')?.textContent ?? '',
-      fill: td.style.background, value: td.dataset.value, label: td.getAttribute('aria-label'),
-    })));
+  await withPixel(page);
+  return page.evaluate((metric) => window.__sheepdog.sweep.maps(metric).map((c) => {
+    const canvas = document.querySelector(`[data-metric-map="${metric}"] canvas[data-method="${c.method}"]`);
+    return { ...c, fill: pixel(canvas, c.box.x + 1, c.box.y + 1) };
+  }), metric);
+}
+
+/** Defines `pixel(canvas, x, y)` in the page: the colour at CSS pixel (x, y) of a canvas, as `rgb(r, g, b)`. */
+async function withPixel(page) {
+  await page.evaluate(() => {
+    window.pixel = (canvas, x, y) => {
+      const dpr = canvas.width / canvas.getBoundingClientRect().width;
+      const [r, g, b] = canvas.getContext('2d').getImageData(Math.round(x * dpr), Math.round(y * dpr), 1, 1).data;
+      return `rgb(${r}, ${g}, ${b})`;
+    };
+  });
+}
+
+/** The pixel one in from the top-left corner of the cell of `metric`'s map at (method, n, rho), and its box. */
+async function cellPixel(page, metric, method, n, rho) {
+  return page.evaluate(([metric, method, n, rho]) => {
+    const c = window.__sheepdog.sweep.maps(metric).find((x) => x.method === method && x.n === n && x.rho === rho);
+    const canvas = document.querySelector(`[data-metric-map="${metric}"] canvas[data-method="${method}"]`);
+    return { box: c.box, fill: pixel(canvas, c.box.x + 1, c.box.y + 1) };
+  }, [metric, method, n, rho]);
 }
 
 /** `rgb(r, g, b)` (how the browser reports a style colour) as `#rrggbb`. */
@@ -149,16 +169,51 @@ test('a small sweep through the controls: the downloaded CSV is `sheepdog sweep`
 
   // The heatmaps are the report's: the summary's numbers and the SVG's colours, cell for cell.
   await assertReportMaps(page, report(expected, 'small'));
-  // A cell's summary on focus (keyboard) and hover.
-  await page.focus('[data-metric-map="distance"] table[data-method="reverse"] td[tabindex="0"]');
-  assert.match(await page.textContent('#heat-tooltip'), /proposed \(Reverse\), N = 20, ρ = 0\.0006: 3 runs, \d successful \(\d+ %\); mean J = [\d.]+ ± [\d.]+ over the \d successful runs/);
+  // A cell's summary on focus (keyboard) and hover: in the tooltip and, from the keyboard, in the live readout; the
+  // focused cell wears the focus ring (style.css's --focus, #f0a500 in the light theme), the others their fill.
+  const reverse = '[data-metric-map="distance"] canvas[data-method="reverse"]';
+  const fillOf = async (n, rho) => hex((await cellPixel(page, 'distance', 'reverse', n, rho)).fill);
+  const [top, below] = [await fillOf(20, 0.0006), await fillOf(10, 0.0006)];
+  await page.focus(reverse);
+  const topCell = /proposed \(Reverse\), N = 20, ρ = 0\.0006: 3 runs, \d successful \(\d+ %\); mean J = [\d.]+ ± [\d.]+ over the \d successful runs/;
+  assert.match(await page.textContent('#heat-tooltip'), topCell);
+  assert.match(await page.textContent('#heat-readout'), topCell);
+  assert.equal(await fillOf(20, 0.0006), '#f0a500', 'the focused cell has the focus ring');
   await page.keyboard.press('ArrowDown');
   assert.match(await page.textContent('#heat-tooltip'), /N = 10, ρ = 0\.0006/);
-  await page.hover('[data-metric-map="success"] table[data-method="exact"] td[data-n="10"][data-rho="0.0014"]');
+  assert.match(await page.textContent('#heat-readout'), /N = 10, ρ = 0\.0006: 3 runs/);
+  assert.deepEqual([await fillOf(20, 0.0006), await fillOf(10, 0.0006)], [top, '#f0a500'], 'the ring moved down');
+  await page.keyboard.press('ArrowRight');
+  assert.match(await page.textContent('#heat-readout'), /N = 10, ρ = 0\.0014/);
+  await page.keyboard.press('ArrowRight');   // the edge: it stays
+  assert.match(await page.textContent('#heat-readout'), /N = 10, ρ = 0\.0014/);
+  await page.keyboard.press('Tab');          // the next panel's canvas: one tab stop a panel
+  assert.match(await page.textContent('#heat-readout'), /proposed \(exact\), N = 20, ρ = 0\.0006/);
+  assert.equal(await fillOf(10, 0.0006), below, 'the ring left with the focus');
+  await page.evaluate(() => document.activeElement.blur());
+  const exact = await cellPixel(page, 'success', 'exact', 10, 0.0014);
+  await page.hover('[data-metric-map="success"] canvas[data-method="exact"]', { position: { x: exact.box.x + exact.box.w / 2, y: exact.box.y + exact.box.h / 2 } });
   assert.match(await page.textContent('#heat-tooltip'), /proposed \(exact\), N = 10, ρ = 0\.0014: 3 runs/);
   // The table alternative holds every number.
   await page.click('.heat-table summary');
   assert.equal(await page.locator('.heat-table tbody tr').count(), 12);
+  await page.context().close();
+});
+
+test('the maps on a 390 px phone in the dark theme: every panel fits the screen, in the dark palette', async () => {
+  const page = await t.open('?view=sweep&n=10,20,30,40,50&rho=0.0006,0.0008,0.001,0.0012,0.0014&methods=fat,reverse,exchange,jump&trials=2',
+    { width: 390, height: 844, colorScheme: 'dark' });
+  await page.waitForFunction(() => window.__sheepdog.sweep.maps('distance').length === 100);
+  const r = await page.evaluate(() => ({
+    width: document.documentElement.clientWidth, scroll: document.documentElement.scrollWidth,
+    right: Math.max(...[...document.querySelectorAll('.heat-canvas')].map((c) => c.getBoundingClientRect().right)),
+    canvases: document.querySelectorAll('.heat-canvas').length,
+  }));
+  assert.equal(r.canvases, 12, 'a canvas per method and map');
+  assert.ok(r.scroll <= r.width && r.right <= r.width, `the page is ${r.scroll} px wide, the panels end at ${r.right} px, on a ${r.width} px screen`);
+  await withPixel(page);
+  assert.equal(hex((await cellPixel(page, 'success', 'fat', 10, 0.0006)).fill), '#262a30', 'a waiting cell: the dark --panel-2');
+  await t.shot(page, 'sweep-390-dark.png', { fullPage: true });
   await page.context().close();
 });
 

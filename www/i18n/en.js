@@ -745,6 +745,7 @@ export default {
       scaleLog: 'Colour scale of “{title}”: logarithmic, from {lo} (dark purple) to {hi} (yellow)',
       scale: 'Colour scale of “{title}”: from 0 % (dark purple) to 100 % (yellow)',
       panel: '{title}: {method}',
+      grid: '{panel}. Arrow keys move between its cells (N upwards, ρ to the right); each cell’s summary is read out.',
       where: '{method}, N = {n}, ρ = {rho}',
       cell: '{where}: {what}',
       twoParts: '{a}; {b}',

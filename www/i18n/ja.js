@@ -733,6 +733,7 @@ export default {
       scaleLog: '「{title}」の色の目盛り：対数目盛りで、{lo}（濃い紫）から {hi}（黄色）まで',
       scale: '「{title}」の色の目盛り：0 %（濃い紫）から 100 %（黄色）まで',
       panel: '{title}：{method}',
+      grid: '{panel}。矢印キーでセルを移動できます（N は上向き、ρ は右向き）。セルの内容が読み上げられます。',
       where: '{method}、N = {n}、ρ = {rho}',
       cell: '{where}：{what}',
       twoParts: '{a}、{b}',
