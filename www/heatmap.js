@@ -114,6 +114,7 @@ class MetricMaps {
     this.map = null;
     this.last = [];        // per cell: the key of what it shows (a cell is drawn again only when it changes)
     this.barKey = '';
+    this.stopsKey = '';
     this.palette = null;
     this.geom = null;
     this.hot = null;       // the cell whose summary the tooltip shows: {k, index, focused}
@@ -184,8 +185,10 @@ class MetricMaps {
     return k * this.per + (g.nn - 1 - row) * g.nr + i;
   }
 
-  /** Draws `map`: only the cells whose text or colour changed, unless the panels, sizes or palette changed. */
-  update(map, palette) {
+  /** Draws `map`: only the cells whose text or colour changed, unless the panels, sizes or palette changed; the
+   *  cells until `deadline` (performance.now() time), returning the rest of the drawing as a function of the next
+   *  deadline (null once done). */
+  update(map, palette, deadline = Infinity) {
     let full = this.build(map) || this.palette !== palette;
     this.palette = palette;
     this.map = map;
@@ -194,20 +197,32 @@ class MetricMaps {
     for (const v of views) if (v.text.length > chars) chars = v.text.length;
     if (chars !== this.chars) { this.chars = chars; full = true; }
     if (!this.geom || (window.devicePixelRatio || 1) !== this.geom.dpr) full = true;
-    if (full) this.resize(map);
+    if (full) {
+      this.resize(map);
+      this.last.fill('');
+    }
+    this.drawBar(map);
+    return this.drawCells(map, views, 0, deadline);
+  }
+
+  /** Draws the changed cells of `map` from `from` on until `deadline`; returns the rest, or null. */
+  drawCells(map, views, from, deadline) {
+    if (map !== this.map) return null;   // a newer map came: it draws its own changes
     const hot = this.hot ? this.hot.index : -1;
-    let hotChanged = false;
-    map.cells.forEach((cell, i) => {
-      const v = views[i];
+    let hotChanged = false, i = from;
+    for (; i < map.cells.length; i++) {
+      // A few cells between two looks at the clock.
+      if (i > from && (i - from) % 8 === 0 && performance.now() >= deadline) break;
+      const cell = map.cells[i], v = views[i];
       // Everything the cell shows and says (its summary is made of these): only a changed cell is drawn.
       const key = `${v.text}|${cell.fill}|${cell.ink}|${cell.done}|${cell.runs}|${cell.successes}|${cell.value}|${cell.sd}|${cell.partial}`;
-      if (!full && this.last[i] === key) return;
+      if (this.last[i] === key) continue;
       this.last[i] = key;
       this.drawCell(i, cell, v);
       if (i === hot) hotChanged = true;
-    });
+    }
     if (hotChanged) this.showHot();
-    this.drawBar(map);
+    return i < map.cells.length ? (d) => this.drawCells(map, views, i, d) : null;
   }
 
   /** Sizes every canvas to the layout (backing store × devicePixelRatio) and draws its axes. */
@@ -343,22 +358,32 @@ class MetricMaps {
     });
   }
 
+  /** The colour bar: its gradient (the same viridis stops always: set once) and its ticks, changed in place
+   *  when their labels or places change (a running sweep moves the scale's ends often, its ticks seldom). */
   drawBar(map) {
     const s = map.scale;
-    const key = `${s.lo}|${s.hi}|${s.empty}`;
+    const stops = s.stops.join();
+    if (stops !== this.stopsKey) {
+      this.stopsKey = stops;
+      const n = s.stops.length - 1;
+      this.gradient.style.background =
+        `linear-gradient(to right, ${s.stops.map((c, i) => `${c} ${((100 * i) / n).toFixed(4)}%`).join(', ')})`;
+    }
+    const key = `${s.ticks.map((t) => `${t.label}@${t.at}`).join()}|${s.log}|${s.empty}`;
     if (key === this.barKey) return;
     this.barKey = key;
-    const n = s.stops.length - 1;
-    this.gradient.style.background =
-      `linear-gradient(to right, ${s.stops.map((c, i) => `${c} ${((100 * i) / n).toFixed(4)}%`).join(', ')})`;
-    this.ticks.replaceChildren(...s.ticks.map((t) => {
-      const tick = el('span', {}, t.label);
-      tick.style.left = `${100 * t.at}%`;
-      return tick;
-    }));
+    while (this.ticks.children.length > s.ticks.length) this.ticks.lastChild.remove();
+    while (this.ticks.children.length < s.ticks.length) this.ticks.append(el('span'));
+    s.ticks.forEach((t, i) => {
+      const tick = this.ticks.children[i];
+      if (tick.textContent !== t.label) tick.textContent = t.label;
+      const left = `${100 * t.at}%`;
+      if (tick.style.left !== left) tick.style.left = left;
+    });
     const first = s.ticks[0]?.label ?? '', last = s.ticks[s.ticks.length - 1]?.label ?? '';
     this.bar.setAttribute('aria-label', TEXT.scale(TEXT.title(this.metric), first, last, s.log));
-    this.bar.hidden = s.log && s.empty;
+    const hidden = s.log && s.empty;
+    if (this.bar.hidden !== hidden) this.bar.hidden = hidden;
   }
 }
 
@@ -429,16 +454,18 @@ export class Heatmaps {
     if (this.details.open) this.fillTable();
   }
 
-  /** Draws the heatmap of the constructor's `i`-th metric alone (a running sweep redraws one map a frame, so no
-   *  frame does the work of all three); the table, if open, follows once every map is drawn. */
-  updateOne(i, map, table = true) {
+  /** Draws the heatmap of the constructor's `i`-th metric alone (a running sweep redraws one map at a time, so no
+   *  frame does the work of all three), its cells until `deadline`; returns the rest of its drawing as a function
+   *  of the next deadline, or null once drawn. The table, if open, follows once every map is drawn. */
+  updateOne(i, map, table = true, deadline = Infinity) {
     this.latest = Object.assign([...(this.latest ?? this.maps.map(() => null))], { [i]: map });
-    this.maps[i].update(map, this.palette);
     if (i === 0) {
       const cells = String(map.cells.filter((c) => c.value !== null).length);
       if (this.container.dataset.cells !== cells) this.container.dataset.cells = cells;
     }
-    if (table && this.details.open && i === this.maps.length - 1) this.fillTable();
+    const after = () => { if (table && this.details.open && i === this.maps.length - 1) this.fillTable(); return null; };
+    const step = (rest) => (rest ? (d) => step(rest(d)) : after());
+    return step(this.maps[i].update(map, this.palette, deadline));
   }
 
   /** What the map of `metric` shows, cell by cell in the core's order (see MetricMaps.drawn; for the tests). */

@@ -104,6 +104,10 @@ const URL_ALWAYS = ['n', 'rho', 'methods', 'trials', 'seed', 'model'];
 /** While a sweep runs, the time between two updates of the progress line, of one heatmap (in turn: each map
  *  every three) and writes of the rows that arrived in between. */
 const STATUS_EVERY_MS = 100;
+/** While a sweep runs, the page's own work in one frame (ms of script): the work left over waits for the next
+ *  frame. The workers keep the cores busy, so the page's thread must share one: small pieces of work, each
+ *  done within the time the system's scheduler gives it at once, keep every frame short. */
+const FRAME_BUDGET_MS = 3;
 /** Rows restored per frame from IndexedDB (about 2 ms of parsing each). */
 const RESTORE_CHUNK = 250;
 
@@ -166,6 +170,7 @@ export class SweepView {
     this.lastStatus = -Infinity;
     this.stale = [];        // the metrics whose map is older than the last change
     this.drawnKind = null;  // what the maps show: 'sweep' or 'file'
+    this.work = [];         // while a sweep runs: the pieces of drawing and saving left for the next frames
     this.build();
   }
 
@@ -716,19 +721,36 @@ export class SweepView {
       this.frameTimes[slot] = now - this.lastFrame;
       this.lastFrame = now;
       this.frameCount++;
-      // While the runs arrive, the progress line and one of the maps (in turn) are redrawn ten times a second,
-      // and the rows that arrived in between are saved in one transaction: most frames do nothing at all, and
-      // none does the work of all three maps.
+      // While the runs arrive, ten times a second: the rows that arrived in between are saved in one
+      // transaction, the progress line is written, and one of the maps (in turn) is read from the core and drawn,
+      // its changed cells a few at a time. These are pieces of work in a queue, and a frame does them only
+      // until FRAME_BUDGET_MS is spent (at least one): most frames do nothing at all, none does much.
       const running = this.pool.running;
-      if (!running || now - this.lastStatus >= STATUS_EVERY_MS) {
+      if (this.dirty) {
+        this.dirty = false;
+        for (const m of this.metrics) if (!this.stale.includes(m)) this.stale.push(m);
+      }
+      if (running) {
+        if (!this.work.length && now - this.lastStatus >= STATUS_EVERY_MS) {
+          this.work.push(() => this.flush(), () => this.drawStatus(), (deadline) => this.draw(true, deadline));
+          this.lastStatus = now;
+        }
+        const deadline = t0 + FRAME_BUDGET_MS;
+        for (let first = true; this.work.length && (first || performance.now() < deadline); first = false) {
+          const next = this.work.shift()(deadline);
+          if (next) this.work.unshift(next);
+        }
+      } else {
+        // Not running: what changed is drawn at once (a map whose drawing was left unfinished, whole).
         this.flush();
-        if (this.dirty) {
-          this.dirty = false;
+        if (this.work.length) {
+          this.work = [];
           for (const m of this.metrics) if (!this.stale.includes(m)) this.stale.push(m);
         }
-        if (running) this.draw(true);   // the time left moves on, and the next map
-        else if (this.stale.length) this.draw(false);
-        this.lastStatus = now;
+        if (this.stale.length) {
+          this.drawStatus();
+          this.draw(false);
+        }
       }
       this.workTimes[slot] = performance.now() - t0;
     };
@@ -742,9 +764,9 @@ export class SweepView {
     if (this.root.dataset.status !== this.status) this.root.dataset.status = this.status;
   }
 
-  /** Draws the status and the maps that are stale (`one`: only the next of them, while a sweep runs). */
-  draw(one) {
-    this.drawStatus();
+  /** Draws the maps that are stale (`one`: only the next of them, while a sweep runs, its cells until
+   *  `deadline`); returns the rest of that map's drawing as a piece of work for a later frame, or null. */
+  draw(one, deadline = Infinity) {
     const run = this.run;
     // Only what changed is written (an unchanged text or attribute written again would cost a layout; bind()
     // writes a text only where it differs).
@@ -753,21 +775,26 @@ export class SweepView {
     bind(this.mapsTitle, file ? TEXT.mapsFile(this.file.name, this.file.rows, this.file.describe) : TEXT.mapsSweep);
     if (this.backButton.hidden !== !file) this.backButton.hidden = !file;
     if (this.root.dataset.showing !== kind) this.root.dataset.showing = kind;
-    if (!this.stale.length) return;
+    if (!this.stale.length) return null;
+    let rest = null;
     if (file) {
       this.stale = [];
       this.heatmaps.update(this.file.heatmaps);
     } else if (!run) {
       this.stale = [];
-      return;
+      return null;
     } else if (one && this.drawnKind === kind) {
       const m = this.stale.shift();
-      this.heatmaps.updateOne(this.metrics.indexOf(m), run.heatmap(m));
+      // The core's map now; its cells drawn until the deadline, the rest in the next frames.
+      const map = run.heatmap(m);
+      rest = performance.now() < deadline ? this.heatmaps.updateOne(this.metrics.indexOf(m), map, true, deadline)
+        : (d) => this.heatmaps.updateOne(this.metrics.indexOf(m), map, true, d);
     } else {
       this.stale = [];
       this.heatmaps.update(this.metrics.map((m) => run.heatmap(m)));
     }
     this.drawnKind = kind;
+    return rest;
   }
 
   drawStatus() {
