@@ -126,6 +126,7 @@ class MetricMaps {
     if (shape === this.shape) return false;
     this.shape = shape;
     this.panels.replaceChildren();
+    if (this.hot) this.tooltip.hide();
     this.hot = null;
     this.last = new Array(map.cells.length).fill('');
     this.chars = 3;
