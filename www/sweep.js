@@ -452,7 +452,9 @@ export class SweepView {
       run = new this.core.SweepRun(settings);
     } catch (e) {
       const field = KEYS.includes(e.field) ? e.field : '_';
-      this.showErrors({ ...this.linkErrors, [field]: coreError(e) });
+      // K is checked against the sweep's own T (max-steps), which the message names.
+      const maxSteps = String(settings['max-steps'] ?? '').trim() || this.defaults['max-steps'];
+      this.showErrors({ ...this.linkErrors, [field]: coreError(e, { maxSteps }) });
       return false;
     }
     this.showErrors(this.linkErrors);

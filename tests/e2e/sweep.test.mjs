@@ -196,6 +196,8 @@ test('a small sweep through the controls: the downloaded CSV is `sheepdog sweep`
   assert.match(await page.textContent('#heat-tooltip'), /proposed \(exact\), N = 10, ρ = 0\.0014: 3 runs/);
   // The table alternative holds every number.
   await page.click('.heat-table summary');
+  // (The table is built on the details element's toggle event, which follows the click as a task of its own.)
+  await page.waitForFunction(() => document.querySelectorAll('.heat-table tbody tr').length > 0);
   assert.equal(await page.locator('.heat-table tbody tr').count(), 12);
   await page.context().close();
 });
@@ -299,16 +301,16 @@ test('Open CSV: a committed runs CSV draws its heatmaps at once; a malformed or 
 
 test('invalid settings get the core\'s message at their field, and the sweep on screen stays', async () => {
   const page = await open('?view=sweep&n=10,x&rho=0.001&methods=fat&trials=2');
-  assert.match(await page.textContent('#sw-n-msg'), /invalid n = "10,x": must be whole numbers separated by commas/);
+  assert.match(await page.textContent('#sw-n-msg'), /invalid n = 10,x: must be whole numbers separated by commas/);
   assert.equal(await page.getAttribute('#sw-n', 'aria-invalid'), 'true');
   assert.match(await page.textContent('#sw-status'), /Fix the settings/);
   await setText(page, 'sw-n', '10');
   assert.equal(await page.textContent('#sw-n-msg'), '');
   const command = await page.textContent('#sw-command');
   for (const [id, bad, good, re] of [
-    ['sw-rho', '0', '0.001', /invalid density = 0: must be a finite number/],
-    ['sw-n', '10,10', '10', /N = 10 is listed twice/],
-    ['sw-trials', '0', '2', /--trials must be at least 1/],
+    ['sw-rho', '0', '0.001', /invalid density = 0: must be a number in/],
+    ['sw-n', '10,10', '10', /n = 10 is listed twice/],
+    ['sw-trials', '0', '2', /trials must be at least 1/],
     ['sw-seed', '-1', '1', /invalid seed/],
     ['sw-max-steps', '0', '10000', /invalid max_steps = 0/],
   ]) {
@@ -321,7 +323,7 @@ test('invalid settings get the core\'s message at their field, and the sweep on 
     assert.equal(await page.textContent(`#${id}-msg`), '');
   }
   await page.uncheck('#sw-method-fat');
-  assert.match(await page.textContent('#sw-methods-msg'), /the method list must not be empty/);
+  assert.match(await page.textContent('#sw-methods-msg'), /the methods list must not be empty/);
   await page.check('#sw-method-fat');
   assert.equal(await page.textContent('#sw-methods-msg'), '');
   await page.context().close();

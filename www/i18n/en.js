@@ -268,7 +268,7 @@ export default {
         replan_drift: 'invalid replan_drift = {value}: must be a finite distance in (0, 1e9]',
         dog_start_mode: 'invalid dog_start_mode = {value}: must be one of {starts}',
         replan_from: 'invalid replan_from = {value}: must be one of {froms}',
-        max_steps: 'invalid max-steps = {value}: must be an integer in 1..=1000000',
+        max_steps: 'invalid max_steps = {value}: must be an integer in 1..=1000000',
       },
       // A value the page's binding refuses before the core sees it ({field}: the setting's name, as in links).
       invalid: {

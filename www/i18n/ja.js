@@ -259,7 +259,7 @@ export default {
         replan_drift: 'replan_drift = {value} は使えません：0 より大きく 1e9 以下の距離で指定してください',
         dog_start_mode: 'dog_start_mode = {value} は使えません：{starts} のいずれかを指定してください',
         replan_from: 'replan_from = {value} は使えません：{froms} のいずれかを指定してください',
-        max_steps: 'max-steps = {value} は使えません：1〜1000000 の整数で指定してください',
+        max_steps: 'max_steps = {value} は使えません：1〜1000000 の整数で指定してください',
       },
       // 項目名 {field} はリンクと同じ英語の名前のままです。
       invalid: {
