@@ -245,8 +245,11 @@ fn all_pairs_with<const FLOOR: bool>(
         // are complete here (the pairs with j < i came earlier, in increasing j), so they are finished at once.
         // The same operations in the same order as the per-sheep reference: bit-identical (tested below).
         // (Measured and dropped: a branch-free first pass compacting the neighbours, so that the pairs'
-        // divisions overlap: 40 % slower on the paper sweep's N = 50 flocks, where most pairs are neighbours
-        // and the divider is the bottleneck.)
+        // divisions overlap: 40 % slower on the paper sweep's N = 50 flocks. And in a second round, on the
+        // states of censored runs: a packed square root for two pairs with AVX divisions, a neighbour bit mask
+        // per row, a branch-free AVX2 structure-of-arrays kernel; each slower on FAT's spread flocks or on the
+        // proposed method's gathered ones, the loop being bound by its instruction count more than by the
+        // divider. See the README's "Speed of the model".)
         let (done, rest) = out.split_at_mut(i + 1);
         let mut ti = done[i];
         for (tj, (&xj, &aj)) in rest
