@@ -112,6 +112,37 @@ fn code_of<T>(r: Result<T, FieldError>) -> (String, Option<String>) {
 
 /// Every error carries a stable code and the refused value, so the page can word it in any language (the
 /// message stays the core's English one, the CLI's).
+/// `div_lanes` (one `f64x2.div` here) is the two scalar divisions, bit for bit, on ordinary, subnormal, huge,
+/// signed and special values.
+#[wasm_bindgen_test]
+fn div_lanes_is_two_scalar_divisions() {
+    use sheepdog::sim::flock::div_lanes;
+    let values = [
+        1.0,
+        -3.7,
+        0.1,
+        1e-310,
+        -2.5e-320,
+        1.7e308,
+        0.0,
+        -0.0,
+        f64::INFINITY,
+        f64::NAN,
+    ];
+    for &x in &values {
+        for &y in &values {
+            for &s in &values {
+                let q = div_lanes(glam::DVec2::new(x, y), s);
+                // A NaN's bits are not fixed by wasm (any NaN may come out), so NaN only has to stay NaN.
+                let same =
+                    |a: f64, b: f64| a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
+                assert!(same(q.x, x / s), "{x} / {s}: {}", q.x);
+                assert!(same(q.y, y / s), "{y} / {s}: {}", q.y);
+            }
+        }
+    }
+}
+
 #[wasm_bindgen_test]
 fn errors_carry_a_code_and_the_refused_value() {
     let n0 = || wasm::check_params(obj(&[("n", 0.into())]));

@@ -280,7 +280,7 @@ impl SheepLaw {
 pub fn separation_summand(offset: DVec2) -> DVec2 {
     let d2 = offset.length_squared();
     if d2 > 0.0 {
-        offset / (d2 * d2.sqrt())
+        div_lanes(offset, d2 * d2.sqrt())
     } else {
         DVec2::ZERO
     }
@@ -298,9 +298,9 @@ pub fn separation_summand_floored(offset: DVec2, floor: f64) -> DVec2 {
     if d2 > 0.0 {
         let d = d2.sqrt();
         if d > floor {
-            offset / (d2 * d)
+            div_lanes(offset, d2 * d)
         } else {
-            (offset / d) / (floor * floor)
+            div_lanes(div_lanes(offset, d), floor * floor)
         }
     } else {
         DVec2::ZERO
@@ -333,13 +333,31 @@ pub fn flight(sheep: DVec2, dog: DVec2) -> DVec2 {
     -separation_summand(dog - sheep)
 }
 
+/// `v / s`: x / s and y / s, one `f64x2.div` in the wasm build with simd128 (LLVM's cost model for wasm32 would
+/// often keep two scalar divisions, where x86-64 packs them into one `divpd`). The same two correctly rounded
+/// divisions either way, so the result is bit-identical.
+#[inline(always)]
+#[must_use]
+pub fn div_lanes(v: DVec2, s: f64) -> DVec2 {
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    {
+        use core::arch::wasm32::{f64x2, f64x2_div, f64x2_extract_lane, f64x2_splat};
+        let q = f64x2_div(f64x2(v.x, v.y), f64x2_splat(s));
+        DVec2::new(f64x2_extract_lane::<0>(q), f64x2_extract_lane::<1>(q))
+    }
+    #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+    {
+        v / s
+    }
+}
+
 /// v / ‖v‖, or 0 for the zero vector.
 #[inline]
 #[must_use]
 pub fn unit_or_zero(v: DVec2) -> DVec2 {
     let d2 = v.length_squared();
     if d2 > 0.0 {
-        v / d2.sqrt()
+        div_lanes(v, d2.sqrt())
     } else {
         DVec2::ZERO
     }
