@@ -7,9 +7,13 @@
 // The step is the native `one step` benchmark's (benches/sim.rs): step k = 21 of a FAT run, seed 7,
 // ρ = 0.001, on a fresh clone whose first, untimed step reserved its trails. In the browser the wasm export
 // StepBench (src/wasm_bench.rs) prepares CLONES fresh clones (untimed), then one call steps each once; that call
-// is timed with performance.now() (coarse in a page that is not cross-origin isolated, hence many clones per
-// sample and many samples; the figure is their mean). Native figures are criterion's mean estimates, read from
-// target/criterion/step/<N>/new/estimates.json.
+// is timed with performance.now(). As criterion does natively, the loop first warms up (WARMUP_SECONDS of the
+// same calls, untimed: V8 compiles wasm with its baseline compiler first and swaps in the optimised code only
+// for later calls), then takes samples of about 2 ms each for SECONDS_PER_SIZE. The page is served
+// cross-origin isolated (COOP/COEP headers), which gives performance.now() its fine resolution (5 µs rather
+// than 100 µs). Printed: the mean and the median per step, natively criterion's mean and median estimates
+// (target/criterion/step/<N>/new/estimates.json), and both ratios. On a loaded machine the medians are the
+// steadier pair: preempted samples inflate both means.
 
 import fs from 'node:fs';
 import path from 'node:path';
@@ -18,16 +22,19 @@ import { launch, ROOT } from './browser.mjs';
 
 const SIZES = (process.env.SIZES || '50,1000,10000').split(',').map(Number);
 const SECONDS = Number(process.env.SECONDS_PER_SIZE || 3);
+const WARMUP = Number(process.env.WARMUP_SECONDS || 1);
+// Cross-origin isolation: performance.now() then has 5 µs resolution instead of 100 µs.
+const ISOLATED = { 'cross-origin-opener-policy': 'same-origin', 'cross-origin-embedder-policy': 'require-corp' };
 const CRITERION = path.resolve(process.env.CRITERION_DIR || path.join(ROOT, 'target', 'criterion'));
 
 function native(n) {
   const f = path.join(CRITERION, 'step', String(n), 'new', 'estimates.json');
   if (!fs.existsSync(f)) return null;
   const e = JSON.parse(fs.readFileSync(f, 'utf8'));
-  return e.mean.point_estimate / 1000; // ns → µs
+  return { mean: e.mean.point_estimate / 1000, median: e.median.point_estimate / 1000 }; // ns → µs
 }
 
-const server = await serve(ROOT, '/bench/');
+const server = await serve(ROOT, '/bench/', ISOLATED);
 const browser = await launch();
 const page = await browser.newPage();
 page.on('pageerror', (e) => console.error('pageerror', e.message));
@@ -35,39 +42,38 @@ await page.goto(`${server.base}www/pkg/sheepdog.js`);
 const ua = await page.evaluate(() => navigator.userAgent);
 const fmt = (us) => (us >= 1000 ? `${(us / 1000).toFixed(2)} ms` : `${us.toFixed(2)} µs`);
 console.log(`one step at k = 21 (FAT, seed 7, ρ = 0.001); browser: ${ua.match(/(Headless)?Chrome\/[\d.]+/)?.[0] ?? ua}`);
-console.log('N'.padStart(6) + ' | native (criterion mean) | wasm in Chromium (mean of samples) | wasm / native | samples × clones');
+console.log('N'.padStart(6) + ' | native mean / median (criterion) | wasm mean / median (Chromium) | wasm / native: mean, median | samples × clones');
 for (const n of SIZES) {
-  const r = await page.evaluate(async ({ url, n, seconds }) => {
+  const r = await page.evaluate(async ({ url, n, seconds, warmup }) => {
     const m = await import(url);
     await m.default();
     const bench = new m.StepBench(n);
-    // Enough clones for about 2 ms of stepping per sample (at most 400: each holds its reserved trails), so that
-    // the timer's coarseness (0.1 ms with jitter in a page that is not cross-origin isolated) averages out
-    // over the samples; the figure is the mean over all samples.
-    let clones = 1;
-    for (;;) {
+    const sample = (clones) => {
       bench.prepare(clones);
       const t0 = performance.now();
       bench.run();
-      if (performance.now() - t0 >= 2 || clones >= 400) break;
-      clones = Math.min(400, clones * 2);
-    }
+      return performance.now() - t0;
+    };
+    // Warm-up, untimed: the same calls until V8 runs the optimised code.
+    const warm = performance.now() + warmup * 1000;
+    while (performance.now() < warm) sample(16);
+    // Enough clones for about 2 ms of stepping per sample (at most 400: each holds its reserved trails).
+    let clones = 1;
+    while (clones < 400 && sample(clones) < 2) clones = Math.min(400, clones * 2);
     const samples = [];
     const end = performance.now() + seconds * 1000;
-    while (performance.now() < end || samples.length < 10) {
-      bench.prepare(clones);
-      const t0 = performance.now();
-      bench.run();
-      samples.push((performance.now() - t0) * 1000 / clones);
-    }
+    while (performance.now() < end || samples.length < 10) samples.push((sample(clones) * 1000) / clones);
     const mean = samples.reduce((a, b) => a + b, 0) / samples.length;
+    const median = samples.sort((a, b) => a - b)[samples.length >> 1];
     const check = bench.first_sheep_x_bits();
     bench.free();
-    return { mean, count: samples.length, clones, check };
-  }, { url: `${server.base}www/pkg/sheepdog.js`, n, seconds: SECONDS });
+    return { mean, median, count: samples.length, clones, check, isolated: crossOriginIsolated };
+  }, { url: `${server.base}www/pkg/sheepdog.js`, n, seconds: SECONDS, warmup: WARMUP });
+  if (!r.isolated) console.error('warning: the page is not cross-origin isolated (coarse timer)');
   const nat = native(n);
-  const ratio = nat ? (r.mean / nat).toFixed(2) + ' ×' : '– (no criterion result)';
-  console.log(`${String(n).padStart(6)} | ${(nat ? fmt(nat) : '–').padStart(23)} | ${fmt(r.mean).padStart(34)} | ${ratio.padStart(13)} | ${r.count} × ${r.clones}`);
+  const pair = (a, b) => `${fmt(a)} / ${fmt(b)}`;
+  const ratios = nat ? `${(r.mean / nat.mean).toFixed(2)} ×, ${(r.median / nat.median).toFixed(2)} ×` : '– (no criterion result)';
+  console.log(`${String(n).padStart(6)} | ${(nat ? pair(nat.mean, nat.median) : '–').padStart(33)} | ${pair(r.mean, r.median).padStart(29)} | ${ratios.padStart(26)} | ${r.count} × ${r.clones}`);
 }
 await browser.close();
 await server.close();

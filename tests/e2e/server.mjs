@@ -22,9 +22,10 @@ const TYPES = {
 /**
  * @param {string} root directory to serve
  * @param {string} mount URL prefix ending in "/"
+ * @param {Record<string, string>} [headers] extra response headers (e.g. cross-origin isolation for a fine timer)
  * @returns {Promise<{origin: string, base: string, requests: string[], close: () => Promise<void>}>}
  */
-export async function serve(root, mount = '/') {
+export async function serve(root, mount = '/', headers = {}) {
   const requests = [];
   const rootAbs = path.resolve(root);
   const server = http.createServer((req, res) => {
@@ -41,6 +42,7 @@ export async function serve(root, mount = '/') {
       res.writeHead(200, {
         'content-type': TYPES[path.extname(file)] || 'application/octet-stream',
         'cache-control': 'no-store',
+        ...headers,
       });
       res.end(data);
     });
