@@ -46,6 +46,18 @@ async function open(query = '', { width = 1280, height = 800, colorScheme = 'lig
 }
 
 /** Waits `n` animation frames in the page. */
+/** The camera's zoom once two frames apart give the same value (the automatic modes ease over frames). */
+async function settledZoom(page) {
+  let z = (await camera(page)).zoom;
+  for (let i = 0; i < 120; i++) {
+    await frames(page, 2);
+    const next = (await camera(page)).zoom;
+    if (next === z) return z;
+    z = next;
+  }
+  throw new Error('the camera did not settle in 240 frames');
+}
+
 async function frames(page, n) {
   await page.evaluate((n) => new Promise((resolve) => {
     let left = n;
@@ -159,7 +171,9 @@ test('zoom, pan, fit and follow: by wheel, drag and keys; the buttons show the m
   // The buttons do the same.
   await page.click('#fit');
   assert.equal((await camera(page)).mode, 'fit');
-  const z = (await camera(page)).zoom;
+  // Fit mode grows its rectangle from follow's over the next frames: read the zoom once it has settled (a frame
+  // between the read and the click would otherwise change the zoom the click multiplies).
+  const z = await settledZoom(page);
   await page.click('#zoom-in');
   assert.ok(Math.abs((await camera(page)).zoom / z - 1.5) < 1e-9);
   await page.click('#zoom-out');
