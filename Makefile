@@ -43,7 +43,7 @@ export WASM_PACK_VERSION WASM_TARGET E2E_DIR
 
 .PHONY: help tools tools-rust tools-wasm-pack tools-wasm-bindgen tools-chromium tools-fonts tools-node \
         tools-slurm wasm demo serve test fmt-check clippy test-native clippy-wasm test-web test-i18n test-e2e \
-        test-cluster bench bench-browser clean
+        test-cluster bench bench-browser bench-browser-rounds clean
 
 help:
 	@echo 'make demo    build the WebAssembly page and serve it on http://127.0.0.1:$(PORT)/ (PORT=...)'
@@ -53,6 +53,7 @@ help:
 	@echo 'make wasm    wasm-pack build into $(WASM_OUT) + wasm-opt'
 	@echo 'make bench   cargo bench'
 	@echo 'make bench-browser   one step natively (criterion) and in headless Chromium (wasm), side by side'
+	@echo 'make bench-browser-rounds   the same in turns, size by size, ROUNDS=5 rounds: the median ratio'
 	@echo 'make clean   remove build outputs'
 
 # ---------------------------------------------------------------- tools
@@ -160,6 +161,12 @@ bench: tools-rust
 bench-browser: wasm tools-chromium
 	$(CARGO) bench $(CARGO_LOCKED) --bench sim -- 'step/'
 	CHROMIUM_PATH=$(CHROMIUM) CRITERION_DIR=$(TARGET_DIR)/criterion npm --prefix $(E2E_DIR) run --silent bench-step
+
+# The same, natively and in the browser in turns, size by size, ROUNDS rounds (default 5): on a VM whose speed
+# drifts from minute to minute only measurements seconds apart compare; prints the median of the rounds' ratios.
+bench-browser-rounds: wasm tools-chromium
+	CHROMIUM_PATH=$(CHROMIUM) CRITERION_DIR=$(TARGET_DIR)/criterion ROUNDS=$(or $(ROUNDS),5) \
+	  SECONDS_PER_SIZE=2 npm --prefix $(E2E_DIR) run --silent bench-step
 
 clean:
 	$(CARGO) clean

@@ -14,9 +14,17 @@
 // than 100 µs). Printed: the mean and the median per step, natively criterion's mean and median estimates
 // (target/criterion/step/<N>/new/estimates.json), and both ratios. On a loaded machine the medians are the
 // steadier pair: preempted samples inflate both means.
+//
+//   ROUNDS=5 npm --prefix tests/e2e run bench-step   (interleaved: natively and in the browser in turns)
+//
+// With ROUNDS=R the script runs criterion itself, one size at a time (`cargo bench --bench sim -- 'step/<N>$'`,
+// 1 s warm-up, SECONDS_PER_SIZE of measurement), then the browser on the same size, R rounds, and prints each
+// round's pair and the median of the rounds' ratios: on a VM whose speed drifts by ±50 % from minute to minute,
+// only measurements taken seconds apart compare.
 
 import fs from 'node:fs';
 import path from 'node:path';
+import { execFileSync } from 'node:child_process';
 import { serve } from './server.mjs';
 import { launch, ROOT } from './browser.mjs';
 
@@ -26,6 +34,14 @@ const WARMUP = Number(process.env.WARMUP_SECONDS || 1);
 // Cross-origin isolation: performance.now() then has 5 µs resolution instead of 100 µs.
 const ISOLATED = { 'cross-origin-opener-policy': 'same-origin', 'cross-origin-embedder-policy': 'require-corp' };
 const CRITERION = path.resolve(process.env.CRITERION_DIR || path.join(ROOT, 'target', 'criterion'));
+const ROUNDS = Number(process.env.ROUNDS || 0);
+
+/** Runs criterion's `step/<n>` natively now (ROUNDS mode), writing the estimates native() reads. */
+function criterion(n) {
+  execFileSync(process.env.CARGO || 'cargo', ['bench', '-q', '--bench', 'sim', '--', `step/${n}$`, '--warm-up-time', '1',
+    '--measurement-time', String(SECONDS), '--noplot'], { cwd: ROOT, stdio: ['ignore', 'ignore', 'pipe'],
+    env: { ...process.env, CARGO_TARGET_DIR: path.dirname(CRITERION) } });
+}
 
 function native(n) {
   const f = path.join(CRITERION, 'step', String(n), 'new', 'estimates.json');
@@ -43,8 +59,8 @@ const ua = await page.evaluate(() => navigator.userAgent);
 const fmt = (us) => (us >= 1000 ? `${(us / 1000).toFixed(2)} ms` : `${us.toFixed(2)} µs`);
 console.log(`one step at k = 21 (FAT, seed 7, ρ = 0.001); browser: ${ua.match(/(Headless)?Chrome\/[\d.]+/)?.[0] ?? ua}`);
 console.log('N'.padStart(6) + ' | native mean / median (criterion) | wasm mean / median (Chromium) | wasm / native: mean, median | samples × clones');
-for (const n of SIZES) {
-  const r = await page.evaluate(async ({ url, n, seconds, warmup }) => {
+async function measure(n) {
+  return page.evaluate(async ({ url, n, seconds, warmup }) => {
     const m = await import(url);
     await m.default();
     const bench = new m.StepBench(n);
@@ -69,11 +85,26 @@ for (const n of SIZES) {
     bench.free();
     return { mean, median, count: samples.length, clones, check, isolated: crossOriginIsolated };
   }, { url: `${server.base}www/pkg/sheepdog.js`, n, seconds: SECONDS, warmup: WARMUP });
+}
+
+const ratiosOf = {};
+for (const round of ROUNDS ? Array.from({ length: ROUNDS }, (_, i) => i + 1) : [0]) for (const n of SIZES) {
+  if (round) criterion(n);
+  const r = await measure(n);
   if (!r.isolated) console.error('warning: the page is not cross-origin isolated (coarse timer)');
   const nat = native(n);
   const pair = (a, b) => `${fmt(a)} / ${fmt(b)}`;
   const ratios = nat ? `${(r.mean / nat.mean).toFixed(2)} ×, ${(r.median / nat.median).toFixed(2)} ×` : '– (no criterion result)';
-  console.log(`${String(n).padStart(6)} | ${(nat ? pair(nat.mean, nat.median) : '–').padStart(33)} | ${pair(r.mean, r.median).padStart(29)} | ${ratios.padStart(26)} | ${r.count} × ${r.clones}`);
+  const label = round ? `${n} #${round}` : String(n);
+  console.log(`${label.padStart(6)} | ${(nat ? pair(nat.mean, nat.median) : '–').padStart(33)} | ${pair(r.mean, r.median).padStart(29)} | ${ratios.padStart(26)} | ${r.count} × ${r.clones}`);
+  if (nat) (ratiosOf[n] ??= []).push(r.median / nat.median);
+}
+if (ROUNDS) {
+  const med = (xs) => [...xs].sort((a, b) => a - b)[xs.length >> 1];
+  for (const n of SIZES) {
+    const xs = ratiosOf[n] ?? [];
+    console.log(`N = ${n}: wasm / native (medians), ${xs.length} interleaved rounds: median ${med(xs).toFixed(2)} ×, range ${Math.min(...xs).toFixed(2)}–${Math.max(...xs).toFixed(2)} ×`);
+  }
 }
 await browser.close();
 await server.close();

@@ -6,13 +6,14 @@
 //   REPEAT=3 GRID='n=10,20&rho=0.0008,0.0012&methods=fat,reverse&trials=10&model=paper' npm … run bench-sweep
 //   PARTS=frames,exact npm --prefix tests/e2e run bench-sweep      (parts 2 and 3 only; any CLI will do)
 //   TRACE=0 …                                                      (no Chromium trace in parts 2 and 3)
+//   LONG_MS=16.7 …                                                 (list every traced task over a frame)
 //
 // 1. Per-core throughput on the same work: `sheepdog sweep --threads 1` and the page's pool with 1 worker run
 //    the same grid (GRID, the page's URL keys = the CLI's flags: the same cells, methods, trials and seed, so
 //    the same runs); runs per second, best of REPEAT. The CLI's time is the whole process; the page's runs from
 //    the Run click to the last row (worker start-up included) and, second figure, the runs' own time inside the
 //    worker (what the worker's wasm costs per run, messaging and start-up excluded).
-// 2. The page while a sweep runs on 2 workers (FRAMES_GRID: the paper's 100 cells a map, 200 runs):
+// 2. The page while a sweep runs on 2 workers (FRAMES_WORKERS; FRAMES_GRID: the paper's 100 cells a map, 200 runs):
 //    requestAnimationFrame deltas (fps), the longest main-thread task (PerformanceObserver 'longtask': every
 //    task over 50 ms; none means the longest was under 50 ms), the longest animation frame with the scripts it
 //    ran ('long-animation-frame' entries with their script attribution), and, from a Chromium trace, the
@@ -38,6 +39,11 @@ const REPEAT = Number(process.env.REPEAT || 3);
  *  machine). */
 const PARTS = new Set((process.env.PARTS || 'throughput,frames,exact').split(','));
 const TRACE = process.env.TRACE !== '0';
+/** The wall time from which the trace's tasks are listed with what they did (LONG_MS=16.7: every task longer
+ *  than a frame; the count line always says how many were over 50 ms). */
+const LONG_MS = Number(process.env.LONG_MS || 50);
+/** The pool size of part 2 (2: one worker per core of this machine, the page's default here). */
+const FRAMES_WORKERS = Number(process.env.FRAMES_WORKERS || 2);
 const GRID = process.env.GRID || 'n=10,20,30,40&rho=0.0008,0.0012&methods=fat,reverse&trials=10&model=paper';
 const settings = Object.fromEntries(new URLSearchParams(GRID));
 /** The sweep of part 2: the paper's layout (5 × 5 cells × 4 methods = 100 heatmap cells a map), few trials. */
@@ -104,7 +110,7 @@ async function pageSweep(browser, base, workers, grid = GRID, trace = false) {
       long: window.__sheepdog.longTasks(t0), loaf: window.__loaf.filter((x) => x.start >= t0),
     };
   }, { t0, frames0 });
-  if (stop) r.trace = analyse(await stop());
+  if (stop) r.trace = analyse(await stop(), { threshold: LONG_MS });
   await ctx.close();
   return r;
 }
@@ -158,9 +164,9 @@ async function main() {
 
     // 2. The page during a sweep on two workers.
     if (PARTS.has('frames')) {
-      const two = await pageSweep(browser, server.base, 2, FRAMES_GRID, TRACE);
+      const two = await pageSweep(browser, server.base, FRAMES_WORKERS, FRAMES_GRID, TRACE);
       const fr = frameSummary(two.deltas);
-      console.log(`\nduring a sweep on 2 workers (${FRAMES_GRID}: ${two.runs} runs in ${two.s.toFixed(2)} s), ${uptime()}`);
+      console.log(`\nduring a sweep on ${FRAMES_WORKERS} workers (${FRAMES_GRID}: ${two.runs} runs in ${two.s.toFixed(2)} s), ${uptime()}`);
       const wk = frameSummary(two.work);
       console.log(`  frames: ${fr.n}, ${f1(fr.fps)} fps (mean delta), p95 ${f1(fr.p95)} ms, max ${f1(fr.max)} ms`);
       console.log(`  JS work per frame (the page's own timing): mean ${f1(wk.mean)} ms, p95 ${f1(wk.p95)} ms, max ${f1(wk.max)} ms; longest handling of one arriving message ${f1(two.rowMax)} ms`);
@@ -196,7 +202,7 @@ async function main() {
         const deltas = f.deltas.slice(1, Math.max(1, frames - f0));
         return { ms: at - t0, deltas, long: window.__sheepdog.longTasks(t0).filter((x) => x.start < at), loaf: window.__loaf.filter((x) => x.start >= t0 && x.start < at), t1: at };
       }, { t0, f0 });
-      const planTrace = stop ? analyse(await stop(), { until: 'sheepdog-planned' }) : null;
+      const planTrace = stop ? analyse(await stop(), { until: 'sheepdog-planned', threshold: LONG_MS }) : null;
       await page.waitForFunction(() => ['success', 'censored'].includes(document.querySelector('[data-metric="outcome"]').dataset.name), undefined, { timeout: 120_000 });
       const herd = await page.evaluate((t1) => window.__sheepdog.longTasks(t1), plan.t1);
       const before = await page.evaluate(async () => {

@@ -135,6 +135,7 @@ export function analyse(trace, { threshold = 50, share = 0.05, until = null } = 
   const span = tasks.length ? (tasks[tasks.length - 1].ts + tasks[tasks.length - 1].dur - tasks[0].ts) / 1000 : 0;
   const sorted = [...cpu].sort((a, b) => a - b);
   return {
+    threshold,
     tasks: tasks.length,
     span,
     cpu: cpu.reduce((a, b) => a + b, 0),
@@ -151,7 +152,7 @@ export function analyse(trace, { threshold = 50, share = 0.05, until = null } = 
 export function describe(report, count = 5) {
   const f = (x) => (x === null ? '?' : x.toFixed(1));
   const lines = [
-    `  trace: ${report.tasks} main-thread tasks in ${f(report.span / 1000)} s, using ${f((100 * report.cpu) / Math.max(1, report.span))} % of a core; longest ${f(report.longestWall)} ms wall; CPU time of one task: longest ${f(report.longestCpu)} ms, 99th percentile ${f(report.p99Cpu)} ms; ${report.long.length} tasks over 50 ms wall`,
+    `  trace: ${report.tasks} main-thread tasks in ${f(report.span / 1000)} s, using ${f((100 * report.cpu) / Math.max(1, report.span))} % of a core; longest ${f(report.longestWall)} ms wall; CPU time of one task: longest ${f(report.longestCpu)} ms, 99th percentile ${f(report.p99Cpu)} ms; ${report.long.length} tasks over ${report.threshold ?? 50} ms wall`,
     `  the workers' threads: ${report.workers.map((w) => `${f(w.cpu)} ms CPU in ${f(w.wall)} ms of tasks`).join('; ') || 'none'}`,
     `  main-thread CPU by kind (ms): ${Object.entries(report.byKind).sort((a, b) => b[1] - a[1]).map(([k, v]) => `${k} ${f(v)}`).join(', ')}`,
   ];
