@@ -19,7 +19,8 @@ use crate::params::Params;
 /// or type), `invalid` (a value the binding itself refuses, e.g. the sweep view's lists), `general` (nothing
 /// the user typed: a missing browser feature, a conversion failure). Its `reason` (`null` when there is none)
 /// says which of the code's messages applies when `field` alone does not: for `invalid`, what is wrong
-/// (`list`, `whole`, `empty`, `twice`, `zero`, …; the page's catalogue words it as `error.invalid.<reason>`);
+/// (`whole`, `whole_list`, `decimal_list`, `steps`, `distance`, `replan_only`, `empty`, `twice`, `zero`,
+/// `mismatch`, `no_trigger`; the page's catalogue words it as `error.invalid.<reason>`);
 /// for an error shown on another control than the core's field (the sweep's `rho` for `density`), the core's
 /// field.
 ///

@@ -11,7 +11,9 @@
 //!   re-planning method's defaults apply (K = 100 and D = 20, from the destination). Values are
 //!   parsed as the CLI parses them (lists split at commas; surrounding spaces are ignored), so the rows are the
 //!   rows of `sheepdog sweep` with the same flags ([`SweepRun::command`] spells them out). An error names the
-//!   setting at fault by its key (`rho`, not the core's `density`; `methods`, `max-steps`).
+//!   setting at fault by its key (`rho`, not the core's `density`; `methods`, `max-steps`), with a `reason` the
+//!   page words it by (see [`FieldError`]): what is wrong for the binding's own refusals, the core's field for
+//!   a core error.
 //! * **Rows** cross as CSV lines written by the core ([`crate::experiment::record::to_line`]), never formatted
 //!   in JS: a worker sends each job's line, [`SweepRun::add`] parses it back (floats round-trip exactly) and
 //!   checks it is that job's run.
@@ -148,14 +150,9 @@ fn setting_error(e: ExperimentError) -> FieldError {
         ExperimentError::Setting {
             field,
             reason,
-            ref value,
-            ref message,
-        } => FieldError::refused(
-            setting_key(field),
-            reason,
-            value.as_deref(),
-            message.clone(),
-        ),
+            value,
+            message,
+        } => FieldError::refused(setting_key(field), reason, value.as_deref(), message),
         other => FieldError::general(other.to_string()),
     }
 }

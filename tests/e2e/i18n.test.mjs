@@ -44,6 +44,15 @@ async function leftovers(page) {
   }, LANG);
 }
 
+/** Message element `id` of `page` (opened at `query`) shows the catalogue's `key` (its data-code names it), and in
+ *  Japanese no English words of the core's fallback message. */
+async function assertCatalogued(page, query, id, key) {
+  await page.waitForFunction((i) => document.getElementById(i)?.textContent.length > 0, id);
+  const code = (await page.getAttribute(`#${id}`, 'data-code')) || '';
+  assert.ok(code.split(' ').includes(key), `${query}: #${id} shows ${key} (data-code "${code}")`);
+  if (LANG === 'ja') assert.doesNotMatch(await page.textContent(`#${id}`), /invalid|must be|listed/, `${query}: no English`);
+}
+
 function assertNoLeftovers(found, where) {
   const real = found.filter((f) => f.bad.some((w) => !KEPT.has(w)));
   assert.deepEqual(real, [], `${where}: text of the other language on screen`);
@@ -108,10 +117,7 @@ test(`errors in ${LANG}: each refusal the page can meet has its catalogue messag
   ];
   for (const [query, id, key] of cases) {
     const page = await t.open(query);
-    await page.waitForFunction((i) => document.getElementById(i).textContent.length > 0, id);
-    const code = (await page.getAttribute(`#${id}`, 'data-code')) || '';
-    assert.ok(code.split(' ').includes(key), `${query}: #${id} shows ${key} (data-code "${code}")`);
-    if (LANG === 'ja') assert.doesNotMatch(await page.textContent(`#${id}`), /invalid|must be/, `${query}: no English`);
+    await assertCatalogued(page, query, id, key);
     await page.context().close();
   }
   // Typed values: the page's own syntax messages and the core's range message, in the language.
@@ -184,10 +190,7 @@ test(`the sweep view's refusals in ${LANG}: each has its catalogue message`, asy
   for (const [query, id, key] of cases) {
     await page.goto(`${t.server.base}?view=sweep&${query}`);
     await page.waitForFunction(() => document.body.dataset.ready === '1');
-    await page.waitForFunction((i) => document.getElementById(i)?.textContent.length > 0, id);
-    const code = (await page.getAttribute(`#${id}`, 'data-code')) || '';
-    assert.ok(code.split(' ').includes(key), `${query}: #${id} shows ${key} (data-code "${code}")`);
-    if (LANG === 'ja') assert.doesNotMatch(await page.textContent(`#${id}`), /invalid|must be|listed/, `${query}: no English`);
+    await assertCatalogued(page, query, id, key);
   }
   // A typed list that does not parse gets the same message, and the run button does nothing with it.
   await page.goto(`${t.server.base}?view=sweep&n=10&rho=0.001&methods=fat&trials=1`);
