@@ -64,15 +64,15 @@ CARGO_LOCKED      ?= $(if $(CI),--locked,)
 export WASM_PACK_VERSION WASM_TARGET E2E_DIR
 
 .PHONY: help tools tools-rust tools-wasm-pack tools-wasm-bindgen tools-chromium tools-firefox tools-webkit tools-fonts \
-        tools-node tools-slurm tools-lint wasm wasm-bench demo serve dist test check fmt-check clippy check-features \
+        tools-node tools-slurm tools-lint wasm wasm-bench demo serve dist test check fmt-check clippy check-features doc-check \
         test-native clippy-wasm lint-js fmt-js test-unit test-web test-web-firefox test-web-webkit test-web-nosimd \
         test-i18n test-docs test-e2e test-smoke-firefox test-smoke-webkit test-smoke-dist-firefox test-cluster bench bench-browser \
         bench-browser-rounds bench-load clean
 
 help:
 	@echo 'make demo    build the WebAssembly page and serve it on http://127.0.0.1:$(PORT)/ (PORT=...)'
-	@echo 'make test    fmt, JS lint + unit tests, clippy, cargo test, browser tests, wasm build, page e2e, Slurm job array'
-	@echo 'make check   the fast loop, no browser: fmt, clippy (native + wasm), cargo test, lint-js, test-unit, test-i18n'
+	@echo 'make test    fmt, JS lint + unit tests, clippy, rustdoc, cargo test, browser tests, wasm build, page e2e, Slurm job array'
+	@echo 'make check   the fast loop, no browser: fmt, clippy (native + wasm), rustdoc, cargo test, lint-js, test-unit, test-i18n'
 	@echo 'make lint-js ESLint + prettier --check over www/**/*.js, tests/**/*.mjs, .ci/*.mjs (make fmt-js: prettier --write)'
 	@echo 'make test-unit   unit tests of the page'"'"'s pure modules (node --test tests/unit/*.test.mjs)'
 	@echo 'make test-cluster  the sweep as a Slurm job array on a one-node cluster started here (root; installs slurm-wlm, munge)'
@@ -148,13 +148,13 @@ serve:
 # ---------------------------------------------------------------- test
 # Steps run in this order; `make -k test` (as .ci/run does) runs every step even
 # after one fails, skips only what depends on the failure, and still exits non-zero.
-test: tools fmt-check lint-js test-unit clippy check-features test-native clippy-wasm test-web test-web-firefox \
+test: tools fmt-check lint-js test-unit clippy check-features doc-check test-native clippy-wasm test-web test-web-firefox \
       test-web-webkit test-web-nosimd test-i18n test-docs wasm test-e2e test-smoke-firefox test-smoke-webkit \
       test-smoke-dist-firefox test-cluster
 	@echo 'make test: all steps passed'
 
 # The fast loop while editing: no browser, no wasm build, no cluster.
-check: fmt-check clippy clippy-wasm test-native lint-js test-unit test-i18n
+check: fmt-check clippy doc-check clippy-wasm test-native lint-js test-unit test-i18n
 	@echo 'make check: all steps passed'
 
 fmt-check: tools-rust
@@ -170,6 +170,10 @@ check-features: tools-rust
 	@if $(CARGO) tree $(CARGO_LOCKED) --no-default-features -e normal --prefix none | grep -E '^(clap|rayon|indicatif|plotters) '; then \
 	  echo 'check-features: the library without default features pulls the crates above' >&2; exit 1; \
 	else echo 'check-features: the library builds without clap, rayon, indicatif and plotters'; fi
+
+# The library's API docs build without a warning (a broken or private intra-doc link fails).
+doc-check: tools-rust
+	RUSTDOCFLAGS='-D warnings' $(CARGO) doc $(CARGO_LOCKED) --no-deps --lib
 
 # --no-fail-fast: a failing unit test must not hide the integration tests' results.
 test-native: tools-rust

@@ -81,7 +81,7 @@
 //!   not a setting of its runs: a run's row is the same bytes whatever grid it ran in, which is what lets a
 //!   sweep be resumed with more trials or another N, shards be merged, and the single-machine file equal the
 //!   merged shards byte for byte; the row's cell, method and trial are in its own columns. `sheepdog merge`
-//!   checks the extent against the sweep's flags instead ([`super::merge`]).
+//!   checks the extent against the sweep's flags instead ([`super::merge`](mod@super::merge)).
 //!
 //! `sheepdog sweep` refuses to resume a file holding rows of another producer or configuration, `sheepdog
 //! merge` refuses shards that disagree on either, and `sheepdog report` refuses to mix them, naming the settings

@@ -8,8 +8,8 @@
 //!
 //! [`Rls::step`] runs its iterations in one monomorphised loop per operator. [`Rls::step_one`] runs a single
 //! iteration and reports it ([`Candidate`]: the operator, the positions i and j, the sheep there, ΔW and
-//! whether it was kept), for the page's phase-1 "Step"; it draws the pair with the same [`distinct_pair`] from
-//! the same stream, scores it with the same delta and applies the same accept test ([`accepts`]), so stepping one
+//! whether it was kept), for the page's phase-1 "Step"; it draws the pair with the same `distinct_pair` from
+//! the same stream, scores it with the same delta and applies the same accept test (`accepts`), so stepping one
 //! iteration at a time is the same search as batch stepping, bit for bit.
 
 use rand::RngCore;

@@ -3,8 +3,10 @@
 // failure can happen before a catalogue arrives: a blocked module script, no WebAssembly).
 //
 // A classic script (index.html loads it before www/boot.js) that is also imported as a module by www/i18n.js:
-// it only sets globalThis.SHEEPDOG_BOOT_TEXT (and, per language, the dog's names the inspector accepts). Each language's `boot` entries are the same messages as its
-// catalogue's `boot` block (www/i18n/<lang>.js), word for word: tests/i18n/check.mjs checks it.
+// it only sets globalThis.SHEEPDOG_BOOT_TEXT (and, per language, the dog's names the inspector accepts). Each
+// language's catalogue (www/i18n/<lang>.js) takes its `boot` block from here (`boot:
+// globalThis.SHEEPDOG_BOOT_TEXT.en.boot`), so the two cannot differ; tests/i18n/check.mjs checks its keys and
+// placeholders across the languages like any other block's.
 // Placeholders: {name} only (no plurals, no number formats: www/boot.js fills them itself).
 
 globalThis.SHEEPDOG_BOOT_TEXT = {
