@@ -44,6 +44,11 @@
 //!   Its candidate moves come from each node's 10 nearest neighbours, found through a uniform grid beyond 1 024
 //!   nodes (the same lists, in the same order, as scanning every node).
 //!
+//! # Several dogs (an extension; docs/several-dogs.md)
+//! [`split`] splits the sheep among M dogs: RLS with the same operators on a giant tour of N + M − 1 symbols
+//! (M − 1 separators), each dog's route costed by [`RouteProblem::cost`] from its start, minimising the longest
+//! route (or the sum); and an exact split for small cases.
+//!
 //! # Stepping, randomness, determinism
 //! [`RouteSearch`] is the single steppable front door over all three (the page runs a batch of
 //! [`RouteSearch::step`] per frame, or [`RouteSearch::step_one`] to show each RLS move); it reports its own [`RouteSearch::budget`] and [`RouteSearch::plan`], and
@@ -64,12 +69,16 @@ pub mod cost;
 pub mod exact;
 pub mod local;
 pub mod rls;
+pub mod split;
 pub mod state;
 
 pub use cost::{tour_to_order, Move, RouteProblem, MATRIX_MAX_N, MAX_ROUTE_N};
 pub use exact::{held_karp, ExactSearch, MAX_EXACT_N};
 pub use local::{improve, LocalSearch};
 pub use rls::{Candidate, Rls, SearchStep};
+pub use split::{
+    exact_split, plan_split, SplitObjective, SplitSearch, TeamCost, TeamPlan, TeamProblem,
+};
 pub use state::SearchState;
 
 /// The paper's number of RLS iterations (section 4.1).

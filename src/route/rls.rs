@@ -35,7 +35,7 @@ pub struct Rls {
 /// Two distinct positions in `0..n` (`n ≥ 2`), uniform over the n (n − 1) ordered pairs, from one 64-bit draw
 /// (Lemire's multiply-and-reject on each 32-bit half; a rejection, probability below n / 2³², draws again).
 #[inline(always)]
-fn distinct_pair(rng: &mut Rng, n: u32) -> (usize, usize) {
+pub(super) fn distinct_pair(rng: &mut Rng, n: u32) -> (usize, usize) {
     let n1 = n - 1;
     loop {
         let r = rng.next_u64();
