@@ -98,10 +98,12 @@ fn the_named_options_keep_the_invariants() {
         ProposedOptions {
             switch: SwitchRule::Pseudocode,
             nearest: NearestScope::Gathered,
+            ..ProposedOptions::default()
         },
         ProposedOptions {
             switch: SwitchRule::AllJoined,
             nearest: NearestScope::All,
+            ..ProposedOptions::default()
         },
     ] {
         check_invariants(&params, &proposed(Operator::Reverse, options), 1);

@@ -195,7 +195,11 @@ fn proposed_terms_are_the_step_in_every_phase() {
     let params = Params::with_flock(20, 0.0012);
     for switch in [SwitchRule::AllJoined, SwitchRule::Pseudocode] {
         for nearest in [NearestScope::Gathered, NearestScope::All] {
-            let options = ProposedOptions { switch, nearest };
+            let options = ProposedOptions {
+                switch,
+                nearest,
+                ..ProposedOptions::default()
+            };
             let world =
                 World::new(params.clone(), &proposed(Operator::Reverse, options), 7).unwrap();
             let seen = check_run(world, 10_000);

@@ -300,6 +300,7 @@ impl RunRow {
             options: ProposedOptions {
                 switch: field.choice(1)?,
                 nearest: field.choice(2)?,
+                ..ProposedOptions::default()
             },
             max_steps: field.number(3)?,
             iterations: field.number(4)?,

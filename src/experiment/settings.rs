@@ -496,6 +496,7 @@ impl Settings {
             options: ProposedOptions {
                 switch: choice::parse::<SwitchRule>(&self.text(Key::Switch))?,
                 nearest: choice::parse::<NearestScope>(&self.text(Key::Nearest))?,
+                ..ProposedOptions::default()
             },
             max_steps: whole(Key::MaxSteps)?,
             iterations,

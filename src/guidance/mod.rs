@@ -19,6 +19,9 @@
 //! * [`Guidance::repelled`]: the set of a step's nearest-sheep search (every sheep for FAT and Operation B, I
 //!   while gathering under eq. 25), over which the averaged repulsion of the `dog_repulsion_range` option
 //!   ([`crate::sim::dog::averaged_repulsion`]) ranges.
+//! * [`team`]: the proposed method for several dogs (an extension, docs/several-dogs.md): each dog runs
+//!   Algorithm 1 over its own route of the split ([`Guidance::Team`]); the world steps the dogs one by one
+//!   through [`Team`], and the one-dog calls here answer for dog 1.
 //! * [`strombom`]: Strömbom's collect-and-drive dog (issue 26), the field's standard baseline: its own rule
 //!   for the dog's step ([`Guidance::strombom`]), not the control law of eq. 11.
 
@@ -26,6 +29,7 @@ pub mod fat;
 pub mod proposed;
 mod replan;
 pub mod strombom;
+pub mod team;
 
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
@@ -39,6 +43,7 @@ pub use proposed::{
     ReplanOptions, Replanner, SwitchRule,
 };
 pub use strombom::{StrombomDecision, StrombomMode, StrombomOptions};
+pub use team::Team;
 
 /// The arguments of the control law for one step.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -124,6 +129,49 @@ pub struct Repelled<'a> {
     all: std::ops::Range<usize>,
     listed: std::slice::Iter<'a, usize>,
     extra: Option<usize>,
+}
+
+impl<'a> Repelled<'a> {
+    /// Every sheep of a flock of `n`.
+    fn every(n: usize) -> Self {
+        Self {
+            all: 0..n,
+            ..Self::none()
+        }
+    }
+
+    /// The sheep `ids`.
+    fn listed(ids: &'a [usize]) -> Self {
+        Self {
+            listed: ids.iter(),
+            ..Self::none()
+        }
+    }
+
+    /// The one sheep `i`.
+    fn one(i: usize) -> Self {
+        Self {
+            extra: Some(i),
+            ..Self::none()
+        }
+    }
+
+    /// The sheep `ids` and `extra`.
+    fn gathered(ids: &'a [usize], extra: Option<usize>) -> Self {
+        Self {
+            listed: ids.iter(),
+            extra,
+            ..Self::none()
+        }
+    }
+
+    fn none() -> Self {
+        Self {
+            all: 0..0,
+            listed: [].iter(),
+            extra: None,
+        }
+    }
 }
 
 impl Iterator for Repelled<'_> {
@@ -309,6 +357,10 @@ pub enum Guidance {
     /// nearest sheep and the rule's target point (push point), for display; the world moves the dog by
     /// [`Guidance::strombom`] instead of eq. 11.
     Strombom(StrombomOptions),
+    /// The proposed method for several dogs ([`team`]): each dog's Algorithm 1 over its own route. The world
+    /// steps each dog through the [`Team`]; the one-dog calls of [`Guidance`] answer for dog 1 (FAT's command
+    /// over every sheep when dog 1 has no sheep or rests, for display only).
+    Team(Box<Team>),
 }
 
 impl Guidance {
@@ -321,6 +373,9 @@ impl Guidance {
             Guidance::Fat(f) => f.command(sheep, dog, goal),
             Guidance::Proposed(p) => p.command(k, sheep, dog, goal),
             Guidance::Strombom(o) => strombom_command(&strombom::decide(o, sheep, dog, goal)),
+            Guidance::Team(t) => t
+                .command(0, k, sheep, dog, goal)
+                .unwrap_or_else(|| Fat.command(sheep, dog, goal)),
         }
     }
 
@@ -343,6 +398,13 @@ impl Guidance {
                 join: None,
             },
             Guidance::Proposed(p) => p.decide(k, sheep, dog, goal),
+            Guidance::Team(t) => t.decide(0, k, sheep, dog, goal).unwrap_or(Decision {
+                command: Fat.command(sheep, dog, goal),
+                phase: t.phase(),
+                nu: None,
+                destination: None,
+                join: None,
+            }),
             Guidance::Strombom(o) => Decision {
                 command: strombom_command(&strombom::decide(o, sheep, dog, goal)),
                 phase: Phase::Strombom,
@@ -362,7 +424,7 @@ impl Guidance {
     pub fn strombom(&self, sheep: &[DVec2], dog: DVec2, goal: DVec2) -> Option<StrombomDecision> {
         match self {
             Guidance::Strombom(o) => Some(strombom::decide(o, sheep, dog, goal)),
-            Guidance::Fat(_) | Guidance::Proposed(_) => None,
+            Guidance::Fat(_) | Guidance::Proposed(_) | Guidance::Team(_) => None,
         }
     }
 
@@ -380,27 +442,10 @@ impl Guidance {
         joining: Option<usize>,
         n: usize,
     ) -> Repelled<'_> {
-        let none = Repelled {
-            all: 0..0,
-            listed: [].iter(),
-            extra: None,
-        };
         match self {
-            Guidance::Proposed(p) if p.options().nearest == NearestScope::Gathered => match phase {
-                Phase::Approach => Repelled {
-                    extra: Some(nearest),
-                    ..none
-                },
-                Phase::Gather => Repelled {
-                    listed: p.gathered().iter(),
-                    extra: joining,
-                    ..none
-                },
-                Phase::Fat | Phase::Drive | Phase::Strombom => Repelled { all: 0..n, ..none },
-            },
-            Guidance::Fat(_) | Guidance::Proposed(_) | Guidance::Strombom(_) => {
-                Repelled { all: 0..n, ..none }
-            }
+            Guidance::Proposed(p) => p.repelled(phase, nearest, joining, n),
+            Guidance::Team(t) => t.repelled(0, phase, nearest, joining, n),
+            Guidance::Fat(_) | Guidance::Strombom(_) => Repelled::every(n),
         }
     }
 
@@ -410,7 +455,7 @@ impl Guidance {
         match self {
             Guidance::Fat(_) => MethodKind::Fat,
             Guidance::Proposed(p) if p.replanner().is_some() => MethodKind::Replan,
-            Guidance::Proposed(_) => MethodKind::Proposed,
+            Guidance::Proposed(_) | Guidance::Team(_) => MethodKind::Proposed,
             Guidance::Strombom(_) => MethodKind::Strombom,
         }
     }
@@ -421,16 +466,28 @@ impl Guidance {
         match self {
             Guidance::Fat(_) => Phase::Fat,
             Guidance::Proposed(p) => p.phase(),
+            Guidance::Team(t) => t.phase(),
             Guidance::Strombom(_) => Phase::Strombom,
         }
     }
 
-    /// The proposed strategy's state, if this is the proposed method.
+    /// The proposed strategy's state, if this is the proposed method (dog 1's with several dogs, `None` if
+    /// dog 1 has no sheep).
     #[must_use]
     pub fn proposed(&self) -> Option<&Proposed> {
         match self {
             Guidance::Proposed(p) => Some(p),
+            Guidance::Team(t) => t.dog(0),
             Guidance::Fat(_) | Guidance::Strombom(_) => None,
+        }
+    }
+
+    /// The team of the proposed method for several dogs.
+    #[must_use]
+    pub fn team(&self) -> Option<&Team> {
+        match self {
+            Guidance::Team(t) => Some(t),
+            Guidance::Fat(_) | Guidance::Proposed(_) | Guidance::Strombom(_) => None,
         }
     }
 }

@@ -37,9 +37,10 @@ use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
 use super::fat::fat_command;
-use super::{farthest_from, nearest_to, Decision, DogCommand, Phase};
+use super::{farthest_from, nearest_to, Decision, DogCommand, Phase, Repelled};
 use crate::choice::{impl_choice, Choice};
 use crate::error::{Error, Result};
+use crate::route::SplitObjective;
 
 pub use super::replan::{
     Replan, ReplanCause, ReplanFrom, ReplanOptions, Replanner, DEFAULT_REPLAN_DRIFT,
@@ -101,6 +102,10 @@ pub struct ProposedOptions {
     pub switch: SwitchRule,
     /// The range of the nearest-sheep search.
     pub nearest: NearestScope,
+    /// With several dogs, what the route split minimises (docs/several-dogs.md); ignored with one dog. Written
+    /// to JSON only when not the default `makespan`, so every one-dog configuration keeps its JSON and hash.
+    #[serde(skip_serializing_if = "SplitObjective::is_default")]
+    pub split: SplitObjective,
 }
 
 /// A sheep's entry into I.
@@ -176,6 +181,9 @@ pub struct Proposed {
     in_set: Vec<bool>,
     gathered: Vec<usize>,
     replanner: Option<Replanner>,
+    /// Whether this is one dog of a team running Algorithm 1 over its own sheep ([`Proposed::for_group`]): then
+    /// U, the sheep of Operation B and of "all sheep", is the route's sheep, not the whole flock.
+    group: bool,
 }
 
 impl Proposed {
@@ -211,7 +219,86 @@ impl Proposed {
             in_set: vec![false; n],
             gathered: Vec::with_capacity(n),
             replanner: None,
+            group: false,
         })
+    }
+
+    /// One dog of a team (docs/several-dogs.md): Algorithm 1 over its own sheep only, the distinct sheep of
+    /// `route` (indices into a flock of `n_sheep`), visited in that order. U is the route's sheep: Operation B
+    /// is FAT over them (target the farthest of them from the goal, nearest the nearest of them), and
+    /// [`NearestScope::All`] ranges over them; the capture and gather tests (eqs. 19, 21) are over them already.
+    ///
+    /// # Errors
+    /// [`Error::Input`] if `route` is empty or repeats a sheep or names one that is not below `n_sheep`.
+    pub fn for_group(
+        route: Vec<usize>,
+        n_sheep: usize,
+        options: ProposedOptions,
+        capture_radius: f64,
+        goal_radius: f64,
+    ) -> Result<Self> {
+        let mut seen = vec![false; n_sheep];
+        for &i in &route {
+            if i >= n_sheep || std::mem::replace(&mut seen[i], true) {
+                return Err(Error::Input(format!(
+                    "the route {route:?} repeats a sheep or names one not below {n_sheep}"
+                )));
+            }
+        }
+        if route.is_empty() {
+            return Err(Error::Input("the route is empty".into()));
+        }
+        let n = route.len();
+        Ok(Self {
+            order: route,
+            options,
+            capture_radius,
+            goal_radius,
+            next: 0,
+            joined: Vec::with_capacity(n),
+            in_set: vec![false; n_sheep],
+            gathered: Vec::with_capacity(n),
+            replanner: None,
+            group: true,
+        })
+    }
+
+    /// U, the sheep Algorithm 1 ranges over in a flock of `n`: every sheep, or a team dog's own
+    /// ([`Proposed::for_group`]).
+    #[must_use]
+    pub fn flock(&self, n: usize) -> Repelled<'_> {
+        if self.group {
+            Repelled::listed(&self.order)
+        } else {
+            Repelled::every(n)
+        }
+    }
+
+    /// Whether this is one dog of a team, over its own sheep ([`Proposed::for_group`]).
+    #[must_use]
+    pub fn is_group(&self) -> bool {
+        self.group
+    }
+
+    /// The sheep the dog's repulsion ranges over in a step in `phase` with the nearest sheep `nearest` (see
+    /// [`super::Guidance::repelled`]), in a flock of `n`: U ([`Proposed::flock`]) in Operation B and under
+    /// [`NearestScope::All`]; under eq. 25 I while gathering (with `joining`) and {π₁} in the approach.
+    #[must_use]
+    pub fn repelled(
+        &self,
+        phase: Phase,
+        nearest: usize,
+        joining: Option<usize>,
+        n: usize,
+    ) -> Repelled<'_> {
+        if self.options.nearest == NearestScope::Gathered {
+            match phase {
+                Phase::Approach => return Repelled::one(nearest),
+                Phase::Gather => return Repelled::gathered(&self.gathered, joining),
+                Phase::Fat | Phase::Drive | Phase::Strombom => {}
+            }
+        }
+        self.flock(n)
     }
 
     /// The same strategy, re-planning with `replanner` (see the module docs).
@@ -485,17 +572,14 @@ impl Proposed {
         goal: DVec2,
     ) -> DogCommand {
         let gathered = self.gathered.iter().copied().chain(joining);
+        let flock = self.flock(sheep.len());
         match self.phase_at(next) {
-            Phase::Drive | Phase::Fat | Phase::Strombom => {
-                fat_command(sheep, 0..sheep.len(), dog, goal)
-            }
+            Phase::Drive | Phase::Fat | Phase::Strombom => fat_command(sheep, flock, dog, goal),
             Phase::Approach => {
                 let first = self.order[0];
                 let nearest = match self.options.nearest {
                     NearestScope::Gathered => first,
-                    NearestScope::All => {
-                        nearest_to(sheep, 0..sheep.len(), dog).expect("non-empty flock")
-                    }
+                    NearestScope::All => nearest_to(sheep, flock, dog).expect("non-empty flock"),
                 };
                 DogCommand {
                     target: first,
@@ -509,7 +593,7 @@ impl Proposed {
                 let target = farthest_from(sheep, gathered.clone(), dest).expect("I is non-empty");
                 let nearest = match self.options.nearest {
                     NearestScope::Gathered => nearest_to(sheep, gathered, dog),
-                    NearestScope::All => nearest_to(sheep, 0..sheep.len(), dog),
+                    NearestScope::All => nearest_to(sheep, flock, dog),
                 }
                 .expect("non-empty set");
                 DogCommand {
@@ -549,9 +633,21 @@ mod tests {
             o,
             ProposedOptions {
                 switch: SwitchRule::Pseudocode,
-                nearest: NearestScope::All
+                nearest: NearestScope::All,
+                split: SplitObjective::Makespan
             }
         );
+        // The split is written only when not the default, so one-dog options keep their JSON.
+        assert_eq!(
+            serde_json::to_string(&ProposedOptions::default()).unwrap(),
+            r#"{"switch":"all-joined","nearest":"gathered"}"#
+        );
+        let sum: ProposedOptions = serde_json::from_str(r#"{"split": "sum"}"#).unwrap();
+        assert_eq!(sum.split, SplitObjective::Sum);
+        assert!(serde_json::to_string(&sum)
+            .unwrap()
+            .contains(r#""split":"sum""#));
+        assert!(serde_json::from_str::<ProposedOptions>(r#"{"split": "max"}"#).is_err());
     }
 
     #[test]

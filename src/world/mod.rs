@@ -25,9 +25,12 @@
 //! each moved by eq. 11 from its own FAT command ([`crate::guidance::fat::team_commands`] under `fat_dogs`), the
 //! sheep fleeing all of them (`flight_combine`, [`crate::sim::flock::SheepLaw::combined_flight`]). J is then the
 //! team's Σ_j J_j (each dog's in [`Pack::distances`]); [`World::dog`], [`World::dog_trail`] and
-//! [`World::last_command`] are dog 1's. Only FAT takes several dogs for now: the proposed and re-planning methods
-//! refuse M > 1 with an error naming `dogs` (their split among dogs comes later, issue 25 item 3). With M = 1 a
-//! step makes exactly the operations it made before the extension.
+//! [`World::last_command`] are dog 1's. The proposed method takes several dogs too: [`World::new`] splits the
+//! sheep among the dogs ([`crate::route::split`], under the option `split`) and each dog runs Algorithm 1 on its
+//! own route ([`crate::guidance::Team`]; a dog whose sheep are all in the goal rests); [`World::route`] gives each
+//! dog's route. The re-planning method and Strömbom's dog refuse M > 1 with an error naming `dogs`. With M = 1 a
+//! step makes exactly the operations it made before the extension, and the one-dog proposed method never goes
+//! through the split.
 //!
 //! [`StepTerms`] ([`terms`]) shows what the next step will do: every term that moves each sheep and the dog from
 //! the state at k, the command and the join test, the very numbers [`World::step`] then uses.
@@ -42,24 +45,24 @@ use crate::choice::{impl_choice, Choice};
 use crate::error::{Error, Result};
 use crate::guidance::fat::team_commands;
 use crate::guidance::{
-    DogCommand, Fat, Guidance, Method, Phase, Proposed, ProposedOptions, Replan, ReplanOptions,
-    Replanner,
+    Decision, DogCommand, Fat, Guidance, Method, Phase, Proposed, ProposedOptions, Replan,
+    ReplanOptions, Replanner, Team,
 };
 use crate::params::{Params, MAX_DOGS};
-use crate::route::{Plan, Solver};
+use crate::route::{plan_split, Plan, Solver, TeamPlan, TeamProblem};
 use crate::sim::dog::{fixed_starts, DogLaw, Pack};
 use crate::sim::placement::dog_starts;
 use crate::sim::terms::DogTerms;
 use crate::sim::{dog_start, place, Flock, FlockDynamics};
 
-/// The error of a method that does not take several dogs yet (the proposed and re-planning methods).
+/// The error of a method that does not take several dogs (the re-planning method, Strömbom's dog).
 fn refuse_dogs(params: &Params) -> Result<()> {
     if params.dogs > 1 {
         return Err(Error::out_of_range(
             "dogs",
             params.dogs,
-            "1 with the proposed and re-planning methods (several dogs are FAT only for now; the proposed \
-             method for several dogs comes later, issue 25 item 3)",
+            "1 with this method (several dogs run FAT or the proposed method; the re-planning method and \
+             Strömbom's dog take one dog, docs/several-dogs.md)",
         ));
     }
     Ok(())
@@ -184,6 +187,22 @@ pub struct World {
     dog_trail: Vec<DVec2>,
     distance_trail: Vec<f64>,
     plan: Option<Plan>,
+    team_plan: Option<Box<TeamPlan>>,
+    /// Which dogs rested in the last step (the proposed method for several dogs).
+    resting: [bool; MAX_DOGS],
+}
+
+/// Every dog's command, terms and decision for one step with several dogs ([`World::team_terms`]).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct TeamStep {
+    /// Each dog's command (a resting dog's is FAT's over every sheep, not acted on).
+    pub commands: [DogCommand; MAX_DOGS],
+    /// Each dog's terms of eq. 11 (zero for a resting dog).
+    pub terms: [DogTerms; MAX_DOGS],
+    /// Each dog's decision, for the proposed method (`None` for FAT and for a resting dog).
+    pub decisions: [Option<Decision>; MAX_DOGS],
+    /// Which dogs rest.
+    pub resting: [bool; MAX_DOGS],
 }
 
 impl World {
@@ -222,6 +241,9 @@ impl World {
                 let flock = place(&params, seed)?;
                 Self::from_flock(params, flock, Guidance::Strombom(*options))
             }
+            Method::Proposed { solver, options } if params.dogs > 1 => {
+                Self::team(params, solver, *options, seed)
+            }
             Method::Proposed { solver, options } => {
                 let mut design = RouteDesign::new(params, *solver, seed)?;
                 design.finish();
@@ -238,6 +260,68 @@ impl World {
                 design.into_replanning_world(*options, *replan)
             }
         }
+    }
+
+    /// The proposed method for several dogs: the route split of the settled flock from the dogs' starts (under
+    /// `options.split`, by `solver`), then each dog's Algorithm 1 over its own route.
+    fn team(params: Params, solver: &Solver, options: ProposedOptions, seed: u64) -> Result<Self> {
+        let params = with_dog_start(params, seed)?;
+        let flock = place(&params, seed)?;
+        let pack = dog_starts(&params, seed)?;
+        let problem = TeamProblem::new(pack.positions(), &flock.positions, params.goal)?;
+        let plan = plan_split(&problem, solver, options.split, seed)?;
+        Self::with_team_plan(params, flock, pack.positions(), plan, options)
+    }
+
+    /// A world guided by the proposed method for several dogs along an already planned split: the dogs at
+    /// `starts` (`params.dogs` and `dog_start` are set from them), dog j following `plan.routes[j]`.
+    ///
+    /// # Errors
+    /// As [`World::from_flock`]; [`Error::OutOfRange`] naming `dogs` for fewer than two or more than
+    /// [`MAX_DOGS`] dogs; [`Error::Input`] if the plan's routes are not one per dog, disjoint and covering the
+    /// flock.
+    pub fn with_team_plan(
+        mut params: Params,
+        flock: Flock,
+        starts: &[DVec2],
+        plan: TeamPlan,
+        options: ProposedOptions,
+    ) -> Result<Self> {
+        let pack = Pack::at(starts)?;
+        if starts.len() < 2 {
+            return Err(Error::out_of_range(
+                "dogs",
+                starts.len(),
+                format!("an integer in 2..={MAX_DOGS} for a split (one dog follows a route)"),
+            ));
+        }
+        let n = flock.len();
+        let mut seen = vec![false; n];
+        let covered = plan.routes.len() == starts.len()
+            && plan
+                .routes
+                .iter()
+                .flatten()
+                .all(|&i| i < n && !std::mem::replace(&mut seen[i], true))
+            && seen.iter().all(|&s| s);
+        if !covered {
+            return Err(Error::Input(format!(
+                "the split's routes are not one per dog ({}), disjoint and covering the {n} sheep",
+                starts.len()
+            )));
+        }
+        params.dogs = starts.len();
+        params.dog_start = starts[0];
+        let team = Team::new(
+            &plan.routes,
+            n,
+            options,
+            params.capture_radius,
+            params.goal_radius,
+        )?;
+        let mut world = Self::from_pack(params, flock, Guidance::Team(Box::new(team)), pack)?;
+        world.team_plan = Some(Box::new(plan));
+        Ok(world)
     }
 
     /// A world guided by the proposed method along an already planned route.
@@ -339,7 +423,7 @@ impl World {
     fn from_pack(params: Params, flock: Flock, guidance: Guidance, pack: Pack) -> Result<Self> {
         params.validate_dynamics()?;
         flock.validate()?;
-        if !matches!(guidance, Guidance::Fat(_)) {
+        if !matches!(guidance, Guidance::Fat(_) | Guidance::Team(_)) {
             refuse_dogs(&params)?;
         }
         let dog = pack.positions()[0];
@@ -366,6 +450,8 @@ impl World {
             dog_trail,
             distance_trail,
             plan: None,
+            team_plan: None,
+            resting: [false; MAX_DOGS],
         };
         world.check_goal();
         Ok(world)
@@ -452,25 +538,54 @@ impl World {
         self.command = Some(cmd);
     }
 
-    /// The moves of one step with several dogs (FAT only): each dog's command under `fat_dogs` and eq. 11
-    /// ([`World::team_terms`]), the sheep law fleeing every dog, then everything moves. Allocation-free.
+    /// The moves of one step with several dogs: each dog's command (FAT under `fat_dogs`, or its own
+    /// Algorithm 1 with the proposed method, whose join tests run here) and eq. 11, the sheep law fleeing every
+    /// dog, then everything moves. Allocation-free.
     fn step_team(&mut self) {
-        let (cmds, terms) = self.team_terms();
+        let step = if let Guidance::Team(team) = &mut self.guidance {
+            let x = &self.flock.positions;
+            let mut acted: [Option<(DogCommand, Phase)>; MAX_DOGS] = [None; MAX_DOGS];
+            for (j, (a, &dog)) in acted.iter_mut().zip(self.pack.positions()).enumerate() {
+                *a = team
+                    .command(j, self.k, x, dog, self.params.goal)
+                    .map(|c| (c, team.dog(j).map_or(Phase::Drive, Proposed::phase)));
+            }
+            // After the join tests ran: the repulsion sets are the updated ones (no sheep joining any more).
+            self.proposed_terms(|j| acted[j].map(|(c, phase)| (c, phase, None)))
+        } else {
+            self.team_terms()
+        };
         self.dynamics
             .velocities_with_dogs(&self.flock, self.pack.positions());
         self.dynamics.apply(&mut self.flock);
-        for (j, t) in terms.iter().enumerate().take(self.pack.len()) {
+        for (j, t) in step.terms.iter().enumerate().take(self.pack.len()) {
             self.pack.advance(j, t.velocity);
         }
-        self.command = Some(cmds[0]);
-        self.team = Some(cmds);
+        self.command = Some(step.commands[0]);
+        self.team = Some(step.commands);
+        self.resting = step.resting;
     }
 
-    /// Each dog's FAT command under `fat_dogs` ([`team_commands`]) and its terms of eq. 11 (whose `velocity` the
-    /// step moves it by), from the state at k; the first M entries are the dogs'. The one computation behind
-    /// [`World::step`] with several dogs and [`StepTerms`].
-    pub(crate) fn team_terms(&self) -> ([DogCommand; MAX_DOGS], [DogTerms; MAX_DOGS]) {
+    /// Each dog's command and its terms of eq. 11 (whose `velocity` the step moves it by), from the state at
+    /// k, without acting: FAT's under `fat_dogs` ([`team_commands`]), or each dog's decision with the proposed
+    /// method for several dogs; the first M entries are the dogs'. The one computation behind [`World::step`]
+    /// with several dogs and [`StepTerms`].
+    pub(crate) fn team_terms(&self) -> TeamStep {
         let x = &self.flock.positions;
+        if let Guidance::Team(team) = &self.guidance {
+            let mut decisions: [Option<Decision>; MAX_DOGS] = [None; MAX_DOGS];
+            for (j, (d, &dog)) in decisions.iter_mut().zip(self.pack.positions()).enumerate() {
+                *d = team.decide(j, self.k, x, dog, self.params.goal);
+            }
+            let mut step = self.proposed_terms(|j| {
+                decisions[j].map(|d| {
+                    let joining = d.join.filter(|t| t.passed).map(|t| t.candidate);
+                    (d.command, d.phase, joining)
+                })
+            });
+            step.decisions = decisions;
+            return step;
+        }
         let mut cmds = [DogCommand {
             target: 0,
             nearest: 0,
@@ -498,7 +613,56 @@ impl World {
                 repelled,
             );
         }
-        (cmds, terms)
+        TeamStep {
+            commands: cmds,
+            terms,
+            decisions: [None; MAX_DOGS],
+            resting: [false; MAX_DOGS],
+        }
+    }
+
+    /// The terms of the proposed method for several dogs: `acting(j)` is dog j's command, phase and the sheep
+    /// joining in the step (`None` if it rests). A resting dog's terms are zero (it does not move) and its
+    /// command is FAT's over every sheep, for display only.
+    fn proposed_terms(
+        &self,
+        acting: impl Fn(usize) -> Option<(DogCommand, Phase, Option<usize>)>,
+    ) -> TeamStep {
+        let x = &self.flock.positions;
+        let goal = self.params.goal;
+        let mut step = TeamStep {
+            commands: [DogCommand {
+                target: 0,
+                nearest: 0,
+                push_point: goal,
+            }; MAX_DOGS],
+            terms: [DogTerms::default(); MAX_DOGS],
+            decisions: [None; MAX_DOGS],
+            resting: [false; MAX_DOGS],
+        };
+        let Some(team) = self.guidance.team() else {
+            return step;
+        };
+        for (j, &dog) in self.pack.positions().iter().enumerate() {
+            let Some((cmd, phase, joining)) = acting(j) else {
+                step.commands[j] = Fat.command(x, dog, goal);
+                step.resting[j] = true;
+                continue;
+            };
+            let repelled = team
+                .repelled(j, phase, cmd.nearest, joining, x.len())
+                .map(|i| x[i]);
+            step.commands[j] = cmd;
+            step.terms[j] = DogTerms::with_law(
+                &self.law,
+                dog,
+                x[cmd.target],
+                x[cmd.nearest],
+                cmd.push_point,
+                repelled,
+            );
+        }
+        step
     }
 
     /// Steps until success or censoring; returns the summary.
@@ -636,10 +800,48 @@ impl World {
     }
 
     /// The order π followed now (proposed and re-planning methods): the plan's, as rewritten by each adopted
-    /// re-plan.
+    /// re-plan. With several dogs, dog 1's route ([`World::route`]`(0)`).
     #[must_use]
     pub fn order(&self) -> Option<&[usize]> {
-        self.guidance.proposed().map(Proposed::order)
+        match &self.guidance {
+            Guidance::Team(t) => t.route(0),
+            g => g.proposed().map(Proposed::order),
+        }
+    }
+
+    /// Dog `dog`'s planned sheep, in visiting order (0-based sheep indices; empty for a dog the split gave no
+    /// sheep), for the proposed method: with one dog, `route(0)` is [`World::order`]. `None` for another
+    /// method or a dog beyond [`World::route_count`].
+    #[must_use]
+    pub fn route(&self, dog: usize) -> Option<&[usize]> {
+        match &self.guidance {
+            Guidance::Team(t) => t.route(dog),
+            _ if dog == 0 => self.order(),
+            _ => None,
+        }
+    }
+
+    /// The number of routes [`World::route`] gives: M with the proposed method for several dogs, 1 with the
+    /// one-dog proposed (or re-planning) method, 0 otherwise.
+    #[must_use]
+    pub fn route_count(&self) -> usize {
+        match &self.guidance {
+            Guidance::Team(t) => t.len(),
+            g => usize::from(g.proposed().is_some()),
+        }
+    }
+
+    /// The split planned at k = 0 with several dogs (each dog's route and W_j, the makespan and the sum).
+    #[must_use]
+    pub fn team_plan(&self) -> Option<&TeamPlan> {
+        self.team_plan.as_deref()
+    }
+
+    /// Which dogs rested in the last step (the proposed method for several dogs: a dog whose sheep were all in
+    /// the goal, or that has none, does not move); all `false` otherwise and before the first step.
+    #[must_use]
+    pub fn resting(&self) -> &[bool] {
+        &self.resting[..self.pack.len()]
     }
 
     /// Every re-plan so far, with its step and new order (empty unless the method re-plans).

@@ -54,6 +54,8 @@ struct Team {
     len: usize,
     commands: [DogCommand; MAX_DOGS],
     terms: [DogTerms; MAX_DOGS],
+    decisions: [Option<Decision>; MAX_DOGS],
+    resting: [bool; MAX_DOGS],
 }
 
 impl StepTerms {
@@ -104,22 +106,24 @@ impl StepTerms {
 
     /// [`StepTerms::compute`] with several dogs.
     fn compute_team(&mut self, world: &World) {
-        let (commands, terms) = world.team_terms();
+        let step = world.team_terms();
         self.strombom = None; // Strömbom's dog runs alone (World refuses it with several dogs)
-        self.dog = terms[0];
+        self.dog = step.terms[0];
         self.sheep
             .compute_with_dogs(&world.params, &world.flock, world.pack.positions());
-        self.decision = Some(Decision {
-            command: commands[0],
-            phase: Phase::Fat,
+        self.decision = Some(step.decisions[0].unwrap_or(Decision {
+            command: step.commands[0],
+            phase: world.guidance.phase(),
             nu: None,
             destination: None,
             join: None,
-        });
+        }));
         self.team = Some(Team {
             len: world.pack.len(),
-            commands,
-            terms,
+            commands: step.commands,
+            terms: step.terms,
+            decisions: step.decisions,
+            resting: step.resting,
         });
         self.k = Some(world.k);
     }
@@ -143,6 +147,20 @@ impl StepTerms {
             (None, Some(d)) => std::slice::from_ref(&d.command),
             (None, None) => &[],
         }
+    }
+
+    /// Every dog's decision with the proposed method for several dogs (`None` for a dog that rests in the
+    /// step, and for FAT); empty with one dog and before the first [`StepTerms::compute`].
+    #[must_use]
+    pub fn decisions(&self) -> &[Option<Decision>] {
+        self.team.as_ref().map_or(&[], |t| &t.decisions[..t.len])
+    }
+
+    /// Which dogs rest in the step (the proposed method for several dogs; all `false` for FAT); empty with one
+    /// dog.
+    #[must_use]
+    pub fn resting(&self) -> &[bool] {
+        self.team.as_ref().map_or(&[], |t| &t.resting[..t.len])
     }
 
     /// The step k whose state the terms were computed from (`None` before the first [`StepTerms::compute`]).

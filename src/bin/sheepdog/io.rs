@@ -30,7 +30,7 @@ use sheepdog::params::{
     DEFAULT_STEP_CAP, LAB_DISTANCE_FLOOR, LAB_DOG_OFFSET, LAB_DOG_REPULSION_RANGE, MAX_DOGS,
 };
 use sheepdog::route::{
-    Operator, Solver, SolverKind, DEFAULT_ITERATIONS, MAX_EXACT_N, MAX_ITERATIONS,
+    Operator, Solver, SolverKind, SplitObjective, DEFAULT_ITERATIONS, MAX_EXACT_N, MAX_ITERATIONS,
 };
 use sheepdog::Choice;
 
@@ -284,6 +284,18 @@ impl Described for FatDogs {
             FatDogs::Partitioned => {
                 "each dog targets the farthest of the sheep nearer to it than to any other dog"
             }
+        }
+        .into()
+    }
+}
+
+impl Described for SplitObjective {
+    fn help(self) -> String {
+        match self {
+            SplitObjective::Makespan => {
+                "the longest dog's route, ties broken by the sum of the routes (the default)"
+            }
+            SplitObjective::Sum => "the sum of the dogs' routes",
         }
         .into()
     }
@@ -570,7 +582,8 @@ fn dogs_count(text: &str) -> Result<usize, String> {
 #[derive(Debug, Clone, Copy, Args)]
 pub struct TeamArgs {
     /// M: the number of dogs, 1..=8 (default: the parameters' `dogs`, 1 as in the paper). Several dogs run FAT
-    /// only for now (the proposed method refuses M > 1). Dog 1 starts at x_d[0]; with the fixed start the others
+    /// or the proposed method (which splits the sheep among them, --split; re-planning and Strömbom's dog
+    /// refuse M > 1). Dog 1 starts at x_d[0]; with the fixed start the others
     /// stand on the same circle about the goal at equal angles, with the random start each is drawn per seed.
     #[arg(long, value_name = "M", value_parser = dogs_count)]
     pub dogs: Option<usize>,
@@ -618,12 +631,39 @@ pub struct ProposedArgs {
     pub nearest: NearestScope,
 }
 
+/// The route split of the proposed method with several dogs (docs/several-dogs.md); `simulate` and `compare`.
+#[derive(Debug, Clone, Copy, Args)]
+pub struct SplitArgs {
+    /// With several dogs (--dogs M > 1), what the proposed method's route split among them minimises: the
+    /// longest route (makespan, ties broken by the sum) or the sum of the routes. With one dog it is accepted and
+    /// changes nothing.
+    #[arg(long, default_value_t = SplitObjective::Makespan, value_parser = choice::<SplitObjective>())]
+    pub split: SplitObjective,
+}
+
+impl SplitArgs {
+    /// `method` with this split objective, if it is the proposed method (any other is returned unchanged).
+    pub fn apply(&self, method: Method) -> Method {
+        match method {
+            Method::Proposed {
+                solver,
+                mut options,
+            } => {
+                options.split = self.split;
+                Method::Proposed { solver, options }
+            }
+            other => other,
+        }
+    }
+}
+
 impl ProposedArgs {
     /// The proposed method's options.
     pub fn options(&self) -> ProposedOptions {
         ProposedOptions {
             switch: self.switch,
             nearest: self.nearest,
+            ..ProposedOptions::default()
         }
     }
 

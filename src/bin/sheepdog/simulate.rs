@@ -12,7 +12,7 @@ use sheepdog::guidance::{
     Fat, Guidance, Method, MethodKind, Phase, Replan, ReplanOptions, StrombomMode,
 };
 use sheepdog::params::{DogStart, FatDogs, FlightCombine, Params};
-use sheepdog::route::Solver;
+use sheepdog::route::{Solver, SolverKind, SplitObjective};
 use sheepdog::sim::placement::dog_starts;
 use sheepdog::sim::terms::{DogTerm, SheepTerm};
 use sheepdog::sim::{dog_start, place, Flock};
@@ -20,7 +20,7 @@ use sheepdog::{Choice, StepTerms, World};
 
 use crate::io::{
     self, choice, input_name, parse_json, read_input, CliResult, ParamArgs, ProposedArgs,
-    ReplanArgs, StrombomArgs, TeamArgs,
+    ReplanArgs, SplitArgs, StrombomArgs, TeamArgs,
 };
 
 /// The flags that choose the guidance method.
@@ -34,6 +34,8 @@ pub struct MethodArgs {
     operator: Solver,
     #[command(flatten)]
     proposed: ProposedArgs,
+    #[command(flatten)]
+    split: SplitArgs,
     #[command(flatten)]
     replan: ReplanArgs,
     #[command(flatten)]
@@ -56,7 +58,7 @@ impl MethodArgs {
         )?;
         Ok(match self.method {
             MethodKind::Fat => Method::Fat,
-            MethodKind::Proposed => self.proposed.method(self.operator),
+            MethodKind::Proposed => self.split.apply(self.proposed.method(self.operator)),
             MethodKind::Replan => self
                 .proposed
                 .replan_method(self.operator, self.replan.options()),
@@ -130,8 +132,20 @@ struct SimulateReport {
     route_cost: Option<f64>,
     /// W of the random initial route (proposed) or null.
     initial_route_cost: Option<f64>,
-    /// The planned order (0-based sheep indices), proposed only.
+    /// The planned order (0-based sheep indices), proposed only (with several dogs: null, see `routes`).
     planned_order: Option<Vec<usize>>,
+    /// Each dog's planned sheep in visiting order (0-based, disjoint, covering every sheep), proposed only: one
+    /// dog's is `[planned_order]`.
+    routes: Option<Vec<Vec<usize>>>,
+    /// With several dogs, the proposed method's split objective (`makespan` or `sum`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    split: Option<SplitObjective>,
+    /// With several dogs, each dog's planned W_j (eq. 17 from its start; 0 for an empty route).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    route_costs: Option<Vec<f64>>,
+    /// With several dogs, each dog's joins (its own sheep), proposed only.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    dog_joins: Option<Vec<Vec<sheepdog::guidance::proposed::Join>>>,
     /// The actual order of joins with their steps, proposed only.
     joins: Option<Vec<sheepdog::guidance::proposed::Join>>,
     /// The re-planning settings (triggers and the path's start), re-planning only.
@@ -156,6 +170,8 @@ impl SimulateReport {
         let plan = world.plan();
         let pack = world.dogs();
         let several = (p.dogs > 1).then_some(());
+        let split = world.team_plan();
+        let team = world.guidance().team();
         SimulateReport {
             method: method.kind(),
             operator: method.solver().map(|s| s.name()),
@@ -174,17 +190,37 @@ impl SimulateReport {
             dog_starts: several.map(|()| world.dog_starts().to_vec()),
             flight_combine: several.map(|()| p.flight_combine),
             fat_dogs: several.map(|()| p.fat_dogs),
-            route_cost: plan.map(|p| p.cost),
-            initial_route_cost: plan.map(|p| p.initial_cost),
+            route_cost: plan.map(|p| p.cost).or(split.map(|s| s.cost)),
+            initial_route_cost: plan
+                .map(|p| p.initial_cost)
+                .or(split.map(|s| s.initial_cost)),
             planned_order: plan.map(|p| p.order.clone()),
-            joins: world.guidance().proposed().map(|p| p.joins().to_vec()),
+            routes: plan
+                .map(|p| vec![p.order.clone()])
+                .or(split.map(|s| s.routes.clone())),
+            split: split.map(|s| s.objective),
+            route_costs: split.map(|s| s.costs.clone()),
+            dog_joins: team.map(|t| {
+                (0..t.len())
+                    .map(|j| t.dog(j).map_or_else(Vec::new, |d| d.joins().to_vec()))
+                    .collect()
+            }),
+            joins: if team.is_some() {
+                None
+            } else {
+                world.guidance().proposed().map(|p| p.joins().to_vec())
+            },
             replan: method.replan(),
             replan_count: method.replan().map(|_| world.replans().len()),
             replan_steps: method
                 .replan()
                 .map(|_| world.replans().iter().map(|r| r.step).collect()),
             replans: method.replan().map(|_| world.replans().to_vec()),
-            final_order: world.order().map(<[usize]>::to_vec),
+            final_order: if team.is_some() {
+                None
+            } else {
+                world.order().map(<[usize]>::to_vec)
+            },
             phase: world.phase(),
         }
     }
@@ -208,8 +244,24 @@ impl SimulateReport {
             "dog start  ({}, {}) ({})",
             self.dog_start.x, self.dog_start.y, self.dog_start_mode
         );
-        if let (Some(w0), Some(w)) = (self.initial_route_cost, self.route_cost) {
-            let _ = writeln!(out, "route      W = {w:.4} (random initial route {w0:.4})");
+        match (
+            self.initial_route_cost,
+            self.route_cost,
+            self.split,
+            &self.route_costs,
+        ) {
+            (Some(w0), Some(w), Some(split), Some(each)) => {
+                let each: Vec<String> = each.iter().map(|w| format!("{w:.4}")).collect();
+                let _ = writeln!(
+                    out,
+                    "routes     {split} = {w:.4} (initial split {w0:.4}): W_j = {}",
+                    each.join(", ")
+                );
+            }
+            (Some(w0), Some(w), ..) => {
+                let _ = writeln!(out, "route      W = {w:.4} (random initial route {w0:.4})");
+            }
+            _ => {}
         }
         if let (Some(replans), Some(settings)) = (&self.replans, &self.replan) {
             let adopted = replans.iter().filter(|r| r.adopted).count();
@@ -242,9 +294,14 @@ impl SimulateReport {
                 .iter()
                 .map(|j| format!("{j:.4}"))
                 .collect();
+            let rule = if self.split.is_some() {
+                String::new()
+            } else {
+                format!(", FAT {fat}")
+            };
             let _ = writeln!(
                 out,
-                "dogs       M = {} (flight {combine}, FAT {fat}): J_j = {}, max {:.4}",
+                "dogs       M = {} (flight {combine}{rule}): J_j = {}, max {:.4}",
                 self.dogs,
                 each.join(", "),
                 self.max_distance
@@ -716,6 +773,8 @@ pub struct CompareArgs {
     operators: Vec<Solver>,
     #[command(flatten)]
     proposed: ProposedArgs,
+    #[command(flatten)]
+    split: SplitArgs,
     /// Also run the re-planning method with each of --operators (implied by any re-planning flag).
     #[arg(long)]
     replan: bool,
@@ -729,6 +788,16 @@ pub struct CompareArgs {
     /// Print a JSON array instead of a table.
     #[arg(long)]
     json: bool,
+}
+
+impl CompareArgs {
+    /// The default `--operators` list.
+    fn default_operators() -> Vec<Solver> {
+        ["reverse", "exchange", "jump", "two-opt"]
+            .iter()
+            .map(|s| s.parse().expect("solver names"))
+            .collect()
+    }
 }
 
 /// One row of `compare --json`.
@@ -745,6 +814,12 @@ struct CompareRow {
     /// J_j of each dog, with several dogs only.
     #[serde(skip_serializing_if = "Option::is_none")]
     dog_distances: Option<Vec<f64>>,
+    /// The split objective, for the proposed rows with several dogs only.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    split: Option<SplitObjective>,
+    /// Each dog's route, for the proposed rows with several dogs only.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    routes: Option<Vec<Vec<usize>>>,
     route_cost: Option<f64>,
     initial_route_cost: Option<f64>,
     /// The number of re-plans (re-planning rows only).
@@ -755,7 +830,8 @@ struct CompareRow {
 
 /// Runs `compare`: FAT, the proposed method (each solver), with `--replan` the re-planning method (each
 /// solver) and with `--with-strombom` Strömbom's dog, on the same settled flock. With several dogs: FAT under
-/// each target rule (`shared`, `partitioned`), since the other methods take one dog only for now.
+/// each target rule (`shared`, `partitioned`), then the proposed method with each solver the split takes (the
+/// default list's `two-opt`, which the split does not take, is left out; named explicitly it is an error).
 pub fn compare(a: CompareArgs) -> CliResult {
     let mut params = a.params.params()?;
     a.team.apply(&mut params)?;
@@ -769,7 +845,9 @@ pub fn compare(a: CompareArgs) -> CliResult {
     } else {
         None
     };
-    let methods: Vec<Method> = if params.dogs > 1 {
+    let proposed = |s: &Solver| a.split.apply(a.proposed.method(*s));
+    // Each method with, for several dogs' FAT, its target rule.
+    let methods: Vec<(Method, Option<FatDogs>)> = if params.dogs > 1 {
         if strombom.is_some() {
             return Err(format!(
                 "invalid dogs = {}: Strömbom's dog runs alone (compare --with-strombom takes --dogs 1)",
@@ -777,20 +855,30 @@ pub fn compare(a: CompareArgs) -> CliResult {
             )
             .into());
         }
-        // Several dogs: FAT under each target rule (the proposed method for several dogs comes later).
-        FatDogs::ALL.iter().map(|_| Method::Fat).collect()
+        let defaults = CompareArgs::default_operators();
+        let operators = a
+            .operators
+            .iter()
+            .filter(|s| !(a.operators == defaults && s.kind() == SolverKind::TwoOpt));
+        FatDogs::ALL
+            .iter()
+            .map(|&f| (Method::Fat, Some(f)))
+            .chain(operators.map(|s| (proposed(s), None)))
+            .chain(replanning.map(|m| (m, None)))
+            .collect()
     } else {
         std::iter::once(Method::Fat)
-            .chain(a.operators.iter().map(|&s| a.proposed.method(s)))
+            .chain(a.operators.iter().map(proposed))
             .chain(replanning)
             .chain(strombom)
+            .map(|m| (m, None))
             .collect()
     };
     let mut rows = Vec::new();
-    for (i, m) in methods.iter().enumerate() {
+    for (m, fat_dogs) in &methods {
         let mut p = params.clone();
-        if p.dogs > 1 {
-            p.fat_dogs = FatDogs::ALL[i];
+        if let Some(f) = fat_dogs {
+            p.fat_dogs = *f;
         }
         let mut world = World::new(p, m, a.seed)?;
         world.run();
@@ -805,8 +893,10 @@ pub fn compare(a: CompareArgs) -> CliResult {
                 success: r.success,
                 steps: r.steps,
                 distance: r.distance,
-                fat_dogs: r.fat_dogs,
+                fat_dogs: r.fat_dogs.filter(|_| r.split.is_none()),
                 dog_distances: (r.dogs > 1).then_some(r.dog_distances),
+                split: r.split,
+                routes: r.split.and(r.routes),
                 route_cost: r.route_cost,
                 initial_route_cost: r.initial_route_cost,
                 replan_count: r.replan_count,
@@ -831,8 +921,8 @@ pub fn compare(a: CompareArgs) -> CliResult {
     let w = if params.dogs > 1 {
         let _ = writeln!(
             out,
-            "dogs M = {} (flight {}); the proposed method for several dogs comes later",
-            params.dogs, params.flight_combine
+            "dogs M = {} (flight {}); the proposed rows split the sheep ({}; W is that objective)",
+            params.dogs, params.flight_combine, a.split.split
         );
         11
     } else {
@@ -857,7 +947,9 @@ pub fn compare(a: CompareArgs) -> CliResult {
             out,
             "{:<10} {:<w$} {:>7} {:>7} {:>12.3} {:>12} {:>8}",
             r.method.name(),
-            r.operator.or(r.fat_dogs.map(FatDogs::name)).unwrap_or("-"),
+            r.operator
+                .or(r.fat_dogs.filter(|_| r.split.is_none()).map(FatDogs::name))
+                .unwrap_or("-"),
             r.success,
             r.steps,
             r.distance,
