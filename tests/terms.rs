@@ -451,50 +451,108 @@ fn team_terms_are_the_step_and_allocate_nothing() {
                 flight_combine,
                 ..with_model(&Params::with_flock(40, 0.001), preset)
             };
-            let mut world = World::new(params, &Method::Fat, 5).unwrap();
+            let world = World::new(params, &Method::Fat, 5).unwrap();
             assert_eq!(world.dogs().len(), m);
-            let mut terms = StepTerms::new();
-            for k in 0..60 {
-                if world.outcome() != Outcome::Running {
-                    break;
-                }
-                terms.compute(&world);
-                let before = allocations();
-                terms.compute(&world);
-                let dogs = *world.dogs();
-                let x = world.sheep().to_vec();
-                let warm = k > 0;
-                let counted = allocations();
-                world.step();
-                if warm {
-                    assert_eq!(
-                        allocations(),
-                        counted,
-                        "a step allocates ({preset}, M = {m}, k = {k})"
-                    );
-                }
-                assert_eq!(counted - before, 1, "only the copy of the sheep allocates");
-                assert_eq!(terms.dogs().len(), m);
-                assert_eq!(world.last_commands(), terms.commands(), "k = {k}");
-                for (j, t) in terms.dogs().iter().enumerate() {
-                    assert_eq!(bits(world.dogs().velocities()[j]), bits(t.velocity));
-                    assert_eq!(
-                        bits(world.dogs().positions()[j]),
-                        bits(dogs.positions()[j] + t.velocity)
-                    );
-                    assert_eq!(
-                        world.dogs().distances()[j].to_bits(),
-                        (dogs.distances()[j] + t.velocity.length()).to_bits()
-                    );
-                }
-                for (i, &v) in terms.sheep().velocities().iter().enumerate() {
-                    assert_eq!(bits(world.flock().velocities[i]), bits(v), "v_{i}[{k}]");
-                    assert_eq!(bits(world.sheep()[i]), bits(x[i] + v));
-                }
-                assert_eq!(world.distance(), world.dogs().total_distance());
-            }
+            check_team_run(world, 60, &format!("{preset}, M = {m}"));
         }
     }
+}
+
+/// Steps a world of several dogs up to `max` times, checking at every k that each dog's terms and command and
+/// every sheep's velocity are what the step then does, and that stepping and computing the terms allocate
+/// nothing once warm. Returns the world.
+fn check_team_run(mut world: World, max: u32, label: &str) -> World {
+    let m = world.dogs().len();
+    let mut terms = StepTerms::new();
+    for k in 0..max {
+        if world.outcome() != Outcome::Running {
+            break;
+        }
+        terms.compute(&world);
+        let before = allocations();
+        terms.compute(&world);
+        let dogs = *world.dogs();
+        let x = world.sheep().to_vec();
+        let warm = k > 0;
+        let counted = allocations();
+        world.step();
+        if warm {
+            assert_eq!(
+                allocations(),
+                counted,
+                "a step allocates ({label}, k = {k})"
+            );
+        }
+        assert_eq!(counted - before, 1, "only the copy of the sheep allocates");
+        assert_eq!(terms.dogs().len(), m);
+        assert_eq!(world.last_commands(), terms.commands(), "{label}, k = {k}");
+        for (j, t) in terms.dogs().iter().enumerate() {
+            assert_eq!(bits(world.dogs().velocities()[j]), bits(t.velocity));
+            assert_eq!(
+                bits(world.dogs().positions()[j]),
+                bits(dogs.positions()[j] + t.velocity)
+            );
+            assert_eq!(
+                world.dogs().distances()[j].to_bits(),
+                (dogs.distances()[j] + t.velocity.length()).to_bits()
+            );
+        }
+        for (i, &v) in terms.sheep().velocities().iter().enumerate() {
+            assert_eq!(bits(world.flock().velocities[i]), bits(v), "v_{i}[{k}]");
+            assert_eq!(bits(world.sheep()[i]), bits(x[i] + v));
+        }
+        assert_eq!(world.distance(), world.dogs().total_distance());
+    }
+    world
+}
+
+/// The proposed method for several dogs (issue 25 item 3): the terms are the step in every phase of every dog,
+/// while it helps and while it rests, under both split objectives, and nothing allocates once warm.
+#[test]
+fn team_proposed_terms_are_the_step() {
+    use sheepdog::guidance::TeamHome;
+    use sheepdog::route::SplitObjective;
+    let mut phases = std::collections::HashSet::new();
+    let mut rested = false;
+    for (m, split, home, seed) in [
+        (2, SplitObjective::Makespan, TeamHome::Help, 1),
+        (3, SplitObjective::Sum, TeamHome::Help, 2),
+        (3, SplitObjective::Makespan, TeamHome::Rest, 3),
+        (4, SplitObjective::Sum, TeamHome::Rest, 4),
+    ] {
+        let params = Params {
+            dogs: m,
+            ..Params::with_flock(12, 0.002)
+        };
+        let options = ProposedOptions {
+            split,
+            home,
+            ..ProposedOptions::default()
+        };
+        let solver = Solver::Rls {
+            operator: Operator::Reverse,
+            iterations: 2000,
+        };
+        let world = World::new(params, &Method::Proposed { solver, options }, seed).unwrap();
+        let label = format!("M = {m}, {split}, {home}");
+        // Follow each dog's phase through the run (the helper steps it; here the phases are sampled after).
+        let mut w = world.clone();
+        while w.step() {
+            let t = w.guidance().team().unwrap();
+            for j in 0..m {
+                if let Some(d) = t.dog(j) {
+                    phases.insert(d.phase());
+                }
+            }
+            rested |= w.resting().iter().any(|&r| r);
+        }
+        let done = check_team_run(world, u32::MAX, &label);
+        assert_eq!(done.summary(), w.summary(), "{label}");
+    }
+    for p in [Phase::Approach, Phase::Gather, Phase::Drive] {
+        assert!(phases.contains(&p), "{p:?} never seen");
+    }
+    assert!(rested, "no dog ever rested");
 }
 
 /// With one dog, `flight_combine` and `fat_dogs` change nothing: the run is the default one bit for bit.

@@ -43,7 +43,7 @@ pub use proposed::{
     ReplanOptions, Replanner, SwitchRule,
 };
 pub use strombom::{StrombomDecision, StrombomMode, StrombomOptions};
-pub use team::Team;
+pub use team::{Team, TeamHome};
 
 /// The arguments of the control law for one step.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -375,7 +375,7 @@ impl Guidance {
             Guidance::Strombom(o) => strombom_command(&strombom::decide(o, sheep, dog, goal)),
             Guidance::Team(t) => t
                 .command(0, k, sheep, dog, goal)
-                .unwrap_or_else(|| Fat.command(sheep, dog, goal)),
+                .map_or_else(|| Fat.command(sheep, dog, goal), |(c, _)| c),
         }
     }
 

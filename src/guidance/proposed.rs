@@ -37,6 +37,7 @@ use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
 use super::fat::fat_command;
+use super::team::TeamHome;
 use super::{farthest_from, nearest_to, Decision, DogCommand, Phase, Repelled};
 use crate::choice::{impl_choice, Choice};
 use crate::error::{Error, Result};
@@ -106,6 +107,10 @@ pub struct ProposedOptions {
     /// to JSON only when not the default `makespan`, so every one-dog configuration keeps its JSON and hash.
     #[serde(skip_serializing_if = "SplitObjective::is_default")]
     pub split: SplitObjective,
+    /// With several dogs, what a dog does once its sheep are all in the goal ([`super::team`]); ignored with
+    /// one dog, and written to JSON only when not the default `help`.
+    #[serde(skip_serializing_if = "TeamHome::is_default")]
+    pub home: TeamHome,
 }
 
 /// A sheep's entry into I.
@@ -634,7 +639,8 @@ mod tests {
             ProposedOptions {
                 switch: SwitchRule::Pseudocode,
                 nearest: NearestScope::All,
-                split: SplitObjective::Makespan
+                split: SplitObjective::Makespan,
+                home: TeamHome::Help
             }
         );
         // The split is written only when not the default, so one-dog options keep their JSON.
@@ -648,6 +654,9 @@ mod tests {
             .unwrap()
             .contains(r#""split":"sum""#));
         assert!(serde_json::from_str::<ProposedOptions>(r#"{"split": "max"}"#).is_err());
+        let rest: ProposedOptions = serde_json::from_str(r#"{"home": "rest"}"#).unwrap();
+        assert_eq!(rest.home, TeamHome::Rest);
+        assert!(serde_json::from_str::<ProposedOptions>(r#"{"home": "sleep"}"#).is_err());
     }
 
     #[test]

@@ -546,9 +546,7 @@ impl World {
             let x = &self.flock.positions;
             let mut acted: [Option<(DogCommand, Phase)>; MAX_DOGS] = [None; MAX_DOGS];
             for (j, (a, &dog)) in acted.iter_mut().zip(self.pack.positions()).enumerate() {
-                *a = team
-                    .command(j, self.k, x, dog, self.params.goal)
-                    .map(|c| (c, team.dog(j).map_or(Phase::Drive, Proposed::phase)));
+                *a = team.command(j, self.k, x, dog, self.params.goal);
             }
             // After the join tests ran: the repulsion sets are the updated ones (no sheep joining any more).
             self.proposed_terms(|j| acted[j].map(|(c, phase)| (c, phase, None)))
@@ -912,6 +910,82 @@ mod tests {
         assert!(World::from_flock(p.clone(), Flock::at_rest(vec![]), Guidance::Fat(Fat)).is_err());
         let nan = Flock::at_rest(vec![DVec2::new(f64::NAN, 0.0)]);
         assert!(World::from_flock(p, nan, Guidance::Fat(Fat)).is_err());
+    }
+
+    #[test]
+    fn routes_of_one_dog_and_of_a_team() {
+        let solver = Solver::Rls {
+            operator: crate::route::Operator::Reverse,
+            iterations: 500,
+        };
+        let method = Method::Proposed {
+            solver,
+            options: ProposedOptions::default(),
+        };
+        let one = World::new(Params::with_flock(9, 0.001), &method, 2).unwrap();
+        assert_eq!(one.route_count(), 1);
+        assert_eq!(one.route(0), one.order());
+        assert_eq!(one.route(0), Some(&one.plan().unwrap().order[..]));
+        assert_eq!((one.route(1), one.team_plan()), (None, None));
+        let fat = World::fat(Params::with_flock(9, 0.001), 2).unwrap();
+        assert_eq!((fat.route_count(), fat.route(0)), (0, None));
+
+        let params = Params {
+            dogs: 3,
+            ..Params::with_flock(9, 0.001)
+        };
+        let team = World::new(params.clone(), &method, 2).unwrap();
+        assert_eq!(team.route_count(), 3);
+        let plan = team.team_plan().unwrap();
+        let mut all: Vec<usize> = (0..3)
+            .flat_map(|j| team.route(j).unwrap().to_vec())
+            .collect();
+        assert_eq!(team.route(3), None);
+        assert_eq!(team.order(), team.route(0));
+        for (j, r) in plan.routes.iter().enumerate() {
+            assert_eq!(team.route(j), Some(&r[..]));
+        }
+        all.sort_unstable();
+        assert_eq!(all, (0..9).collect::<Vec<_>>());
+        assert_eq!(team.dog_starts().len(), 3);
+        // The same (params, method, seed): the same run, bit for bit.
+        let (mut a, mut b) = (
+            team.clone(),
+            World::new(params.clone(), &method, 2).unwrap(),
+        );
+        assert_eq!(a.run(), b.run());
+        assert_eq!(a.dogs().positions(), b.dogs().positions());
+        // A plan that does not fit the flock or the dogs is refused.
+        let flock = team.flock().clone();
+        let mut bad = plan.clone();
+        let stolen = bad.routes[1][0];
+        bad.routes[0].push(stolen);
+        let starts = team.dog_starts().to_vec();
+        let e = World::with_team_plan(
+            params.clone(),
+            flock.clone(),
+            &starts,
+            bad,
+            method.options().unwrap(),
+        );
+        assert!(matches!(e, Err(Error::Input(_))));
+        let e = World::with_team_plan(
+            params.clone(),
+            flock,
+            &starts[..1],
+            plan.clone(),
+            ProposedOptions::default(),
+        )
+        .unwrap_err();
+        assert_eq!(e.field(), Some("dogs"));
+        // Re-planning still takes one dog.
+        let replan = Method::Replan {
+            solver,
+            options: ProposedOptions::default(),
+            replan: ReplanOptions::recommended(),
+        };
+        let e = World::new(params, &replan, 2).unwrap_err();
+        assert_eq!(e.field(), Some("dogs"));
     }
 
     #[test]

@@ -23,7 +23,7 @@ use sheepdog::experiment::ExperimentError;
 use sheepdog::guidance::proposed::{DEFAULT_REPLAN_DRIFT, DEFAULT_REPLAN_EVERY};
 use sheepdog::guidance::{
     Method, MethodKind, NearestScope, ProposedOptions, ReplanFrom, ReplanOptions, StrombomOptions,
-    SwitchRule,
+    SwitchRule, TeamHome,
 };
 use sheepdog::params::{
     Alignment, DogStart, FatDogs, FlightCombine, ModelOptions, ModelPreset, Params,
@@ -296,6 +296,18 @@ impl Described for SplitObjective {
                 "the longest dog's route, ties broken by the sum of the routes (the default)"
             }
             SplitObjective::Sum => "the sum of the dogs' routes",
+        }
+        .into()
+    }
+}
+
+impl Described for TeamHome {
+    fn help(self) -> String {
+        match self {
+            TeamHome::Help => {
+                "FAT over every sheep (farthest from the goal, eq. 15) until all are home (the default)"
+            }
+            TeamHome::Rest => "stand still",
         }
         .into()
     }
@@ -631,7 +643,8 @@ pub struct ProposedArgs {
     pub nearest: NearestScope,
 }
 
-/// The route split of the proposed method with several dogs (docs/several-dogs.md); `simulate` and `compare`.
+/// The proposed method's options with several dogs (docs/several-dogs.md): the route split and what a dog does
+/// once home; `simulate` and `compare`.
 #[derive(Debug, Clone, Copy, Args)]
 pub struct SplitArgs {
     /// With several dogs (--dogs M > 1), what the proposed method's route split among them minimises: the
@@ -639,6 +652,10 @@ pub struct SplitArgs {
     /// changes nothing.
     #[arg(long, default_value_t = SplitObjective::Makespan, value_parser = choice::<SplitObjective>())]
     pub split: SplitObjective,
+    /// With several dogs, what a dog of the proposed method does once its own sheep are all in the goal while
+    /// others are not. With one dog it is accepted and changes nothing.
+    #[arg(long, default_value_t = TeamHome::Help, value_parser = choice::<TeamHome>())]
+    pub home: TeamHome,
 }
 
 impl SplitArgs {
@@ -650,6 +667,7 @@ impl SplitArgs {
                 mut options,
             } => {
                 options.split = self.split;
+                options.home = self.home;
                 Method::Proposed { solver, options }
             }
             other => other,
