@@ -96,14 +96,16 @@ fn compare_with_several_dogs_compares_the_fat_rules() {
         "",
     ));
     let rows = rows.as_array().unwrap();
-    assert_eq!(rows.len(), 2);
+    // FAT under both rules, then the proposed rows (tests/cli/split.rs).
+    assert_eq!(rows.len(), 5);
     assert_eq!(
         (rows[0]["fat_dogs"].as_str(), rows[1]["fat_dogs"].as_str()),
         (Some("shared"), Some("partitioned"))
     );
-    assert!(rows
+    assert!(rows[..2]
         .iter()
         .all(|r| r["method"] == "fat" && r["dog_distances"].as_array().unwrap().len() == 2));
+    assert!(rows[2..].iter().all(|r| r["method"] == "proposed"));
 }
 
 #[test]
@@ -172,15 +174,15 @@ fn bad_team_input_names_the_field_and_writes_nothing() {
         (&["compare", "--dogs", "0"], "dogs"),
         (
             &[
-                "simulate", "--dogs", "2", "--method", "proposed", "--trace", &trace,
+                "simulate", "--dogs", "2", "--method", "replan", "--trace", &trace,
             ],
-            "invalid dogs = 2",
+            "invalid dogs = 2: must be 1 with this method",
         ),
         (
             &[
-                "simulate", "--dogs", "2", "--method", "replan", "--trace", &trace,
+                "simulate", "--dogs", "2", "--method", "strombom", "--trace", &trace,
             ],
-            "comes later",
+            "invalid dogs = 2",
         ),
     ] {
         assert_clean_error(&sheepdog(args, ""), needle);

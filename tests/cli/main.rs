@@ -18,6 +18,7 @@ use cli::{assert_clean_error, json_of, sheepdog, sheepdog_head};
 mod dogs;
 mod errors;
 mod run;
+mod split;
 mod sweep;
 
 /// The keys of a JSON object, sorted.
