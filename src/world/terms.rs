@@ -18,7 +18,7 @@
 //! [`crate::sim::terms`]); `tests/terms.rs` checks it bit for bit against [`World::step`] for FAT, for the
 //! proposed method in each phase and for the re-planning method across its re-plans, under every model reading.
 //!
-//! With several dogs (FAT only, see [`crate::world`]) the decision is dog 1's and [`StepTerms::dogs`] and
+//! With several dogs (FAT or the proposed method, see [`crate::world`]) the decision is dog 1's and [`StepTerms::dogs`] and
 //! [`StepTerms::commands`] hold every dog's terms and command, from the computation [`World::step`] itself makes;
 //! the sheep's flight terms are the combined ones.
 //!
