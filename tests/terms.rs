@@ -433,6 +433,37 @@ fn step_one_of_a_warm_search_allocates_nothing() {
     assert_eq!(allocations(), before);
 }
 
+/// The route split's RLS (several dogs) evaluates and applies its moves without allocating, trace included.
+#[test]
+fn a_warm_split_search_allocates_nothing() {
+    use sheepdog::route::{SplitObjective, SplitSearch, TeamProblem};
+    let sheep: Vec<DVec2> = (0..40)
+        .map(|k| {
+            DVec2::new(
+                f64::from(k * 37 % 23) * 5.0,
+                f64::from(k * 53 % 19) * 7.0 - 40.0,
+            )
+        })
+        .collect();
+    let starts = [
+        DVec2::new(-30.0, 50.0),
+        DVec2::new(30.0, -50.0),
+        DVec2::new(50.0, 30.0),
+    ];
+    let problem = TeamProblem::new(&starts, &sheep, DVec2::ZERO).unwrap();
+    for &op in Operator::ALL {
+        for objective in SplitObjective::ALL {
+            let mut search = SplitSearch::new(problem.clone(), op, 3000, *objective, 1);
+            search.record_trace(true);
+            search.step(1);
+            let before = allocations();
+            let p = search.step(2000);
+            assert_eq!(allocations(), before, "{op} {objective}");
+            assert!(p.accepted > 0);
+        }
+    }
+}
+
 /// Several dogs (issue 25): at every k, each dog's terms and command and every sheep's velocity are what the step
 /// then does, under both FAT rules and both flight combinations and every model reading; stepping and computing
 /// the terms allocate nothing once warm.

@@ -83,8 +83,8 @@ fn several_dogs_split_the_sheep() {
     // The same seed, the same run; the exact split is at least as short.
     let a = simulate(&["--dogs", "2"]);
     assert_eq!(a, simulate(&["--dogs", "2"]));
-    let exact = json_of(&sheepdog(
-        &[
+    let eight = |operator: &str| {
+        let args = [
             "simulate",
             "--n",
             "8",
@@ -95,20 +95,14 @@ fn several_dogs_split_the_sheep() {
             "--method",
             "proposed",
             "--operator",
-            "exact",
+            operator,
             "--dogs",
             "3",
             "--json",
-        ],
-        "",
-    ));
-    let rls = json_of(&sheepdog(
-        &[
-            "simulate", "--n", "8", "--rho", "0.002", "--seed", "2", "--method", "proposed",
-            "--dogs", "3", "--json",
-        ],
-        "",
-    ));
+        ];
+        json_of(&sheepdog(&args, ""))
+    };
+    let (exact, rls) = (eight("exact"), eight("reverse"));
     assert!(exact["route_cost"].as_f64().unwrap() <= rls["route_cost"].as_f64().unwrap() + 1e-9);
     // The text output names the split.
     let text = sheepdog(
