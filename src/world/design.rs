@@ -30,7 +30,11 @@ impl RouteDesign {
     /// planner takes, on `solver` for the exact solver beyond its size limit.
     pub fn new(params: Params, solver: Solver, seed: u64) -> Result<Self> {
         let params = with_dog_start(params, seed)?;
-        super::refuse_dogs(&params)?;
+        super::refuse_dogs_in(
+            &params,
+            "1 for a route design, which plans one dog's route (with several dogs the proposed method \
+             plans its route split in World::new, World::with_team_plan; docs/several-dogs.md)",
+        )?;
         let flock = place(&params, seed)?;
         let problem = RouteProblem::for_flock(&params, &flock)?;
         let search = RouteSearch::new(problem, solver, seed)?;

@@ -57,13 +57,17 @@ use crate::sim::{dog_start, place, Flock, FlockDynamics};
 
 /// The error of a method that does not take several dogs (the re-planning method, Strömbom's dog).
 fn refuse_dogs(params: &Params) -> Result<()> {
+    refuse_dogs_in(
+        params,
+        "1 with this method (several dogs run FAT or the proposed method; the re-planning method and \
+         Strömbom's dog take one dog, docs/several-dogs.md)",
+    )
+}
+
+/// The error naming `dogs` when `params` has several dogs, with `expected` as its message.
+fn refuse_dogs_in(params: &Params, expected: &str) -> Result<()> {
     if params.dogs > 1 {
-        return Err(Error::out_of_range(
-            "dogs",
-            params.dogs,
-            "1 with this method (several dogs run FAT or the proposed method; the re-planning method and \
-             Strömbom's dog take one dog, docs/several-dogs.md)",
-        ));
+        return Err(Error::out_of_range("dogs", params.dogs, expected));
     }
     Ok(())
 }
@@ -255,6 +259,7 @@ impl World {
                 replan,
             } => {
                 replan.validate(params.max_steps)?;
+                refuse_dogs(&params)?;
                 let mut design = RouteDesign::new(params, *solver, seed)?;
                 design.finish();
                 design.into_replanning_world(*options, *replan)
