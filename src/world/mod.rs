@@ -605,16 +605,8 @@ impl World {
         for ((t, cmd), &dog) in terms.iter_mut().zip(&cmds).zip(self.pack.positions()) {
             let repelled = self
                 .guidance
-                .repelled(Phase::Fat, cmd.nearest, None, x.len())
-                .map(|i| x[i]);
-            *t = DogTerms::with_law(
-                &self.law,
-                dog,
-                x[cmd.target],
-                x[cmd.nearest],
-                cmd.push_point,
-                repelled,
-            );
+                .repelled(Phase::Fat, cmd.nearest, None, x.len());
+            *t = self.law_terms(dog, cmd, repelled);
         }
         TeamStep {
             commands: cmds,
@@ -652,20 +644,29 @@ impl World {
                 step.resting[j] = true;
                 continue;
             };
-            let repelled = team
-                .repelled(j, phase, cmd.nearest, joining, x.len())
-                .map(|i| x[i]);
+            let repelled = team.repelled(j, phase, cmd.nearest, joining, x.len());
             step.commands[j] = cmd;
-            step.terms[j] = DogTerms::with_law(
-                &self.law,
-                dog,
-                x[cmd.target],
-                x[cmd.nearest],
-                cmd.push_point,
-                repelled,
-            );
+            step.terms[j] = self.law_terms(dog, &cmd, repelled);
         }
         step
+    }
+
+    /// The terms of eq. 11 for the dog at `dog` under `cmd`, its repulsion over the sheep `repelled`.
+    fn law_terms(
+        &self,
+        dog: DVec2,
+        cmd: &DogCommand,
+        repelled: impl Iterator<Item = usize>,
+    ) -> DogTerms {
+        let x = &self.flock.positions;
+        DogTerms::with_law(
+            &self.law,
+            dog,
+            x[cmd.target],
+            x[cmd.nearest],
+            cmd.push_point,
+            repelled.map(|i| x[i]),
+        )
     }
 
     /// Steps until success or censoring; returns the summary.
