@@ -291,11 +291,12 @@ paper,all-joined,gathered,10000,10000,1,fixed,,,dog,20,0.001,reverse,0,21,true,4
 paper,all-joined,gathered,10000,10000,1,fixed,,,dog,20,0.001,fat,0,21,true,800,1000,,
 ";
 
-/// Rows of the paper's configuration without their producer columns (`rows`, one a line) as a runs CSV: the
-/// header, and each row with this code's producer columns.
+/// Rows of the paper's configuration without their producer columns (`rows`, one a line) as a runs CSV of the
+/// one-dog layout (before several dogs, which is still read as one dog's runs): the header, and each row with
+/// this code's producer columns.
 fn runs_csv(rows: &str) -> String {
     let producer = format!(",{VERSION},{}", Config::default().hash());
-    let mut text = record::header_line();
+    let mut text = format!("{}\n", record::HEADER_ONE_DOG);
     for line in rows.lines() {
         text.push_str(line);
         text.push_str(&producer);

@@ -88,8 +88,9 @@ fn probe_digest(readings: &[sheepdog::params::ModelPreset]) -> u64 {
         let sweep = Sweep::with_method_names(config, vec![10], vec![0.001], &methods, 2).unwrap();
         for job in sweep.jobs(Shard::WHOLE) {
             let fields = run_job(&config, &job).unwrap().fields();
-            // The columns the probe was pinned with: every column but the producer's and the dog-start and
-            // re-planning settings (added later; fixed, off here, and not in the hash at those values).
+            // The columns the probe was pinned with: every column but the producer's and those added later
+            // (the dog-start and re-planning settings, fixed and off here, and the team, one dog here: none in the
+            // hash at those values).
             let pinned: Vec<&str> = HEADER
                 .iter()
                 .zip(&fields)
@@ -106,12 +107,17 @@ fn probe_digest(readings: &[sheepdog::params::ModelPreset]) -> u64 {
     fnv1a64(text.as_bytes())
 }
 
-/// The configuration columns added after the probe was pinned: left out of its text.
-const LATER_COLUMNS: [&str; 4] = [
+/// The columns added after the probe was pinned: left out of its text (the dog's start and re-planning; the team
+/// of issue 25, one dog here: `dogs` 1, no combine, no rule, `max_distance` = `distance`).
+const LATER_COLUMNS: [&str; 8] = [
     "dog_start_mode",
     "replan_every",
     "replan_drift",
     "replan_from",
+    "dogs",
+    "flight_combine",
+    "fat_dogs",
+    "max_distance",
 ];
 
 /// The readings of the probe behind [`RESULTS`]: the four it was pinned with. A reading added later gets its own

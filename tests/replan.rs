@@ -572,7 +572,7 @@ fn the_sweep_records_the_triggers_and_the_dog_start_and_the_report_compares_tria
     let rows = sheepdog::experiment::record::read_rows_from(text.as_bytes(), "runs").unwrap();
     assert_eq!(rows.len(), 2 * 3 * 3);
     assert!(
-        text.contains(",1,random,,15,destination,10,0.001,replan-reverse,0,"),
+        text.contains(",1,random,,15,destination,10,0.001,1,,replan-reverse,,0,"),
         "{text}"
     );
     for r in &rows {

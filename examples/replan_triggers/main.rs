@@ -113,7 +113,13 @@ fn run(sweep: &Sweep) -> (Vec<RunRow>, f64) {
             let mut world = World::new(params, &config.method(&job.method), job.seed)
                 .expect("the study's settings are valid");
             let summary = world.run();
-            let row = RunRow::from_run(config, job, &summary, world.plan());
+            let row = RunRow::from_run(
+                config,
+                job,
+                &summary,
+                world.dogs().max_distance(),
+                world.plan(),
+            );
             (row, world.replans().len())
         })
         .collect();

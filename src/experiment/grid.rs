@@ -10,7 +10,7 @@ use serde::Serialize;
 
 use crate::choice::Choice;
 use crate::guidance::{Method, ProposedOptions, ReplanOptions};
-use crate::params::{self, DogStart, ModelOptions, Params};
+use crate::params::{self, DogStart, FatDogs, FlightCombine, ModelOptions, Params};
 use crate::rng::derive_seed;
 use crate::route::{Solver, DEFAULT_ITERATIONS};
 
@@ -89,6 +89,114 @@ pub(crate) fn trigger_text<T: std::fmt::Display>(t: Option<T>, off: &str) -> Str
     t.map_or_else(|| off.to_string(), |v| v.to_string())
 }
 
+/// The team of one run (issue 25, docs/several-dogs.md): M, and where M > 1 how eq. 7 combines the dogs and, for
+/// FAT, the target rule. A run of one dog has neither ([`Team::ONE`]): with one dog both options change nothing,
+/// so a one-dog row is the same whatever a sweep sets them to, and the same as before they existed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct Team {
+    /// M, 1..=[`params::MAX_DOGS`].
+    pub dogs: usize,
+    /// How eq. 7 combines the dogs: `Some` exactly where M > 1.
+    pub flight_combine: Option<FlightCombine>,
+    /// FAT's target rule: `Some` exactly for a FAT run with M > 1.
+    pub fat_dogs: Option<FatDogs>,
+}
+
+impl Default for Team {
+    fn default() -> Self {
+        Team::ONE
+    }
+}
+
+impl Team {
+    /// One dog: the paper's.
+    pub const ONE: Team = Team {
+        dogs: 1,
+        flight_combine: None,
+        fat_dogs: None,
+    };
+
+    /// The team of `dogs` dogs combined by `combine`, FAT's rule `fat` (for a FAT run), normalised: with one
+    /// dog, [`Team::ONE`].
+    #[must_use]
+    pub fn of(dogs: usize, combine: FlightCombine, fat: Option<FatDogs>) -> Self {
+        if dogs <= 1 {
+            return Team::ONE;
+        }
+        Team {
+            dogs,
+            flight_combine: Some(combine),
+            fat_dogs: fat,
+        }
+    }
+
+    /// Whether this is one dog.
+    #[must_use]
+    pub fn is_one(&self) -> bool {
+        self.dogs == 1
+    }
+
+    /// The team without FAT's rule: what the run's `config_hash` covers (the rule, like the method, is the
+    /// row's own column).
+    #[must_use]
+    pub fn hashed(&self) -> Self {
+        Team {
+            fat_dogs: None,
+            ..*self
+        }
+    }
+
+    /// `params` with this team (M, the combine and FAT's rule where set; the one-dog defaults otherwise).
+    #[must_use]
+    pub fn apply(&self, params: Params) -> Params {
+        Params {
+            dogs: self.dogs,
+            flight_combine: self.flight_combine.unwrap_or_default(),
+            fat_dogs: self.fat_dogs.unwrap_or_default(),
+            ..params
+        }
+    }
+
+    /// The order of runs within a cell and trial and of sorted rows: M, then the combine, then the rule.
+    pub(crate) fn sort_key(&self) -> (usize, Option<usize>, Option<usize>) {
+        (
+            self.dogs,
+            self.flight_combine
+                .map(|c| FlightCombine::ALL.iter().position(|x| *x == c).unwrap_or(0)),
+            self.fat_dogs
+                .map(|r| FatDogs::ALL.iter().position(|x| *x == r).unwrap_or(0)),
+        )
+    }
+
+    /// The team in words: `1 dog`, `3 dogs (sum, partitioned)`.
+    #[must_use]
+    pub fn describe(&self) -> String {
+        if self.is_one() {
+            return "1 dog".into();
+        }
+        let mut parts = vec![self.flight_combine.unwrap_or_default().name()];
+        if let Some(r) = self.fat_dogs {
+            parts.push(r.name());
+        }
+        format!("{} dogs ({})", self.dogs, parts.join(", "))
+    }
+}
+
+/// Whether `method` runs with `dogs` dogs (FAT always; the other methods as [`crate::world::World`] accepts them:
+/// probed once on a small flock, so a method that gains several dogs is swept with them without a change here).
+#[must_use]
+pub fn runs_with_dogs(config: &Config, method: &SweepMethod, dogs: usize) -> bool {
+    if dogs <= 1 || *method == SweepMethod::Fat {
+        return true;
+    }
+    let params = Params {
+        max_steps: 1,
+        ..Team::of(dogs, FlightCombine::Sum, None).apply(config.params(2, 0.001))
+    };
+    let probe = method.with_iterations(1);
+    crate::world::World::new(params, &config.method(&probe), 0).is_ok()
+}
+
 impl Config {
     /// Table 1 with flock (`n`, `rho`), this configuration's model, T and dog start.
     #[must_use]
@@ -99,6 +207,12 @@ impl Config {
             dog_start_mode: self.dog_start,
             ..Params::with_flock(n, rho)
         }
+    }
+
+    /// [`Config::params`] with the team `team` ([`Team::apply`]).
+    #[must_use]
+    pub fn team_params(&self, n: usize, rho: f64, team: Team) -> Params {
+        team.apply(self.params(n, rho))
     }
 
     /// The guidance method of `m` under this configuration.
@@ -220,6 +334,10 @@ pub struct Job {
     pub method: SweepMethod,
     /// The trial seed ([`trial_seed`]).
     pub seed: u64,
+    /// The team ([`Team::ONE`] unless the sweep lists several dogs).
+    pub team: Team,
+    /// The job's place among the jobs of its cell and trial (0-based, in grid order).
+    pub slot: usize,
 }
 
 /// A deterministic slice of a sweep: shard `index` of `count` (1-based), written `i/n`.
@@ -267,7 +385,8 @@ impl std::fmt::Display for Shard {
     }
 }
 
-/// A sweep: a configuration, the N and ρ lists, the methods and the number of trials.
+/// A sweep: a configuration, the N and ρ lists, the methods and the number of trials; and the teams (issue 25):
+/// the M list, FAT's target rules and the flight combine (one dog unless set, [`Sweep::with_team`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Sweep {
     config: Config,
@@ -275,6 +394,11 @@ pub struct Sweep {
     rhos: Vec<f64>,
     methods: Vec<SweepMethod>,
     trials: u32,
+    dogs: Vec<usize>,
+    fat_dogs: Vec<FatDogs>,
+    flight_combine: FlightCombine,
+    /// The (M, method index) pairs whose method does not run with M dogs ([`runs_with_dogs`]).
+    without: Vec<(usize, usize)>,
 }
 
 impl Sweep {
@@ -291,6 +415,10 @@ impl Sweep {
             rhos: DEFAULT_RHOS.to_vec(),
             methods,
             trials: DEFAULT_TRIALS,
+            dogs: vec![1],
+            fat_dogs: vec![FatDogs::Shared],
+            flight_combine: FlightCombine::Sum,
+            without: Vec::new(),
         }
     }
 
@@ -400,7 +528,138 @@ impl Sweep {
             rhos,
             methods,
             trials,
+            dogs: vec![1],
+            fat_dogs: vec![FatDogs::Shared],
+            flight_combine: FlightCombine::Sum,
+            without: Vec::new(),
         })
+    }
+
+    /// This sweep over the teams of `dogs` dogs (each M in 1..=[`params::MAX_DOGS`], once), FAT with each of the
+    /// target rules `fat_dogs` where M > 1 (one FAT run where M = 1, where the rule changes nothing), the dogs'
+    /// flight terms combined by `combine` where M > 1. Every method runs with every M it can run with
+    /// ([`runs_with_dogs`]); see [`Sweep::skipped_teams`] for the others.
+    ///
+    /// # Errors
+    /// [`ExperimentError::Setting`] naming `dogs` or `fat_dogs` for an empty or repeated list entry;
+    /// [`ExperimentError::Model`] naming `dogs` for an M out of range.
+    pub fn with_team(
+        mut self,
+        dogs: Vec<usize>,
+        fat_dogs: Vec<FatDogs>,
+        combine: FlightCombine,
+    ) -> Result<Self> {
+        let refuse = |field: &'static str, reason: &'static str, value: Option<String>, message| {
+            Err(ExperimentError::Setting {
+                field,
+                reason,
+                value,
+                message,
+            })
+        };
+        if dogs.is_empty() {
+            return refuse("dogs", "empty", None, "the M list must not be empty".into());
+        }
+        if fat_dogs.is_empty() {
+            return refuse(
+                "fat_dogs",
+                "empty",
+                None,
+                "the list of FAT's target rules must not be empty".into(),
+            );
+        }
+        for (i, m) in dogs.iter().enumerate() {
+            params::validate_dogs(*m)?;
+            if dogs[..i].contains(m) {
+                return refuse(
+                    "dogs",
+                    "twice",
+                    Some(m.to_string()),
+                    format!("M = {m} is listed twice"),
+                );
+            }
+        }
+        for (i, r) in fat_dogs.iter().enumerate() {
+            if fat_dogs[..i].contains(r) {
+                return refuse(
+                    "fat_dogs",
+                    "twice",
+                    Some(r.name().to_string()),
+                    format!("FAT's target rule {} is listed twice", r.name()),
+                );
+            }
+        }
+        self.without = dogs
+            .iter()
+            .flat_map(|&m| {
+                let config = self.config;
+                self.methods
+                    .iter()
+                    .enumerate()
+                    .filter(move |(_, method)| !runs_with_dogs(&config, method, m))
+                    .map(move |(i, _)| (m, i))
+            })
+            .collect();
+        self.dogs = dogs;
+        self.fat_dogs = fat_dogs;
+        self.flight_combine = combine;
+        Ok(self)
+    }
+
+    /// The M list.
+    #[must_use]
+    pub fn dogs(&self) -> &[usize] {
+        &self.dogs
+    }
+
+    /// FAT's target rules (for M > 1).
+    #[must_use]
+    pub fn fat_dogs(&self) -> &[FatDogs] {
+        &self.fat_dogs
+    }
+
+    /// How eq. 7 combines the dogs (for M > 1).
+    #[must_use]
+    pub fn flight_combine(&self) -> FlightCombine {
+        self.flight_combine
+    }
+
+    /// Whether the sweep has only one dog (the paper's sweep, and every sweep before issue 25).
+    #[must_use]
+    pub fn is_one_dog(&self) -> bool {
+        self.dogs == [1]
+    }
+
+    /// The teams method `method_index` runs with, in grid order: per M as listed, FAT once per target rule
+    /// where M > 1; none for an M the method cannot run with.
+    #[must_use]
+    pub fn teams(&self, method_index: usize) -> Vec<Team> {
+        let fat = self.methods[method_index] == SweepMethod::Fat;
+        let mut out = Vec::new();
+        for &m in &self.dogs {
+            if self.without.contains(&(m, method_index)) {
+                continue;
+            }
+            if m > 1 && fat {
+                out.extend(
+                    self.fat_dogs
+                        .iter()
+                        .map(|&r| Team::of(m, self.flight_combine, Some(r))),
+                );
+            } else {
+                out.push(Team::of(m, self.flight_combine, None));
+            }
+        }
+        out
+    }
+
+    /// The (M, method) pairs left out because the method does not run with M dogs.
+    #[must_use]
+    pub fn skipped_teams(&self) -> Vec<(usize, SweepMethod)> {
+        self.without
+            .iter()
+            .map(|&(m, i)| (m, self.methods[i]))
+            .collect()
     }
 
     /// A sweep over the given lists, its methods by name ([`SweepMethod`]'s [`Choice`] names, RLS with the
@@ -468,7 +727,8 @@ impl Sweep {
         out
     }
 
-    /// Every runnable job in grid order (cell, then trial, then method as listed), restricted to `shard`.
+    /// Every runnable job in grid order (cell, then trial, then M as listed, then method as listed, then FAT's
+    /// target rule as listed), restricted to `shard`.
     /// Methods that cannot run on a cell (see [`SweepMethod::supports`]) are left out; see [`Sweep::skipped`].
     #[must_use]
     pub fn jobs(&self, shard: Shard) -> Vec<Job> {
@@ -479,15 +739,27 @@ impl Sweep {
                 if !shard.contains(seed) {
                     continue;
                 }
-                for (method_index, method) in self.methods.iter().enumerate() {
-                    if method.supports(cell.n) {
-                        out.push(Job {
-                            cell,
-                            trial,
-                            method_index,
-                            method: *method,
-                            seed,
-                        });
+                let mut slot = 0;
+                for &m in &self.dogs {
+                    for (method_index, method) in self.methods.iter().enumerate() {
+                        if !method.supports(cell.n) {
+                            continue;
+                        }
+                        for team in self.teams(method_index) {
+                            if team.dogs != m {
+                                continue;
+                            }
+                            out.push(Job {
+                                cell,
+                                trial,
+                                method_index,
+                                method: *method,
+                                seed,
+                                team,
+                                slot,
+                            });
+                            slot += 1;
+                        }
                     }
                 }
             }

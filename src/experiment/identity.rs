@@ -20,7 +20,7 @@ use std::hash::Hasher;
 
 use serde::Serialize;
 
-use super::grid::{Config, SweepMethod};
+use super::grid::{Config, SweepMethod, Team};
 use super::record::{config_fields, HEADER};
 use crate::choice::Choice;
 use crate::guidance::Method;
@@ -90,12 +90,21 @@ pub struct Settings {
 }
 
 impl Settings {
-    /// The settings of `config`.
+    /// The settings of `config` (one dog).
     #[must_use]
     pub fn of(config: &Config) -> Self {
+        Self::of_team(config, Team::ONE)
+    }
+
+    /// The settings of `config` with the team `team` (issue 25): `params` gains M and the flight combine where
+    /// M > 1 (`dogs` and `flight_combine` of [`Params`], serialised only where they differ from one dog), so a
+    /// one-dog run hashes what it hashed before several dogs existed. FAT's target rule is not hashed: like the
+    /// method, it is the row's own column (`fat_dogs`).
+    #[must_use]
+    pub fn of_team(config: &Config, team: Team) -> Self {
         Self {
             config: *config,
-            params: config.params(0, 0.0),
+            params: config.team_params(0, 0.0, team.hashed()),
             methods: SweepMethod::ALL
                 .iter()
                 .filter(|m| !m.replans() || !config.replan.is_never())
@@ -129,12 +138,19 @@ pub struct Producer {
 }
 
 impl Producer {
-    /// This code, running `config`: [`VERSION`] and [`Config::hash`].
+    /// This code, running `config` with one dog: [`VERSION`] and [`Config::hash`].
     #[must_use]
     pub fn of(config: &Config) -> Self {
+        Self::of_team(config, Team::ONE)
+    }
+
+    /// This code, running `config` with the team `team`: [`VERSION`] and the hash of
+    /// [`Settings::of_team`].
+    #[must_use]
+    pub fn of_team(config: &Config, team: Team) -> Self {
         Self {
             version: VERSION.to_string(),
-            config_hash: config.hash(),
+            config_hash: Settings::of_team(config, team).hash(),
         }
     }
 }

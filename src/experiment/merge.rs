@@ -30,11 +30,12 @@
 
 use std::collections::HashMap;
 
-use super::grid::{Config, Sweep, SweepMethod};
+use super::grid::{Config, Sweep, SweepMethod, Team};
 use super::identity::{describe, differences, kind, Producer};
 use super::record::{read_located_from, RunRow};
 use super::{ExperimentError, Result};
 use crate::choice::Choice;
+use crate::params::{FatDogs, FlightCombine};
 
 /// The rows of one input (a shard's CSV), each with its line number.
 #[derive(Debug, Clone, PartialEq)]
@@ -81,17 +82,41 @@ pub struct Merged {
     pub sweep: Sweep,
 }
 
-/// A run in messages: `N = 20, ρ = 0.001, reverse, trial 3`.
-fn run_name(n: usize, rho: f64, method: SweepMethod, trial: u32) -> String {
-    format!("N = {n}, ρ = {rho}, {method}, trial {trial}")
+/// A run in messages: `N = 20, ρ = 0.001, reverse, trial 3` (with several dogs: `N = 20, ρ = 0.001, 2 dogs
+/// (sum, partitioned), fat, trial 3`).
+fn run_name(n: usize, rho: f64, team: Team, method: SweepMethod, trial: u32) -> String {
+    if team.is_one() {
+        format!("N = {n}, ρ = {rho}, {method}, trial {trial}")
+    } else {
+        format!(
+            "N = {n}, ρ = {rho}, {}, {method}, trial {trial}",
+            team.describe()
+        )
+    }
 }
 
 /// A grid in messages: `N 10,20 × ρ 0.001,0.0012 × fat,reverse × 8 trials`.
 #[must_use]
 pub fn describe_grid(sweep: &Sweep) -> String {
     let list = |v: Vec<String>| v.join(",");
+    let dogs = if sweep.is_one_dog() {
+        String::new()
+    } else {
+        format!(
+            " × M {} (FAT {}, flight {})",
+            list(sweep.dogs().iter().map(ToString::to_string).collect()),
+            list(
+                sweep
+                    .fat_dogs()
+                    .iter()
+                    .map(|r| r.name().to_string())
+                    .collect()
+            ),
+            sweep.flight_combine().name()
+        )
+    };
     format!(
-        "N {} × ρ {} × {} × {} trials",
+        "N {} × ρ {}{dogs} × {} × {} trials",
         list(sweep.ns().iter().map(ToString::to_string).collect()),
         list(sweep.rhos().iter().map(ToString::to_string).collect()),
         list(sweep.methods().iter().map(ToString::to_string).collect()),
@@ -99,16 +124,36 @@ pub fn describe_grid(sweep: &Sweep) -> String {
     )
 }
 
-/// The sweep the rows span: N and ρ ascending, the methods in [`SweepMethod::ALL`] order, trials up to the
-/// largest index, under `config`.
+/// The sweep the rows span: N and ρ ascending, M ascending, the methods in [`SweepMethod::ALL`] order, FAT's
+/// rules in their `ALL` order, trials up to the largest index, under `config`.
 fn infer(config: Config, rows: impl Iterator<Item = RunRow>) -> Result<Sweep> {
     let (mut ns, mut rhos, mut methods, mut trials) = (Vec::new(), Vec::new(), Vec::new(), 0);
+    let (mut dogs, mut rules, mut combines) = (Vec::new(), Vec::new(), Vec::new());
     for r in rows {
         ns.push(r.n);
         rhos.push(r.rho);
         methods.push(r.method);
         trials = trials.max(r.trial + 1);
+        dogs.push(r.team.dogs);
+        rules.extend(r.team.fat_dogs);
+        combines.extend(r.team.flight_combine);
     }
+    dogs.sort_unstable();
+    dogs.dedup();
+    rules.sort_by_key(|r| FatDogs::ALL.iter().position(|x| x == r));
+    rules.dedup();
+    if rules.is_empty() {
+        rules.push(FatDogs::Shared);
+    }
+    combines.sort_by_key(|c| FlightCombine::ALL.iter().position(|x| x == c));
+    combines.dedup();
+    if combines.len() > 1 {
+        return Err(ExperimentError::Input(
+            "cannot infer the sweep from the rows: they mix the flight combines sum and mean (a sweep has one)"
+                .into(),
+        ));
+    }
+    let combine = combines.first().copied().unwrap_or_default();
     ns.sort_unstable();
     ns.dedup();
     rhos.sort_by(f64::total_cmp);
@@ -116,6 +161,7 @@ fn infer(config: Config, rows: impl Iterator<Item = RunRow>) -> Result<Sweep> {
     methods.sort_by_key(|m| m.index());
     methods.dedup_by(|a, b| a.name() == b.name());
     Sweep::new(config, ns, rhos, methods, trials)
+        .and_then(|s| s.with_team(dogs, rules, combine))
         .map_err(|e| ExperimentError::Input(format!("cannot infer the sweep from the rows: {e}")))
 }
 
@@ -144,7 +190,10 @@ pub fn merge(inputs: &[Input], extent: Extent<'_>) -> Result<Merged> {
     };
     let (config, producer) = match extent {
         Extent::Given(sweep) => {
-            let ours = (*sweep.config(), Producer::of(sweep.config()));
+            let ours = (
+                *sweep.config(),
+                Producer::of_team(sweep.config(), first.team),
+            );
             let d = differences((&first.config, &first.producer), (&ours.0, &ours.1));
             if !d.is_empty() {
                 let ours = if kind(&d) == "another configuration" {
@@ -162,7 +211,21 @@ pub fn merge(inputs: &[Input], extent: Extent<'_>) -> Result<Merged> {
         }
         Extent::Inferred => (first.config, first.producer.clone()),
     };
+    // Each team hashes its own settings (M and the combine where M > 1): a row's producer is this code's for its
+    // team under the sweep, or (inferred) the first row's of the same team, of the first row's version.
+    let mut by_team: HashMap<Team, Producer> = HashMap::new();
+    by_team.insert(first.team.hashed(), producer.clone());
     for (name, line, r) in all() {
+        let producer = match extent {
+            Extent::Given(sweep) => Producer::of_team(sweep.config(), r.team),
+            Extent::Inferred => by_team
+                .entry(r.team.hashed())
+                .or_insert_with(|| Producer {
+                    version: producer.version.clone(),
+                    config_hash: r.producer.config_hash,
+                })
+                .clone(),
+        };
         let d = differences((&r.config, &r.producer), (&config, &producer));
         if !d.is_empty() {
             let other = format!("{first_name}:{first_line}");
@@ -178,20 +241,26 @@ pub fn merge(inputs: &[Input], extent: Extent<'_>) -> Result<Merged> {
         Extent::Inferred => infer(config, all().map(|(_, _, r)| r.clone()))?,
     };
     let jobs = sweep.jobs(super::grid::Shard::WHOLE);
-    let index: HashMap<(usize, u64, usize, u32), usize> = jobs
+    let index: HashMap<(usize, u64, usize, Team, u32), usize> = jobs
         .iter()
         .enumerate()
         .map(|(i, j)| {
             (
-                (j.cell.n, j.cell.rho.to_bits(), j.method.index(), j.trial),
+                (
+                    j.cell.n,
+                    j.cell.rho.to_bits(),
+                    j.method.index(),
+                    j.team,
+                    j.trial,
+                ),
                 i,
             )
         })
         .collect();
     let mut slots: Vec<Option<(&String, u64, &RunRow)>> = vec![None; jobs.len()];
     for (name, line, r) in all() {
-        let here = || run_name(r.n, r.rho, r.method, r.trial);
-        let Some(&i) = index.get(&(r.n, r.rho.to_bits(), r.method.index(), r.trial)) else {
+        let here = || run_name(r.n, r.rho, r.team, r.method, r.trial);
+        let Some(&i) = index.get(&(r.n, r.rho.to_bits(), r.method.index(), r.team, r.trial)) else {
             return input(format!(
                 "{name}:{line}: run {} is not part of the sweep ({})",
                 here(),
@@ -223,7 +292,7 @@ pub fn merge(inputs: &[Input], extent: Extent<'_>) -> Result<Merged> {
             .take(3)
             .map(|&i| {
                 let j = &jobs[i];
-                run_name(j.cell.n, j.cell.rho, j.method, j.trial)
+                run_name(j.cell.n, j.cell.rho, j.team, j.method, j.trial)
             })
             .collect();
         return input(format!(

@@ -20,19 +20,25 @@
 //! | `replan_drift` | D of the re-planning method (empty: off; recorded for every method) |
 //! | `replan_from` | where a re-planned path starts ([`crate::guidance::ReplanFrom`]: `dog`, `destination`; recorded for every method) |
 //! | `n`, `rho` | the cell: N and ρ |
+//! | `dogs` | M, the number of dogs (1..=8; issue 25, docs/several-dogs.md) |
+//! | `flight_combine` | how eq. 7 combines the dogs ([`crate::params::FlightCombine`]: `sum`, `mean`); given exactly where M > 1 |
 //! | `method` | the method ([`SweepMethod`]: `fat`, `reverse`, `exchange`, `jump`, `two-opt`, `exact`, and `replan-` + each solver) |
+//! | `fat_dogs` | FAT's target rule ([`crate::params::FatDogs`]: `shared`, `partitioned`); given exactly for FAT where M > 1 |
 //! | `trial` | the trial index in the cell, 0-based |
 //! | `seed` | the trial seed, `derive_seed(base_seed, [n, rho.to_bits(), trial])` |
 //! | `success` | `true` if every sheep reached the goal disk within T |
 //! | `k_end` | k_end on success; the number of steps taken (= T) when censored |
-//! | `distance` | J (eq. 9) over those steps |
+//! | `distance` | J (eq. 9) over those steps: the team's Σ_j J_j (one dog's J) |
+//! | `max_distance` | max_j J_j (one dog's J) |
 //! | `route_cost` | W(π_opt) of the planned route (empty for FAT) |
 //! | `initial_route_cost` | W(π_ini) of the random initial route (empty for FAT) |
 //! | `version` | the producer: the crate version that ran it ([`VERSION`], e.g. `0.1.0`) |
 //! | `config_hash` | the producer: the hash of every setting the run depends on besides its cell and trial (below), 16 lowercase hex digits |
 //!
 //! Names are the options' [`Choice`] names, written and read through the one list of each option (a name that is
-//! not one of them is refused, naming the line and the column). Floats are written with Rust's `Display` for
+//! not one of them is refused, naming the line and the column). A file of the one-dog layout (before `dogs`,
+//! `flight_combine`, `fat_dogs` and `max_distance`: [`HEADER_ONE_DOG`]) is read as runs of one dog, and
+//! [`upgrade_one_dog`] brings it up to date before a sweep appends to it. Floats are written with Rust's `Display` for
 //! `f64` (the shortest string that reads back to the same bits), so a file round-trips exactly. The resume key
 //! ([`RunKey`]) is every column up to and including `seed`. The producer columns come last, so every column
 //! before them keeps the place it had before they were added.
@@ -96,12 +102,12 @@
 use std::collections::HashSet;
 use std::io::{Read, Write};
 
-use super::grid::{trigger_text, Config, Job, SweepMethod};
+use super::grid::{trigger_text, Config, Job, SweepMethod, Team};
 use super::identity::{ConfigHash, Producer};
 use super::{ExperimentError, Result};
 use crate::choice::{self, Choice};
 use crate::guidance::{ProposedOptions, ReplanOptions};
-use crate::params::ModelOptions;
+use crate::params::{validate_dogs, FatDogs, FlightCombine, ModelOptions};
 use crate::route::Plan;
 use crate::world::RunSummary;
 
@@ -114,7 +120,7 @@ pub const CONFIG_COLUMNS: usize = 10;
 /// (which writes it, and through which [`super::identity::differences`] names it) and in [`RunRow::parse`]. The
 /// hash needs no change: `config_hash` serialises the [`Config`] ([`super::identity::Settings`]); a setting at
 /// its default is left out of it (`skip_serializing_if`) so that existing configurations keep their hash.
-pub const HEADER: [&str; 22] = [
+pub const HEADER: [&str; 26] = [
     "model",
     "switch",
     "nearest",
@@ -127,17 +133,46 @@ pub const HEADER: [&str; 22] = [
     "replan_from",
     "n",
     "rho",
+    "dogs",
+    "flight_combine",
     "method",
+    "fat_dogs",
     "trial",
     "seed",
     "success",
     "k_end",
     "distance",
+    "max_distance",
     "route_cost",
     "initial_route_cost",
     "version",
     "config_hash",
 ];
+
+/// The header of runs files written before several dogs (issue 25: without `dogs`, `flight_combine`,
+/// `fat_dogs` and `max_distance`). Still read, as runs of one dog (`max_distance` = `distance`), and brought up to
+/// date before a sweep resumes into one ([`upgrade_one_dog`]). A past format, spelt out.
+pub const HEADER_ONE_DOG: &str = "model,switch,nearest,max_steps,iterations,base_seed,dog_start_mode,replan_every,replan_drift,replan_from,n,rho,method,trial,seed,success,k_end,distance,route_cost,initial_route_cost,version,config_hash";
+
+/// A record of the one-dog layout ([`HEADER_ONE_DOG`]) in [`HEADER`]'s: `dogs` 1, no combine, no rule, and
+/// `max_distance` = `distance` (one dog's J is its team's largest). A record of another width is returned as it
+/// is (its width is refused by [`RunRow::parse`]).
+#[must_use]
+pub fn widen_one_dog(record: &csv::StringRecord) -> csv::StringRecord {
+    if record.len() != 22 {
+        return record.clone();
+    }
+    let f: Vec<&str> = record.iter().collect();
+    let mut out: Vec<&str> = Vec::with_capacity(HEADER.len());
+    out.extend(&f[..12]);
+    out.extend(["1", ""]);
+    out.push(f[12]);
+    out.push("");
+    out.extend(&f[13..18]);
+    out.push(f[17]);
+    out.extend(&f[18..]);
+    csv::StringRecord::from(out)
+}
 
 /// The header of runs files written before the producer columns (`version`, `config_hash`) existed: refused by
 /// name, since their producer cannot be known. A past format, spelt out (not derived from [`HEADER`]), so that it
@@ -164,6 +199,8 @@ pub struct RunKey {
     pub rho_bits: u64,
     /// The method (with the configuration's RLS iterations).
     pub method: SweepMethod,
+    /// The team.
+    pub team: Team,
     /// The trial index.
     pub trial: u32,
     /// The trial seed.
@@ -179,6 +216,7 @@ impl RunKey {
             n: job.cell.n,
             rho_bits: job.cell.rho.to_bits(),
             method: job.method,
+            team: job.team,
             trial: job.trial,
             seed: job.seed,
         }
@@ -196,6 +234,8 @@ pub struct RunRow {
     pub rho: f64,
     /// The method (an RLS solver has the configuration's iterations).
     pub method: SweepMethod,
+    /// The team: M, and where M > 1 the flight combine and (FAT) the target rule.
+    pub team: Team,
     /// The trial index in the cell.
     pub trial: u32,
     /// The trial seed.
@@ -204,8 +244,10 @@ pub struct RunRow {
     pub success: bool,
     /// k_end on success, the steps taken (T) when censored.
     pub k_end: u32,
-    /// J.
+    /// J: the team's Σ_j J_j (one dog's J).
     pub distance: f64,
+    /// max_j J_j (one dog's J).
+    pub max_distance: f64,
     /// W(π_opt) (proposed only).
     pub route_cost: Option<f64>,
     /// W(π_ini) (proposed only).
@@ -215,22 +257,31 @@ pub struct RunRow {
 }
 
 impl RunRow {
-    /// The row of a finished run of `job`, by this code ([`Producer::of`] `config`).
+    /// The row of a finished run of `job`, by this code ([`Producer::of_team`] `config` and the job's team), its
+    /// dogs' largest J being `max_distance`.
     #[must_use]
-    pub fn from_run(config: &Config, job: &Job, summary: &RunSummary, plan: Option<&Plan>) -> Self {
+    pub fn from_run(
+        config: &Config,
+        job: &Job,
+        summary: &RunSummary,
+        max_distance: f64,
+        plan: Option<&Plan>,
+    ) -> Self {
         Self {
             config: *config,
             n: job.cell.n,
             rho: job.cell.rho,
             method: job.method,
+            team: job.team,
             trial: job.trial,
             seed: job.seed,
             success: summary.success,
             k_end: summary.steps,
             distance: summary.distance,
+            max_distance,
             route_cost: plan.map(|p| p.cost),
             initial_route_cost: plan.map(|p| p.initial_cost),
-            producer: Producer::of(config),
+            producer: Producer::of_team(config, job.team),
         }
     }
 
@@ -242,6 +293,7 @@ impl RunRow {
             n: self.n,
             rho_bits: self.rho.to_bits(),
             method: self.method,
+            team: self.team,
             trial: self.trial,
             seed: self.seed,
         }
@@ -267,12 +319,20 @@ impl RunRow {
             from,
             self.n.to_string(),
             self.rho.to_string(),
+            self.team.dogs.to_string(),
+            self.team
+                .flight_combine
+                .map_or_else(String::new, |c| c.name().to_string()),
             self.method.name().to_string(),
+            self.team
+                .fat_dogs
+                .map_or_else(String::new, |r| r.name().to_string()),
             self.trial.to_string(),
             self.seed.to_string(),
             self.success.to_string(),
             self.k_end.to_string(),
             self.distance.to_string(),
+            self.max_distance.to_string(),
             opt(self.route_cost),
             opt(self.initial_route_cost),
             self.producer.version.clone(),
@@ -319,23 +379,26 @@ impl RunRow {
             };
             return Err(field.invalid(column, e));
         }
+        let method = field
+            .choice::<SweepMethod>(14)?
+            .with_iterations(config.iterations);
         Ok(Self {
             config,
             n: field.number(10)?,
             rho: field.number(11)?,
-            method: field
-                .choice::<SweepMethod>(12)?
-                .with_iterations(config.iterations),
-            trial: field.number(13)?,
-            seed: field.number(14)?,
-            success: field.number(15)?,
-            k_end: field.number(16)?,
-            distance: field.number(17)?,
-            route_cost: field.optional(18)?,
-            initial_route_cost: field.optional(19)?,
+            method,
+            team: field.team(method)?,
+            trial: field.number(16)?,
+            seed: field.number(17)?,
+            success: field.number(18)?,
+            k_end: field.number(19)?,
+            distance: field.number(20)?,
+            max_distance: field.number(21)?,
+            route_cost: field.optional(22)?,
+            initial_route_cost: field.optional(23)?,
             producer: Producer {
-                version: field.version(20)?,
-                config_hash: field.parsed::<ConfigHash>(21)?,
+                version: field.version(24)?,
+                config_hash: field.parsed::<ConfigHash>(25)?,
             },
         })
     }
@@ -392,6 +455,48 @@ impl Field<'_> {
         choice::parse(&self.record[column]).map_err(|e| self.invalid(column, e))
     }
 
+    fn optional_choice<T: Choice>(&self, column: usize) -> Result<Option<T>> {
+        if self.record[column].is_empty() {
+            Ok(None)
+        } else {
+            self.choice(column).map(Some)
+        }
+    }
+
+    /// The team of a row of `method`: `dogs` in 1..=8, `flight_combine` given exactly where M > 1, `fat_dogs`
+    /// exactly for FAT where M > 1.
+    fn team(&self, method: SweepMethod) -> Result<Team> {
+        let dogs: usize = self.number(12)?;
+        validate_dogs(dogs).map_err(|e| self.invalid(12, e))?;
+        let combine = self.optional_choice::<FlightCombine>(13)?;
+        let rule = self.optional_choice::<FatDogs>(15)?;
+        let several = dogs > 1;
+        if combine.is_some() != several {
+            return Err(self.invalid(
+                13,
+                format_args!(
+                    "{} with dogs = {dogs} (given exactly where dogs > 1)",
+                    if several { "missing" } else { "given" }
+                ),
+            ));
+        }
+        let fat = several && method == SweepMethod::Fat;
+        if rule.is_some() != fat {
+            return Err(self.invalid(
+                15,
+                format_args!(
+                    "{} for {method} with dogs = {dogs} (given exactly for FAT where dogs > 1)",
+                    if fat { "missing" } else { "given" }
+                ),
+            ));
+        }
+        Ok(Team {
+            dogs,
+            flight_combine: combine,
+            fat_dogs: rule,
+        })
+    }
+
     fn parsed<T: std::str::FromStr<Err = String>>(&self, column: usize) -> Result<T> {
         self.record[column]
             .parse()
@@ -408,8 +513,9 @@ impl Field<'_> {
     }
 }
 
-/// Sorts rows canonically: configuration, N, ρ, trial, then method (in [`SweepMethod::ALL`]). An uninterrupted
-/// sweep over ascending lists with its methods in that order is written in exactly this order.
+/// Sorts rows canonically: configuration, N, ρ, trial, M, then method (in [`SweepMethod::ALL`]), then the team's
+/// combine and FAT's rule (in their `ALL` order). An uninterrupted sweep over ascending lists with its methods and
+/// rules in that order is written in exactly this order.
 pub fn sort_canonical(rows: &mut [RunRow]) {
     rows.sort_by(|a, b| {
         a.config
@@ -417,7 +523,9 @@ pub fn sort_canonical(rows: &mut [RunRow]) {
             .then(a.n.cmp(&b.n))
             .then(a.rho.total_cmp(&b.rho))
             .then(a.trial.cmp(&b.trial))
+            .then(a.team.dogs.cmp(&b.team.dogs))
             .then(a.method.index().cmp(&b.method.index()))
+            .then(a.team.sort_key().cmp(&b.team.sort_key()))
     });
 }
 
@@ -517,6 +625,7 @@ pub fn read_located_from<R: Read>(reader: R, source: &str) -> Result<Vec<(u64, R
         .from_reader(reader);
     let mut rows = Vec::new();
     let mut saw_header = false;
+    let mut one_dog = false;
     let mut record = csv::StringRecord::new();
     loop {
         let line = rdr.position().line();
@@ -528,6 +637,12 @@ pub fn read_located_from<R: Read>(reader: R, source: &str) -> Result<Vec<(u64, R
         }
         if record.iter().eq(HEADER.iter().copied()) {
             saw_header = true;
+            one_dog = false;
+            continue;
+        }
+        if record.iter().eq(HEADER_ONE_DOG.split(',')) {
+            saw_header = true;
+            one_dog = true;
             continue;
         }
         if record.iter().eq(HEADER_WITHOUT_REPLAN.split(',')) {
@@ -541,6 +656,7 @@ pub fn read_located_from<R: Read>(reader: R, source: &str) -> Result<Vec<(u64, R
         // Before the producer columns: their first header, or this one without them.
         if record.iter().eq(HEADER_WITHOUT_PRODUCER.split(','))
             || record.iter().eq(HEADER[..HEADER.len() - 2].iter().copied())
+            || record.iter().eq(HEADER_ONE_DOG.split(',').take(20))
         {
             return Err(ExperimentError::Input(format!(
                 "{at}: a runs CSV without the producer columns version and config_hash (written by an older \
@@ -553,7 +669,12 @@ pub fn read_located_from<R: Read>(reader: R, source: &str) -> Result<Vec<(u64, R
                 HEADER.join(",")
             )));
         }
-        rows.push((line, RunRow::parse(&record, &at)?));
+        let row = if one_dog {
+            RunRow::parse(&widen_one_dog(&record), &at)?
+        } else {
+            RunRow::parse(&record, &at)?
+        };
+        rows.push((line, row));
     }
     Ok(rows)
 }
@@ -565,7 +686,7 @@ pub fn keys(rows: &[RunRow]) -> HashSet<RunKey> {
 }
 
 #[cfg(not(target_arch = "wasm32"))]
-pub use files::{open_append, read_located, read_rows, repair_tail};
+pub use files::{open_append, read_located, read_rows, repair_tail, upgrade_one_dog};
 
 /// The runs file on disk (native only).
 #[cfg(not(target_arch = "wasm32"))]
@@ -574,7 +695,10 @@ mod files {
     use std::io::{Read, Seek, SeekFrom, Write};
     use std::path::Path;
 
-    use super::{header_line, read_located_from, read_rows_from, RunRow, HEADER};
+    use super::{
+        header_line, read_located_from, read_rows_from, to_csv_string, RunRow, HEADER,
+        HEADER_ONE_DOG,
+    };
     use crate::experiment::{ExperimentError, Result};
 
     fn open(path: &Path) -> Result<std::io::BufReader<File>> {
@@ -639,6 +763,41 @@ mod files {
         Ok(len - keep)
     }
 
+    /// Brings a runs CSV of the one-dog layout ([`HEADER_ONE_DOG`], before several dogs) at `path` up to date, so
+    /// that a sweep can append to it: rewritten whole (a new file beside it, renamed over it) with [`HEADER`], every
+    /// row gaining `dogs` 1, empty `flight_combine` and `fat_dogs`, and `max_distance` = `distance`; every other
+    /// field byte for byte as it was. Returns whether it did (a file absent, empty or of this layout is left
+    /// alone).
+    ///
+    /// # Errors
+    /// [`ExperimentError::Io`] if the file cannot be read or replaced; as [`read_rows_from`] for a malformed row.
+    pub fn upgrade_one_dog(path: &Path) -> Result<bool> {
+        let io = |e: std::io::Error| {
+            ExperimentError::Io(format!("cannot bring {} up to date: {e}", path.display()))
+        };
+        let text = match std::fs::read_to_string(path) {
+            Ok(t) => t,
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(false),
+            Err(e) => return Err(io(e)),
+        };
+        let first = text.lines().next().unwrap_or_default();
+        if first != HEADER_ONE_DOG {
+            return Ok(false);
+        }
+        let rows = read_rows_from(text.as_bytes(), &path.display().to_string())?;
+        let mut tmp_name = std::ffi::OsString::from(".");
+        tmp_name.push(path.file_name().unwrap_or_default());
+        tmp_name.push(format!(".dogs-{}.tmp", std::process::id()));
+        let tmp = path.with_file_name(tmp_name);
+        let written =
+            std::fs::write(&tmp, to_csv_string(&rows)).and_then(|()| std::fs::rename(&tmp, path));
+        if let Err(e) = written {
+            let _ = std::fs::remove_file(&tmp);
+            return Err(io(e));
+        }
+        Ok(true)
+    }
+
     /// Opens the runs CSV at `path` for appending, creating it with the header if it is absent or empty. An
     /// existing file must start with the header line.
     ///
@@ -686,11 +845,13 @@ mod tests {
             n: 20,
             rho: 0.0012,
             method: SweepMethod::Proposed(Solver::paper(Operator::Reverse)),
+            team: Team::ONE,
             trial: 3,
             seed: 12_345_678_901_234,
             success: true,
             k_end: 275,
             distance: 1_234.567_890_123_456_7,
+            max_distance: 1_234.567_890_123_456_7,
             route_cost: Some(459.197),
             initial_route_cost: Some(1619.3436),
             producer: Producer::of(&Config::default()),
@@ -723,11 +884,11 @@ mod tests {
         let text = to_csv_string(&[r.clone(), fat.clone(), replanning.clone()]);
         assert!(text.starts_with("model,switch,nearest,"));
         assert!(
-            text.contains(",1,random,,12.5,destination,20,0.0012,replan-jump,"),
+            text.contains(",1,random,,12.5,destination,20,0.0012,1,,replan-jump,,"),
             "{text}"
         );
         assert!(text.contains(",1,fixed,,,dog,20,"), "{text}");
-        assert!(text.contains(",0.0012,reverse,3,"));
+        assert!(text.contains(",0.0012,1,,reverse,,3,"));
         let hash = Config::default().hash();
         assert!(text.contains(&format!(
             ",1619.3436,{},{hash}\n",
@@ -781,6 +942,8 @@ mod tests {
             .lines()
             .map(|l| {
                 let f: Vec<&str> = l.split(',').collect();
+                // The one-dog layout, then without the four columns of the dog's start and re-planning.
+                let f: Vec<&str> = [&f[..12], &f[14..15], &f[16..21], &f[22..]].concat();
                 [&f[..6], &f[10..]].concat().join(",") + "\n"
             })
             .collect();
@@ -792,6 +955,62 @@ mod tests {
             err.starts_with("old:1: a runs CSV without the configuration columns dog_start_mode"),
             "{err}"
         );
+    }
+
+    #[test]
+    fn files_of_one_dog_read_as_one_dog_and_team_rows_round_trip() {
+        let one = row();
+        let new = to_csv_string(std::slice::from_ref(&one));
+        // The one-dog layout: the rows without dogs, flight_combine, fat_dogs and max_distance.
+        let old: String = new
+            .lines()
+            .map(|l| {
+                let f: Vec<&str> = l.split(',').collect();
+                [&f[..12], &f[14..15], &f[16..21], &f[22..]]
+                    .concat()
+                    .join(",")
+                    + "\n"
+            })
+            .collect();
+        assert!(old.starts_with(HEADER_ONE_DOG));
+        assert_eq!(
+            read_rows_from(old.as_bytes(), "old").unwrap(),
+            vec![one.clone()]
+        );
+        // Both layouts in one concatenation (a shard of before beside one of now).
+        let both = format!("{old}{new}");
+        assert_eq!(read_rows_from(both.as_bytes(), "both").unwrap().len(), 2);
+        let team = |method, fat| RunRow {
+            method,
+            team: Team::of(3, FlightCombine::Mean, fat),
+            max_distance: 500.25,
+            producer: Producer::of_team(&Config::default(), Team::of(3, FlightCombine::Mean, None)),
+            ..row()
+        };
+        let rows = [
+            team(SweepMethod::Fat, Some(FatDogs::Partitioned)),
+            team(row().method, None),
+        ];
+        let text = to_csv_string(&rows);
+        assert!(text.contains(",0.0012,3,mean,fat,partitioned,3,"), "{text}");
+        assert!(text.contains(",0.0012,3,mean,reverse,,3,"), "{text}");
+        assert_eq!(read_rows_from(text.as_bytes(), "mem").unwrap(), rows);
+        assert_ne!(rows[0].producer, one.producer, "M > 1 is hashed");
+        let bad = |from: &str, to: &str| {
+            read_rows_from(text.replacen(from, to, 1).as_bytes(), "mem")
+                .unwrap_err()
+                .to_string()
+        };
+        assert!(bad(",3,mean,fat,partitioned,", ",9,mean,fat,partitioned,")
+            .starts_with("mem:2: column dogs: "));
+        assert!(bad(",3,mean,fat,partitioned,", ",3,,fat,partitioned,")
+            .starts_with("mem:2: column flight_combine: missing"));
+        assert!(bad(",3,mean,fat,partitioned,", ",3,mean,fat,,")
+            .starts_with("mem:2: column fat_dogs: missing"));
+        assert!(bad(",3,mean,reverse,,", ",3,mean,reverse,shared,")
+            .starts_with("mem:3: column fat_dogs: given"));
+        assert!(bad(",3,mean,fat,partitioned,", ",1,mean,fat,partitioned,")
+            .starts_with("mem:2: column flight_combine: given"));
     }
 
     #[test]

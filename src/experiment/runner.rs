@@ -12,16 +12,23 @@ use super::record::{RunKey, RunRow};
 use super::Result;
 use crate::world::World;
 
-/// Runs one job: builds the world of (N, ρ, method, seed) under `config` and runs it to success or T.
+/// Runs one job: builds the world of (N, ρ, team, method, seed) under `config` and runs it to success or T.
 ///
 /// # Errors
 /// [`super::ExperimentError::Model`] if the model refuses the run (invalid parameters, a solver limit).
 pub fn run_job(config: &Config, job: &Job) -> Result<RunRow> {
-    let params = config.params(job.cell.n, job.cell.rho);
+    let params = config.team_params(job.cell.n, job.cell.rho, job.team);
     let method = config.method(&job.method);
     let mut world = World::new(params, &method, job.seed)?;
     let summary = world.run();
-    Ok(RunRow::from_run(config, job, &summary, world.plan()))
+    let max_distance = world.dogs().max_distance();
+    Ok(RunRow::from_run(
+        config,
+        job,
+        &summary,
+        max_distance,
+        world.plan(),
+    ))
 }
 
 /// The jobs of `sweep` in `shard` whose keys are not in `done`, in grid order.
@@ -52,7 +59,7 @@ pub struct CellRows {
 /// sequential run of those jobs; only the cells in flight are buffered.
 #[derive(Debug, Clone)]
 pub struct GridOrder {
-    /// Per cell index: the buffered rows with (trial, method index), and the jobs still to finish.
+    /// Per cell index: the buffered rows with (trial, slot), and the jobs still to finish.
     buffers: Vec<Vec<(u32, usize, RunRow)>>,
     remaining: Vec<usize>,
     /// The cells with jobs, in grid order, and the next one to release.
@@ -93,7 +100,7 @@ impl GridOrder {
             self.remaining[c] > 0,
             "a job of cell {c} pushed more often than listed"
         );
-        self.buffers[c].push((job.trial, job.method_index, row));
+        self.buffers[c].push((job.trial, job.slot, row));
         self.remaining[c] -= 1;
         let mut out = Vec::new();
         while self.next < self.order.len() && self.remaining[self.order[self.next]] == 0 {

@@ -4,8 +4,12 @@
 //!
 //! * **Keys** ([`Key`], [`KEY_NAMES`]): the CLI's flag names without `--`, which are also the page's URL keys:
 //!   `n`, `rho`, `methods`, `trials`, `seed`, `model`, `max-steps`, `iterations`, `switch`, `nearest`,
-//!   `dog-start`, `replan-every`, `replan-drift`, `replan-from`. An unknown key is refused ([`Settings`]'
-//!   `Deserialize` names it).
+//!   `dog-start`, `replan-every`, `replan-drift`, `replan-from`, `dogs`, `fat-dogs`, `flight-combine`. An unknown
+//!   key is refused ([`Settings`]' `Deserialize` names it).
+//! * **The team** (issue 25, docs/several-dogs.md): `dogs` is the M list (each in 1..=8, default `1`), `fat-dogs`
+//!   FAT's target rules run where M > 1 (`shared`, `partitioned`; default `shared`; one FAT run where M = 1,
+//!   where the rule changes nothing), `flight-combine` how eq. 7 combines the dogs where M > 1 (`sum` or `mean`).
+//!   A method that does not run with M dogs is left out at that M ([`Sweep::skipped_teams`]).
 //! * **Defaults**: a key not given takes the CLI's default ([`Key::default_text`], the paper's protocol:
 //!   [`Sweep::paper`] under [`Config::default`]); an empty text is given (an empty list is refused by the sweep),
 //!   except for the re-planning keys, where an empty text is a flag not given.
@@ -15,13 +19,13 @@
 //!   `replan-*` method (otherwise they are refused, and the sweep records re-planning as off); with neither
 //!   trigger given both defaults apply (K = 100 and D = 20, from the destination: [`replan_options`]).
 //! * **Errors** are [`ExperimentError`]s naming the core's field (`density`, `method`, `max_steps`, …), with a
-//!   stable `reason` for the grammar's own refusals (`whole`, `whole_list`, `decimal_list`, `steps`,
-//!   `distance`, `replan_only`) and the sweep's (`empty`, `twice`, `zero`, `mismatch`, `no_trigger`);
+//!   stable `reason` for the grammar's own refusals (`whole`, `whole_list`, `decimal_list`, `dogs_list`,
+//!   `steps`, `distance`, `replan_only`) and the sweep's (`empty`, `twice`, `zero`, `mismatch`, `no_trigger`);
 //!   [`Key::at_fault`] gives the key to show one on. Messages name a key as [`Spelling`] says: `rho` on the
 //!   page, `--rho` on the command line.
 //! * **Flags** ([`Settings::to_flags`], [`Sweep::cli_args`]): every setting spelled out, numbers as the runs CSV
 //!   writes them so they read back to the same values; the settings added later (a random dog start, the
-//!   re-planning keys) only where set, as in the hashed settings.
+//!   re-planning keys, the team's keys) only where set, as in the hashed settings.
 //!
 //! An option added later is one [`Key`] here (its name, its core field, its default and its parse), plus its
 //! words in the page's catalogues.
@@ -37,7 +41,7 @@ use super::{ExperimentError, Result};
 use crate::choice::{self, Choice};
 use crate::error::Error;
 use crate::guidance::{NearestScope, ProposedOptions, ReplanFrom, ReplanOptions, SwitchRule};
-use crate::params::{DogStart, ModelOptions};
+use crate::params::{DogStart, FatDogs, FlightCombine, ModelOptions, MAX_DOGS};
 use crate::route::{Operator, Solver};
 
 /// One setting of a sweep, named by the CLI's flag ([`Key::name`]).
@@ -71,6 +75,12 @@ pub enum Key {
     ReplanDrift,
     /// `replan-from`: where a re-planned path starts.
     ReplanFrom,
+    /// `dogs`: the M list (issue 25).
+    Dogs,
+    /// `fat-dogs`: FAT's target rules where M > 1.
+    FatDogs,
+    /// `flight-combine`: how eq. 7 combines the dogs where M > 1.
+    FlightCombine,
 }
 
 /// The keys' names, in [`Key::ALL`] order (the order of a settings object and of [`Settings::key`]).
@@ -89,11 +99,14 @@ pub const KEY_NAMES: &[&str] = &[
     "replan-every",
     "replan-drift",
     "replan-from",
+    "dogs",
+    "fat-dogs",
+    "flight-combine",
 ];
 
 impl Key {
     /// Every key, in the order of a settings object.
-    pub const ALL: [Key; 14] = [
+    pub const ALL: [Key; 17] = [
         Key::N,
         Key::Rho,
         Key::Methods,
@@ -108,13 +121,19 @@ impl Key {
         Key::ReplanEvery,
         Key::ReplanDrift,
         Key::ReplanFrom,
+        Key::Dogs,
+        Key::FatDogs,
+        Key::FlightCombine,
     ];
+
+    /// The keys of the team of dogs (issue 25): written as flags only where they differ from one dog.
+    pub const TEAM: [Key; 3] = [Key::Dogs, Key::FatDogs, Key::FlightCombine];
 
     /// The keys of the re-planning method.
     pub const REPLAN: [Key; 3] = [Key::ReplanEvery, Key::ReplanDrift, Key::ReplanFrom];
 
     /// Every key in the order of a command line ([`Settings::to_flags`]).
-    pub const FLAG_ORDER: [Key; 14] = [
+    pub const FLAG_ORDER: [Key; 17] = [
         Key::N,
         Key::Rho,
         Key::Methods,
@@ -126,6 +145,9 @@ impl Key {
         Key::MaxSteps,
         Key::Iterations,
         Key::DogStart,
+        Key::Dogs,
+        Key::FatDogs,
+        Key::FlightCombine,
         Key::ReplanEvery,
         Key::ReplanDrift,
         Key::ReplanFrom,
@@ -162,6 +184,9 @@ impl Key {
             Key::ReplanEvery => "replan_every",
             Key::ReplanDrift => "replan_drift",
             Key::ReplanFrom => "replan_from",
+            Key::Dogs => "dogs",
+            Key::FatDogs => "fat_dogs",
+            Key::FlightCombine => "flight_combine",
         }
     }
 
@@ -322,7 +347,7 @@ fn list<T: std::str::FromStr>(text: &str) -> Option<Vec<T>> {
 /// one with any of the keys (`null` or absent: not given), refusing an unknown key.
 #[derive(Debug, Clone, Default, PartialEq, Eq)]
 pub struct Settings {
-    text: [Option<String>; 14],
+    text: [Option<String>; 17],
 }
 
 impl Settings {
@@ -359,6 +384,7 @@ impl Settings {
     /// The settings of `sweep`, every key filled in (the re-planning keys where it re-plans), normalised.
     #[must_use]
     pub fn of(sweep: &Sweep) -> Self {
+        let rules: Vec<&str> = sweep.fat_dogs().iter().map(|r| r.name()).collect();
         Self::of_lists(
             sweep.config(),
             sweep.ns(),
@@ -366,9 +392,12 @@ impl Settings {
             sweep.methods(),
             u64::from(sweep.trials()),
         )
+        .with(Key::Dogs, join(sweep.dogs()))
+        .with(Key::FatDogs, rules.join(","))
+        .with(Key::FlightCombine, sweep.flight_combine().name())
     }
 
-    /// The settings of a sweep of `config` over these lists.
+    /// The settings of a one-dog sweep of `config` over these lists.
     #[must_use]
     pub fn of_lists(
         config: &Config,
@@ -383,6 +412,9 @@ impl Settings {
             .with(Key::Rho, join(rhos))
             .with(Key::Methods, names.join(","))
             .with(Key::Trials, trials.to_string())
+            .with(Key::Dogs, "1")
+            .with(Key::FatDogs, FatDogs::Shared.name())
+            .with(Key::FlightCombine, FlightCombine::Sum.name())
     }
 
     /// The configuration's keys of `c` (the lists and trials not given; the re-planning keys only where the
@@ -416,13 +448,22 @@ impl Settings {
     }
 
     /// The arguments of `sheepdog sweep` for the keys given, in [`Key::FLAG_ORDER`]: `["--n", "10,20", …]`; the
-    /// dog start only when not `fixed` (the option was added later, so a command line of before stays as it was).
+    /// dog start only when not `fixed`, and the team's keys only where they differ from one dog's defaults (`dogs`
+    /// not `1`, `fat-dogs` not `shared`, `flight-combine` not `sum`): the options were added later, so a command
+    /// line of before stays as it was.
     #[must_use]
     pub fn to_flags(&self) -> Vec<String> {
+        let at_default = |k: Key, v: &str| match k {
+            Key::DogStart => v == DogStart::Fixed.name(),
+            Key::Dogs => v == "1",
+            Key::FatDogs => v == FatDogs::Shared.name(),
+            Key::FlightCombine => v == FlightCombine::Sum.name(),
+            _ => false,
+        };
         Key::FLAG_ORDER
             .iter()
             .filter_map(|&k| self.get(k).map(|v| (k, v)))
-            .filter(|&(k, v)| !(k == Key::DogStart && v == DogStart::Fixed.name()))
+            .filter(|&(k, v)| !at_default(k, v))
             .flat_map(|(k, v)| [Spelling::Flag.of(k), v.to_string()])
             .collect()
     }
@@ -504,7 +545,29 @@ impl Settings {
             replan,
         };
         let trials = whole(Key::Trials)?;
-        Sweep::with_method_names(config, ns, rhos, &methods, trials)
+        let dogs_text = self.text(Key::Dogs);
+        let dogs: Vec<usize> = list(&dogs_text)
+            .filter(|d: &Vec<usize>| d.iter().all(|m| (1..=MAX_DOGS).contains(m)))
+            .ok_or_else(|| {
+                invalid(
+                    Key::Dogs,
+                    "dogs_list",
+                    &dogs_text,
+                    &format!("whole numbers in 1..={MAX_DOGS} separated by commas, e.g. 1,2,3,4"),
+                )
+            })?;
+        let rules_text = self.text(Key::FatDogs);
+        let rules = if rules_text.is_empty() {
+            Vec::new()
+        } else {
+            rules_text
+                .split(',')
+                .map(|r| choice::parse::<FatDogs>(r.trim()))
+                .collect::<crate::Result<Vec<_>>>()?
+        };
+        let combine = choice::parse::<FlightCombine>(&self.text(Key::FlightCombine))?;
+        Sweep::with_method_names(config, ns, rhos, &methods, trials)?
+            .with_team(dogs, rules, combine)
     }
 
     /// The value of a re-planning key, if given: refused for `reason` unless it parses.
@@ -586,7 +649,7 @@ impl<'de> Deserialize<'de> for Settings {
                 mut map: A,
             ) -> std::result::Result<Settings, A::Error> {
                 let mut s = Settings::new();
-                let mut seen = [false; 14];
+                let mut seen = [false; 17];
                 while let Some(name) = map.next_key::<String>()? {
                     let key = Key::parse(&name)
                         .ok_or_else(|| de::Error::unknown_field(&name, KEY_NAMES))?;
@@ -667,5 +730,54 @@ mod tests {
             .cli_args()
             .join(" ")
             .ends_with("--dog-start random --replan-drift 20 --replan-from destination"));
+    }
+
+    #[test]
+    fn the_team_is_a_setting_like_any_other() {
+        assert_eq!(Key::Dogs.default_text(), Some("1"));
+        assert_eq!(Key::FatDogs.default_text(), Some("shared"));
+        assert_eq!(Key::FlightCombine.default_text(), Some("sum"));
+        let s = Settings::new()
+            .with(Key::N, "10")
+            .with(Key::Rho, "0.001")
+            .with(Key::Methods, "fat")
+            .with(Key::Dogs, "1, 2,4")
+            .with(Key::FatDogs, "partitioned,shared")
+            .with(Key::FlightCombine, "mean");
+        let sweep = s.sweep(Spelling::Key).unwrap();
+        assert_eq!(sweep.dogs(), [1, 2, 4]);
+        assert_eq!(sweep.fat_dogs(), [FatDogs::Partitioned, FatDogs::Shared]);
+        assert_eq!(sweep.flight_combine(), FlightCombine::Mean);
+        // One FAT run where M = 1, one per rule where M > 1.
+        assert_eq!(sweep.jobs(super::super::Shard::WHOLE).len(), 100 * 5);
+        let flags = sweep.cli_args().join(" ");
+        assert!(
+            flags.ends_with("--dogs 1,2,4 --fat-dogs partitioned,shared --flight-combine mean"),
+            "{flags}"
+        );
+        assert_eq!(
+            Settings::of(&sweep).sweep(Spelling::Flag).unwrap(),
+            sweep,
+            "the flags read back to the same sweep"
+        );
+        // One dog writes no team flag: a command line of before stays as it was.
+        let one = Settings::of(&Sweep::paper(Config::default())).to_flags();
+        assert!(!one
+            .iter()
+            .any(|f| f.contains("dogs") || f.contains("flight")));
+        for (key, text, field) in [
+            (Key::Dogs, "0", "dogs"),
+            (Key::Dogs, "9", "dogs"),
+            (Key::Dogs, "2,x", "dogs"),
+            (Key::Dogs, "", "dogs"),
+            (Key::Dogs, "3,3", "dogs"),
+            (Key::FatDogs, "nearest", "fat_dogs"),
+            (Key::FatDogs, "shared,shared", "fat_dogs"),
+            (Key::FlightCombine, "max", "flight_combine"),
+        ] {
+            let e = s.clone().with(key, text).sweep(Spelling::Key).unwrap_err();
+            assert_eq!(e.field(), Some(field), "{key:?} {text:?}: {e}");
+            assert_eq!(Key::at_fault(&e), Some(key), "{key:?} {text:?}");
+        }
     }
 }

@@ -3,8 +3,8 @@
 
 use std::collections::HashMap;
 
-use super::grid::{Config, SweepMethod};
-use super::identity::{differences, Producer};
+use super::grid::{Config, SweepMethod, Team};
+use super::identity::{differences, Producer, VERSION};
 use super::record::{config_fields, into_string, RunKey, RunRow, HEADER};
 use super::stats::{mean, sample_sd};
 use super::{ExperimentError, Result};
@@ -22,6 +22,8 @@ pub struct CellSummary {
     pub rho: f64,
     /// The method.
     pub method: SweepMethod,
+    /// The team ([`Team::ONE`] for one dog).
+    pub team: Team,
     /// Runs.
     pub runs: usize,
     /// Successful runs.
@@ -38,6 +40,10 @@ pub struct CellSummary {
     pub sd_k_end: Option<f64>,
     /// Mean J over all runs (a censored run counts its J at T).
     pub mean_distance_all: f64,
+    /// Mean max_j J_j over the successful runs (J itself with one dog).
+    pub mean_max_distance: Option<f64>,
+    /// Sample standard deviation (n − 1) of max_j J_j over the successful runs.
+    pub sd_max_distance: Option<f64>,
     /// Mean W(π_opt) (proposed only).
     pub mean_route_cost: Option<f64>,
     /// Mean W(π_ini) (proposed only).
@@ -150,14 +156,14 @@ pub fn dedupe(rows: Vec<RunRow>) -> Result<(Vec<RunRow>, usize)> {
     Ok((out, dropped))
 }
 
-/// The statistics per (configuration, N, ρ, method). Rows are taken as given (see [`dedupe`]); within a group
+/// The statistics per (configuration, N, ρ, team, method). Rows are taken as given (see [`dedupe`]); within a group
 /// they are summed in trial order, so the result does not depend on the order of the file.
 #[must_use]
 pub fn summarize(rows: &[RunRow]) -> Summary {
-    let mut groups: HashMap<(Config, usize, u64, SweepMethod), Vec<&RunRow>> = HashMap::new();
+    let mut groups: HashMap<(Config, usize, u64, SweepMethod, Team), Vec<&RunRow>> = HashMap::new();
     for r in rows {
         groups
-            .entry((r.config, r.n, r.rho.to_bits(), r.method))
+            .entry((r.config, r.n, r.rho.to_bits(), r.method, r.team))
             .or_default()
             .push(r);
     }
@@ -167,7 +173,9 @@ pub fn summarize(rows: &[RunRow]) -> Summary {
             .cmp(&b.config)
             .then(a.n.cmp(&b.n))
             .then(a.rho.total_cmp(&b.rho))
+            .then(a.team.dogs.cmp(&b.team.dogs))
             .then(a.method.index().cmp(&b.method.index()))
+            .then(a.team.sort_key().cmp(&b.team.sort_key()))
     });
     let axes = Axes::of(&cells);
     Summary { cells, axes }
@@ -181,6 +189,7 @@ fn cell_summary(mut rs: Vec<&RunRow>) -> CellSummary {
     let j_ok: Vec<f64> = ok.iter().map(|r| r.distance).collect();
     let k_ok: Vec<f64> = ok.iter().map(|r| f64::from(r.k_end)).collect();
     let j_all: Vec<f64> = rs.iter().map(|r| r.distance).collect();
+    let max_ok: Vec<f64> = ok.iter().map(|r| r.max_distance).collect();
     let w: Vec<f64> = rs.iter().filter_map(|r| r.route_cost).collect();
     let w0: Vec<f64> = rs.iter().filter_map(|r| r.initial_route_cost).collect();
     CellSummary {
@@ -188,6 +197,7 @@ fn cell_summary(mut rs: Vec<&RunRow>) -> CellSummary {
         n: first.n,
         rho: first.rho,
         method: first.method,
+        team: first.team,
         runs: rs.len(),
         successes: ok.len(),
         success_rate: ok.len() as f64 / rs.len() as f64,
@@ -196,6 +206,8 @@ fn cell_summary(mut rs: Vec<&RunRow>) -> CellSummary {
         mean_k_end: mean(&k_ok),
         sd_k_end: sample_sd(&k_ok),
         mean_distance_all: mean(&j_all).expect("a group holds at least one row"),
+        mean_max_distance: mean(&max_ok),
+        sd_max_distance: sample_sd(&max_ok),
         mean_route_cost: mean(&w),
         mean_initial_route_cost: mean(&w0),
     }
@@ -267,12 +279,23 @@ pub fn configs(rows: &[RunRow]) -> Vec<Config> {
     c
 }
 
-/// The distinct identities (configuration and producer) among `rows`, sorted.
+/// The distinct identities (configuration and producer) among `rows`, sorted. A row of several dogs by this code
+/// with its team's hash ([`Producer::of_team`]) counts as its configuration's one-dog identity, so the teams of one
+/// sweep are one identity.
 #[must_use]
 pub fn identities(rows: &[RunRow]) -> Vec<(Config, Producer)> {
     let mut c: Vec<(Config, Producer)> = rows
         .iter()
-        .map(|r| (r.config, r.producer.clone()))
+        .map(|r| {
+            if !r.team.is_one()
+                && r.producer.version == VERSION
+                && r.producer == Producer::of_team(&r.config, r.team)
+            {
+                (r.config, Producer::of(&r.config))
+            } else {
+                (r.config, r.producer.clone())
+            }
+        })
         .collect();
     c.sort();
     c.dedup();

@@ -434,7 +434,7 @@ fn report_rejects_what_is_not_a_runs_csv() {
         (dir.path("missing.csv"), "cannot read"),
         (text, "not a runs CSV"),
         (binary, "binary.csv"),
-        (short_row, "short.csv:2: 2 fields, expected 22"),
+        (short_row, "short.csv:2: 2 fields, expected 26"),
         (empty, "no rows"),
         (
             old,

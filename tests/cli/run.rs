@@ -368,8 +368,8 @@ fn model_flags_combine_and_name_the_reading() {
     let index = std::fs::read_to_string(dir.path("report/README.md")).unwrap();
     assert!(index.contains("lab+range=20"), "{index}");
     // The same trial of a sweep and of simulate is the same run.
-    let seed: u64 = rows[0].split(',').nth(14).unwrap().parse().unwrap();
-    let k_end: u32 = rows[0].split(',').nth(16).unwrap().parse().unwrap();
+    let seed: u64 = rows[0].split(',').nth(17).unwrap().parse().unwrap();
+    let k_end: u32 = rows[0].split(',').nth(19).unwrap().parse().unwrap();
     let sim = json_of(&sheepdog(
         &[
             "simulate",

@@ -314,7 +314,7 @@ fn merge_refuses_what_is_not_one_complete_sweep() {
     let bad_seed = {
         let mut lines: Vec<String> = text(s3).lines().map(String::from).collect();
         let mut f: Vec<String> = lines[1].split(',').map(String::from).collect();
-        f[14] = "12345".into();
+        f[17] = "12345".into();
         lines[1] = f.join(",");
         dir.file("bad-seed.csv", (lines.join("\n") + "\n").as_bytes())
     };
@@ -367,7 +367,7 @@ fn merge_refuses_what_is_not_one_complete_sweep() {
         (vec![s1, s2, &bad_seed], flags.clone(), format!("{bad_seed}:2: run N = ")),
         (vec![s1, s2, &bad_seed], flags.clone(), "has seed 12345, but its trial seed under base seed 1 is ".to_string()),
         (vec![s1, s2, s3], small(&["--n", "6"]), " is not part of the sweep (N 6 × ρ 0.002,0.001 × fat,reverse × 3 trials)".to_string()),
-        (vec![s1, s2, &malformed], flags.clone(), format!("{malformed}:{}: 2 fields, expected 22", s3_rows + 2)),
+        (vec![s1, s2, &malformed], flags.clone(), format!("{malformed}:{}: 2 fields, expected 26", s3_rows + 2)),
         (vec![s1, &empty], flags.clone(), format!("{empty}: empty file, not a runs CSV")),
         (vec![&header_only], none.clone(), format!("no runs in {header_only}: only header lines")),
         (vec![s1, &out], flags.clone(), format!("--out {out} is also an input")),
@@ -483,7 +483,7 @@ fn report_names_the_settings_that_differ() {
     let trial_1: String = std::fs::read_to_string(&c)
         .unwrap()
         .lines()
-        .filter(|l| l.split(',').nth(13) != Some("0"))
+        .filter(|l| l.split(',').nth(16) != Some("0"))
         .map(|l| l.replace(&version, ",0.0.1,") + "\n")
         .collect();
     let old = dir.file("old.csv", trial_1.as_bytes());
@@ -529,4 +529,153 @@ fn a_sweep_collected_in_any_order_is_the_clis_csv() {
         String::from_utf8_lossy(&out.stderr)
     );
     assert_eq!(String::from_utf8(out.stdout).unwrap(), log.csv());
+}
+
+/// The lines of a runs CSV after its header, sorted.
+fn sorted_rows(text: &str) -> Vec<String> {
+    let mut rows: Vec<String> = text.lines().skip(1).map(String::from).collect();
+    rows.sort();
+    rows
+}
+
+/// A sweep over several dogs (issue 25 item 4): `--dogs`, `--fat-dogs` and `--flight-combine` are settings like
+/// any other. The one-dog rows are the one-dog sweep's, byte for byte; FAT runs once per target rule where M > 1;
+/// shards merge into the single-machine file; a file of the one-dog layout is brought up to date and resumed;
+/// bad values are refused with exit 2 and nothing written.
+#[test]
+fn a_sweep_over_dogs_keeps_the_one_dog_rows_and_shards_and_resumes() {
+    let dir = TempDir::new("sweep-dogs");
+    let one = dir.path("one.csv");
+    sweep_into(&one, &small(&[]), None);
+    let team_flags = small(&[
+        "--dogs",
+        "1,2",
+        "--fat-dogs",
+        "shared,partitioned",
+        "--flight-combine",
+        "mean",
+    ]);
+    let team = dir.path("team.csv");
+    sweep_into(&team, &team_flags, None);
+    let one_text = std::fs::read_to_string(&one).unwrap();
+    let team_text = std::fs::read_to_string(&team).unwrap();
+    let field = |l: &str, i: usize| l.split(',').nth(i).unwrap().to_string();
+    let one_dog: Vec<&str> = team_text.lines().filter(|l| field(l, 12) == "1").collect();
+    assert_eq!(
+        one_dog,
+        one_text.lines().skip(1).collect::<Vec<_>>(),
+        "the one-dog rows of a --dogs 1,2 sweep are the one-dog sweep's"
+    );
+    let two: Vec<&str> = team_text.lines().filter(|l| field(l, 12) == "2").collect();
+    let fat_rules: Vec<String> = two
+        .iter()
+        .filter(|l| field(l, 14) == "fat")
+        .map(|l| field(l, 15))
+        .collect();
+    assert_eq!(
+        fat_rules.len(),
+        2 * 2 * 2 * 3,
+        "FAT once per rule, per cell and trial"
+    );
+    assert!(fat_rules
+        .iter()
+        .all(|r| r == "shared" || r == "partitioned"));
+    assert!(two.iter().all(|l| field(l, 13) == "mean"));
+    // The hash covers M (and the combine) where M > 1 only.
+    let hash = |l: &str| l.rsplit(',').next().unwrap().to_string();
+    assert_eq!(hash(one_dog[0]), hash(one_text.lines().nth(1).unwrap()));
+    assert_ne!(hash(two[0]), hash(one_dog[0]));
+    // Shards of the team sweep merge into its single-machine file.
+    let (s1, s2) = (dir.path("s1.csv"), dir.path("s2.csv"));
+    sweep_into(&s1, &team_flags, Some("1/2"));
+    sweep_into(&s2, &team_flags, Some("2/2"));
+    let merged = dir.path("merged.csv");
+    let done = merge(&[&s2, &s1], &merged, &team_flags);
+    assert!(
+        done.status.success(),
+        "{}",
+        String::from_utf8_lossy(&done.stderr)
+    );
+    assert_eq!(std::fs::read_to_string(&merged).unwrap(), team_text);
+    let inferred = dir.path("inferred.csv");
+    let done = merge(&[&s1, &s2], &inferred, &[]);
+    assert!(
+        done.status.success(),
+        "{}",
+        String::from_utf8_lossy(&done.stderr)
+    );
+    assert_eq!(
+        sorted_rows(&std::fs::read_to_string(&inferred).unwrap()),
+        sorted_rows(&team_text)
+    );
+    // A merge whose flags name another team is refused.
+    let other = small(&["--dogs", "1,2", "--fat-dogs", "shared,partitioned"]);
+    assert_clean_error(
+        &merge(&[&s1, &s2], &dir.path("no.csv"), &other),
+        "2 dogs (mean, shared), fat, trial 1 is not part of the sweep (N 6,5 × ρ 0.002,0.001 × M 1,2 (FAT \
+         shared,partitioned, flight sum) × fat,reverse × 3 trials)",
+    );
+    // A file of the one-dog layout (before several dogs) reads, resumes and is brought up to date.
+    let legacy: String = one_text
+        .lines()
+        .map(|l| {
+            let f: Vec<&str> = l.split(',').collect();
+            [&f[..12], &f[14..15], &f[16..21], &f[22..]]
+                .concat()
+                .join(",")
+                + "\n"
+        })
+        .collect();
+    let old = dir.file("old.csv", legacy.as_bytes());
+    let report = sheepdog(&["report", "--out", &dir.path("old-report"), &old], "");
+    assert!(
+        report.status.success(),
+        "{}",
+        String::from_utf8_lossy(&report.stderr)
+    );
+    let resume = run(&[
+        vec!["sweep".to_string()],
+        team_flags.clone(),
+        ["--quiet", "--out", &old].map(String::from).to_vec(),
+    ]
+    .concat());
+    assert!(
+        resume.status.success(),
+        "{}",
+        String::from_utf8_lossy(&resume.stderr)
+    );
+    assert!(String::from_utf8_lossy(&resume.stderr).contains("had the one-dog layout"));
+    let resumed = std::fs::read_to_string(&old).unwrap();
+    assert!(
+        resumed.starts_with(&one_text),
+        "the old rows, brought up to date, first"
+    );
+    assert_eq!(sorted_rows(&resumed), sorted_rows(&team_text));
+    // Bad values: exit 2, one line naming the setting, nothing written.
+    for (flag, value, needle) in [
+        (
+            "--dogs",
+            "0",
+            "invalid dogs = \"0\": must be whole numbers in 1..=8",
+        ),
+        ("--dogs", "9", "invalid dogs = \"9\""),
+        ("--dogs", "1,x", "invalid dogs = \"1,x\""),
+        ("--dogs", "", "the M list must not be empty"),
+        ("--dogs", "2,2", "M = 2 is listed twice"),
+        ("--fat-dogs", "none", "invalid fat_dogs = none"),
+        ("--fat-dogs", "shared,shared", "listed twice"),
+        ("--flight-combine", "max", "invalid flight_combine = max"),
+    ] {
+        let out = dir.path("bad.csv");
+        let args = [
+            vec!["sweep".to_string()],
+            small(&[flag, value]),
+            ["--quiet", "--out", &out].map(String::from).to_vec(),
+        ]
+        .concat();
+        let done = run(&args);
+        assert_eq!(done.status.code(), Some(2), "{flag} {value}");
+        assert_clean_error(&done, needle);
+        assert!(!std::path::Path::new(&out).exists(), "{flag} {value}");
+    }
 }

@@ -57,9 +57,16 @@ pub const CONFIG_HASHES: [(&str, u64); 4] = [
 
 /// A tiny sweep written as a runs CSV, natively and in the browser: its bytes' FNV-1a 64 digest is pinned, so
 /// the browser writes exactly the CSV `sheepdog sweep --n 10 --rho 0.001 --methods fat,reverse --trials 2
-/// --max-steps 200 --iterations 100` writes (producer columns included).
+/// --max-steps 200 --iterations 100` writes (producer columns included). Re-pinned when the runs CSV gained the
+/// team's columns (issue 25: `dogs`, `flight_combine`, `fat_dogs`, `max_distance`); the same CSV without them
+/// still has the digest of before, [`TINY_SWEEP_ONE_DOG_LAYOUT_DIGEST`] (checked in `tests/wasm_parity.rs`).
 #[allow(dead_code)]
-pub const TINY_SWEEP_CSV_DIGEST: u64 = 0x654e_2c58_ffd4_264f;
+pub const TINY_SWEEP_CSV_DIGEST: u64 = 0x34a1_38ec_e833_7eb2;
+
+/// The digest of the tiny sweep's CSV in the one-dog layout (without the team's columns): the digest pinned
+/// before they existed, so no run of the tiny sweep changed.
+#[allow(dead_code)]
+pub const TINY_SWEEP_ONE_DOG_LAYOUT_DIGEST: u64 = 0x654e_2c58_ffd4_264f;
 
 /// The runs CSV of the tiny sweep of [`TINY_SWEEP_CSV_DIGEST`], written through the library as a page would
 /// (the jobs in grid order, `run_job`, `to_csv_string`).

@@ -69,6 +69,20 @@ pub struct SweepSpec {
     /// T: the censoring time.
     #[arg(long, default_value = Key::MaxSteps.default_text())]
     max_steps: u32,
+    /// M values, the numbers of dogs (comma-separated, each in 1..=8; an extension beyond the paper,
+    /// docs/several-dogs.md). Trial t has the same flock for every M. A method that does not run with M dogs
+    /// is skipped at that M, with a note.
+    #[arg(long, value_name = "M,…", default_value = Key::Dogs.default_text())]
+    dogs: String,
+    /// FAT's target rules where M > 1 (comma-separated): shared (every dog targets the farthest sheep),
+    /// partitioned (each dog the farthest of the sheep nearest to it). FAT runs once per rule where M > 1, once
+    /// where M = 1 (the rule changes nothing with one dog).
+    #[arg(long, value_name = "RULE,…", default_value = Key::FatDogs.default_text())]
+    fat_dogs: String,
+    /// How each sheep's flight term (eq. 7) combines the dogs where M > 1: sum or mean (changes nothing with one
+    /// dog).
+    #[arg(long, value_name = "sum|mean", default_value = Key::FlightCombine.default_text())]
+    flight_combine: String,
 }
 
 impl SweepSpec {
@@ -93,7 +107,10 @@ impl SweepSpec {
             .with(Key::Iterations, self.proposed.iterations.to_string())
             .with(Key::Switch, self.proposed.switch.name())
             .with(Key::Nearest, self.proposed.nearest.name())
-            .with(Key::DogStart, self.dog_start.name());
+            .with(Key::DogStart, self.dog_start.name())
+            .with(Key::Dogs, self.dogs.as_str())
+            .with(Key::FatDogs, self.fat_dogs.as_str())
+            .with(Key::FlightCombine, self.flight_combine.as_str());
         let r = &self.replan;
         for (key, value) in [
             (Key::ReplanEvery, r.replan_every.map(|k| k.to_string())),
@@ -143,9 +160,10 @@ fn is_stream(path: &Path) -> bool {
     std::fs::metadata(path).is_ok_and(|m| !m.is_file() && !m.is_dir())
 }
 
-/// The runs already in the runs CSV at `path` (none if it is absent), after removing a partial last line. Every
-/// row must be a run of `config` by this code: a file of another configuration or producer is refused (a resume
-/// would otherwise mix them, or run everything again beside them).
+/// The runs already in the runs CSV at `path` (none if it is absent), after removing a partial last line (and
+/// bringing a file of the one-dog layout up to date). Every row must be a run of `config` by this code (with its
+/// team's hash): a file of another configuration or producer is refused (a resume would otherwise mix them, or
+/// run everything again beside them).
 fn runs_done(path: &Path, config: &Config) -> CliResult<HashSet<RunKey>> {
     let removed = record::repair_tail(path)?;
     if removed > 0 {
@@ -158,8 +176,8 @@ fn runs_done(path: &Path, config: &Config) -> CliResult<HashSet<RunKey>> {
         return Ok(HashSet::new());
     }
     let rows = record::read_located(path)?;
-    let ours = Producer::of(config);
     for (line, r) in &rows {
+        let ours = Producer::of_team(config, r.team);
         let d = identity::differences((&r.config, &r.producer), (config, &ours));
         if !d.is_empty() {
             return Err(Stop::Failed(format!(
@@ -169,6 +187,13 @@ fn runs_done(path: &Path, config: &Config) -> CliResult<HashSet<RunKey>> {
                 identity::describe(&d, "this sweep")
             )));
         }
+    }
+    if record::upgrade_one_dog(path)? {
+        note(format!(
+            "sweep: {} had the one-dog layout; rewritten with the columns dogs, flight_combine, fat_dogs and \
+             max_distance (its runs unchanged)",
+            path.display()
+        ));
     }
     Ok(rows.iter().map(|(_, r)| r.key()).collect())
 }
@@ -197,6 +222,12 @@ pub fn sweep(a: SweepArgs) -> CliResult {
     };
     let all = sweep.jobs(shard);
     let pending = pending_jobs(&sweep, shard, &done);
+    for (dogs, m) in sweep.skipped_teams() {
+        note(format!(
+            "sweep: skipping {} with M = {dogs} dogs (it runs with one dog only)",
+            m.name()
+        ));
+    }
     for (cell, m) in sweep.skipped() {
         note(format!(
             "sweep: skipping {} at N = {}, ρ = {} (Held–Karp is limited to N ≤ {MAX_EXACT_N})",
@@ -217,9 +248,15 @@ pub fn sweep(a: SweepArgs) -> CliResult {
         .num_threads(a.threads.unwrap_or(0))
         .build()
         .map_err(|e| e.to_string())?;
+    let dogs = if sweep.is_one_dog() {
+        String::new()
+    } else {
+        let list: Vec<String> = sweep.dogs().iter().map(ToString::to_string).collect();
+        format!(", M {}", list.join(","))
+    };
     note(format!(
-        "sweep: model {}, dog start {}, {} cells × {} methods × {} trials, shard {shard}: {} runs, {} already in {}, \
-         {} to run on {} threads",
+        "sweep: model {}, dog start {}{dogs}, {} cells × {} methods × {} trials, shard {shard}: {} runs, {} already in \
+         {}, {} to run on {} threads",
         config.model,
         config.dog_start,
         sweep.cells().len(),
