@@ -151,6 +151,28 @@ impl SweepMethod {
     pub fn supports(&self, n: usize) -> bool {
         !(self.solver() == Some(Solver::Exact) && n > MAX_EXACT_N)
     }
+
+    /// The method's label in figures and tables: `FAT`, `proposed (Reverse)`, …, `proposed (2-opt)`,
+    /// `proposed (exact)`, `re-planning (Reverse)`, …, `Strömbom`.
+    #[must_use]
+    pub fn label(&self) -> String {
+        let (kind, solver) = match *self {
+            SweepMethod::Fat => return "FAT".to_string(),
+            SweepMethod::Strombom => return "Strömbom".to_string(),
+            SweepMethod::Proposed(solver) => ("proposed", solver),
+            SweepMethod::Replan(solver) => ("re-planning", solver),
+        };
+        let solver = match solver {
+            Solver::Rls { operator, .. } => match operator {
+                crate::route::Operator::Reverse => "Reverse",
+                crate::route::Operator::Exchange => "Exchange",
+                crate::route::Operator::Jump => "Jump",
+            },
+            Solver::TwoOpt { .. } => "2-opt",
+            Solver::Exact => "exact",
+        };
+        format!("{kind} ({solver})")
+    }
 }
 
 #[cfg(test)]

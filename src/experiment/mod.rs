@@ -25,6 +25,8 @@
 //! * [`mod@table2`]: Table 2 recomputed; [`mod@claims`]: the paper's claims measured, with the runs behind each number;
 //!   [`markdown`]: every Markdown text (claims, verdicts, Table 2, a report's index, the single case).
 //! * [`single`]: the single-case data of section 4.2 ([`SingleCase`]).
+//! * [`team`]: a sweep over several dogs (issue 25) in its report: the lines (FAT per target rule, the other
+//!   methods), their values against M, `dogs_summary.csv` and the Markdown tables.
 //! * `plot` and `report` (native, feature `plot`): SVG figures with plotters, and the files of `sheepdog report` and
 //!   `sheepdog figures`.
 //!
@@ -72,6 +74,7 @@ pub mod single;
 pub mod stats;
 pub mod summary;
 pub mod table2;
+pub mod team;
 
 pub use claims::{claims, Claims, Verdict};
 pub use grid::{trial_seed, Cell, Config, Job, Shard, Sweep, SweepMethod};

@@ -11,7 +11,9 @@ use super::record::RunRow;
 use super::single::SingleCase;
 use super::summary::{configs, summarize, summary_csv};
 use super::table2::{table2, table2_csv};
+use super::team::{team_markdown, team_summary_csv, TeamMetric};
 use super::{ExperimentError, Result};
+use crate::choice::Choice;
 
 /// One file of a report: its name in the output folder, its contents and what it holds.
 #[derive(Debug, Clone, PartialEq)]
@@ -34,13 +36,17 @@ impl ReportFile {
     }
 }
 
-/// The report of the rows of one configuration: `summary.csv`, the heatmaps and the paper-layout panels of
+/// The report of the rows of one configuration (of one dog; with rows of several dogs, [`team_report_files`]):
+/// `summary.csv`, the heatmaps and the paper-layout panels of
 /// Figures 12 and 13, Table 2 (CSV and Markdown), `claims.md`, with re-planning rows `heatmap_replan.svg`, and
 /// the index `README.md` (last).
 ///
 /// # Errors
 /// [`ExperimentError::Input`] if `rows` is empty or holds more than one configuration; as [`plot::heatmaps`].
 pub fn report_files(rows: &[RunRow]) -> Result<Vec<ReportFile>> {
+    if rows.iter().any(|r| !r.team.is_one()) {
+        return team_report_files(rows);
+    }
     let claims = claims(rows)?;
     let config = configs(rows)
         .first()
@@ -114,6 +120,91 @@ pub fn report_files(rows: &[RunRow]) -> Result<Vec<ReportFile>> {
         "README.md",
         index,
         "the index: these files and the verdicts",
+    ));
+    Ok(files)
+}
+
+/// The report of a sweep over several dogs (rows with M > 1; issue 25 item 4): `dogs_summary.csv`, the four
+/// figures against M (success, k_end, Σ_j J_j, max_j J_j: one panel per N, one line per method and FAT rule) and
+/// the index `README.md` with their tables (last). The paper's claims, heatmaps and Table 2 are of one dog's
+/// N × ρ grid and are not written.
+///
+/// # Errors
+/// [`ExperimentError::Input`] if `rows` is empty or mixes flight combines; as [`plot::team_figure`].
+pub fn team_report_files(rows: &[RunRow]) -> Result<Vec<ReportFile>> {
+    let config = configs(rows)
+        .first()
+        .copied()
+        .ok_or_else(|| ExperimentError::Input("no rows to report".into()))?;
+    let mut combines: Vec<&str> = rows
+        .iter()
+        .filter_map(|r| r.team.flight_combine.map(|c| c.name()))
+        .collect();
+    combines.sort_unstable();
+    combines.dedup();
+    if combines.len() > 1 {
+        return Err(ExperimentError::Input(format!(
+            "the rows mix the flight combines {}: report each sweep on its own",
+            combines.join(" and ")
+        )));
+    }
+    let summary = summarize(rows);
+    let min_runs = summary.cells().iter().map(|c| c.runs).min().unwrap_or(0);
+    let max_runs = summary.cells().iter().map(|c| c.runs).max().unwrap_or(0);
+    let runs = if min_runs == max_runs {
+        format!("{min_runs} runs per point")
+    } else {
+        format!("{min_runs}–{max_runs} runs per point")
+    };
+    let combine = combines.first().copied().unwrap_or("sum");
+    let subtitle = format!(
+        "model {}, T = {}, RLS iterations {}, dog start {}, flight combine {combine}; {runs}",
+        config.model, config.max_steps, config.iterations, config.dog_start
+    );
+    let mut files = vec![ReportFile::new(
+        "dogs_summary.csv",
+        team_summary_csv(&summary),
+        "per cell, M, method and FAT rule: success rate, and over the successful runs the mean and sd of k_end, \
+         of the team's Σ_j J_j and of max_j J_j",
+    )];
+    for metric in TeamMetric::ALL {
+        files.push(ReportFile::new(
+            metric.file(),
+            plot::team_figure(&summary, metric, &subtitle)?,
+            match metric {
+                TeamMetric::Success => {
+                    "the success rate against M, one panel per N, one line per method"
+                }
+                TeamMetric::Steps => "mean k_end over the successful runs against M",
+                TeamMetric::Distance => {
+                    "mean Σ_j J_j (the team's distance) over the successful runs against M"
+                }
+                TeamMetric::MaxDistance => {
+                    "mean max_j J_j (the longest dog's path) over the successful runs against M"
+                }
+            },
+        ));
+    }
+    let mut index = format!(
+        "# Several dogs: a sweep against M\n\n{} runs. Configuration: {}; flight combine {combine}; {runs}.\n\nFAT \
+         runs once with one dog (its target rule changes nothing there), so that run is the M = 1 point of both FAT \
+         lines (drawn a little apart, as every line is, so that equal values stay visible). k_end and the distances \
+         are means over the successful runs; `–`: not run, or no successful run.\n\n| file | what |\n|---|---|\n",
+        rows.len(),
+        config.describe()
+    );
+    for f in &files {
+        index.push_str(&format!(
+            "| [`{}`]({}) | {} |\n",
+            f.name, f.name, f.description
+        ));
+    }
+    index.push_str("\n## The numbers\n\n");
+    index.push_str(&team_markdown(&summary));
+    files.push(ReportFile::new(
+        "README.md",
+        index.trim_end().to_string() + "\n",
+        "the index: these files and the tables",
     ));
     Ok(files)
 }

@@ -585,6 +585,34 @@ fn a_sweep_over_dogs_keeps_the_one_dog_rows_and_shards_and_resumes() {
     let hash = |l: &str| l.rsplit(',').next().unwrap().to_string();
     assert_eq!(hash(one_dog[0]), hash(one_text.lines().nth(1).unwrap()));
     assert_ne!(hash(two[0]), hash(one_dog[0]));
+    // The report of a team sweep: the figures against M, their table and the summary.
+    let rep = dir.path("team-report");
+    let report = sheepdog(&["report", "--out", &rep, &team], "");
+    assert!(
+        report.status.success(),
+        "{}",
+        String::from_utf8_lossy(&report.stderr)
+    );
+    for f in [
+        "dogs_success.svg",
+        "dogs_k_end.svg",
+        "dogs_distance.svg",
+        "dogs_max_distance.svg",
+    ] {
+        let svg = std::fs::read_to_string(format!("{rep}/{f}")).unwrap();
+        assert!(svg.starts_with("<svg") && svg.contains("M (dogs)"), "{f}");
+        assert!(
+            svg.contains("FAT-shared") && svg.contains("FAT-partitioned"),
+            "{f}"
+        );
+    }
+    let index = std::fs::read_to_string(format!("{rep}/README.md")).unwrap();
+    assert!(
+        index.contains("| N, ρ | M | FAT-shared | FAT-partitioned |"),
+        "{index}"
+    );
+    let summary = std::fs::read_to_string(format!("{rep}/dogs_summary.csv")).unwrap();
+    assert!(summary.contains(",2,mean,fat,partitioned,"), "{summary}");
     // Shards of the team sweep merge into its single-machine file.
     let (s1, s2) = (dir.path("s1.csv"), dir.path("s2.csv"));
     sweep_into(&s1, &team_flags, Some("1/2"));

@@ -17,9 +17,11 @@ use crate::route::{Operator, Solver};
 
 mod heatmaps;
 mod routes;
+mod teams;
 
 pub use heatmaps::{heatmaps, paper_panels, replan_heatmaps};
 pub use routes::{convergence_figure, route_figure, trajectory_figure};
+pub use teams::team_figure;
 
 type Area<'a> = DrawingArea<SVGBackend<'a>, Shift>;
 
@@ -68,25 +70,10 @@ fn operator_method(operator: Operator) -> SweepMethod {
 }
 
 /// The label of a method in figures: `FAT`, `proposed (Reverse)`, …, `proposed (2-opt)`, `proposed (exact)`,
-/// `re-planning (Reverse)`, …, `Strömbom`.
+/// `re-planning (Reverse)`, …, `Strömbom` ([`SweepMethod::label`]).
 #[must_use]
 pub fn method_label(m: SweepMethod) -> String {
-    let (kind, solver) = match m {
-        SweepMethod::Fat => return "FAT".to_string(),
-        SweepMethod::Strombom => return "Strömbom".to_string(),
-        SweepMethod::Proposed(solver) => ("proposed", solver),
-        SweepMethod::Replan(solver) => ("re-planning", solver),
-    };
-    let solver = match solver {
-        Solver::Rls { operator, .. } => match operator {
-            Operator::Reverse => "Reverse",
-            Operator::Exchange => "Exchange",
-            Operator::Jump => "Jump",
-        },
-        Solver::TwoOpt { .. } => "2-opt",
-        Solver::Exact => "exact",
-    };
-    format!("{kind} ({solver})")
+    m.label()
 }
 
 /// A colour of the heatmaps' scale as plotters' colour.
