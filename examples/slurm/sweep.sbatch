@@ -19,6 +19,8 @@
 # Change the settings at submission instead of editing this file: sbatch options beat the #SBATCH lines below,
 # and the variables below can be set in the environment, which sbatch passes on (--export=ALL, its default):
 #   SWEEP_ARGS='--model raw-capped --n 10,30,50 --trials 1000' sbatch --array=1-50 --cpus-per-task=8 sweep.sbatch
+# Several dogs are settings like any other (docs/several-dogs.md; every M of a trial lands in the trial's shard):
+#   SWEEP_ARGS='--rho 0.001 --methods fat,reverse --dogs 1,2,3,4 --fat-dogs shared,partitioned' sbatch --array=1-20 sweep.sbatch
 # Re-running only some tasks, e.g. 3 and 7 of 10, needs the shard count spelled out, because the array is then
 # smaller than the sweep:
 #   SHARDS=10 sbatch --array=3,7 sweep.sbatch

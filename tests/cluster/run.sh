@@ -29,7 +29,7 @@ root=$(cd "$here/../.." && pwd)
 source "$here/slurm-local.sh"
 
 SHARDS=${SHARDS:-4}
-SWEEP_ARGS=${SWEEP_ARGS:---model paper --n 10,20 --rho 0.001,0.0012 --methods fat,reverse,jump --trials 8 --max-steps 2000 --seed 3}
+SWEEP_ARGS=${SWEEP_ARGS:---model paper --n 10,20 --rho 0.001,0.0012 --methods fat,reverse,jump --dogs 1,2 --fat-dogs shared,partitioned --trials 8 --max-steps 2000 --seed 3}
 JOB_TIMEOUT=${JOB_TIMEOUT:-300}
 SBATCH_SCRIPT=$root/examples/slurm/sweep.sbatch
 REQUEUED_TASK=2
@@ -135,7 +135,7 @@ submit() {
 }
 
 # The last "sweep: model …" line of a task's log. This test reads two lines `sheepdog sweep` prints on stderr:
-#   sweep: model M, dog start S, C cells × M methods × T trials, shard i/n: R runs, D already in FILE, P to run on K threads
+#   sweep: model M, dog start S[, M 1,2], C cells × M methods × T trials, shard i/n: R runs, D already in FILE, P to run on K threads
 #   sweep: removed a partial last line (B bytes) from FILE
 sweep_line() { grep '^sweep: model ' "$job/task-$1.out" | tail -n 1; }
 
