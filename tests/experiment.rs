@@ -782,42 +782,96 @@ fn committed_replan_reports_regenerate_and_share_the_flocks_of_the_model_sweeps(
 /// run).
 #[test]
 fn committed_strombom_reports_regenerate_and_share_the_runs_of_the_model_sweeps() {
-    use sheepdog::experiment::report::report_files;
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("www/figures/strombom");
     for model in [ModelPreset::Paper, ModelPreset::Lab] {
         let dir = root.join(model.name());
         let rows = record::read_rows(&dir.join("runs.csv")).unwrap();
         assert_eq!(rows.len(), 25 * 100 * 3, "{model}");
-        let files = report_files(&rows).unwrap();
-        for f in &files {
-            let committed = std::fs::read_to_string(dir.join(&f.name))
-                .unwrap_or_else(|e| panic!("strombom/{model}/{}: {e}", f.name));
-            assert!(
-                committed == f.contents,
-                "strombom/{model}/{} differs from what `sheepdog report` writes; regenerate it with `sheepdog \
-                 report www/figures/strombom/{model}/runs.csv --out www/figures/strombom/{model}`",
-                f.name
-            );
-        }
-        for entry in std::fs::read_dir(&dir).unwrap() {
-            let name = entry.unwrap().file_name().into_string().unwrap();
-            assert!(
-                name == "runs.csv" || files.iter().any(|f| f.name == name),
-                "strombom/{model}/{name} is not written by `sheepdog report`"
-            );
-        }
-        let key = |r: &RunRow| (r.n, r.rho.to_bits(), r.trial, r.method.name());
-        let base: std::collections::HashMap<_, RunRow> =
-            record::read_rows(&figures_dir(model).join("runs.csv"))
-                .unwrap()
-                .into_iter()
-                .map(|r| (key(&r), r))
-                .collect();
+        report_regenerates(&rows, &dir, &format!("strombom/{model}"));
+        let base = model_sweep_runs(model);
         let mut shared = 0;
         for r in rows.iter().filter(|r| r.method != SweepMethod::Strombom) {
-            assert_eq!(&base[&key(r)], r, "strombom/{model}");
+            assert_eq!(&base[&run_key(r)], r, "strombom/{model}");
             shared += 1;
         }
         assert_eq!(shared, 25 * 100 * 2, "{model}");
     }
+}
+
+/// Several dogs (issue 25 item 4): `www/figures/dogs/<model>/` for `paper` and `lab`. Every row carries this code's
+/// version and its team's hash; `sheepdog report` rewrites every file of each folder byte for byte and the folder
+/// holds nothing else; and the one-dog rows are the committed model sweep's runs at ρ = 0.001, bit for bit and
+/// under the same config hash (several dogs changed no one-dog run).
+#[test]
+fn committed_dogs_reports_regenerate_and_share_the_one_dog_runs() {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("www/figures/dogs");
+    for model in [ModelPreset::Paper, ModelPreset::Lab] {
+        let dir = root.join(model.name());
+        let text = std::fs::read_to_string(dir.join("runs.csv")).unwrap();
+        let rows = record::read_rows_from(text.as_bytes(), model.name()).unwrap();
+        assert!(
+            record::to_csv_string(&rows) == text,
+            "dogs/{model}: runs.csv does not round-trip byte for byte"
+        );
+        let config = Config {
+            model: ModelOptions::preset(model),
+            ..Config::default()
+        };
+        for r in &rows {
+            assert_eq!(r.config, config, "dogs/{model}");
+            assert_eq!(
+                r.producer,
+                Producer::of_team(&config, r.team),
+                "dogs/{model}: a run of another version or team hash: re-run the sweep of \
+                 www/figures/dogs/{model}/README.md"
+            );
+        }
+        report_regenerates(&rows, &dir, &format!("dogs/{model}"));
+        let base = model_sweep_runs(model);
+        let mut shared = 0;
+        for r in rows.iter().filter(|r| r.team.is_one()) {
+            assert_eq!(&base[&run_key(r)], r, "dogs/{model}");
+            shared += 1;
+        }
+        assert_eq!(shared, 5 * 100 * 2, "{model}");
+    }
+}
+
+/// `sheepdog report` of `rows` rewrites every committed file of `dir` (named `name` in messages) byte for byte,
+/// and the folder holds nothing else but `runs.csv`.
+fn report_regenerates(rows: &[RunRow], dir: &std::path::Path, name: &str) {
+    let files = sheepdog::experiment::report::report_files(rows).unwrap();
+    for f in &files {
+        let committed = std::fs::read_to_string(dir.join(&f.name))
+            .unwrap_or_else(|e| panic!("{name}/{}: {e}", f.name));
+        assert!(
+            committed == f.contents,
+            "{name}/{} differs from what `sheepdog report` writes; regenerate it with `sheepdog report \
+             www/figures/{name}/runs.csv --out www/figures/{name}`",
+            f.name
+        );
+    }
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let file = entry.unwrap().file_name().into_string().unwrap();
+        assert!(
+            file == "runs.csv" || files.iter().any(|f| f.name == file),
+            "{name}/{file} is not written by `sheepdog report`"
+        );
+    }
+}
+
+/// A run's place in a one-dog sweep: (N, ρ bits, trial, method).
+fn run_key(r: &RunRow) -> (usize, u64, u32, &'static str) {
+    (r.n, r.rho.to_bits(), r.trial, r.method.name())
+}
+
+/// The runs of the committed model sweep `www/figures/<model>/runs.csv`, by [`run_key`].
+fn model_sweep_runs(
+    model: ModelPreset,
+) -> std::collections::HashMap<(usize, u64, u32, &'static str), RunRow> {
+    record::read_rows(&figures_dir(model).join("runs.csv"))
+        .unwrap()
+        .into_iter()
+        .map(|r| (run_key(&r), r))
+        .collect()
 }

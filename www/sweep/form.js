@@ -226,6 +226,8 @@ export class SweepForm {
     for (const k of KEYS) {
       if (k === 'methods') s.methods = this.methodNames.filter((m) => this.methodBoxes[m].checked).join(',');
       else if (REPLAN_KEYS.includes(k) && !replanning) s[k] = '';
+      // A key the form has no field for yet (the team's, issue 25 item 4) is left to the core's default.
+      else if (!this.inputs[k]) continue;
       // Unicode NFKC: full-width digits and signs typed on a Japanese keyboard (３０，４０) are the ASCII the
       // core reads (the core still checks the result).
       else s[k] = this.inputs[k].value.normalize('NFKC');
@@ -236,6 +238,7 @@ export class SweepForm {
   /** Shows the settings `s` (a key not given: its default). */
   fill(s) {
     for (const k of KEYS) {
+      if (k !== 'methods' && !this.inputs[k]) continue;
       const v = s[k] ?? this.defaults[k];
       if (k === 'methods') {
         const on = new Set(
@@ -342,6 +345,7 @@ export class SweepForm {
   showErrors(errors) {
     for (const k of KEYS) {
       const msg = document.getElementById(`sw-${k}-msg`);
+      if (!msg) continue; // a key the form has no field for yet (the team's, issue 25 item 4)
       const text = errors[k] || '';
       bind(msg, text);
       codes(msg, text);
