@@ -436,12 +436,17 @@ impl Settings {
         s
     }
 
-    /// The canonical text of the settings (every key, in [`Key::ALL`] order, empty where not given), for telling
-    /// sweeps apart: `n=10,20&rho=…&…&replan-from=`.
+    /// The canonical text of the settings (every key, in [`Key::ALL`] order, empty where not given; the team's
+    /// keys only where they differ from one dog's defaults), for telling sweeps apart: `n=10,20&rho=…&…&replan-from=`.
     #[must_use]
     pub fn key(&self) -> String {
         Key::ALL
             .iter()
+            // The team's keys only where they differ from one dog's defaults, so that a sweep's key is the one it
+            // had before they existed (a page's saved sweep is found again).
+            .filter(|&&k| {
+                !Key::TEAM.contains(&k) || self.get(k).is_some_and(|v| Some(v) != k.default_text())
+            })
             .map(|&k| format!("{}={}", k.name(), self.get(k).unwrap_or("")))
             .collect::<Vec<_>>()
             .join("&")
@@ -761,6 +766,10 @@ mod tests {
             sweep,
             "the flags read back to the same sweep"
         );
+        assert!(Settings::of(&sweep)
+            .key()
+            .ends_with("&replan-from=&dogs=1,2,4&fat-dogs=partitioned,shared&flight-combine=mean"));
+        assert!(Settings::defaults().key().ends_with("&replan-from="));
         // One dog writes no team flag: a command line of before stays as it was.
         let one = Settings::of(&Sweep::paper(Config::default())).to_flags();
         assert!(!one

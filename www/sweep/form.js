@@ -278,7 +278,8 @@ export class SweepForm {
     q.set('view', 'sweep');
     const lang = new URLSearchParams(location.search).get('lang'); // the page's language (www/i18n.js) stays
     if (lang !== null) q.set('lang', lang);
-    for (const k of KEYS) if (URL_ALWAYS.includes(k) || s[k] !== this.defaults[k]) q.set(k, s[k]);
+    for (const k of KEYS)
+      if (s[k] !== undefined && (URL_ALWAYS.includes(k) || s[k] !== this.defaults[k])) q.set(k, s[k]);
     return `${location.pathname}?${q.toString().replaceAll('%2C', ',')}${location.hash}`;
   }
 
