@@ -117,9 +117,11 @@ impl TeamMetric {
         match self {
             TeamMetric::Success => "Success rate against the number of dogs M",
             TeamMetric::Steps => "Mean k_end (successful runs) against the number of dogs M",
-            TeamMetric::Distance => "Mean team distance Σ_j J_j (successful runs) against M",
+            TeamMetric::Distance => {
+                "Mean team distance, J summed over the dogs (successful runs), against M"
+            }
             TeamMetric::MaxDistance => {
-                "Mean largest distance max_j J_j (successful runs) against M"
+                "Mean longest path, the largest J of the dogs (successful runs), against M"
             }
         }
     }
@@ -130,8 +132,8 @@ impl TeamMetric {
         match self {
             TeamMetric::Success => "success (%)",
             TeamMetric::Steps => "mean k_end",
-            TeamMetric::Distance => "mean Σ_j J_j",
-            TeamMetric::MaxDistance => "mean max_j J_j",
+            TeamMetric::Distance => "mean Σ J",
+            TeamMetric::MaxDistance => "mean max J",
         }
     }
 

@@ -72,7 +72,8 @@ where
     Ok(())
 }
 
-/// The SVG of `metric` against M for the rows of `summary`, one panel per (N, ρ), `subtitle` under the title.
+/// The SVG of `metric` against M for the rows of `summary`, one panel per (N, ρ) (success on one scale, the
+/// others each panel on its own scale from 0), `subtitle` under the title.
 ///
 /// # Errors
 /// [`ExperimentError::Input`] if the summary is empty; [`ExperimentError::Plot`] if drawing fails.
@@ -86,15 +87,21 @@ pub fn team_figure(summary: &Summary, metric: TeamMetric, subtitle: &str) -> Res
         ));
     }
     let several_rhos = summary.axes().rhos.len() > 1;
-    let values: Vec<f64> = summary
-        .cells()
-        .iter()
-        .filter_map(|c| metric.value(c))
-        .filter(|v| v.is_finite())
-        .collect();
-    let (ymin, ymax) = match metric {
-        TeamMetric::Success => (0.0, 105.0),
-        _ => (0.0, values.iter().copied().fold(0.0, f64::max) * 1.08 + 1.0),
+    // Success on one scale (0–100 %); the others each panel on its own, from 0 (values differ by orders of
+    // magnitude between N = 10 and N = 50).
+    let ymax_of = |n: usize, rho: f64| match metric {
+        TeamMetric::Success => 105.0,
+        _ => {
+            summary
+                .cells()
+                .iter()
+                .filter(|c| c.n == n && c.rho.to_bits() == rho.to_bits())
+                .filter_map(|c| metric.value(c))
+                .filter(|v| v.is_finite())
+                .fold(0.0, f64::max)
+                * 1.08
+                + 1.0
+        }
     };
     let m_max = ms.last().copied().unwrap_or(1);
     let (x0, x1) = (0.6, m_max as f64 + 0.4);
@@ -129,7 +136,7 @@ pub fn team_figure(summary: &Summary, metric: TeamMetric, subtitle: &str) -> Res
                     .margin(10)
                     .x_label_area_size(38)
                     .y_label_area_size(58)
-                    .build_cartesian_2d(x0..x1, ymin..ymax)?;
+                    .build_cartesian_2d(x0..x1, 0.0..ymax_of(n, rho))?;
                 chart
                     .configure_mesh()
                     .x_labels(m_max)
