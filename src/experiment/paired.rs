@@ -75,7 +75,7 @@ impl PairedStats {
 }
 
 /// The paired statistics of the trials yielded by `trials`: (method's run, baseline's run) of the same trial.
-fn stats<'a>(trials: impl Iterator<Item = (&'a RunRow, &'a RunRow)>) -> PairedStats {
+pub(crate) fn stats<'a>(trials: impl Iterator<Item = (&'a RunRow, &'a RunRow)>) -> PairedStats {
     let mut s = PairedStats::default();
     let (mut ratios, mut jm, mut jb) = (Vec::new(), Vec::new(), Vec::new());
     for (m, b) in trials {

@@ -11,7 +11,7 @@ use super::record::RunRow;
 use super::single::SingleCase;
 use super::summary::{configs, summarize, summary_csv};
 use super::table2::{table2, table2_csv};
-use super::team::{team_markdown, team_summary_csv, TeamMetric};
+use super::team::{paired_markdown, team_markdown, team_summary_csv, TeamMetric};
 use super::{ExperimentError, Result};
 use crate::choice::Choice;
 
@@ -201,6 +201,16 @@ pub fn team_report_files(rows: &[RunRow]) -> Result<Vec<ReportFile>> {
     }
     index.push_str("\n## The numbers\n\n");
     index.push_str(&team_markdown(&summary));
+    let paired = paired_markdown(rows);
+    if !paired.is_empty() {
+        index.push_str(
+            "## Trial by trial\n\nThe same flocks under two lines: successes (the method's / FAT's), gains and \
+             losses (trials only one of them succeeds in) with the exact sign test's p; on the pairs (trials both \
+             succeed in), how many the method's Σ J is lower or higher, the sign test's p and the ratio of the two \
+             mean Σ J over those pairs.\n\n",
+        );
+        index.push_str(&paired);
+    }
     files.push(ReportFile::new(
         "README.md",
         index.trim_end().to_string() + "\n",

@@ -8,7 +8,12 @@
 //!
 //! Everything here is plain data and compiles for `wasm32` (the figures are `plot`'s).
 
+use std::collections::HashMap;
+
+use super::claims::p_text;
 use super::grid::SweepMethod;
+use super::paired::{stats, PairedStats};
+use super::record::RunRow;
 use super::record::{config_fields, into_string, HEADER};
 use super::summary::{CellSummary, Summary};
 use crate::choice::Choice;
@@ -305,6 +310,92 @@ pub fn team_markdown(summary: &Summary) -> String {
             }
         }
         out.push('\n');
+    }
+    out
+}
+
+/// Each method other than FAT against each FAT rule, trial by trial at every (N, ρ, M > 1) both ran: the same
+/// flocks, so the comparison carries no flock-to-flock spread ([`super::paired`]): success gains and losses with
+/// the exact sign test, and on the trials both succeed the pairs where the method's Σ_j J_j is lower or higher,
+/// with the sign test and the ratio of the two means over those pairs.
+#[must_use]
+pub fn paired_markdown(rows: &[RunRow]) -> String {
+    type At = (usize, u64, usize);
+    let mut by: HashMap<(At, &'static str, Option<FatDogs>, u32), &RunRow> = HashMap::new();
+    let mut cells: Vec<At> = Vec::new();
+    let mut methods: Vec<SweepMethod> = Vec::new();
+    let mut rules: Vec<FatDogs> = Vec::new();
+    for r in rows.iter().filter(|r| !r.team.is_one()) {
+        let at = (r.n, r.rho.to_bits(), r.team.dogs);
+        by.insert((at, r.method.name(), r.team.fat_dogs, r.trial), r);
+        cells.push(at);
+        if r.method == SweepMethod::Fat {
+            rules.extend(r.team.fat_dogs);
+        } else {
+            methods.push(r.method);
+        }
+    }
+    cells.sort_unstable();
+    cells.dedup();
+    methods.sort_by_key(|m| m.index());
+    methods.dedup();
+    rules.sort_by_key(|r| FatDogs::ALL.iter().position(|x| x == r));
+    rules.dedup();
+    let several_rhos = cells.iter().any(|c| c.1 != cells[0].1);
+    let mut out = String::new();
+    for m in &methods {
+        for rule in &rules {
+            let baseline = Line {
+                method: SweepMethod::Fat,
+                rule: Some(*rule),
+            };
+            out.push_str(&format!(
+                "### {} against {}, trial by trial\n\n| N | M | trials | successes | gains / losses | p | pairs | \
+                 lower / higher Σ J | p | ratio of mean Σ J |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
+                m.label(),
+                baseline.label()
+            ));
+            for &(n, rho_bits, dogs) in &cells {
+                let at = (n, rho_bits, dogs);
+                let mut trials: Vec<u32> = by
+                    .keys()
+                    .filter(|(a, name, _, _)| *a == at && *name == m.name())
+                    .map(|k| k.3)
+                    .collect();
+                trials.sort_unstable();
+                let pairs = trials.iter().filter_map(|t| {
+                    Some((
+                        *by.get(&(at, m.name(), None, *t))?,
+                        *by.get(&(at, "fat", Some(*rule), *t))?,
+                    ))
+                });
+                let s: PairedStats = stats(pairs);
+                if s.trials == 0 {
+                    continue;
+                }
+                let cell = if several_rhos {
+                    format!("{n}, ρ = {}", f64::from_bits(rho_bits))
+                } else {
+                    n.to_string()
+                };
+                out.push_str(&format!(
+                    "| {cell} | {dogs} | {} | {} / {} | {} / {} | {} | {} | {} / {} | {} | {} |\n",
+                    s.trials,
+                    s.method_successes,
+                    s.baseline_successes,
+                    s.gains,
+                    s.losses,
+                    p_text(s.success_p()),
+                    s.pairs,
+                    s.lower,
+                    s.higher,
+                    p_text(s.distance_p()),
+                    s.ratio_of_means()
+                        .map_or_else(|| "–".to_string(), |r| format!("{r:.2}"))
+                ));
+            }
+            out.push('\n');
+        }
     }
     out
 }
