@@ -174,6 +174,25 @@ pub fn widen_one_dog(record: &csv::StringRecord) -> csv::StringRecord {
     csv::StringRecord::from(out)
 }
 
+/// A runs CSV of one-dog rows written in the one-dog layout ([`HEADER_ONE_DOG`]): every line without `dogs`,
+/// `flight_combine`, `fat_dogs` and `max_distance` (the inverse of [`widen_one_dog`]; for an older sheepdog, and
+/// for the tests that read such files). Lines are split at commas, as the runs CSV never quotes.
+#[must_use]
+pub fn to_one_dog_layout(text: &str) -> String {
+    text.lines()
+        .map(|l| {
+            let f: Vec<&str> = l.split(',').collect();
+            if f.len() != HEADER.len() {
+                return format!("{l}\n");
+            }
+            [&f[..12], &f[14..15], &f[16..21], &f[22..]]
+                .concat()
+                .join(",")
+                + "\n"
+        })
+        .collect()
+}
+
 /// The header of runs files written before the producer columns (`version`, `config_hash`) existed: refused by
 /// name, since their producer cannot be known. A past format, spelt out (not derived from [`HEADER`]), so that it
 /// stays recognised when columns are added.
@@ -963,16 +982,7 @@ mod tests {
         let one = row();
         let new = to_csv_string(std::slice::from_ref(&one));
         // The one-dog layout: the rows without dogs, flight_combine, fat_dogs and max_distance.
-        let old: String = new
-            .lines()
-            .map(|l| {
-                let f: Vec<&str> = l.split(',').collect();
-                [&f[..12], &f[14..15], &f[16..21], &f[22..]]
-                    .concat()
-                    .join(",")
-                    + "\n"
-            })
-            .collect();
+        let old = to_one_dog_layout(&new);
         assert!(old.starts_with(HEADER_ONE_DOG));
         assert_eq!(
             read_rows_from(old.as_bytes(), "old").unwrap(),

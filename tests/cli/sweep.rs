@@ -644,17 +644,25 @@ fn a_sweep_over_dogs_keeps_the_one_dog_rows_and_shards_and_resumes() {
          shared,partitioned, flight sum) × fat,reverse × 3 trials)",
     );
     // A file of the one-dog layout (before several dogs) reads, resumes and is brought up to date.
-    let legacy: String = one_text
-        .lines()
-        .map(|l| {
-            let f: Vec<&str> = l.split(',').collect();
-            [&f[..12], &f[14..15], &f[16..21], &f[22..]]
-                .concat()
-                .join(",")
-                + "\n"
-        })
-        .collect();
+    let legacy = sheepdog::experiment::record::to_one_dog_layout(&one_text);
     let old = dir.file("old.csv", legacy.as_bytes());
+    // Shards of the one-dog layout merge into the current layout's single-machine file.
+    let (o1, o2) = (dir.path("o1.csv"), dir.path("o2.csv"));
+    sweep_into(&o1, &small(&[]), Some("1/2"));
+    sweep_into(&o2, &small(&[]), Some("2/2"));
+    for o in [&o1, &o2] {
+        let t =
+            sheepdog::experiment::record::to_one_dog_layout(&std::fs::read_to_string(o).unwrap());
+        std::fs::write(o, t).unwrap();
+    }
+    let merged_old = dir.path("merged-old.csv");
+    let done = merge(&[&o1, &o2], &merged_old, &small(&[]));
+    assert!(
+        done.status.success(),
+        "{}",
+        String::from_utf8_lossy(&done.stderr)
+    );
+    assert_eq!(std::fs::read_to_string(&merged_old).unwrap(), one_text);
     let report = sheepdog(&["report", "--out", &dir.path("old-report"), &old], "");
     assert!(
         report.status.success(),
