@@ -194,7 +194,12 @@ pub fn runs_with_dogs(config: &Config, method: &SweepMethod, dogs: usize) -> boo
         ..Team::of(dogs, FlightCombine::Sum, None).apply(config.params(2, 0.001))
     };
     let probe = method.with_iterations(1);
-    crate::world::World::new(params, &config.method(&probe), 0).is_ok()
+    // Only a refusal naming `dogs` says the method does not take several dogs; any other error is the run's own
+    // and is reported when the job runs.
+    match crate::world::World::new(params, &config.method(&probe), 0) {
+        Ok(_) => true,
+        Err(e) => e.field() != Some("dogs"),
+    }
 }
 
 impl Config {
@@ -868,6 +873,54 @@ mod tests {
         assert!(all[2]
             .to_string()
             .starts_with("model=lab+range=20 switch=all-joined"));
+    }
+
+    #[test]
+    fn teams_run_fat_per_rule_and_skip_methods_without_several_dogs() {
+        let c = Config::default();
+        let m = vec![SweepMethod::Fat, SweepMethod::Strombom];
+        let s = Sweep::new(c, vec![10], vec![0.001], m, 2)
+            .unwrap()
+            .with_team(
+                vec![1, 3],
+                vec![FatDogs::Shared, FatDogs::Partitioned],
+                FlightCombine::Mean,
+            )
+            .unwrap();
+        // Per trial: FAT and Strömbom with one dog, FAT twice with three (Strömbom runs alone).
+        assert_eq!(s.skipped_teams(), [(3, SweepMethod::Strombom)]);
+        let jobs = s.jobs(Shard::WHOLE);
+        assert_eq!(jobs.len(), 2 * 4);
+        let teams: Vec<Team> = jobs[..4].iter().map(|j| j.team).collect();
+        assert_eq!(
+            teams,
+            [
+                Team::ONE,
+                Team::ONE,
+                Team::of(3, FlightCombine::Mean, Some(FatDogs::Shared)),
+                Team::of(3, FlightCombine::Mean, Some(FatDogs::Partitioned)),
+            ]
+        );
+        let slots: Vec<usize> = jobs[..4].iter().map(|j| j.slot).collect();
+        assert_eq!(slots, [0, 1, 2, 3]);
+        assert!(
+            jobs[..4].iter().all(|j| j.seed == jobs[0].seed),
+            "one flock a trial"
+        );
+        for (dogs, rules, field) in [
+            (vec![], vec![FatDogs::Shared], "dogs"),
+            (vec![0], vec![FatDogs::Shared], "dogs"),
+            (vec![9], vec![FatDogs::Shared], "dogs"),
+            (vec![2, 2], vec![FatDogs::Shared], "dogs"),
+            (vec![2], vec![], "fat_dogs"),
+            (vec![2], vec![FatDogs::Shared, FatDogs::Shared], "fat_dogs"),
+        ] {
+            let e = s
+                .clone()
+                .with_team(dogs, rules, FlightCombine::Sum)
+                .unwrap_err();
+            assert_eq!(e.field(), Some(field), "{e}");
+        }
     }
 
     #[test]
