@@ -198,20 +198,12 @@ fn config_hashes_and_a_runs_csv_equal_the_constants_pinned_for_wasm() {
         "the tiny sweep's CSV changed:\n{csv}"
     );
     // Without the team's columns (one dog: 1, empty, empty, max_distance = distance) it is the CSV of before.
-    let one_dog: String = csv
-        .lines()
-        .map(|l| {
-            let f: Vec<&str> = l.split(',').collect();
-            if f[0] != "model" {
-                assert_eq!((f[12], f[13], f[15]), ("1", "", ""), "{l}");
-                assert_eq!(f[21], f[20], "{l}");
-            }
-            [&f[..12], &f[14..15], &f[16..21], &f[22..]]
-                .concat()
-                .join(",")
-                + "\n"
-        })
-        .collect();
+    for l in csv.lines().skip(1) {
+        let f: Vec<&str> = l.split(',').collect();
+        assert_eq!((f[12], f[13], f[15]), ("1", "", ""), "{l}");
+        assert_eq!(f[21], f[20], "{l}");
+    }
+    let one_dog = sheepdog::experiment::record::to_one_dog_layout(&csv);
     assert!(one_dog.starts_with(sheepdog::experiment::record::HEADER_ONE_DOG));
     assert_eq!(
         fnv1a64(one_dog.as_bytes()),
