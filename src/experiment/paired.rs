@@ -75,7 +75,7 @@ impl PairedStats {
 }
 
 /// The paired statistics of the trials yielded by `trials`: (method's run, baseline's run) of the same trial.
-fn stats<'a>(trials: impl Iterator<Item = (&'a RunRow, &'a RunRow)>) -> PairedStats {
+pub(crate) fn stats<'a>(trials: impl Iterator<Item = (&'a RunRow, &'a RunRow)>) -> PairedStats {
     let mut s = PairedStats::default();
     let (mut ratios, mut jm, mut jb) = (Vec::new(), Vec::new(), Vec::new());
     for (m, b) in trials {
@@ -209,11 +209,13 @@ mod tests {
             n,
             rho: 0.001,
             method,
+            team: crate::experiment::grid::Team::ONE,
             trial,
             seed: u64::from(trial),
             success,
             k_end: 10,
             distance,
+            max_distance: distance,
             route_cost: None,
             initial_route_cost: None,
             producer: crate::experiment::identity::Producer::of(&Config::default()),
