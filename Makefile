@@ -28,6 +28,12 @@ WASM_OUT          := www/pkg
 WASM_NOSIMD_OUT   := www/pkg-nosimd
 NOSIMD_RUSTFLAGS  := -C target-feature=-simd128
 NOSIMD_TARGET_DIR  = $(TARGET_DIR)/nosimd
+# Each build's two modules: sheepdog_full_bg.wasm (the whole crate: the sweep view and the workers load it) and
+# sheepdog_bg.wasm, the main view's lean module (the crate without its `sweep-view` feature: about half the bytes, so
+# the first view loads sooner; docs/performance.md). One glue (sheepdog.js, the full build's) serves both:
+# .ci/lean-wasm.mjs checks that the lean module's imports and exports are the full one's and that it instantiates
+# through that glue. Their own target dirs, as above.
+LEAN_TARGET_DIR    = $(TARGET_DIR)/lean
 E2E_DIR           := tests/e2e
 # ESLint + Prettier (pinned in tests/lint/package.json) over the page's JS and the tests' scripts.
 LINT_DIR          := tests/lint
@@ -77,7 +83,7 @@ help:
 	@echo 'make test-unit   unit tests of the page'"'"'s pure modules (node --test tests/unit/*.test.mjs)'
 	@echo 'make test-cluster  the sweep as a Slurm job array on a one-node cluster started here (root; installs slurm-wlm, munge)'
 	@echo 'make tools   install what is missing (rust wasm target, wasm-pack, wasm-bindgen-cli, chromium, firefox-esr + geckodriver, webkit2gtk-driver + xvfb, a Japanese font, node deps, slurm)'
-	@echo 'make wasm    wasm-pack build into $(WASM_OUT) and, without SIMD, $(WASM_NOSIMD_OUT), + wasm-opt'
+	@echo 'make wasm    wasm-pack build into $(WASM_OUT) and, without SIMD, $(WASM_NOSIMD_OUT), + wasm-opt (each: the main view'"'"'s lean module and the full one)'
 	@echo 'make wasm-bench  the same with the bench feature (StepBench) into www/pkg-bench, for bench-browser'
 	@echo 'make test-web-firefox / test-web-webkit / test-web-nosimd   tests/web/ in Firefox ESR / WebKitGTK / Chromium without SIMD'
 	@echo 'make test-smoke-firefox / test-smoke-webkit   the page smoke test (tests/e2e/webdriver) in Firefox ESR / WebKitGTK (also without SIMD)'
@@ -121,11 +127,20 @@ WASM_PACK_BUILD = wasm-pack --log-level warn build --mode no-install --release -
 	  --no-pack --no-typescript --no-opt $(CARGO_LOCKED)
 wasm: tools-rust tools-wasm-pack tools-wasm-bindgen tools-node
 	$(WASM_PACK_BUILD) --out-dir $(WASM_OUT)
-	@.ci/wasm-opt "$(WASM_OPT)" $(WASM_OPT_FLAGS) -- $(WASM_OUT)/*_bg.wasm
+	@.ci/wasm-opt "$(WASM_OPT)" $(WASM_OPT_FLAGS) -- $(WASM_OUT)/sheepdog_bg.wasm
+	@mv $(WASM_OUT)/sheepdog_bg.wasm $(WASM_OUT)/sheepdog_full_bg.wasm
 	CARGO_TARGET_DIR=$(NOSIMD_TARGET_DIR) RUSTFLAGS='$(NOSIMD_RUSTFLAGS)' $(WASM_PACK_BUILD) --out-dir $(WASM_NOSIMD_OUT)
-	@WASM_SIMD=0 .ci/wasm-opt "$(WASM_OPT)" $(WASM_OPT_FLAGS) -- $(WASM_NOSIMD_OUT)/*_bg.wasm
+	@WASM_SIMD=0 .ci/wasm-opt "$(WASM_OPT)" $(WASM_OPT_FLAGS) -- $(WASM_NOSIMD_OUT)/sheepdog_bg.wasm
+	@mv $(WASM_NOSIMD_OUT)/sheepdog_bg.wasm $(WASM_NOSIMD_OUT)/sheepdog_full_bg.wasm
 	@cmp $(WASM_OUT)/sheepdog.js $(WASM_NOSIMD_OUT)/sheepdog.js || \
 	  { echo 'make wasm: the glue JS of the builds with and without SIMD differ' >&2; exit 1; }
+	CARGO_TARGET_DIR=$(LEAN_TARGET_DIR) $(WASM_PACK_BUILD) --out-dir $(LEAN_TARGET_DIR)/pkg -- --no-default-features
+	@.ci/wasm-opt "$(WASM_OPT)" $(WASM_OPT_FLAGS) -- $(LEAN_TARGET_DIR)/pkg/sheepdog_bg.wasm
+	@node .ci/lean-wasm.mjs $(LEAN_TARGET_DIR)/pkg/sheepdog_bg.wasm $(WASM_OUT)
+	CARGO_TARGET_DIR=$(LEAN_TARGET_DIR)-nosimd RUSTFLAGS='$(NOSIMD_RUSTFLAGS)' $(WASM_PACK_BUILD) \
+	  --out-dir $(LEAN_TARGET_DIR)-nosimd/pkg -- --no-default-features
+	@WASM_SIMD=0 .ci/wasm-opt "$(WASM_OPT)" $(WASM_OPT_FLAGS) -- $(LEAN_TARGET_DIR)-nosimd/pkg/sheepdog_bg.wasm
+	@node .ci/lean-wasm.mjs $(LEAN_TARGET_DIR)-nosimd/pkg/sheepdog_bg.wasm $(WASM_NOSIMD_OUT)
 
 # The same build with the `bench` feature (StepBench, src/wasm_bench.rs) into www/pkg-bench/, for
 # tests/e2e/bench/bench-step.mjs only: the page's build above leaves StepBench out.

@@ -31,7 +31,7 @@ const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 const OUT = path.resolve(process.argv[2] || path.join(ROOT, 'dist'));
 const BUILDS = ['pkg', 'pkg-nosimd'];
 /** What a build folder holds that the page uses. */
-const BUILD_FILES = ['sheepdog.js', 'sheepdog_bg.wasm'];
+const BUILD_FILES = ['sheepdog.js', 'sheepdog_bg.wasm', 'sheepdog_full_bg.wasm'];
 
 const read = (rel) => fs.readFileSync(path.join(ROOT, rel));
 
@@ -333,7 +333,9 @@ for (const [p, m] of Object.entries(modules)) files[p] = { type: 'text/javascrip
 for (const b of builds)
   files[`www/${b}/sheepdog_bg.wasm`] = {
     type: 'application/wasm',
-    base64: read(`www/${b}/sheepdog_bg.wasm`).toString('base64'),
+    // The full module (the sweep view's and the workers'), under the main view's name: the single file holds
+    // one module per build (www/wasm-build.js).
+    base64: read(`www/${b}/sheepdog_full_bg.wasm`).toString('base64'),
   };
 
 // The workers: from file:// a browser starts no module worker from a blob: URL, and a worker there loads no other

@@ -155,7 +155,13 @@
     simd = false;
   }
   const build = !simd || new URLSearchParams(location.search).get('wasm') === 'nosimd' ? 'nosimd' : 'simd';
-  const path = `www/${build === 'simd' ? 'pkg' : 'pkg-nosimd'}/sheepdog_bg.wasm`;
+  // The main view's lean module (sheepdog_bg.wasm, about half the bytes), the sweep view's the full one (with the
+  // workers' code); the single-file copy holds the full module under the lean one's name (www/wasm-build.js).
+  const file =
+    !inline && new URLSearchParams(location.search).get('view') === 'sweep'
+      ? 'sheepdog_full_bg.wasm'
+      : 'sheepdog_bg.wasm';
+  const path = `www/${build === 'simd' ? 'pkg' : 'pkg-nosimd'}/${file}`;
   const tagged = (kind) => (e) => {
     throw Object.assign(new Error(String(e && e.message ? e.message : e)), { bootKind: kind });
   };

@@ -1198,8 +1198,11 @@ function languageMenu() {
 async function loadCore() {
   const early = boot && boot.core;
   const build = early ? await wasmBuildUrl(early.build) : await wasmBuildUrl();
-  const [glue, module] = await Promise.all([import(build.js), early ? early.module : compileModule(build.wasm)]);
-  useModule(module, build);
+  // The sweep view needs the full module; the others run on the lean one (www/wasm-build.js), whose workers then
+  // fetch the full one themselves (a URL for pool.js to hand them instead of the compiled module).
+  const url = new URLSearchParams(location.search).get('view') === 'sweep' ? build.full : build.wasm;
+  const [glue, module] = await Promise.all([import(build.js), early ? early.module : compileModule(url)]);
+  useModule(url === build.full ? module : build.full, build);
   core = glue;
   ({ Outcome, SimulationSlot: S, DesignSlot: D } = core);
   if (boot) boot.step('starting');

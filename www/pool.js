@@ -36,7 +36,8 @@ const MAX_BATCH = 64;
 let wasmModule = null;
 let wasmBuild = null;
 
-/** The page's compiled module and its build, for every worker started from now on. */
+/** The page's compiled module (or, where the page runs the lean module, the full one's URL: www/main.js) and its
+ *  build, for every worker started from now on. */
 export function useModule(module, build) {
   wasmModule = module;
   wasmBuild = build;

@@ -42,13 +42,21 @@ export function siteUrl(rel) {
   return new URL(rel, import.meta.url).href;
 }
 
-/** The chosen build's glue module (import() it; the same for both builds) and its wasm file: {build, js, wasm}. */
+/**
+ * The chosen build's glue module (import() it; the same for both builds) and its two wasm files: {build, js, wasm,
+ * full}. `wasm` is the main view's module: on a server the lean one (`make wasm`: the crate without its `sweep-view`
+ * feature, so without the sweep view's and the workers' code; about half the bytes); `full` is the whole crate,
+ * which the sweep view and every worker load. The single-file copy holds only the full module, under `wasm`'s name:
+ * there both are the same file. The one glue drives both modules (.ci/lean-wasm.mjs checks it).
+ */
 export async function wasmBuildUrl(build = wasmBuild()) {
   const dir = BUILDS[build];
+  const wasm = siteUrl(`${dir}/sheepdog_bg.wasm`);
   // One glue module for both builds: `make wasm` checks that the two builds' sheepdog.js are the same file, and the
   // page's modules import the glue's enums and functions (term_table, Terms, check_agent) statically from
   // ./pkg/sheepdog.js, so that is the instance main.js must initialise, with either build's wasm.
-  return { build, js: siteUrl(`${BUILDS.simd}/sheepdog.js`), wasm: siteUrl(`${dir}/sheepdog_bg.wasm`) };
+  const full = typeof globalThis.__sheepdogFile === 'function' ? wasm : siteUrl(`${dir}/sheepdog_full_bg.wasm`);
+  return { build, js: siteUrl(`${BUILDS.simd}/sheepdog.js`), wasm, full };
 }
 
 /**

@@ -37,6 +37,9 @@ pub struct FieldError {
     reason: Option<&'static str>,
 }
 
+// The sweep view's and the workers' code (the `sweep-view` feature) is what uses most of these: the main view's
+// lean module (`--no-default-features`) leaves it out.
+#[cfg_attr(not(feature = "sweep-view"), allow(dead_code))]
 impl FieldError {
     /// An error that concerns no single field.
     pub(crate) fn general(message: impl Into<String>) -> Self {

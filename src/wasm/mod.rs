@@ -73,8 +73,12 @@ mod convert;
 mod design;
 mod simulation;
 mod strict;
+// The sweep view and the workers (`sweep-view`, a default feature): left out of the main view's lean module
+// (`make wasm`'s www/pkg/sheepdog_run_bg.wasm, built with --no-default-features; docs/performance.md).
+#[cfg(feature = "sweep-view")]
 mod sweep;
 mod terms;
+#[cfg(feature = "sweep-view")]
 mod worker;
 
 pub use choices::{
@@ -84,6 +88,7 @@ pub use choices::{
 pub use convert::FieldError;
 pub use design::{DesignSlot, RouteDesign};
 pub use simulation::{Simulation, SimulationSlot};
+#[cfg(feature = "sweep-view")]
 pub use sweep::{
     check_sweep, heatmap_metric_names, open_runs, runs_header, sweep_defaults, sweep_method_names,
     sweep_replan_keys, sweep_setting_keys, HeatmapMetric, SweepRun,
@@ -92,6 +97,7 @@ pub use terms::{
     check_agent, term_table, DogTerm, JoinKind, MoveSlot, Operator, SheepTerm, Terms, TermsLayout,
     TermsSlot,
 };
+#[cfg(feature = "sweep-view")]
 pub use worker::{plan_route, worker_main};
 
 use convert::{from_js, parse_params, parse_replan, parse_seed, to_js};

@@ -18,7 +18,8 @@
 // within 2000 ms, at most 300 kB.
 //
 // Environment: SHEEPDOG_ROOT, CHROMIUM_PATH, RUNS, VIEWS (comma-separated: run,sweep; default both),
-// KBPS (default 1600), RTT_MS (default 150), LANG_UNDER_TEST (the browser's language, default en).
+// KBPS (default 1600), RTT_MS (default 150), LANG_UNDER_TEST (the browser's language, default en), DETAIL=1 (the
+// first run's responses, largest first, with the bytes transferred for each).
 
 import { launch, ROOT } from '../browser.mjs';
 import { serve } from '../server.mjs';
@@ -31,6 +32,7 @@ const VIEWS = (process.env.VIEWS || 'run,sweep')
 const KBPS = Number(process.env.KBPS || 1600);
 const RTT = Number(process.env.RTT_MS || 150);
 const LANG = process.env.LANG_UNDER_TEST || 'en';
+const DETAIL = process.env.DETAIL === '1';
 const BUDGET = { indicator: 500, ready: 2000, kB: 300 };
 
 /** Records, in the page, when the indicator is first visible and when the page says ready (performance.now()). */
@@ -84,6 +86,11 @@ async function measure(browser, url, view) {
   // A response cut off (dist/site's wasm is reported "aborted" once the page has compiled it from the stream) has
   // no loadingFinished: its bytes are the sum of its dataReceived chunks.
   const chunks = new Map();
+  const byId = new Map(); // requestId -> [url, bytes], for DETAIL=1
+  const note = (id, b) => {
+    const e = byId.get(id);
+    if (e) e[1] = b;
+  };
   cdp.on('Network.dataReceived', (e) => {
     chunks.set(e.requestId, (chunks.get(e.requestId) || 0) + e.encodedDataLength);
     last = Date.now();
@@ -91,18 +98,21 @@ async function measure(browser, url, view) {
   cdp.on('Network.loadingFailed', (e) => {
     if (pending.delete(e.requestId) && chunks.has(e.requestId)) {
       bytes += chunks.get(e.requestId);
+      note(e.requestId, chunks.get(e.requestId));
       responses++;
     }
     last = Date.now();
   });
   cdp.on('Network.loadingFinished', (e) => {
     bytes += e.encodedDataLength;
+    note(e.requestId, e.encodedDataLength);
     responses++;
     pending.delete(e.requestId);
     last = Date.now();
   });
   cdp.on('Network.responseReceived', (e) => {
     urls.push(e.response.url);
+    byId.set(e.requestId, [e.response.url, 0, Math.round(e.timestamp * 1000)]);
     last = Date.now();
   });
   await page.addInitScript(probe);
@@ -143,6 +153,7 @@ async function measure(browser, url, view) {
     kBQuiet: bytes / 1000,
     requestsQuiet: responses,
     errors,
+    detail: [...byId.values()],
     wasm: urls.filter((u) => u.endsWith('.wasm')).map((u) => u.split('/').slice(-2).join('/')),
   };
 }
@@ -171,6 +182,9 @@ try {
           ` (${r.kB.toFixed(1)} kB, ${r.requests} reported finished when ready), wasm ${r.wasm.join(' ') || 'none'}${r.errors.length ? `, page errors: ${r.errors.join('; ')}` : ''}`,
       );
     }
+    if (DETAIL)
+      for (const [u, b] of runs[0].detail.sort((a, b) => b[1] - a[1]))
+        console.log(`    ${(b / 1000).toFixed(1).padStart(6)} kB  ${u.replace(server.base, '')}`);
     const m = {
       text: median(runs.map((r) => r.text)),
       indicator: median(runs.map((r) => r.indicator)),
