@@ -441,6 +441,34 @@ replaceOnce(
 if (/\b(?:src|href)="www\//.test(html)) fail('index.html still names a file under www/ (not inlined)');
 fs.mkdirSync(OUT, { recursive: true });
 fs.writeFileSync(path.join(OUT, 'sheepdog.html'), html);
+
+// The site's page paints its loading state from its own bytes: the start-up scripts and the style sheet inline (by
+// hash in its Content-Security-Policy), so the first paint waits for no other request (one round trip, where the
+// linked files took three on a slow link). The files stay in www/ for the single file's table and any other page.
+{
+  const page = path.join(OUT, 'site', 'index.html');
+  let site = fs.readFileSync(page, 'utf8');
+  const once = (re, by, what) => {
+    if (!re.test(site)) fail(`dist/site/index.html: no ${what}`);
+    site = site.replace(re, () => by);
+  };
+  once(
+    /<meta http-equiv="Content-Security-Policy" content="([^"]*)">/,
+    `<meta http-equiv="Content-Security-Policy" content="${site
+      .match(/<meta http-equiv="Content-Security-Policy" content="([^"]*)">/)[1]
+      .replace("script-src 'self'", `script-src 'self' ${classic.map(hash).join(' ')}`)
+      .replace("default-src 'self';", `default-src 'self'; style-src 'self' ${hash(css)};`)}">`,
+    'Content-Security-Policy',
+  );
+  if (!site.includes(hash(css))) fail("dist/site/index.html: its Content-Security-Policy has no script-src 'self'");
+  once(/<link rel="stylesheet" href="www\/style\.css">/, `<style>${css}</style>`, 'style sheet link');
+  once(
+    /<script src="www\/i18n\/boot\.js"><\/script>\s*<script src="www\/boot\.js"><\/script>/,
+    classic.map((c) => `<script>${c}</script>`).join('\n  '),
+    'start-up scripts',
+  );
+  fs.writeFileSync(page, site);
+}
 fs.rmSync(checkDir, { recursive: true, force: true });
 
 const kb = (n) => `${Math.round(n / 1000)} kB`;

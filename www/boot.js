@@ -36,6 +36,14 @@
   const lang = pickLang();
   root.lang = lang;
   root.dataset.boot = 'loading';
+  // The language's catalogue, fetched now rather than once the page's modules have all loaded and www/i18n.js asks
+  // for it (one round trip less before the page is ready on a slow link); the single file holds it inline.
+  if (!inline && document.head) {
+    const link = document.createElement('link');
+    link.rel = 'modulepreload';
+    link.href = `www/i18n/${lang}.js`;
+    document.head.appendChild(link);
+  }
 
   /** A boot message in the language on screen (<html lang>, which the page's language switch sets). */
   function text(key, params) {
