@@ -311,7 +311,10 @@ for (const b of builds) addModule(`www/${b}/sheepdog.js`);
 }
 
 // The site's page names the modules of its first view (main.js and its static imports): the browser fetches them
-// at once instead of one level of imports per round trip.
+// at once instead of one level of imports per round trip. Not as <link rel="modulepreload"> in the page, whose
+// responses, arriving while the page is parsed, held its first paint back (the loading banner 675 rather than 461
+// ms after the start, median of 3, 2026-12-22): www/boot.js adds the links once the banner has been painted; the
+// wasm, fetched from the start, keeps the link busy meanwhile.
 {
   const seen = new Set();
   const visit = (p) => {
@@ -320,7 +323,7 @@ for (const b of builds) addModule(`www/${b}/sheepdog.js`);
     for (const d of modules[p].staticDeps) visit(d);
   };
   visit('www/main.js');
-  const links = [...seen].map((p) => `<link rel="modulepreload" href="${p}">`).join('\n  ');
+  const links = `<meta name="sheepdog-modules" content="${[...seen].join(' ')}">`;
   const page = path.join(OUT, 'site', 'index.html');
   const html = fs.readFileSync(page, 'utf8');
   const at = '<script type="module" src="www/main.js"></script>';

@@ -38,12 +38,16 @@
   root.dataset.boot = 'loading';
   // The language's catalogue, fetched now rather than once the page's modules have all loaded and www/i18n.js asks
   // for it (one round trip less before the page is ready on a slow link); the single file holds it inline.
-  if (!inline && document.head) {
-    const link = document.createElement('link');
-    link.rel = 'modulepreload';
-    link.href = `www/i18n/${lang}.js`;
-    document.head.appendChild(link);
+  /** Fetches (and compiles) these modules now, before any import asks for them. */
+  function preload(paths) {
+    for (const href of paths) {
+      const link = document.createElement('link');
+      link.rel = 'modulepreload';
+      link.href = href;
+      document.head.appendChild(link);
+    }
   }
+  if (!inline && document.head) preload([`www/i18n/${lang}.js`]);
 
   /** A boot message in the language on screen (<html lang>, which the page's language switch sets). */
   function text(key, params) {
@@ -74,16 +78,42 @@
     }
   }
 
+  /** Shows the banner once it has been parsed with its progress bar, its last element (an observer below calls
+   *  this as the page is parsed, so that the banner is in the first paint, not only once the whole page has been
+   *  parsed); at the end of parsing, also Play's label. */
+  let queued = false;
+  /** render() in the next frame, once however many chunks of the wasm arrive before it (a slow link delivers it
+   *  in hundreds: a render each kept the main thread from parsing the page). */
+  function soon() {
+    if (queued) return;
+    queued = true;
+    requestAnimationFrame(() => {
+      queued = false;
+      render();
+    });
+  }
   function attach() {
-    box = document.getElementById('boot');
-    if (!box) return;
-    line = box.querySelector('.boot-text');
-    bar = box.querySelector('progress');
-    box.hidden = false;
-    // The sweep view's and the guide's addresses: their layout from the first paint (www/main.js' startSweep and
-    // startGuide set the same).
-    const view = new URLSearchParams(location.search).get('view');
-    if (view === 'sweep' || view === 'guide') document.body.dataset.view = view;
+    if (!box) {
+      const el = document.getElementById('boot');
+      if (!el || !el.querySelector('progress')) return;
+      box = el;
+      line = box.querySelector('.boot-text');
+      bar = box.querySelector('progress');
+      box.hidden = false;
+      // The sweep view's and the guide's addresses: their layout from the first paint (www/main.js' startSweep
+      // and startGuide set the same).
+      const view = new URLSearchParams(location.search).get('view');
+      if (view === 'sweep' || view === 'guide') document.body.dataset.view = view;
+      // dist/site's page names its first view's modules (.ci/dist.mjs): fetched from the frame after the banner's.
+      const modules = document.querySelector('meta[name="sheepdog-modules"]');
+      if (modules && typeof requestAnimationFrame === 'function')
+        requestAnimationFrame(() => setTimeout(() => preload(modules.content.split(' ')), 0));
+    }
+    if (document.readyState === 'loading') {
+      if (state.failed) show();
+      else render();
+      return;
+    }
     const play = document.getElementById('play');
     if (play && !play.textContent.trim()) play.textContent = text('loading');
     if (state.failed) show();
@@ -135,6 +165,14 @@
 
   if (document.readyState === 'loading') {
     document.addEventListener('readystatechange', attach, { once: true });
+    if (typeof MutationObserver === 'function') {
+      const seen = new MutationObserver(() => {
+        attach();
+        if (box) seen.disconnect();
+      });
+      seen.observe(document.documentElement, { childList: true, subtree: true });
+      document.addEventListener('readystatechange', () => seen.disconnect(), { once: true });
+    }
   } else attach();
 
   if (typeof WebAssembly !== 'object' || typeof WebAssembly.compile !== 'function') {
@@ -196,7 +234,7 @@
         }
         state.bytes += value.byteLength;
         if (state.total && state.bytes > 0.98 * state.total) state.total = state.bytes / 0.98;
-        render();
+        soon();
         controller.enqueue(value);
       },
       cancel(reason) {

@@ -125,7 +125,9 @@ async function measure(browser, url, view) {
   const atReady = { bytes, responses };
   const marks = await page.evaluate(() => {
     const fcp = performance.getEntriesByName('first-contentful-paint')[0];
-    return { ...window.__loadMarks, text: fcp ? fcp.startTime : null, state: document.body.dataset.ready };
+    const nav = performance.getEntriesByType('navigation')[0];
+    const at = nav ? { html: nav.responseEnd, parsed: nav.domInteractive } : {};
+    return { ...window.__loadMarks, ...at, text: fcp ? fcp.startTime : null, state: document.body.dataset.ready };
   });
   let play = null;
   if (view === 'run' && marks.state === '1') {
@@ -154,6 +156,8 @@ async function measure(browser, url, view) {
     requestsQuiet: responses,
     errors,
     detail: [...byId.values()],
+    html: marks.html,
+    parsed: marks.parsed,
     wasm: urls.filter((u) => u.endsWith('.wasm')).map((u) => u.split('/').slice(-2).join('/')),
   };
 }
@@ -182,6 +186,7 @@ try {
           ` (${r.kB.toFixed(1)} kB, ${r.requests} reported finished when ready), wasm ${r.wasm.join(' ') || 'none'}${r.errors.length ? `, page errors: ${r.errors.join('; ')}` : ''}`,
       );
     }
+    if (DETAIL) console.log(`    the page's HTML in at ${ms(runs[0].html)}, parsed at ${ms(runs[0].parsed)}`);
     if (DETAIL)
       for (const [u, b] of runs[0].detail.sort((a, b) => b[1] - a[1]))
         console.log(`    ${(b / 1000).toFixed(1).padStart(6)} kB  ${u.replace(server.base, '')}`);
