@@ -79,7 +79,10 @@ async function measure(browser, url, view) {
   // Requests sent and not yet finished (or failed): the wait below ends only when none is left, since under load
   // the wasm's loadingFinished can come more than a second after the last other event (it was then left out).
   const pending = new Set();
+  let t0 = null; // the navigation's request, in CDP's clock (s)
+  const ends = new Map(); // requestId -> when it ended (ms after t0), for DETAIL=1
   cdp.on('Network.requestWillBeSent', (e) => {
+    if (t0 === null) t0 = e.timestamp;
     pending.add(e.requestId);
     last = Date.now();
   });
@@ -96,6 +99,7 @@ async function measure(browser, url, view) {
     last = Date.now();
   });
   cdp.on('Network.loadingFailed', (e) => {
+    ends.set(e.requestId, (e.timestamp - t0) * 1000);
     if (pending.delete(e.requestId) && chunks.has(e.requestId)) {
       bytes += chunks.get(e.requestId);
       note(e.requestId, chunks.get(e.requestId));
@@ -104,6 +108,7 @@ async function measure(browser, url, view) {
     last = Date.now();
   });
   cdp.on('Network.loadingFinished', (e) => {
+    ends.set(e.requestId, (e.timestamp - t0) * 1000);
     bytes += e.encodedDataLength;
     note(e.requestId, e.encodedDataLength);
     responses++;
@@ -112,7 +117,7 @@ async function measure(browser, url, view) {
   });
   cdp.on('Network.responseReceived', (e) => {
     urls.push(e.response.url);
-    byId.set(e.requestId, [e.response.url, 0, Math.round(e.timestamp * 1000)]);
+    byId.set(e.requestId, [e.response.url, 0, e.requestId]);
     last = Date.now();
   });
   await page.addInitScript(probe);
@@ -155,7 +160,7 @@ async function measure(browser, url, view) {
     kBQuiet: bytes / 1000,
     requestsQuiet: responses,
     errors,
-    detail: [...byId.values()],
+    detail: [...byId.values()].map(([u, b, id]) => [u, b, ends.get(id)]),
     html: marks.html,
     parsed: marks.parsed,
     wasm: urls.filter((u) => u.endsWith('.wasm')).map((u) => u.split('/').slice(-2).join('/')),
@@ -188,8 +193,10 @@ try {
     }
     if (DETAIL) console.log(`    the page's HTML in at ${ms(runs[0].html)}, parsed at ${ms(runs[0].parsed)}`);
     if (DETAIL)
-      for (const [u, b] of runs[0].detail.sort((a, b) => b[1] - a[1]))
-        console.log(`    ${(b / 1000).toFixed(1).padStart(6)} kB  ${u.replace(server.base, '')}`);
+      for (const [u, b, end] of runs[0].detail.sort((a, b) => b[1] - a[1]))
+        console.log(
+          `    ${(b / 1000).toFixed(1).padStart(6)} kB, done at ${ms(end).padStart(7)}  ${u.replace(server.base, '')}`,
+        );
     const m = {
       text: median(runs.map((r) => r.text)),
       indicator: median(runs.map((r) => r.indicator)),
