@@ -70,7 +70,7 @@ CARGO_LOCKED      ?= $(if $(CI),--locked,)
 export WASM_PACK_VERSION WASM_TARGET E2E_DIR
 
 .PHONY: help tools tools-rust tools-wasm-pack tools-wasm-bindgen tools-chromium tools-firefox tools-webkit tools-fonts \
-        tools-node tools-slurm tools-lint wasm wasm-bench demo serve dist test check fmt-check clippy check-features \
+        tools-node tools-slurm tools-lint wasm wasm-bench wasm-bench-run demo serve dist test check fmt-check clippy check-features \
         test-native clippy-wasm lint-js fmt-js test-unit test-web test-web-firefox test-web-webkit test-web-nosimd \
         test-i18n test-docs test-e2e test-smoke-firefox test-smoke-webkit test-smoke-dist-firefox test-cluster bench bench-browser \
         bench-browser-rounds bench-load clean
@@ -85,6 +85,7 @@ help:
 	@echo 'make tools   install what is missing (rust wasm target, wasm-pack, wasm-bindgen-cli, chromium, firefox-esr + geckodriver, webkit2gtk-driver + xvfb, a Japanese font, node deps, slurm)'
 	@echo 'make wasm    wasm-pack build into $(WASM_OUT) and, without SIMD, $(WASM_NOSIMD_OUT), + wasm-opt (each: the main view'"'"'s lean module and the full one)'
 	@echo 'make wasm-bench  the same with the bench feature (StepBench) into www/pkg-bench, for bench-browser'
+	@echo 'make wasm-bench-run  the main view'"'"'s lean module with the bench feature into www/pkg-bench-run'
 	@echo 'make test-web-firefox / test-web-webkit / test-web-nosimd   tests/web/ in Firefox ESR / WebKitGTK / Chromium without SIMD'
 	@echo 'make test-smoke-firefox / test-smoke-webkit   the page smoke test (tests/e2e/webdriver) in Firefox ESR / WebKitGTK (also without SIMD)'
 	@echo 'make bench   cargo bench'
@@ -148,6 +149,13 @@ wasm-bench: tools-rust tools-wasm-pack tools-wasm-bindgen tools-node
 	wasm-pack --log-level warn build --mode no-install --release --target web \
 	  --out-dir www/pkg-bench --no-pack --no-typescript --no-opt $(CARGO_LOCKED) -- --features bench
 	@.ci/wasm-opt "$(WASM_OPT)" $(WASM_OPT_FLAGS) -- www/pkg-bench/*_bg.wasm
+
+# The main view's lean module with the `bench` feature into www/pkg-bench-run/, to compare its step with the full
+# build's: WASM_PKG=pkg-bench-run npm --prefix tests/e2e run bench-step, in turns with the default www/pkg-bench/.
+wasm-bench-run: tools-rust tools-wasm-pack tools-wasm-bindgen tools-node
+	CARGO_TARGET_DIR=$(LEAN_TARGET_DIR)-bench wasm-pack --log-level warn build --mode no-install --release --target web \
+	  --out-dir www/pkg-bench-run --no-pack --no-typescript --no-opt $(CARGO_LOCKED) -- --no-default-features --features bench
+	@.ci/wasm-opt "$(WASM_OPT)" $(WASM_OPT_FLAGS) -- www/pkg-bench-run/*_bg.wasm
 
 # `make demo` = build + serve; `make serve` serves what is already built.
 demo: wasm
