@@ -7,7 +7,8 @@
 // * The wasm is fetched and compiled here, at once, while the page's modules load (WebAssembly.compileStreaming
 //   on the counted stream; from the bytes where the host does not serve application/wasm): `sheepdogBoot.core`
 //   = {build, module: Promise<WebAssembly.Module>}. The build is the one www/wasm-build.js would pick (the same
-//   SIMD probe): www/pkg/ or www/pkg-nosimd/. www/main.js instantiates the module and calls ready() or fail().
+//   SIMD probe): www/pkg/ or www/pkg-nosimd/; the module is the main view's lean one, or on ?view=sweep the full
+//   one. www/main.js instantiates the module and calls ready() or fail().
 // * One message at the top of the page for any start-up failure, in the page's language, saying what happened
 //   and what to do, and nothing else of the page shown (never a half-built page): no WebAssembly, a module that
 //   does not compile or download, module scripts that never ran (opened from disk: file://; a blocked or failed
@@ -36,8 +37,6 @@
   const lang = pickLang();
   root.lang = lang;
   root.dataset.boot = 'loading';
-  // The language's catalogue, fetched now rather than once the page's modules have all loaded and www/i18n.js asks
-  // for it (one round trip less before the page is ready on a slow link); the single file holds it inline.
   /** Fetches (and compiles) these modules now, before any import asks for them. */
   function preload(paths) {
     for (const href of paths) {
@@ -47,6 +46,8 @@
       document.head.appendChild(link);
     }
   }
+  // The language's catalogue, fetched now rather than once the page's modules have all loaded and www/i18n.js asks
+  // for it (one round trip less before the page is ready on a slow link); the single file holds it inline.
   if (!inline && document.head) preload([`www/i18n/${lang}.js`]);
 
   /** A boot message in the language on screen (<html lang>, which the page's language switch sets). */
@@ -78,9 +79,6 @@
     }
   }
 
-  /** Shows the banner once it has been parsed with its progress bar, its last element (an observer below calls
-   *  this as the page is parsed, so that the banner is in the first paint, not only once the whole page has been
-   *  parsed); at the end of parsing, also Play's label. */
   let queued = false;
   /** render() in the next frame, once however many chunks of the wasm arrive before it (a slow link delivers it
    *  in hundreds: a render each kept the main thread from parsing the page). */
@@ -92,6 +90,9 @@
       render();
     });
   }
+  /** Shows the banner once it has been parsed with its progress bar, its last element (an observer below calls
+   *  this as the page is parsed, so that the banner is in the first paint, not only once the whole page has been
+   *  parsed); at the end of parsing, also Play's label. */
   function attach() {
     if (!box) {
       const el = document.getElementById('boot');

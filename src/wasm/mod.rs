@@ -74,7 +74,7 @@ mod design;
 mod simulation;
 mod strict;
 // The sweep view and the workers (`sweep-view`, a default feature): left out of the main view's lean module
-// (`make wasm`'s www/pkg/sheepdog_run_bg.wasm, built with --no-default-features; docs/performance.md).
+// (`make wasm`'s www/pkg/sheepdog_bg.wasm, built with --no-default-features; docs/performance.md).
 #[cfg(feature = "sweep-view")]
 mod sweep;
 mod terms;
