@@ -13,8 +13,8 @@
 // intrinsics), so the same number is another cast in the other build. Each import of the lean module is the import
 // of the full glue whose function has the same text as the lean glue's (comments included: a cast's names its
 // types), and is renamed to it in the module; none found is an error. Then every export must be the full module's,
-// of the same kind, the lean module is instantiated through the full glue in Node and asked its version, and it is
-// written to DIR/sheepdog_bg.wasm.
+// of the same kind, the lean module is instantiated through the full glue in Node and asked its version, choices,
+// defaults and limits, and it is written to DIR/sheepdog_bg.wasm.
 
 import fs from 'node:fs';
 import path from 'node:path';
@@ -148,6 +148,11 @@ let version;
 try {
   glue.initSync({ module: lean });
   version = glue.version();
+  // Calls whose values cross through the cast imports (strings, objects, maps): with a cast imported under another
+  // build's number, choices() failed ("Map key is not a string").
+  glue.choices();
+  glue.default_params();
+  glue.limits();
 } catch (e) {
   fail(`does not instantiate through ${gluePath}: ${String(e).split('\n')[0]}`);
 }
