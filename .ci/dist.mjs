@@ -31,7 +31,7 @@ const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 const OUT = path.resolve(process.argv[2] || path.join(ROOT, 'dist'));
 const BUILDS = ['pkg', 'pkg-nosimd'];
 /** What a build folder holds that the page uses. */
-const BUILD_FILES = ['sheepdog.js', 'sheepdog_bg.wasm'];
+const BUILD_FILES = ['sheepdog.js', 'sheepdog_bg.wasm', 'sheepdog_full_bg.wasm'];
 
 const read = (rel) => fs.readFileSync(path.join(ROOT, rel));
 
@@ -311,7 +311,10 @@ for (const b of builds) addModule(`www/${b}/sheepdog.js`);
 }
 
 // The site's page names the modules of its first view (main.js and its static imports): the browser fetches them
-// at once instead of one level of imports per round trip.
+// at once instead of one level of imports per round trip. Not as <link rel="modulepreload"> in the page, whose
+// responses, arriving while the page is parsed, held its first paint back (the loading banner 675 rather than 461
+// ms after the start, median of 3, 2026-12-22): www/boot.js adds the links once the banner has been painted; the
+// wasm, fetched from the start, keeps the link busy meanwhile.
 {
   const seen = new Set();
   const visit = (p) => {
@@ -320,7 +323,7 @@ for (const b of builds) addModule(`www/${b}/sheepdog.js`);
     for (const d of modules[p].staticDeps) visit(d);
   };
   visit('www/main.js');
-  const links = [...seen].map((p) => `<link rel="modulepreload" href="${p}">`).join('\n  ');
+  const links = `<meta name="sheepdog-modules" content="${[...seen].join(' ')}">`;
   const page = path.join(OUT, 'site', 'index.html');
   const html = fs.readFileSync(page, 'utf8');
   const at = '<script type="module" src="www/main.js"></script>';
@@ -333,7 +336,9 @@ for (const [p, m] of Object.entries(modules)) files[p] = { type: 'text/javascrip
 for (const b of builds)
   files[`www/${b}/sheepdog_bg.wasm`] = {
     type: 'application/wasm',
-    base64: read(`www/${b}/sheepdog_bg.wasm`).toString('base64'),
+    // The full module (the sweep view's and the workers'), under the main view's name: the single file holds
+    // one module per build (www/wasm-build.js).
+    base64: read(`www/${b}/sheepdog_full_bg.wasm`).toString('base64'),
   };
 
 // The workers: from file:// a browser starts no module worker from a blob: URL, and a worker there loads no other
@@ -439,6 +444,34 @@ replaceOnce(
 if (/\b(?:src|href)="www\//.test(html)) fail('index.html still names a file under www/ (not inlined)');
 fs.mkdirSync(OUT, { recursive: true });
 fs.writeFileSync(path.join(OUT, 'sheepdog.html'), html);
+
+// The site's page paints its loading state from its own bytes: the start-up scripts and the style sheet inline (by
+// hash in its Content-Security-Policy), so the first paint waits for no other request (one round trip, where the
+// linked files took three on a slow link). The files stay in www/ for the single file's table and any other page.
+{
+  const page = path.join(OUT, 'site', 'index.html');
+  let site = fs.readFileSync(page, 'utf8');
+  const once = (re, by, what) => {
+    if (!re.test(site)) fail(`dist/site/index.html: no ${what}`);
+    site = site.replace(re, () => by);
+  };
+  once(
+    /<meta http-equiv="Content-Security-Policy" content="([^"]*)">/,
+    `<meta http-equiv="Content-Security-Policy" content="${site
+      .match(/<meta http-equiv="Content-Security-Policy" content="([^"]*)">/)[1]
+      .replace("script-src 'self'", `script-src 'self' ${classic.map(hash).join(' ')}`)
+      .replace("default-src 'self';", `default-src 'self'; style-src 'self' ${hash(css)};`)}">`,
+    'Content-Security-Policy',
+  );
+  if (!site.includes(hash(css))) fail("dist/site/index.html: its Content-Security-Policy has no script-src 'self'");
+  once(/<link rel="stylesheet" href="www\/style\.css">/, `<style>${css}</style>`, 'style sheet link');
+  once(
+    /<script src="www\/i18n\/boot\.js"><\/script>\s*<script src="www\/boot\.js"><\/script>/,
+    classic.map((c) => `<script>${c}</script>`).join('\n  '),
+    'start-up scripts',
+  );
+  fs.writeFileSync(page, site);
+}
 fs.rmSync(checkDir, { recursive: true, force: true });
 
 const kb = (n) => `${Math.round(n / 1000)} kB`;

@@ -7,7 +7,8 @@
 // * The wasm is fetched and compiled here, at once, while the page's modules load (WebAssembly.compileStreaming
 //   on the counted stream; from the bytes where the host does not serve application/wasm): `sheepdogBoot.core`
 //   = {build, module: Promise<WebAssembly.Module>}. The build is the one www/wasm-build.js would pick (the same
-//   SIMD probe): www/pkg/ or www/pkg-nosimd/. www/main.js instantiates the module and calls ready() or fail().
+//   SIMD probe): www/pkg/ or www/pkg-nosimd/; the module is the main view's lean one, or on ?view=sweep the full
+//   one. www/main.js instantiates the module and calls ready() or fail().
 // * One message at the top of the page for any start-up failure, in the page's language, saying what happened
 //   and what to do, and nothing else of the page shown (never a half-built page): no WebAssembly, a module that
 //   does not compile or download, module scripts that never ran (opened from disk: file://; a blocked or failed
@@ -36,6 +37,18 @@
   const lang = pickLang();
   root.lang = lang;
   root.dataset.boot = 'loading';
+  /** Fetches (and compiles) these modules now, before any import asks for them. */
+  function preload(paths) {
+    for (const href of paths) {
+      const link = document.createElement('link');
+      link.rel = 'modulepreload';
+      link.href = href;
+      document.head.appendChild(link);
+    }
+  }
+  // The language's catalogue, fetched now rather than once the page's modules have all loaded and www/i18n.js asks
+  // for it (one round trip less before the page is ready on a slow link); the single file holds it inline.
+  if (!inline && document.head) preload([`www/i18n/${lang}.js`]);
 
   /** A boot message in the language on screen (<html lang>, which the page's language switch sets). */
   function text(key, params) {
@@ -66,16 +79,42 @@
     }
   }
 
+  let queued = false;
+  /** render() in the next frame, once however many chunks of the wasm arrive before it (a slow link delivers it
+   *  in hundreds: a render each kept the main thread from parsing the page). */
+  function soon() {
+    if (queued) return;
+    queued = true;
+    requestAnimationFrame(() => {
+      queued = false;
+      render();
+    });
+  }
+  /** Shows the banner once it has been parsed with its progress bar, its last element (an observer below calls
+   *  this as the page is parsed, so that the banner is in the first paint, not only once the whole page has been
+   *  parsed); at the end of parsing, also Play's label. */
   function attach() {
-    box = document.getElementById('boot');
-    if (!box) return;
-    line = box.querySelector('.boot-text');
-    bar = box.querySelector('progress');
-    box.hidden = false;
-    // The sweep view's and the guide's addresses: their layout from the first paint (www/main.js' startSweep and
-    // startGuide set the same).
-    const view = new URLSearchParams(location.search).get('view');
-    if (view === 'sweep' || view === 'guide') document.body.dataset.view = view;
+    if (!box) {
+      const el = document.getElementById('boot');
+      if (!el || !el.querySelector('progress')) return;
+      box = el;
+      line = box.querySelector('.boot-text');
+      bar = box.querySelector('progress');
+      box.hidden = false;
+      // The sweep view's and the guide's addresses: their layout from the first paint (www/main.js' startSweep
+      // and startGuide set the same).
+      const view = new URLSearchParams(location.search).get('view');
+      if (view === 'sweep' || view === 'guide') document.body.dataset.view = view;
+      // dist/site's page names its first view's modules (.ci/dist.mjs): fetched from the frame after the banner's.
+      const modules = document.querySelector('meta[name="sheepdog-modules"]');
+      if (modules && typeof requestAnimationFrame === 'function')
+        requestAnimationFrame(() => setTimeout(() => preload(modules.content.split(' ')), 0));
+    }
+    if (document.readyState === 'loading') {
+      if (state.failed) show();
+      else render();
+      return;
+    }
     const play = document.getElementById('play');
     if (play && !play.textContent.trim()) play.textContent = text('loading');
     if (state.failed) show();
@@ -127,6 +166,14 @@
 
   if (document.readyState === 'loading') {
     document.addEventListener('readystatechange', attach, { once: true });
+    if (typeof MutationObserver === 'function') {
+      const seen = new MutationObserver(() => {
+        attach();
+        if (box) seen.disconnect();
+      });
+      seen.observe(document.documentElement, { childList: true, subtree: true });
+      document.addEventListener('readystatechange', () => seen.disconnect(), { once: true });
+    }
   } else attach();
 
   if (typeof WebAssembly !== 'object' || typeof WebAssembly.compile !== 'function') {
@@ -155,7 +202,13 @@
     simd = false;
   }
   const build = !simd || new URLSearchParams(location.search).get('wasm') === 'nosimd' ? 'nosimd' : 'simd';
-  const path = `www/${build === 'simd' ? 'pkg' : 'pkg-nosimd'}/sheepdog_bg.wasm`;
+  // The main view's lean module (sheepdog_bg.wasm, about half the bytes), the sweep view's the full one (with the
+  // workers' code); the single-file copy holds the full module under the lean one's name (www/wasm-build.js).
+  const file =
+    !inline && new URLSearchParams(location.search).get('view') === 'sweep'
+      ? 'sheepdog_full_bg.wasm'
+      : 'sheepdog_bg.wasm';
+  const path = `www/${build === 'simd' ? 'pkg' : 'pkg-nosimd'}/${file}`;
   const tagged = (kind) => (e) => {
     throw Object.assign(new Error(String(e && e.message ? e.message : e)), { bootKind: kind });
   };
@@ -182,7 +235,7 @@
         }
         state.bytes += value.byteLength;
         if (state.total && state.bytes > 0.98 * state.total) state.total = state.bytes / 0.98;
-        render();
+        soon();
         controller.enqueue(value);
       },
       cancel(reason) {
