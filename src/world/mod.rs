@@ -25,7 +25,7 @@
 //! each moved by eq. 11 from its own FAT command ([`crate::guidance::fat::team_commands`] under `fat_dogs`), the
 //! sheep fleeing all of them (`flight_combine`, [`crate::sim::flock::SheepLaw::combined_flight`]). J is then the
 //! team's Σ_j J_j (each dog's in [`Pack::distances`]); [`World::dog`], [`World::dog_trail`] and
-//! [`World::last_command`] are dog 1's. Only FAT takes several dogs for now: the proposed and re-planning methods
+//! [`World::last_command`] are dog 1's ([`World::trail`] is any dog's). Only FAT takes several dogs for now: the proposed and re-planning methods
 //! refuse M > 1 with an error naming `dogs` (their split among dogs comes later, issue 25 item 3). With M = 1 a
 //! step makes exactly the operations it made before the extension.
 //!
@@ -182,6 +182,8 @@ pub struct World {
     command: Option<DogCommand>,
     team: Option<[DogCommand; MAX_DOGS]>,
     dog_trail: Vec<DVec2>,
+    /// Dogs 2..=M's trails x_dj\[0..=k\] (empty with one dog), reserved as dog 1's (for the page's drawing).
+    team_trails: Vec<Vec<DVec2>>,
     distance_trail: Vec<f64>,
     plan: Option<Plan>,
 }
@@ -350,6 +352,14 @@ impl World {
         dog_trail.push(dog);
         let mut distance_trail = Vec::with_capacity(capacity);
         distance_trail.push(0.0);
+        let team_trails = pack.positions()[1..]
+            .iter()
+            .map(|&d| {
+                let mut trail = Vec::with_capacity(capacity);
+                trail.push(d);
+                trail
+            })
+            .collect();
         let mut world = Self {
             params,
             flock,
@@ -364,6 +374,7 @@ impl World {
             command: None,
             team: None,
             dog_trail,
+            team_trails,
             distance_trail,
             plan: None,
         };
@@ -417,8 +428,14 @@ impl World {
                 .max(1);
             self.dog_trail.reserve_exact(rest);
             self.distance_trail.reserve_exact(rest);
+            for trail in &mut self.team_trails {
+                trail.reserve_exact(rest);
+            }
         }
         self.dog_trail.push(self.dog());
+        for (trail, &d) in self.team_trails.iter_mut().zip(&self.pack.positions()[1..]) {
+            trail.push(d);
+        }
         self.distance_trail.push(self.distance());
         self.check_goal();
         self.outcome == Outcome::Running
@@ -585,6 +602,15 @@ impl World {
         &self.dog_trail
     }
 
+    /// Dog `j`'s positions x_dj\[0..=k\] (0-based: dog 1 is `j` = 0, [`World::dog_trail`]); `None` for `j` ≥ M.
+    #[must_use]
+    pub fn trail(&self, j: usize) -> Option<&[DVec2]> {
+        match j {
+            0 => Some(&self.dog_trail),
+            _ => self.team_trails.get(j - 1).map(Vec::as_slice),
+        }
+    }
+
     /// J\[0..=k\]: the dog's cumulative distance after each step (the team's Σ_j J_j with several dogs).
     #[must_use]
     pub fn distance_trail(&self) -> &[f64] {
@@ -702,6 +728,28 @@ mod tests {
         assert!(!s.success);
         assert_eq!(s.steps, 3);
         assert_eq!(w.dog_trail().len(), 4);
+    }
+
+    #[test]
+    fn every_dog_keeps_its_trail() {
+        let params = Params {
+            n: 10,
+            dogs: 3,
+            max_steps: 30,
+            ..Params::default()
+        };
+        let mut w = World::fat(params, 5).unwrap();
+        assert_eq!(w.trail(0).unwrap(), w.dog_trail());
+        assert!(w.trail(3).is_none());
+        w.run();
+        for j in 0..3 {
+            let trail = w.trail(j).unwrap();
+            assert_eq!(trail.len() as u32, w.k() + 1);
+            assert_eq!(trail[0], w.dog_starts()[j]);
+            assert_eq!(*trail.last().unwrap(), w.dogs().positions()[j]);
+        }
+        let alone = World::fat(Params::default(), 5).unwrap();
+        assert!(alone.trail(1).is_none());
     }
 
     #[test]
