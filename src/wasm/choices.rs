@@ -8,7 +8,7 @@ use crate::choice::{self, Choice};
 use crate::error::Error;
 use crate::guidance::proposed::{DEFAULT_REPLAN_DRIFT, DEFAULT_REPLAN_EVERY};
 use crate::guidance::{self, MethodKind, NearestScope, ReplanFrom, SwitchRule};
-use crate::params::{self, Alignment, DogStart, ModelPreset};
+use crate::params::{self, Alignment, DogStart, FatDogs, FlightCombine, ModelPreset};
 use crate::route::{self, Operator, Solver};
 use crate::world::OutcomeKind;
 
@@ -158,11 +158,14 @@ settings!(
     SwitchRule,
     NearestScope,
     ReplanFrom,
-    DogStart
+    DogStart,
+    FlightCombine,
+    FatDogs
 );
 
 /// Every named setting's values and default, keyed by its field: `{model: {names: ["paper", "raw", …],
-/// default: "paper"}, alignment, method, solver, operator, switch, nearest, replan_from, dog_start_mode}`.
+/// default: "paper"}, alignment, method, solver, operator, switch, nearest, replan_from, dog_start_mode,
+/// flight_combine, fat_dogs}` (the last two: several dogs, docs/several-dogs.md).
 /// `method` is the core's [`MethodKind`] (`fat`, `proposed`, `replan`); `solver` lists the route solvers by name
 /// (the RLS operators, then `exact` and `two-opt`); `replan_from` is where a re-planned path starts
 /// ([`ReplanFrom`]) and `dog_start_mode` the dog's start ([`DogStart`]: `fixed`, Table 1's, or `random`).
@@ -216,10 +219,11 @@ struct Limits {
     default_replan_every: u32,
     default_replan_drift: f64,
     max_replan_drift: f64,
+    max_dogs: usize,
 }
 
 /// `{n_max, route_max_sheep, exact_max_sheep, density_min, density_max, max_iterations, max_restarts,
-/// default_iterations, default_restarts, default_replan_every, default_replan_drift, max_replan_drift}` (the
+/// default_iterations, default_restarts, default_replan_every, default_replan_drift, max_replan_drift, max_dogs}` (the
 /// core's `MAX_*` and `DEFAULT_*` constants; K ranges over 1..=T, D over (0, `max_replan_drift`]).
 ///
 /// # Errors
@@ -239,5 +243,6 @@ pub fn limits() -> Result<JsValue, FieldError> {
         default_replan_every: DEFAULT_REPLAN_EVERY,
         default_replan_drift: DEFAULT_REPLAN_DRIFT,
         max_replan_drift: params::MAX_COORDINATE,
+        max_dogs: params::MAX_DOGS,
     })
 }

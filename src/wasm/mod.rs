@@ -83,14 +83,14 @@ pub use choices::{
 };
 pub use convert::FieldError;
 pub use design::{DesignSlot, RouteDesign};
-pub use simulation::{Simulation, SimulationSlot};
+pub use simulation::{DogLayout, Simulation, SimulationSlot};
 pub use sweep::{
     check_sweep, heatmap_metric_names, open_runs, runs_header, sweep_defaults, sweep_method_names,
     sweep_replan_keys, sweep_setting_keys, HeatmapMetric, SweepRun,
 };
 pub use terms::{
-    check_agent, term_table, DogTerm, JoinKind, MoveSlot, Operator, SheepTerm, Terms, TermsLayout,
-    TermsSlot,
+    check_agent, term_table, CommandLayout, DogTerm, JoinKind, MoveSlot, Operator, SheepTerm,
+    Terms, TermsLayout, TermsSlot,
 };
 pub use worker::{plan_route, worker_main};
 

@@ -10,6 +10,7 @@ use super::convert::{
 use super::{FieldError, Outcome, Phase, RouteDesign};
 use crate::choice::Choice;
 use crate::guidance::{ProposedOptions, ReplanOptions, Replanner};
+use crate::params::MAX_DOGS;
 use crate::route::Plan;
 use crate::world::World;
 
@@ -61,11 +62,44 @@ pub enum SimulationSlot {
     /// The step k of each re-plan so far, in order (`Uint32Array`; its length is the `Replans` slot). The
     /// pointer may move when a re-plan is added: read it here every frame.
     ReplanStepsPtr = 20,
+    /// M, the number of dogs (1: the paper's one dog).
+    Dogs = 21,
+    /// Every dog's row (`Float64Array` of [`DogLayout::Stride`] × M values; stable pointer): dog j (0-based)'s
+    /// field f at `DogLayout.Stride * j + f` ([`DogLayout`]). Dog 1's row repeats `DogX`, `DogY`, `TrailPtr`,
+    /// `TrailLen` and `Target`.
+    DogsPtr = 22,
 }
+
+/// The fields of one dog's row in the [`SimulationSlot::DogsPtr`] view (JS:
+/// `dogs[DogLayout.Stride * j + DogLayout.Distance]`), dogs 0-based (the page shows dog j + 1).
+#[wasm_bindgen]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DogLayout {
+    /// x_dj\[k\].x
+    X = 0,
+    /// x_dj\[k\].y
+    Y = 1,
+    /// J_j\[k\], this dog's path length (eq. 9 for one dog; the team's J is their sum, [`SimulationSlot::Distance`]).
+    Distance = 2,
+    /// This dog's trail x_dj\[0..=k\] (`Float64Array` of `TrailLen` values; stable for the run, reserved for
+    /// [`Simulation::trail_capacity`] points).
+    TrailPtr = 3,
+    /// 2(k + 1).
+    TrailLen = 4,
+    /// The sheep this dog was attracted to in the last step (0-based); −1 before the first step.
+    Target = 5,
+    /// The sheep this dog was repelled from in the last step (0-based); −1 before the first step.
+    Nearest = 6,
+    /// The `f64` per dog.
+    Stride = 7,
+}
+
+/// [`DogLayout::Stride`] as a `usize`.
+const DOG_STRIDE: usize = DogLayout::Stride as usize;
 
 impl SimulationSlot {
     /// Every slot, in snapshot order.
-    pub const ALL: [SimulationSlot; 21] = [
+    pub const ALL: [SimulationSlot; 23] = [
         SimulationSlot::K,
         SimulationSlot::Distance,
         SimulationSlot::InGoal,
@@ -87,6 +121,8 @@ impl SimulationSlot {
         SimulationSlot::Replans,
         SimulationSlot::RouteVersion,
         SimulationSlot::ReplanStepsPtr,
+        SimulationSlot::Dogs,
+        SimulationSlot::DogsPtr,
     ];
 }
 
@@ -107,6 +143,16 @@ struct SimulationSummary {
     joins: usize,
     replans: usize,
     replan_steps: Vec<u32>,
+    /// M.
+    dogs: usize,
+    /// Each dog's J_j, dog 1 first (the CLI's `dog_distances`).
+    dog_distances: Vec<f64>,
+    /// max_j J_j (the CLI's `max_distance`).
+    max_distance: f64,
+    /// FAT's target rule with several dogs (the core's name; no effect with one).
+    fat_dogs: &'static str,
+    /// How eq. 7 combines several dogs (the core's name; no effect with one).
+    flight_combine: &'static str,
 }
 
 /// One re-plan, for the inspector ([`Simulation::replan`]).
@@ -124,6 +170,9 @@ struct ReplanView {
 pub struct Simulation {
     inner: World,
     snapshot: [f64; SimulationSlot::ALL.len()],
+    /// Every dog's row ([`DogLayout`]), M rows used (boxed: its pointer, kept in the snapshot, must not move
+    /// when the object does).
+    dogs: Box<[f64; DOG_STRIDE * MAX_DOGS]>,
     /// The step of each re-plan so far (the core's records, copied as they appear: one push per re-plan).
     replan_steps: Vec<u32>,
     /// How many of them changed the order.
@@ -140,6 +189,7 @@ impl Simulation {
         let mut sim = Self {
             inner,
             snapshot: [0.0; SimulationSlot::ALL.len()],
+            dogs: Box::new([0.0; DOG_STRIDE * MAX_DOGS]),
             replan_steps: Vec::new(),
             route_version: 0,
         };
@@ -154,8 +204,32 @@ impl Simulation {
             self.replan_steps.push(r.step);
             self.route_version += usize::from(r.adopted);
         }
+        self.refresh_dogs();
         for slot in SimulationSlot::ALL {
             self.snapshot[slot as usize] = self.value(slot);
+        }
+    }
+
+    /// Fills every dog's row ([`DogLayout`]).
+    fn refresh_dogs(&mut self) {
+        let w = &self.inner;
+        let pack = w.dogs();
+        let commands = w.last_commands();
+        for (j, row) in self
+            .dogs
+            .chunks_exact_mut(DOG_STRIDE)
+            .take(pack.len())
+            .enumerate()
+        {
+            let trail = w.trail(j).unwrap_or_default();
+            let command = commands.get(j);
+            row[DogLayout::X as usize] = pack.positions()[j].x;
+            row[DogLayout::Y as usize] = pack.positions()[j].y;
+            row[DogLayout::Distance as usize] = pack.distances()[j];
+            row[DogLayout::TrailPtr as usize] = f64s(trail) as usize as f64;
+            row[DogLayout::TrailLen as usize] = (2 * trail.len()) as f64;
+            row[DogLayout::Target as usize] = command.map_or(-1.0, |c| c.target as f64);
+            row[DogLayout::Nearest as usize] = command.map_or(-1.0, |c| c.nearest as f64);
         }
     }
 
@@ -204,6 +278,8 @@ impl Simulation {
             SimulationSlot::Replans => self.replan_steps.len() as f64,
             SimulationSlot::RouteVersion => self.route_version as f64,
             SimulationSlot::ReplanStepsPtr => self.replan_steps.as_ptr() as usize as f64,
+            SimulationSlot::Dogs => w.dogs().len() as f64,
+            SimulationSlot::DogsPtr => self.dogs.as_ptr() as usize as f64,
         }
     }
 }
@@ -463,7 +539,7 @@ impl Simulation {
     }
 
     /// `{success, steps, distance, outcome, k_end, phase, in_goal, n, method, route_cost, route_initial_cost,
-    /// joins, replans, replan_steps}` (`steps`/`success`/`distance` as the CLI's `--json`; names as [`outcome_names`](super::outcome_names),
+    /// joins, replans, replan_steps, dogs, dog_distances, max_distance, fat_dogs, flight_combine}` (`steps`/`success`/`distance` as the CLI's `--json`; names as [`outcome_names`](super::outcome_names),
     /// [`phase_names`](super::phase_names) and `choices().method.names`).
     ///
     /// # Errors
@@ -487,6 +563,11 @@ impl Simulation {
             joins: w.guidance().proposed().map_or(0, |p| p.joins().len()),
             replans: self.replan_steps.len(),
             replan_steps: self.replan_steps.clone(),
+            dogs: w.dogs().len(),
+            dog_distances: w.dogs().distances().to_vec(),
+            max_distance: w.dogs().max_distance(),
+            fat_dogs: w.params().fat_dogs.name(),
+            flight_combine: w.params().flight_combine.name(),
         })
     }
 

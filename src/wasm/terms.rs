@@ -44,6 +44,7 @@ use super::{Phase, RouteDesign, Simulation, StrombomMode};
 use crate::choice::Choice;
 use crate::error::Error;
 use crate::guidance;
+use crate::params::MAX_DOGS;
 use crate::route::{self, SearchStep};
 use crate::sim::dog::DogGains;
 use crate::sim::flock::SheepLaw;
@@ -229,11 +230,38 @@ pub enum TermsSlot {
     /// 1 if Strömbom's dog is within its stop distance of a sheep (and so does not move), 0 if not, −1 for
     /// another method.
     Stopped = 26,
+    /// M, the number of dogs whose terms [`TermsSlot::DogsPtr`] holds (0 before the first [`Terms::compute`]).
+    Dogs = 27,
+    /// Every dog's terms (`Float64Array` of [`TermsLayout::DogLen`] × M values): dog j (0-based) at
+    /// `TermsLayout.DogLen * j`, each laid out as [`TermsSlot::DogPtr`]'s (dog 1's is that view).
+    DogsPtr = 28,
+    /// Every dog's command in step k (`Float64Array` of [`CommandLayout::Stride`] × M values, [`CommandLayout`]).
+    CommandsPtr = 29,
 }
+
+/// The fields of one dog's command in the [`TermsSlot::CommandsPtr`] view (JS:
+/// `commands[CommandLayout.Stride * j + CommandLayout.Target]`), dogs 0-based.
+#[wasm_bindgen]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CommandLayout {
+    /// The dog's target t_j\[k\] (0-based sheep).
+    Target = 0,
+    /// The sheep the dog is repelled from, n_j\[k\] (0-based).
+    Nearest = 1,
+    /// The push point, x.
+    PushX = 2,
+    /// The push point, y.
+    PushY = 3,
+    /// The `f64` per dog.
+    Stride = 4,
+}
+
+/// [`CommandLayout::Stride`] as a `usize`.
+const COMMAND_STRIDE: usize = CommandLayout::Stride as usize;
 
 impl TermsSlot {
     /// Every slot, in snapshot order.
-    pub const ALL: [TermsSlot; 27] = [
+    pub const ALL: [TermsSlot; 30] = [
         TermsSlot::K,
         TermsSlot::Phase,
         TermsSlot::Nu,
@@ -261,6 +289,9 @@ impl TermsSlot {
         TermsSlot::StrombomMode,
         TermsSlot::CohesionRadius,
         TermsSlot::Stopped,
+        TermsSlot::Dogs,
+        TermsSlot::DogsPtr,
+        TermsSlot::CommandsPtr,
     ];
 }
 
@@ -271,6 +302,9 @@ pub struct Terms {
     inner: StepTerms,
     neighbour_of: Option<usize>,
     snapshot: [f64; TermsSlot::ALL.len()],
+    /// Every dog's command ([`CommandLayout`]; boxed: its pointer, kept in the snapshot, must not move when the
+    /// object does).
+    commands: Box<[f64; COMMAND_STRIDE * MAX_DOGS]>,
 }
 
 impl Default for Terms {
@@ -281,6 +315,16 @@ impl Default for Terms {
 
 impl Terms {
     fn refresh(&mut self) {
+        for (row, c) in self
+            .commands
+            .chunks_exact_mut(COMMAND_STRIDE)
+            .zip(self.inner.commands())
+        {
+            row[CommandLayout::Target as usize] = c.target as f64;
+            row[CommandLayout::Nearest as usize] = c.nearest as f64;
+            row[CommandLayout::PushX as usize] = c.push_point.x;
+            row[CommandLayout::PushY as usize] = c.push_point.y;
+        }
         for slot in TermsSlot::ALL {
             self.snapshot[slot as usize] = self.value(slot);
         }
@@ -326,6 +370,9 @@ impl Terms {
             TermsSlot::Stopped => t
                 .strombom()
                 .map_or(-1.0, |d| f64::from(u8::from(d.stopped))),
+            TermsSlot::Dogs => t.dogs().len() as f64,
+            TermsSlot::DogsPtr => t.dogs().as_ptr() as usize as f64,
+            TermsSlot::CommandsPtr => self.commands.as_ptr() as usize as f64,
         }
     }
 }
@@ -340,6 +387,7 @@ impl Terms {
             inner: StepTerms::new(),
             neighbour_of: None,
             snapshot: [0.0; TermsSlot::ALL.len()],
+            commands: Box::new([0.0; COMMAND_STRIDE * MAX_DOGS]),
         };
         terms.refresh();
         terms
@@ -596,29 +644,48 @@ pub fn term_table(params: JsValue) -> Result<JsValue, FieldError> {
     to_js(&TermTable { sheep, dog })
 }
 
-/// Reads an agent to inspect, as the page's `inspect=` and its sheep-number box take it: `"dog"` gives −1, a
-/// sheep number `"1"` … `"N"` (the paper's numbering) gives its 0-based index i − 1.
+/// Reads an agent to inspect, as the page's `inspect=` and its sheep-number box take it: `"dog"` (dog 1) or
+/// `"dog1"` … `"dogM"` gives −1 − (j − 1) (dog 1: −1, dog 2: −2, …), a sheep number `"1"` … `"N"` (the paper's
+/// numbering) gives its 0-based index i − 1. `dogs`: M (`undefined`: one dog).
 ///
 /// # Errors
-/// `invalid inspect = "0": must be a sheep number in 1..=20 or "dog"` (field `inspect`) for anything else.
+/// `invalid inspect = "0": must be a sheep number in 1..=20 or "dog"` (field `inspect`; with M > 1 `"dog1"` …
+/// `"dogM"` too) for anything else.
 #[wasm_bindgen]
-pub fn check_agent(text: &str, n: u32) -> Result<i32, FieldError> {
+pub fn check_agent(text: &str, n: u32, dogs: Option<u32>) -> Result<i32, FieldError> {
     let t = text.trim();
+    let m = dogs.unwrap_or(1).clamp(1, MAX_DOGS as u32);
+    let number = |d: &str| -> Option<u32> {
+        if !d.is_empty() && d.bytes().all(|b| b.is_ascii_digit()) {
+            d.parse::<u32>().ok()
+        } else {
+            None
+        }
+    };
     if t.eq_ignore_ascii_case("dog") {
         return Ok(-1);
     }
-    if !t.is_empty() && t.bytes().all(|b| b.is_ascii_digit()) {
-        if let Ok(i) = t.parse::<u32>() {
-            if (1..=n).contains(&i) {
-                // n ≤ MAX_N, far below i32::MAX.
-                return Ok(i as i32 - 1);
-            }
+    if let (Some(head), Some(tail)) = (t.get(..3), t.get(3..)) {
+        if let Some(j) =
+            number(tail).filter(|j| head.eq_ignore_ascii_case("dog") && (1..=m).contains(j))
+        {
+            // j ≤ MAX_DOGS.
+            return Ok(-(j as i32));
         }
     }
+    if let Some(i) = number(t).filter(|i| (1..=n).contains(i)) {
+        // n ≤ MAX_N, far below i32::MAX.
+        return Ok(i as i32 - 1);
+    }
+    let dogs = if m > 1 {
+        format!(" or \"dog\", \"dog1\" … \"dog{m}\"")
+    } else {
+        " or \"dog\"".to_string()
+    };
     Err(Error::out_of_range(
         "inspect",
         format!("{text:?}"),
-        format!("a sheep number in 1..={n} or \"dog\""),
+        format!("a sheep number in 1..={n}{dogs}"),
     )
     .into())
 }

@@ -53,7 +53,9 @@ fn enums_and_lists_are_the_cores() {
     check::<NearestScope>(&choices);
     check::<guidance::ReplanFrom>(&choices);
     check::<sheepdog::params::DogStart>(&choices);
-    assert_eq!(Object::keys(choices.unchecked_ref::<Object>()).length(), 9);
+    check::<sheepdog::params::FlightCombine>(&choices);
+    check::<sheepdog::params::FatDogs>(&choices);
+    assert_eq!(Object::keys(choices.unchecked_ref::<Object>()).length(), 11);
     for &s in Solver::ALL {
         assert_eq!(wasm::solver_kind(s.name()).unwrap(), s.kind().name(), "{s}");
     }
@@ -93,6 +95,7 @@ fn enums_and_lists_are_the_cores() {
         guidance::proposed::DEFAULT_REPLAN_DRIFT
     );
     assert_eq!(num("max_replan_drift"), sheepdog::params::MAX_COORDINATE);
+    assert_eq!(num("max_dogs"), sheepdog::params::MAX_DOGS as f64);
     let table1 = wasm::default_params().unwrap();
     assert_eq!(get(&table1, "n").as_f64(), Some(20.0));
     assert_eq!(get(&table1, "density").as_f64(), Some(0.0012));

@@ -25,7 +25,8 @@ use sheepdog::guidance::{self, Method, MethodKind, NearestScope, ProposedOptions
 use sheepdog::params::{Alignment, MAX_DENSITY, MAX_N, MIN_DENSITY};
 use sheepdog::route::{self, Operator, Solver};
 use sheepdog::wasm::{
-    self, DesignSlot, FieldError, Outcome, Phase, RouteDesign, Simulation, SimulationSlot,
+    self, DesignSlot, DogLayout, FieldError, Outcome, Phase, RouteDesign, Simulation,
+    SimulationSlot,
 };
 use sheepdog::{ModelPreset, OutcomeKind, Params, World};
 use wasm_bindgen::{JsCast, JsValue};
@@ -285,7 +286,9 @@ fn assert_snapshot(sim: &Simulation, core: &World) {
             SimulationSlot::RouteVersion => {
                 core.replans().iter().filter(|r| r.adopted).count() as f64
             }
+            SimulationSlot::Dogs => core.dogs().len() as f64,
             SimulationSlot::SheepPtr
+            | SimulationSlot::DogsPtr
             | SimulationSlot::TrailPtr
             | SimulationSlot::DistanceTrailPtr
             | SimulationSlot::GatheredPtr
@@ -323,6 +326,45 @@ fn assert_snapshot(sim: &Simulation, core: &World) {
         bits_of(core.distance_trail()),
         "J's trail at k = {k}"
     );
+    // Every dog's row (DogLayout), its trail through the row's pointer.
+    let m = core.dogs().len();
+    let stride = DogLayout::Stride as usize;
+    let rows = f64_view(
+        at(SimulationSlot::DogsPtr) as usize as *const f64,
+        stride * m,
+    );
+    for j in 0..m {
+        let row = &rows[stride * j..stride * (j + 1)];
+        let field = |f: DogLayout| row[f as usize];
+        let p = core.dogs().positions()[j];
+        let command = core.last_commands().get(j);
+        assert_eq!(
+            [field(DogLayout::X), field(DogLayout::Y)].map(f64::to_bits),
+            p.to_array().map(f64::to_bits),
+            "dog {j} at k = {k}"
+        );
+        assert_eq!(
+            field(DogLayout::Distance).to_bits(),
+            core.dogs().distances()[j].to_bits(),
+            "J of dog {j} at k = {k}"
+        );
+        assert_eq!(field(DogLayout::Target), index(command.map(|c| c.target)));
+        assert_eq!(field(DogLayout::Nearest), index(command.map(|c| c.nearest)));
+        assert_eq!(
+            bits_of(&f64_view(
+                field(DogLayout::TrailPtr) as usize as *const f64,
+                field(DogLayout::TrailLen) as usize
+            )),
+            bits_of(&flat(core.trail(j).unwrap())),
+            "the trail of dog {j} at k = {k}"
+        );
+    }
+    if m == 1 {
+        assert_eq!(
+            rows[DogLayout::TrailPtr as usize],
+            at(SimulationSlot::TrailPtr)
+        );
+    }
     let u32s = |ptr: SimulationSlot, len: usize| u32_view(at(ptr) as usize as *const usize, len);
     assert_eq!(
         u32s(

@@ -238,6 +238,53 @@ fn simulation_snapshot_equals_the_core() {
     assert_eq!(snap[SimulationSlot::GatheredLen as usize], 20.0);
 }
 
+/// Several dogs under FAT (issue 25): every dog's row and trail, J per dog, and the summary's team fields equal
+/// the core's stepped alongside, under both target rules and both combinations of the flight term.
+#[wasm_bindgen_test]
+fn several_dogs_snapshot_equals_the_core() {
+    for (fat_dogs, combine) in [("shared", "sum"), ("partitioned", "mean")] {
+        let js = obj(&[
+            ("n", 30.into()),
+            ("density", 0.001.into()),
+            ("dogs", 3.into()),
+            ("fat_dogs", fat_dogs.into()),
+            ("flight_combine", combine.into()),
+        ]);
+        let mut sim = Simulation::fat(js, "3").unwrap();
+        let params: Params = serde_json::from_value(serde_json::json!({
+            "n": 30, "density": 0.001, "dogs": 3, "fat_dogs": fat_dogs, "flight_combine": combine
+        }))
+        .unwrap();
+        let mut core = World::fat(params, 3).unwrap();
+        assert_snapshot(&sim, &core);
+        sim.step();
+        core.step();
+        assert_snapshot(&sim, &core);
+        sim.advance(150);
+        core.advance(150);
+        assert_snapshot(&sim, &core);
+        sim.finish();
+        core.run();
+        assert_snapshot(&sim, &core);
+        let s = sim.summary().unwrap();
+        assert_eq!(get(&s, "dogs").as_f64(), Some(3.0));
+        assert_eq!(get(&s, "fat_dogs").as_string().as_deref(), Some(fat_dogs));
+        assert_eq!(
+            get(&s, "flight_combine").as_string().as_deref(),
+            Some(combine)
+        );
+        let distances: Vec<f64> = Array::from(&get(&s, "dog_distances"))
+            .iter()
+            .map(|v| v.as_f64().unwrap())
+            .collect();
+        assert_eq!(bits_of(&distances), bits_of(core.dogs().distances()));
+        assert_eq!(
+            get(&s, "max_distance").as_f64().map(f64::to_bits),
+            Some(core.dogs().max_distance().to_bits())
+        );
+    }
+}
+
 #[wasm_bindgen_test]
 fn design_snapshot_and_kept_w_equal_the_core() {
     assert!(DesignSlot::ALL

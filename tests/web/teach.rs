@@ -3,7 +3,7 @@
 use super::*;
 use sheepdog::guidance::JoinKind as CoreJoinKind;
 use sheepdog::sim::terms::{DogTerm as CoreDogTerm, SheepTerm as CoreSheepTerm};
-use sheepdog::wasm::{MoveSlot, Terms, TermsLayout, TermsSlot};
+use sheepdog::wasm::{CommandLayout, MoveSlot, Terms, TermsLayout, TermsSlot};
 use sheepdog::StepTerms;
 
 /// The bindings' terms of `sim` (computed with the neighbour list of `of`) equal the core's `StepTerms` of the
@@ -117,6 +117,43 @@ fn assert_terms(t: &Terms, core: &World, of: Option<usize>) {
         )),
         bits_of(&want)
     );
+    // Every dog's terms (DogLen per dog) and command (CommandLayout), dog 1's the view above.
+    let m = c.dogs().len();
+    assert_eq!(slot(TermsSlot::Dogs), m as f64);
+    let dl = TermsLayout::DogLen as usize;
+    let all = f64_view(ptr(TermsSlot::DogsPtr), dl * m);
+    let cs = CommandLayout::Stride as usize;
+    let commands = f64_view(ptr(TermsSlot::CommandsPtr), cs * m);
+    for (j, (d, cmd)) in c.dogs().iter().zip(c.commands()).enumerate() {
+        let mut want = flat(&d.unweighted);
+        want.extend(flat(&d.weighted));
+        want.extend([d.velocity.x, d.velocity.y]);
+        assert_eq!(
+            bits_of(&all[dl * j..dl * (j + 1)]),
+            bits_of(&want),
+            "dog {j}"
+        );
+        let row = &commands[cs * j..cs * (j + 1)];
+        assert_eq!(row[CommandLayout::Target as usize], cmd.target as f64);
+        assert_eq!(row[CommandLayout::Nearest as usize], cmd.nearest as f64);
+        assert_eq!(
+            [
+                row[CommandLayout::PushX as usize],
+                row[CommandLayout::PushY as usize]
+            ]
+            .map(f64::to_bits),
+            cmd.push_point.to_array().map(f64::to_bits)
+        );
+        if m > 1 {
+            let mut next = core.clone();
+            next.force_step();
+            assert_eq!(
+                (core.dogs().positions()[j] + d.velocity).to_array(),
+                next.dogs().positions()[j].to_array(),
+                "dog {j} moves by its v_d"
+            );
+        }
+    }
     // The step moves every agent by exactly these velocities.
     let mut next = core.clone();
     next.force_step();
@@ -203,6 +240,32 @@ fn terms_are_the_cores_for_fat_and_every_phase_of_the_proposed_method() {
         sim.advance(stride);
     }
     assert_eq!(seen, [Phase::Approach, Phase::Gather, Phase::Drive]);
+}
+
+/// Several dogs (FAT, issue 25): every dog's terms and command through the views, as the core's.
+#[wasm_bindgen_test]
+fn terms_of_several_dogs_are_the_cores() {
+    let js = obj(&[
+        ("n", 30.into()),
+        ("density", 0.001.into()),
+        ("dogs", 2.into()),
+        ("fat_dogs", "partitioned".into()),
+    ]);
+    let mut sim = Simulation::fat(js, "3").unwrap();
+    let params: Params = serde_json::from_value(serde_json::json!({
+        "n": 30, "density": 0.001, "dogs": 2, "fat_dogs": "partitioned"
+    }))
+    .unwrap();
+    let mut core = World::fat(params, 3).unwrap();
+    let mut t = Terms::new();
+    for k in [0, 1, 40, 300] {
+        while core.k() < k {
+            core.step();
+            sim.step();
+        }
+        t.compute(&sim, Some(4)).unwrap();
+        assert_terms(&t, &core, Some(4));
+    }
 }
 
 #[wasm_bindgen_test]
@@ -364,16 +427,40 @@ fn teaching_enums_tables_and_agents_are_the_cores() {
         "invalid k_flight",
     );
 
-    assert_eq!(wasm::check_agent("dog", 20).unwrap(), -1);
-    assert_eq!(wasm::check_agent(" DOG ", 20).unwrap(), -1);
-    assert_eq!(wasm::check_agent("1", 20).unwrap(), 0);
-    assert_eq!(wasm::check_agent(" 20 ", 20).unwrap(), 19);
-    assert_eq!(wasm::check_agent("007", 20).unwrap(), 6);
-    for bad in ["0", "21", "-1", "2.5", "", "cat", "1e1", "99999999999"] {
+    assert_eq!(wasm::check_agent("dog", 20, None).unwrap(), -1);
+    assert_eq!(wasm::check_agent(" DOG ", 20, None).unwrap(), -1);
+    assert_eq!(wasm::check_agent("1", 20, None).unwrap(), 0);
+    assert_eq!(wasm::check_agent(" 20 ", 20, None).unwrap(), 19);
+    assert_eq!(wasm::check_agent("007", 20, None).unwrap(), 6);
+    for bad in [
+        "0",
+        "21",
+        "-1",
+        "2.5",
+        "",
+        "cat",
+        "1e1",
+        "99999999999",
+        "dog2",
+        "犬",
+    ] {
         fails_on(
-            wasm::check_agent(bad, 20),
+            wasm::check_agent(bad, 20, None),
             Some("inspect"),
             &format!("invalid inspect = {bad:?}: must be a sheep number in 1..=20 or \"dog\""),
+        );
+    }
+    // Several dogs: dog j is −j.
+    assert_eq!(wasm::check_agent("dog", 20, Some(3)).unwrap(), -1);
+    assert_eq!(wasm::check_agent("dog1", 20, Some(3)).unwrap(), -1);
+    assert_eq!(wasm::check_agent("Dog3", 20, Some(3)).unwrap(), -3);
+    for bad in ["dog0", "dog4", "dog-1", "dogs", "dog 2", "éa1"] {
+        fails_on(
+            wasm::check_agent(bad, 20, Some(3)),
+            Some("inspect"),
+            &format!(
+                "invalid inspect = {bad:?}: must be a sheep number in 1..=20 or \"dog\", \"dog1\" … \"dog3\""
+            ),
         );
     }
 }
