@@ -30,11 +30,15 @@ export function setErrorContext(core) {
     starts: choices.dog_start_mode ? choices.dog_start_mode.names : [],
     froms: choices.replan_from ? choices.replan_from.names : [],
     maxSteps: core.default_params().max_steps,
+    // several dogs (issue 25)
+    maxDogs: limits.max_dogs,
+    rules: choices.fat_dogs ? choices.fat_dogs.names : [],
+    combines: choices.flight_combine ? choices.flight_combine.names : [],
   };
 }
 
 /** The catalogue key of a core error, or null if the catalogue has none. */
-export function errorKey(e) {
+export function errorKey(e, extra = {}) {
   if (!e || typeof e !== 'object' || !e.code || !e.field) return null;
   // The reason, where the error has one, picks the message: what is wrong for an `invalid` value (a sweep's
   // list that does not parse, an empty or repeated list…), the core's own field for an error shown on another
@@ -48,7 +52,12 @@ export function errorKey(e) {
       ? 'solverExact'
       : base === 'n' && e.code === 'out_of_range' && n >= 1 && n <= context.max
         ? 'nRoute'
-        : base;
+        : // A number of dogs the parameters take but the method does not (one dog only); several dogs to inspect.
+          base === 'dogs' && e.code === 'out_of_range' && n >= 1 && n <= context.maxDogs
+          ? 'dogsMethod'
+          : base === 'inspect' && extra.dogs > 1
+            ? 'inspectDogs'
+            : base;
   const key = `error.${e.code}.${field}`;
   return has(key) ? key : null;
 }
@@ -59,7 +68,7 @@ export function errorKey(e) {
  */
 export function coreError(e, extra = {}) {
   if (e instanceof Message || e instanceof Joined || e instanceof Verbatim) return e;
-  const key = errorKey(e);
+  const key = errorKey(e, extra);
   if (key)
     return msg(key, { ...context, n: '', ...extra, field: new Verbatim(e.field), value: new Verbatim(e.value ?? '') });
   return new Verbatim(String((e && e.message) || e));

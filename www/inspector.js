@@ -33,6 +33,9 @@ const TEXT = {
   sheepTitle: (i, side, facts) =>
     msg(facts.length ? 'inspector.sheepTitleFacts' : 'inspector.sheepTitle', { i, side, facts }),
   dogTitle: (side) => msg('inspector.dogTitle', { side }),
+  // Several dogs (issue 25): which dog, and its J_j.
+  dogTitleOf: (j, m, side) => msg('inspector.dogTitleOf', { j, m, side }),
+  dogDistance: (j) => msg('inspector.dogDistance', { j }),
   side: (compare, side) => (compare ? msg(`inspector.side.${side}`) : ''),
   replans: (count, steps, more) =>
     count === 0
@@ -259,6 +262,8 @@ export class Inspector {
       e.nearest = h('dd', { metric: 'nearest' });
       e.pushLabel = h('dt');
       e.push = h('dd', { metric: 'push-point' });
+      e.distanceLabel = h('dt', { hidden: '' });
+      e.distance = h('dd', { metric: 'dog-distance', hidden: '' });
       for (const info of table.dog) termRow(info.name, info, TEXT.dogTerms(info.name), `dog-${info.name}`);
       e.velocityLabel = h('th', { scope: 'row' }, rich(TEXT.dogVelocity));
       e.velocity = h('td', { metric: 'dog-velocity', colspan: '2' });
@@ -279,6 +284,8 @@ export class Inspector {
         e.nearest,
         e.pushLabel,
         e.push,
+        e.distanceLabel,
+        e.distance,
       );
       this.body.replaceChildren(
         e.who,
@@ -383,16 +390,30 @@ export class Inspector {
 
   /**
    * Shows the dog. `d`: {side, k, dogX, dogY, phaseName, terms: null | {dog (TermsLayout.DogLen f64), snap (TermsSlot values),
-   * slots}, params, n, table, replans: null | {count, steps (Uint32Array of the re-plans' steps)}}.
+   * slots, command?: {target, nearest, pushX, pushY} (several dogs: this dog's, not dog 1's)}, params, n, table,
+   * replans: null | {count, steps (Uint32Array of the re-plans' steps)}, dog (0-based), dogs (M), distance (J_j)}.
    */
   showDog(d) {
     this.layout('dog', d.table);
     const e = this.el;
     this.showReplans(d.replans);
-    this.root.dataset.inspect = 'dog';
+    const team = d.dogs > 1;
+    const name = team ? `dog${d.dog + 1}` : 'dog';
+    this.root.dataset.inspect = name;
     this.root.dataset.inspectSide = d.side;
-    this.showSelection('dog');
-    put(e.who, TEXT.dogTitle(TEXT.side(d.compare, d.side)), 'dog');
+    this.showSelection(name);
+    put(
+      e.who,
+      team
+        ? TEXT.dogTitleOf(d.dog + 1, d.dogs, TEXT.side(d.compare, d.side))
+        : TEXT.dogTitle(TEXT.side(d.compare, d.side)),
+      name,
+    );
+    e.distanceLabel.hidden = e.distance.hidden = !team;
+    if (team) {
+      putR(e.distanceLabel, TEXT.dogDistance(d.dog + 1));
+      put(e.distance, num(d.distance), f64(d.distance));
+    }
     put(e.position, vec(d.dogX, d.dogY), exact(d.dogX, d.dogY));
     const t = d.terms;
     if (!t) {
@@ -426,14 +447,21 @@ export class Inspector {
     put(e.k, TEXT.atStep(d.k), String(d.k));
     put(e.note, '');
     put(e.phase, TEXT.phase(d.phaseName, s[S.Nu], d.n));
+    // This dog's command: with several dogs its own row, else the snapshot's (the one dog's).
+    const c = t.command || {
+      target: s[S.Target],
+      nearest: s[S.Nearest],
+      pushX: s[S.PushX],
+      pushY: s[S.PushY],
+    };
     put(e.targetLabel, TEXT.targetLabel);
-    putR(e.target, TEXT.target(key, s[S.Target] + 1), String(s[S.Target] + 1));
+    putR(e.target, TEXT.target(key, c.target + 1), String(c.target + 1));
     put(e.nearestLabel, TEXT.nearestLabel);
-    putR(e.nearest, TEXT.nearest(key, s[S.Nearest] + 1), String(s[S.Nearest] + 1));
+    putR(e.nearest, TEXT.nearest(key, c.nearest + 1), String(c.nearest + 1));
     const pushEq = s[S.PushEquation];
     put(e.pushLabel, TEXT.pushLabel);
-    const point = vec(s[S.PushX], s[S.PushY]);
-    putR(e.push, strombom ? TEXT.strombomPoint(point) : TEXT.pushPoint(pushEq, point), exact(s[S.PushX], s[S.PushY]));
+    const point = vec(c.pushX, c.pushY);
+    putR(e.push, strombom ? TEXT.strombomPoint(point) : TEXT.pushPoint(pushEq, point), exact(c.pushX, c.pushY));
     d.table.dog.forEach((info, tIdx) => {
       const eq = tIdx === 2 ? pushEq : info.equation;
       this.term(e[`dog-${info.name}`], eq, dog.subarray(L.DogUnweighted), dog.subarray(L.DogWeighted), 2 * tIdx);

@@ -58,7 +58,7 @@ const boot = globalThis.sheepdogBoot || null;
 
 /** The wasm build's glue module (www/pkg/ or www/pkg-nosimd/, chosen by www/wasm-build.js) and its enums: set
  *  by main() before anything uses them. */
-let core, Outcome, S, D;
+let core, Outcome, S, D, DL;
 
 /** RLS iterations per herding step of the speed control (so phase 1 takes a few seconds at the default). */
 const ITERATIONS_PER_STEP = 40;
@@ -118,6 +118,12 @@ const TEXT = {
         j: fmt.dist(r.distance),
       }),
       r.method === 'replan' ? msg('main.replans', { count: r.replans }) : '',
+      r.dogs > 1
+        ? msg('main.lineDogs', {
+            count: r.dogs,
+            list: r.dog_distances.map((d, j) => String(msg('main.lineDog', { j: j + 1, d: fmt.dist(d) }))),
+          })
+        : '',
     ),
   // The re-planning method's line under its stage's metrics.
   replanNone: msg('main.replanNone'),
@@ -134,6 +140,9 @@ const TEXT = {
   stopped: (m) => msg('main.stopped', { why: m }),
   noStart: (m) => msg('main.noStart', { why: m }),
   badView: (v) => msg('main.badView', { v }),
+  // Several dogs (issue 25): J of dog j in the metrics.
+  dogJ: (j) => msg('main.dogJ', { j }),
+  legendDog: (j) => msg('main.legendDog', { j }),
   // www/boot.js' start-up failure message (www/i18n/boot.js), in the catalogue's words.
   bootFailed: (kind, why) => msg(`boot.${kind}`, { why }),
 };
@@ -167,7 +176,12 @@ class Side {
       density: settings.rho,
       model: core.model_options(settings.model),
       dog_start_mode: settings.dogStart,
+      // Several dogs (issue 25); with one dog the team's settings are the core's defaults (they change nothing).
+      dogs: settings.dogs,
+      ...(settings.dogs > 1 ? { fat_dogs: settings.fatDogs, flight_combine: settings.flightCombine } : {}),
     };
+    /** M, the number of dogs. */
+    this.dogs = settings.dogs;
     this.v = {
       designSnap: new View(memory, Float64Array),
       designSheep: new View(memory, Float64Array),
@@ -180,6 +194,8 @@ class Side {
       gathered: new View(memory, Uint32Array),
       replanSteps: new View(memory, Uint32Array),
       planned: new View(memory, Float64Array),
+      dogRows: new View(memory, Float64Array),
+      dogTrails: Array.from({ length: settings.dogs }, () => new View(memory, Float64Array)),
     };
     // The re-plans seen so far, for the line under the metrics (read once per re-plan, not per frame).
     this.replanSeen = -1;
@@ -236,7 +252,7 @@ class Side {
     this.rInit = core.initial_radius(params);
     this.mask = kind === 'proposed' ? new Uint8Array(this.n) : null;
     this.maskCount = 0;
-    this.trailScanned = 0;
+    this.trailScanned = new Array(settings.dogs).fill(0);
     this.trailBox = new Bounds();
     this.all = new Bounds();
     this.core = new Bounds();
@@ -274,6 +290,10 @@ class Side {
       design: this.design,
       k: 0,
       sheepRadius: 0,
+      // Several dogs: M, every dog's row (DogLayout) and trail (the renderer draws dog j from them when M > 1).
+      dogs: settings.dogs,
+      dogRows: null,
+      dogTrails: new Array(settings.dogs).fill(null),
     };
   }
 
@@ -402,6 +422,19 @@ class Side {
     return this.v.trail.get(ss[S.TrailPtr], ss[S.TrailLen], 2 * this.simConst.trailCapacity);
   }
 
+  /** Every dog's row (DogLayout.Stride values per dog: position, J_j, trail, target), or null before herding. */
+  dogRows() {
+    if (!this.sim) return null;
+    const ss = this.ss;
+    return this.v.dogRows.get(ss[S.DogsPtr], DL.Stride * ss[S.Dogs]);
+  }
+
+  /** A view of dog j's reserved trail (0-based; interleaved x, y, `rows[DL.Stride * j + DL.TrailLen]` values). */
+  dogTrail(rows, j) {
+    const o = DL.Stride * j;
+    return this.v.dogTrails[j].get(rows[o + DL.TrailPtr], rows[o + DL.TrailLen], 2 * this.simConst.trailCapacity);
+  }
+
   /** W per iteration so far (a reused {data, len} object). */
   trace() {
     if (!this.design) return null;
@@ -449,14 +482,18 @@ class Side {
     c.reset();
     flockCore(xy, xy.length, 2 * p.interaction_radius, c, this.coreScratch);
     if (this.sim) {
-      const ss = this.ss;
-      const tl = ss[S.TrailLen];
-      const trail = this.trail();
-      for (let j = this.trailScanned; j + 1 < tl; j += 2) this.trailBox.addPoint(trail[j], trail[j + 1]);
-      this.trailScanned = tl;
+      // Every dog and its whole trail (one dog: the paper's x_d[0..=k]).
+      const rows = this.dogRows();
+      for (let d = 0; d < this.dogs; d++) {
+        const o = DL.Stride * d;
+        const tl = rows[o + DL.TrailLen];
+        const trail = this.dogTrail(rows, d);
+        for (let j = this.trailScanned[d]; j + 1 < tl; j += 2) this.trailBox.addPoint(trail[j], trail[j + 1]);
+        this.trailScanned[d] = tl;
+        all.addPoint(rows[o + DL.X], rows[o + DL.Y], 12);
+        c.addPoint(rows[o + DL.X], rows[o + DL.Y], 12);
+      }
       all.union(this.trailBox);
-      all.addPoint(ss[S.DogX], ss[S.DogY], 12);
-      c.addPoint(ss[S.DogX], ss[S.DogY], 12);
     } else {
       c.addPoint(p.dog_start[0], p.dog_start[1], 12);
     }
@@ -541,6 +578,11 @@ class Side {
       s.trailLen = ss[S.TrailLen];
       s.dogX = ss[S.DogX];
       s.dogY = ss[S.DogY];
+      if (this.dogs > 1) {
+        const rows = this.dogRows();
+        s.dogRows = rows;
+        for (let d = 0; d < this.dogs; d++) s.dogTrails[d] = this.dogTrail(rows, d);
+      }
       s.target = ss[S.Target];
       s.destination = ss[S.Destination];
       s.k = ss[S.K];
@@ -593,7 +635,7 @@ function countOutside(xy, v) {
 
 /** One stage element (canvas, banners, metrics) for a side. */
 class Stage {
-  constructor(container, kind, palette, camera, compare, solverKind, method = kind) {
+  constructor(container, kind, palette, camera, compare, solverKind, method = kind, dogs = 1) {
     const tpl = document.getElementById('stage-template');
     this.root = tpl.content.firstElementChild.cloneNode(true);
     this.root.dataset.side = kind;
@@ -611,6 +653,26 @@ class Stage {
     this.outsideEl = this.root.querySelector('.stage-outside');
     this.replanEl = this.root.querySelector('.stage-replan');
     this.root.querySelector('.m-replan').hidden = method !== 'replan';
+    // Several dogs (issue 25): J_j of each dog after the team's J, each named by its number and colour.
+    if (dogs > 1) {
+      const after = this.root.querySelector('[data-metric="distance"]').parentElement;
+      for (let j = dogs; j >= 1; j--) {
+        const div = document.createElement('div'),
+          dt = document.createElement('dt'),
+          dd = document.createElement('dd'),
+          key = document.createElement('span');
+        div.className = 'm-dog';
+        key.className = `key dog-key d${j}`;
+        key.setAttribute('aria-hidden', 'true');
+        const label = document.createElement('span');
+        bind(label, TEXT.dogJ(j));
+        dt.append(key, label);
+        dd.dataset.metric = `distance-dog-${j}`;
+        dd.textContent = '–';
+        div.append(dt, dd);
+        after.after(div);
+      }
+    }
     this.metrics = {};
     for (const el of this.root.querySelectorAll('[data-metric]')) this.metrics[el.dataset.metric] = el;
     if (kind !== 'proposed') for (const el of this.root.querySelectorAll('.m-design')) el.hidden = true;
@@ -767,8 +829,18 @@ class App {
     const solverKind = this.controls.kinds[settings.operator];
     this.stages = sides.map(
       (side) =>
-        new Stage(this.stagesEl, side.kind, this.palette, this.camera, settings.compare, solverKind, side.method),
+        new Stage(
+          this.stagesEl,
+          side.kind,
+          this.palette,
+          this.camera,
+          settings.compare,
+          solverKind,
+          side.method,
+          side.dogs,
+        ),
     );
+    this.writeTeamLegend(settings.dogs);
     this.teach.attach(sides, this.stages);
     this.wPlot.opts.xLabel = TEXT.wUnit(solverKind);
     this.acc = 0;
@@ -781,6 +853,25 @@ class App {
     document.body.dataset.state = 'ready';
     this.dirty = true;
     return null;
+  }
+
+  /** The legend's line for several dogs: "Dog 1", "Dog 2", … each with its colour (hidden with one dog). */
+  writeTeamLegend(m) {
+    const item = document.getElementById('legend-team'),
+      list = document.getElementById('legend-dogs');
+    item.hidden = m <= 1;
+    const items = [];
+    for (let j = 1; j <= m && m > 1; j++) {
+      const li = document.createElement('li'),
+        key = document.createElement('span'),
+        name = document.createElement('span');
+      key.className = `key dog-key d${j}`;
+      li.dataset.dog = String(j);
+      bind(name, TEXT.legendDog(j));
+      li.append(key, name);
+      items.push(li);
+    }
+    list.replaceChildren(...items);
   }
 
   reset() {
@@ -1044,7 +1135,15 @@ class App {
         st.set('replans', fmt.int(ss[S.Replans]), ss[S.Replans]);
         st.show(st.replanEl, 'replan', side.replanLine(), '');
       }
+      if (side.dogs > 1) {
+        const rows = side.dogRows();
+        for (let j = 0; j < side.dogs; j++) {
+          const d = rows[DL.Stride * j + DL.Distance];
+          st.set(`distance-dog-${j + 1}`, fmt.dist(d), d);
+        }
+      }
     } else {
+      for (let j = 1; j <= side.dogs; j++) st.set(`distance-dog-${j}`, fmt.dist(0), 0);
       st.set('step', '0', 0);
       st.set('distance', fmt.dist(0), 0);
       st.set('in-goal', '–');
@@ -1201,7 +1300,7 @@ async function loadCore() {
   const [glue, module] = await Promise.all([import(build.js), early ? early.module : compileModule(build.wasm)]);
   useModule(module, build);
   core = glue;
-  ({ Outcome, SimulationSlot: S, DesignSlot: D } = core);
+  ({ Outcome, SimulationSlot: S, DesignSlot: D, DogLayout: DL } = core);
   if (boot) boot.step('starting');
   return core.default({ module_or_path: module });
 }

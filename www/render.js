@@ -27,7 +27,7 @@
 // * Clicks on a stage that did not drag fire a `worldclick` event on its canvas (see camera.js).
 
 import { t, currentLang } from './i18n.js';
-import { Phase } from './pkg/sheepdog.js';
+import { Phase, DogLayout as DL } from './pkg/sheepdog.js';
 import { SheepLayer } from './sheep-layer.js';
 import { Viewport } from './camera.js';
 
@@ -41,6 +41,8 @@ export const TEXT = {
 };
 
 const TAU = Math.PI * 2;
+/** The dogs' numbers drawn beside them (several dogs). */
+const DOG_NUMBERS = ['1', '2', '3', '4', '5', '6', '7', '8'];
 /** The trail's last TRAIL_FADE steps are drawn in TRAIL_CHUNKS pieces, fading in; older parts are faint. */
 const TRAIL_FADE = 400,
   TRAIL_CHUNKS = 8,
@@ -101,8 +103,14 @@ export function readPalette(el = document.documentElement) {
     start: v('--c-start', '#2e6fdb'),
     dest: v('--c-dest', '#7b3fb5'),
     placement: v('--c-placement', 'rgba(0,0,0,0.16)'),
+    // Several dogs (issue 25): dog j's colour (--c-dog-1 … --c-dog-8: Okabe–Ito hues, each at least 3:1 against
+    // the canvas in both themes; dog 1 is the one dog's blue). Each dog also carries its number.
+    dogs: Array.from({ length: 8 }, (_, j) => v(`--c-dog-${j + 1}`, '#2e6fdb')),
   };
 }
+
+/** The opacity of a dog's trail with several dogs (drawn in the dog's own colour). */
+const TEAM_TRAIL_ALPHA = 0.6;
 
 /** A "nice" step (1, 2 or 5 × 10^k) close to `raw`. */
 export function niceStep(raw) {
@@ -195,6 +203,8 @@ export class StageRenderer {
    * * `target`, `destination`: the target sheep of the last step and π_ν (−1: none); `phase`: a Phase value
    *   (−1 while designing); `running`: whether the run goes on;
    * * `gatheredMask`: 1 for each sheep in I (null under FAT);
+   * * `dogs` (M), `dogRows` (every dog's DogLayout row) and `dogTrails` (each dog's trail view): with M > 1 the
+   *   dogs and trails are drawn from these, each in its colour and with its number;
    * * for layers: `kind`, `sim`, `design`, `k`; `sheepRadius` is set here.
    */
   draw(s) {
@@ -234,8 +244,14 @@ export class StageRenderer {
       ctx.drawImage(this.routeLayer(s), 0, 0);
     }
 
-    // Dog's trail: the recent part fading in, the older part faint.
-    if (s.trail && s.trailLen >= 4) this.drawTrail(s.trail, s.trailLen);
+    // Dog's trail: the recent part fading in, the older part faint (with several dogs, each in its colour).
+    const team = s.dogs > 1 && s.dogRows;
+    if (team) {
+      for (let j = 0; j < s.dogs; j++) {
+        const len = s.dogRows[DL.Stride * j + DL.TrailLen];
+        if (len >= 4) this.drawTrail(s.dogTrails[j], len, c.dogs[j], TEAM_TRAIL_ALPHA);
+      }
+    } else if (s.trail && s.trailLen >= 4) this.drawTrail(s.trail, s.trailLen);
 
     // Start S.
     const sxp = this.sx(p.dog_start[0]),
@@ -268,8 +284,24 @@ export class StageRenderer {
       this.ring(dx, dy, p.capture_radius * this.scale, c.dest, [5 * dpr, 4 * dpr]);
       this.ring(dx, dy, r + 4 * dpr, c.dest, null, 2.2);
     }
-    // Dog → target sheep (the attraction term v_d1, eq. 12).
-    if (s.stage === 'herd' && s.target >= 0 && s.running) {
+    // Dog → target sheep (the attraction term v_d1, eq. 12); with several dogs, each dog to its own.
+    if (team && s.stage === 'herd' && s.running) {
+      ctx.globalAlpha = 0.55;
+      ctx.lineWidth = 1 * dpr;
+      ctx.setLineDash([1.5 * dpr, 3 * dpr]);
+      for (let j = 0; j < s.dogs; j++) {
+        const o = DL.Stride * j,
+          t = s.dogRows[o + DL.Target];
+        if (t < 0) continue;
+        ctx.strokeStyle = c.dogs[j];
+        ctx.beginPath();
+        ctx.moveTo(this.sx(s.dogRows[o + DL.X]), this.sy(s.dogRows[o + DL.Y]));
+        ctx.lineTo(this.sx(sheep[2 * t]), this.sy(sheep[2 * t + 1]));
+        ctx.stroke();
+      }
+      ctx.setLineDash([]);
+      ctx.globalAlpha = 1;
+    } else if (s.stage === 'herd' && s.target >= 0 && s.running) {
       ctx.strokeStyle = c.dog;
       ctx.globalAlpha = 0.45;
       ctx.lineWidth = 1 * dpr;
@@ -306,8 +338,32 @@ export class StageRenderer {
       }
     }
 
-    // Dog.
-    if (Number.isFinite(s.dogX)) {
+    // Dog (with several dogs: each in its colour, its number beside it, so that colour is not the only cue).
+    if (team) {
+      const rd = Math.max(r * 1.35, 4.5 * dpr);
+      for (let j = 0; j < s.dogs; j++) {
+        const o = DL.Stride * j;
+        const x = this.sx(s.dogRows[o + DL.X]),
+          y = this.sy(s.dogRows[o + DL.Y]);
+        ctx.beginPath();
+        ctx.arc(x, y, rd, 0, TAU);
+        ctx.fillStyle = c.dogs[j];
+        ctx.fill();
+        ctx.lineWidth = 2 * dpr;
+        ctx.strokeStyle = c.bg;
+        ctx.stroke();
+      }
+      for (let j = 0; j < s.dogs; j++) {
+        const o = DL.Stride * j;
+        this.label(
+          DOG_NUMBERS[j],
+          this.sx(s.dogRows[o + DL.X]) + rd + 2 * dpr,
+          this.sy(s.dogRows[o + DL.Y]) - rd - 2 * dpr,
+          c.dogs[j],
+          'left',
+        );
+      }
+    } else if (Number.isFinite(s.dogX)) {
       const x = this.sx(s.dogX),
         y = this.sy(s.dogY);
       const rd = Math.max(r * 1.35, 4.5 * dpr);
@@ -495,15 +551,15 @@ export class StageRenderer {
    * polyline, the last TRAIL_FADE steps in TRAIL_CHUNKS pieces of rising opacity (the newest at full colour).
    * Points closer than ~0.7 px to the last drawn one are skipped.
    */
-  drawTrail(xy, len) {
+  drawTrail(xy, len, color = this.palette.trail, alpha = 1) {
     const { ctx, dpr } = this;
-    ctx.strokeStyle = this.palette.trail;
+    ctx.strokeStyle = color;
     ctx.lineWidth = 1.6 * dpr;
     ctx.lineJoin = 'round';
     const points = len >> 1;
     const fadeFrom = Math.max(0, points - 1 - TRAIL_FADE);
     if (fadeFrom > 0) {
-      ctx.globalAlpha = TRAIL_OLD_ALPHA;
+      ctx.globalAlpha = alpha * TRAIL_OLD_ALPHA;
       this.polyline(xy, 0, fadeFrom);
     }
     const chunk = Math.max(1, Math.ceil((points - 1 - fadeFrom) / TRAIL_CHUNKS));
@@ -511,7 +567,7 @@ export class StageRenderer {
       const b = Math.min(points - 1, a + chunk);
       // The newest piece is piece TRAIL_CHUNKS − 1 when the trail is long; a short trail is all newest.
       const age = (points - 1 - b) / Math.max(1, TRAIL_FADE);
-      ctx.globalAlpha = TRAIL_OLD_ALPHA + (1 - TRAIL_OLD_ALPHA) * (1 - age);
+      ctx.globalAlpha = alpha * (TRAIL_OLD_ALPHA + (1 - TRAIL_OLD_ALPHA) * (1 - age));
       this.polyline(xy, a, b);
     }
     ctx.globalAlpha = 1;

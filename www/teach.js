@@ -25,6 +25,8 @@ import {
   JoinKind,
   Terms,
   TermsLayout,
+  CommandLayout,
+  DogLayout,
   check_agent,
   term_table,
 } from './pkg/sheepdog.js';
@@ -111,6 +113,11 @@ export function agentText(text) {
   return DOG_WORDS.includes(t.trim()) ? 'dog' : t;
 }
 
+/** The inspected dog's name in the URL: `dog` with one dog, `dog1` … `dogM` with several (agent −1 − j). */
+function dogName(agent, m) {
+  return m > 1 ? `dog${-agent}` : 'dog';
+}
+
 /** Phase 1 runs one RLS move per step (and draws it) at speeds up to this many steps per second. */
 export const MOVE_SPEED_MAX = 5;
 /** At most this many sheep get force arrows (every k-th sheep beyond). */
@@ -150,7 +157,7 @@ export class Teach {
     this.inspector = new Inspector(document.getElementById('inspector'), {
       pick: (text) => this.pickText(text),
       step: (d) => this.stepSheep(d),
-      dog: () => this.select(this.sel ? this.sel.side : 0, -1),
+      dog: () => this.nextDog(this.sel ? this.sel.side : 0),
       close: () => this.select(0, null),
     });
     this.equations = new EquationPanel(document.getElementById('equations-body'));
@@ -249,7 +256,8 @@ export class Teach {
   /** Adds this module's keys to the page's URL query. */
   query(q) {
     if (this.overlay) q.set('overlay', 'forces');
-    if (this.sel) q.set('inspect', this.sel.agent < 0 ? 'dog' : String(this.sel.agent + 1));
+    if (this.sel)
+      q.set('inspect', this.sel.agent < 0 ? dogName(this.sel.agent, this.dogs()) : String(this.sel.agent + 1));
     this.lessons.query(q);
   }
 
@@ -289,7 +297,20 @@ export class Teach {
 
   // ------------------------------------------------------------ selection
 
-  /** Selects `agent` (sheep index, −1 dog, null none) on side `side`. */
+  /** M, the number of dogs of the run on screen. */
+  dogs() {
+    const sides = this.app.sides;
+    return sides.length ? sides[0].dogs : 1;
+  }
+
+  /** Selects the next dog after the one selected (dog 1 when none is): D on the map, the inspector's button. */
+  nextDog(side) {
+    const m = this.dogs();
+    const cur = this.sel && this.sel.agent < 0 ? -1 - this.sel.agent : -1;
+    this.select(side, -1 - ((cur + 1) % m));
+  }
+
+  /** Selects `agent` (sheep index, −1 − j dog j (0-based), null none) on side `side`. */
   select(side, agent) {
     this.sel = agent === null ? null : { side, agent };
     this.inspector.showError('');
@@ -304,12 +325,13 @@ export class Teach {
       this.pendingInspect = text;
       return null;
     }
-    const n = sides[0].n;
+    const n = sides[0].n,
+      dogs = sides[0].dogs;
     let agent;
     try {
-      agent = check_agent(agentText(text), n);
+      agent = check_agent(agentText(text), n, dogs);
     } catch (e) {
-      const m = coreError(e, { n });
+      const m = coreError(e, { n, dogs });
       this.inspector.showError(m, text);
       if (fromUrl) {
         this.sel = null;
@@ -336,7 +358,8 @@ export class Teach {
   attach(sides, stages) {
     for (const p of this.per) if (p.terms) p.terms.free();
     this.per = sides.map((side, i) => this.prepare(side, stages[i], i));
-    if (this.sel && (this.sel.side >= sides.length || this.sel.agent >= sides[0].n)) this.select(0, null);
+    if (this.sel && (this.sel.side >= sides.length || this.sel.agent >= sides[0].n || this.sel.agent < -sides[0].dogs))
+      this.select(0, null);
     this.inspector.setN(sides[0].n);
     this.equations.setRun(
       sides.map((s) => s.kind),
@@ -367,6 +390,8 @@ export class Teach {
         vel: new View(m, Float64Array),
         counts: new View(m, Uint32Array),
         dog: new View(m, Float64Array),
+        dogs: new View(m, Float64Array),
+        commands: new View(m, Float64Array),
         list: new View(m, Uint32Array),
         move: new View(m, Float64Array),
         before: new View(m, Uint32Array),
@@ -464,7 +489,21 @@ export class Teach {
     const xy = side.sheepXY();
     const dogX = side.sim ? side.ss[S.DogX] : side.params.dog_start[0];
     const dogY = side.sim ? side.ss[S.DogY] : side.params.dog_start[1];
-    const hit = pick(v, xy, side.n, dogX, dogY, px, py, REACH * v.dpr);
+    let hit = pick(v, xy, side.n, dogX, dogY, px, py, REACH * v.dpr);
+    const rows = side.dogs > 1 ? side.dogRows() : null;
+    if (rows) {
+      // Several dogs: the nearest of every dog and sheep within reach (a dog wins a tie).
+      const d2 = (x, y) => (v.sx(x) - px) ** 2 + (v.sy(y) - py) ** 2;
+      let best = hit === null ? (REACH * v.dpr) ** 2 : hit >= 0 ? d2(xy[2 * hit], xy[2 * hit + 1]) : d2(dogX, dogY);
+      for (let j = 0; j < side.dogs; j++) {
+        const o = DogLayout.Stride * j;
+        const d = d2(rows[o + DogLayout.X], rows[o + DogLayout.Y]);
+        if (d <= best) {
+          best = d;
+          hit = -1 - j;
+        }
+      }
+    }
     if (hit !== null) this.select(index, hit);
   }
 
@@ -475,7 +514,7 @@ export class Teach {
       if (!this.sel || this.sel.side !== index) this.sel = { side: index, agent: this.sel ? this.sel.agent : -1 };
       this.stepSheep(e.key === 'ArrowDown' ? 1 : -1);
     } else if (e.key === 'd' || e.key === 'D') {
-      this.select(index, -1);
+      this.nextDog(index);
     } else if (e.key === 'Escape') {
       this.select(index, null);
     }
@@ -523,6 +562,10 @@ export class Teach {
       velocities: v.vel.get(s[T.VelocitiesPtr], 2 * n),
       counts: v.counts.get(s[T.NeighbourCountsPtr], n),
       dog: v.dog.get(s[T.DogPtr], TermsLayout.DogLen),
+      // Several dogs: each dog's terms (TermsLayout.DogLen per dog) and command (CommandLayout.Stride per dog).
+      dogs: v.dogs.get(s[T.DogsPtr], TermsLayout.DogLen * s[T.Dogs]),
+      commands: v.commands.get(s[T.CommandsPtr], CommandLayout.Stride * s[T.Dogs]),
+      m: s[T.Dogs],
       list: v.list.get(s[T.NeighbourListPtr], s[T.NeighbourListLen]),
       listLen: s[T.NeighbourListLen],
       n,
@@ -616,13 +659,37 @@ export class Teach {
       const stride = t.n > MAX_ARROW_SHEEP ? Math.ceil(t.n / MAX_ARROW_SHEEP) : 1;
       const extra = this.sel && this.sel.side === i ? this.sel.agent : -1;
       drawSheepForces(ctx, r, pal, side.sheepXY(), t.weighted, t.velocities, t.n, stride, extra);
-      drawDogForces(ctx, r, pal, side.ss[S.DogX], side.ss[S.DogY], t.dog);
+      if (t.m > 1) {
+        const rows = side.dogRows();
+        for (let j = 0; j < t.m; j++) {
+          const o = DogLayout.Stride * j;
+          const dl = TermsLayout.DogLen;
+          drawDogForces(
+            ctx,
+            r,
+            pal,
+            rows[o + DogLayout.X],
+            rows[o + DogLayout.Y],
+            t.dogs.subarray(dl * j, dl * (j + 1)),
+          );
+        }
+      } else drawDogForces(ctx, r, pal, side.ss[S.DogX], side.ss[S.DogY], t.dog);
     }
-    if (this.sel && this.sel.side === i && this.sel.agent === -1) {
-      const x = side.sim ? side.ss[S.DogX] : side.params.dog_start[0];
-      const y = side.sim ? side.ss[S.DogY] : side.params.dog_start[1];
+    if (this.sel && this.sel.side === i && this.sel.agent < 0) {
+      const [x, y] = this.dogAt(side, -1 - this.sel.agent);
       selectRing(ctx, r, pal, r.sx(x), r.sy(y), Math.max((scene.sheepRadius || 3 * r.dpr) * 1.35, 4.5 * r.dpr));
     }
+  }
+
+  /** Dog j's position (0-based) on `side`: its start before herding. */
+  dogAt(side, j) {
+    if (side.sim && side.dogs > 1) {
+      const rows = side.dogRows(),
+        o = DogLayout.Stride * j;
+      return [rows[o + DogLayout.X], rows[o + DogLayout.Y]];
+    }
+    if (side.sim) return [side.ss[S.DogX], side.ss[S.DogY]];
+    return side.params.dog_start;
   }
 
   /** After the frame's drawing: the inspector, the stage lines, the legend, the equations, the lesson. */
@@ -718,6 +785,26 @@ export class Teach {
         gathered: !!(side.mask && side.mask[sel.agent]),
       });
     } else {
+      // Dog j (0-based); with several dogs its own terms, command and J_j.
+      const j = -1 - sel.agent;
+      const [dogX, dogY] = this.dogAt(side, j);
+      let terms = t,
+        distance = NaN;
+      if (side.dogs > 1 && t && t.m > 1) {
+        const dl = TermsLayout.DogLen,
+          c = CommandLayout.Stride * j;
+        terms = {
+          ...t,
+          dog: t.dogs.subarray(dl * j, dl * (j + 1)),
+          command: {
+            target: t.commands[c + CommandLayout.Target],
+            nearest: t.commands[c + CommandLayout.Nearest],
+            pushX: t.commands[c + CommandLayout.PushX],
+            pushY: t.commands[c + CommandLayout.PushY],
+          },
+        };
+      }
+      if (side.dogs > 1) distance = side.sim ? side.dogRows()[DogLayout.Stride * j + DogLayout.Distance] : 0;
       this.inspector.showDog({
         side: side.kind,
         compare,
@@ -725,10 +812,13 @@ export class Teach {
         n: side.n,
         params: side.params,
         table: this.table,
-        dogX: side.sim ? side.ss[S.DogX] : side.params.dog_start[0],
-        dogY: side.sim ? side.ss[S.DogY] : side.params.dog_start[1],
+        dogX,
+        dogY,
+        dog: j,
+        dogs: side.dogs,
+        distance,
         phaseName: side.phaseName(this.app.names),
-        terms: t,
+        terms,
         replans: side.replans(),
       });
     }

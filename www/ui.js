@@ -53,6 +53,9 @@ const FORM_KEYS = [
   'replan_drift',
   'replan_from',
   'dog_start',
+  'dogs',
+  'fat_dogs',
+  'flight_combine',
 ];
 /** What Strömbom's dog is compared with (URL key `against`, issue 26); the first is the default. */
 const AGAINST = ['fat', 'proposed'];
@@ -91,6 +94,7 @@ const TEXT = {
     choice: (label) => msg('ui.used.choice', { label }),
     speed: (v) => msg('ui.used.speed', { speed: TEXT.speed(v) }),
     compare: msg('ui.used.compare'),
+    dogs: (v) => msg('ui.dogs.used', { v }),
     against: msg('ui.against.used'),
     all: msg('ui.used.all'),
   },
@@ -130,6 +134,17 @@ const TEXT = {
   replanOnly: (key) => msg('ui.replanOnly', { key }),
   badAgainst: (raw) => msg('ui.against.bad', { raw }),
   againstOnly: msg('ui.against.only'),
+  // Several dogs (issue 25).
+  dogs: msg('ui.dogs.label'),
+  dogsHelp: (max) => msg('ui.dogs.help', { max }),
+  dogsSyntax: (max) => msg('ui.dogs.syntax', { max }),
+  teamTitle: msg('ui.dogs.teamTitle'),
+  fatDogs: msg('ui.dogs.fatDogs'),
+  fatDogsHelp: msg('ui.dogs.fatDogsHelp'),
+  flightCombine: msg('ui.dogs.flightCombine'),
+  flightCombineHelp: msg('ui.dogs.flightCombineHelp'),
+  teamOnly: (key) => msg('ui.dogs.teamOnly', { key }),
+  fatOnly: msg('ui.dogs.fatOnly'),
 };
 
 /** The page's own starting choices: the speed, and the method (where it differs from the core on purpose). */
@@ -162,6 +177,14 @@ const LABELS = {
   dog_start_mode: {
     fixed: msg('ui.label.dog_start_mode.fixed'),
     random: msg('ui.label.dog_start_mode.random'),
+  },
+  fat_dogs: {
+    shared: msg('ui.dogs.rule.shared'),
+    partitioned: msg('ui.dogs.rule.partitioned'),
+  },
+  flight_combine: {
+    sum: msg('ui.dogs.combine.sum'),
+    mean: msg('ui.dogs.combine.mean'),
   },
   solver: {
     exchange: msg('ui.label.solver.exchange'),
@@ -205,6 +228,9 @@ const FORM_FIELD = {
   replan_drift: 'replan-drift',
   replan_from: 'replan-from',
   dog_start_mode: 'dog-start',
+  dogs: 'dogs',
+  fat_dogs: 'fat-dogs',
+  flight_combine: 'flight-combine',
 };
 
 /** The form field that shows a message about a URL key. */
@@ -224,6 +250,9 @@ const FIELD_OF_KEY = {
   replan_drift: 'replan-drift',
   replan_from: 'replan-from',
   dog_start: 'dog-start',
+  dogs: 'dogs',
+  fat_dogs: 'fat-dogs',
+  flight_combine: 'flight-combine',
 };
 /** The form fields the page shows messages at (each has an element `<field>-msg`). */
 const MSG_FIELDS = [
@@ -241,6 +270,9 @@ const MSG_FIELDS = [
   'replan-drift',
   'replan-from',
   'dog-start',
+  'dogs',
+  'fat-dogs',
+  'flight-combine',
 ];
 
 const INT = /^\s*\+?\d+\s*$/;
@@ -296,6 +328,9 @@ const RUN_KEYS = [
   'restarts',
   'model',
   'dogStart',
+  'dogs',
+  'fatDogs',
+  'flightCombine',
   'replanEvery',
   'replanDrift',
   'replanFrom',
@@ -338,6 +373,9 @@ export class Controls {
       against: 'fat',
       model: this.pageModel,
       dogStart: this.choices.dog_start_mode.default,
+      dogs: 1,
+      fatDogs: this.choices.fat_dogs.default,
+      flightCombine: this.choices.flight_combine.default,
       replanEvery: this.limits.default_replan_every,
       replanDrift: this.limits.default_replan_drift,
       replanFrom: this.choices.replan_from.default,
@@ -394,6 +432,18 @@ export class Controls {
       'dog-start',
       'dog-start-label',
       'dog-start-help',
+      'dogs',
+      'dogs-label',
+      'dogs-help',
+      'team-box',
+      'team-title',
+      'fat-dogs',
+      'fat-dogs-box',
+      'fat-dogs-label',
+      'fat-dogs-help',
+      'flight-combine',
+      'flight-combine-label',
+      'flight-combine-help',
     ]) {
       this.el[id] = document.getElementById(id);
     }
@@ -430,6 +480,8 @@ export class Controls {
     checkLabels('method help', TEXT.methodHelp, c.method.names);
     checkLabels('re-planned path start', LABELS.replan_from, c.replan_from.names);
     checkLabels('dog start', LABELS.dog_start_mode, c.dog_start_mode.names);
+    checkLabels('FAT target rule', LABELS.fat_dogs, c.fat_dogs.names);
+    checkLabels('flight combination', LABELS.flight_combine, c.flight_combine.names);
     const option = (table, name) => {
       const o = document.createElement('option');
       o.value = name;
@@ -440,6 +492,8 @@ export class Controls {
     this.el.method.replaceChildren(...c.method.names.map((m) => option(LABELS.method, m)));
     this.el['replan-from'].replaceChildren(...c.replan_from.names.map((m) => option(LABELS.replan_from, m)));
     this.el['dog-start'].replaceChildren(...c.dog_start_mode.names.map((m) => option(LABELS.dog_start_mode, m)));
+    this.el['fat-dogs'].replaceChildren(...c.fat_dogs.names.map((m) => option(LABELS.fat_dogs, m)));
+    this.el['flight-combine'].replaceChildren(...c.flight_combine.names.map((m) => option(LABELS.flight_combine, m)));
     // The solvers in two groups: the paper's RLS operators, then the stronger solvers.
     const rls = document.createElement('optgroup');
     bind(rls, TEXT.rlsGroup, { attr: 'label' });
@@ -461,6 +515,18 @@ export class Controls {
     bind(el['replan-from-help'], TEXT.replanFromHelp);
     bind(el['compare-help'], TEXT.compareHelp);
     putRich(el['dog-start-label'], TEXT.dogStart);
+    bind(el['dogs-label'], TEXT.dogs);
+    bind(el['dogs-help'], TEXT.dogsHelp(l.max_dogs));
+    bind(el['team-title'], TEXT.teamTitle);
+    bind(el['fat-dogs-label'], TEXT.fatDogs);
+    bind(el['fat-dogs-help'], TEXT.fatDogsHelp);
+    bind(el['flight-combine-label'], TEXT.flightCombine);
+    bind(el['flight-combine-help'], TEXT.flightCombineHelp);
+  }
+
+  /** Whether settings `s` run FAT (alone, or beside another method in compare view). */
+  fatRuns(s) {
+    return s.method === 'fat' || s.compare;
   }
 
   /** Whether settings `s` run the re-planning method (alone, or beside FAT in compare view). */
@@ -497,7 +563,7 @@ export class Controls {
   wire() {
     const { el } = this;
     const apply = () => this.apply();
-    for (const id of ['n', 'rho', 'seed', 'iterations']) {
+    for (const id of ['n', 'rho', 'seed', 'iterations', 'dogs']) {
       el[id].addEventListener('change', apply);
       el[id].addEventListener('input', () => this.live(id));
       // Enter applies (the form has several text fields and no submit button, so no implicit submission).
@@ -519,6 +585,8 @@ export class Controls {
     }
     el['replan-from'].addEventListener('change', apply);
     el['dog-start'].addEventListener('change', apply);
+    el['fat-dogs'].addEventListener('change', apply);
+    el['flight-combine'].addEventListener('change', apply);
     el.method.addEventListener('change', apply);
     el.model.addEventListener('change', apply);
     el.compare.addEventListener('change', apply);
@@ -670,6 +738,12 @@ export class Controls {
     el.operator.disabled = !proposed;
     el['replan-box'].hidden = el.method.value !== 'replan';
     el['against-box'].hidden = !(el.method.value === 'strombom' && el.compare.checked);
+    // Several dogs' settings: shown with two dogs or more (the help under the field says so); the target rule
+    // only where FAT runs.
+    const m = typed(el.dogs);
+    const many = INT.test(m) && parseInt(m, 10) > 1;
+    el['team-box'].hidden = !many;
+    el['fat-dogs-box'].hidden = !(el.method.value === 'fat' || el.compare.checked);
     bind(el['method-help'], TEXT.methodHelp[el.method.value] ?? '');
     el.iterations.disabled = !proposed || this.slotOf(op) === null;
     bind(el['iterations-label'], this.budgetLabel(op));
@@ -694,6 +768,9 @@ export class Controls {
     el['replan-drift'].value = String(s.replanDrift);
     el['replan-from'].value = c.replan_from.names.includes(s.replanFrom) ? s.replanFrom : d.replanFrom;
     el['dog-start'].value = c.dog_start_mode.names.includes(s.dogStart) ? s.dogStart : d.dogStart;
+    el.dogs.value = String(s.dogs ?? d.dogs);
+    el['fat-dogs'].value = c.fat_dogs.names.includes(s.fatDogs) ? s.fatDogs : d.fatDogs;
+    el['flight-combine'].value = c.flight_combine.names.includes(s.flightCombine) ? s.flightCombine : d.flightCombine;
     this.writeDogStartHelp();
     const si = nearestSpeedIndex(s.speed);
     el.speed.value = String(si);
@@ -723,7 +800,7 @@ export class Controls {
         note(FIELD_OF_KEY[key] || '_', TEXT.twice(key, all));
     }
     if (unknown.length) note('_', TEXT.unknown(unknown));
-    for (const key of ['n', 'rho', 'seed']) if (q.has(key)) s[key] = q.get(key);
+    for (const key of ['n', 'rho', 'seed', 'dogs']) if (q.has(key)) s[key] = q.get(key);
     // Each named setting: [URL key, core field].
     for (const [key, field] of [
       ['method', 'method'],
@@ -767,6 +844,31 @@ export class Controls {
         note(
           FIELD_OF_KEY[key],
           TEXT.refused(coreError(e), TEXT.used.choice(textOf(table, this.defaults[prop], this.context))),
+        );
+      }
+    }
+    // Several dogs' settings (issue 25): with two dogs or more; the target rule where FAT runs (alone or in
+    // compare view). Elsewhere they change nothing, so a link that sets them is told so.
+    const many = INT.test(String(s.dogs).normalize('NFKC')) && parseInt(String(s.dogs).normalize('NFKC'), 10) > 1;
+    for (const [key, field, prop] of [
+      ['fat_dogs', 'fat_dogs', 'fatDogs'],
+      ['flight_combine', 'flight_combine', 'flightCombine'],
+    ]) {
+      if (!q.has(key)) continue;
+      if (!many) {
+        note('_', TEXT.teamOnly(key));
+        continue;
+      }
+      if (key === 'fat_dogs' && s.method !== 'fat' && !q.has('compare')) {
+        note('_', TEXT.fatOnly);
+        continue;
+      }
+      try {
+        s[prop] = this.core.check_choice(field, q.get(key));
+      } catch (e) {
+        note(
+          FIELD_OF_KEY[key],
+          TEXT.refused(coreError(e), TEXT.used.choice(textOf(LABELS[field], this.defaults[prop], this.context))),
         );
       }
     }
@@ -816,6 +918,8 @@ export class Controls {
       model: LABELS.model,
       'replan-from': LABELS.replan_from,
       'dog-start': LABELS.dog_start_mode,
+      'fat-dogs': LABELS.fat_dogs,
+      'flight-combine': LABELS.flight_combine,
     }[key];
     return textOf(table, name, this.context) ?? name;
   }
@@ -899,6 +1003,15 @@ export class Controls {
       case 'dog-start':
         s.dogStart = d.dogStart;
         return TEXT.used.choice(this.choiceLabel(field, d.dogStart));
+      case 'dogs':
+        s.dogs = d.dogs;
+        return TEXT.used.dogs(d.dogs);
+      case 'fat-dogs':
+        s.fatDogs = d.fatDogs;
+        return TEXT.used.choice(this.choiceLabel(field, d.fatDogs));
+      case 'flight-combine':
+        s.flightCombine = d.flightCombine;
+        return TEXT.used.choice(this.choiceLabel(field, d.flightCombine));
       default: // method, operator, model
         s[field] = d[field];
         return TEXT.used.choice(this.choiceLabel(field, d[field]));
@@ -960,6 +1073,15 @@ export class Controls {
       }
     }
     s.dogStart = el['dog-start'].value;
+    const mText = typed(el.dogs);
+    if (!INT.test(mText)) errors.dogs = TEXT.dogsSyntax(limits.max_dogs);
+    else {
+      s.dogs = parseInt(mText, 10);
+      const m = tryCore(() => core.check_dogs(s.dogs));
+      if (m) errors.dogs = m;
+    }
+    s.fatDogs = el['fat-dogs'].value;
+    s.flightCombine = el['flight-combine'].value;
     s.replanFrom = el['replan-from'].value;
     this.readReplan(s, errors, last);
     s.speed = SPEEDS[Number(el.speed.value)];
@@ -1075,6 +1197,8 @@ export class Controls {
     }
     if (el['r-init'].textContent !== text) el['r-init'].textContent = text;
     this.writeDogStartHelp();
+    const m = typed(el.dogs);
+    el['team-box'].hidden = !(INT.test(m) && parseInt(m, 10) > 1);
   }
 
   /** The query string of the applied settings (and the current speed). */
@@ -1095,6 +1219,9 @@ export class Controls {
     if (s.compare) q.set('compare', '1');
     if (s.compare && s.method === 'strombom') q.set('against', s.against);
     if (s.dogStart !== this.defaults.dogStart) q.set('dog_start', s.dogStart);
+    if (s.dogs !== this.defaults.dogs) q.set('dogs', String(s.dogs));
+    if (s.dogs > 1 && this.fatRuns(s) && s.fatDogs !== this.defaults.fatDogs) q.set('fat_dogs', s.fatDogs);
+    if (s.dogs > 1 && s.flightCombine !== this.defaults.flightCombine) q.set('flight_combine', s.flightCombine);
     if (this.replanning(s)) {
       if (s.replanEvery !== '') q.set('replan_every', String(s.replanEvery));
       if (s.replanDrift !== '') q.set('replan_drift', String(s.replanDrift));

@@ -149,6 +149,26 @@ pub fn check_params(params: JsValue) -> Result<(), FieldError> {
     parse_params(params).map(|_| ())
 }
 
+/// Checks a number of dogs M as the core does (1 ≤ M ≤ `limits().max_dogs`): the page's `dogs` field and URL key.
+///
+/// # Errors
+/// `invalid dogs = 9: must be an integer in 1..=8` (field `dogs`).
+#[wasm_bindgen]
+pub fn check_dogs(m: f64) -> Result<(), FieldError> {
+    // A whole number in range converts exactly; anything else is out of range (named as given).
+    let whole = m.fract() == 0.0 && (1.0..=crate::params::MAX_DOGS as f64).contains(&m);
+    if whole {
+        // m ≤ MAX_DOGS.
+        return Ok(crate::params::validate_dogs(m as usize)?);
+    }
+    Err(crate::Error::out_of_range(
+        "dogs",
+        m,
+        format!("an integer in 1..={}", crate::params::MAX_DOGS),
+    )
+    .into())
+}
+
 /// Validates a solver object (`{solver: "rls", operator, iterations}` …) as far as it can be without a flock
 /// ([`Solver::validate`]; the exact solver's size limit is checked when a design is built).
 ///

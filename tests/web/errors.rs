@@ -324,6 +324,18 @@ fn errors_name_their_field() {
         wasm::check_params(JsValue::UNDEFINED).is_ok(),
         "undefined = Table 1"
     );
+    // The number of dogs (the page's `dogs` field), as the core checks it.
+    for m in [1.0, 2.0, 8.0] {
+        assert!(wasm::check_dogs(m).is_ok(), "{m}");
+    }
+    for m in [0.0, 9.0, 2.5, -1.0, 1e20, f64::NAN] {
+        fails_on(wasm::check_dogs(m), Some("dogs"), "invalid dogs = ");
+        assert_eq!(code_of(wasm::check_dogs(m)).0, "out_of_range");
+    }
+    assert_eq!(
+        message(wasm::check_dogs(9.0)),
+        "invalid dogs = 9: must be an integer in 1..=8"
+    );
     // Seeds.
     for seed in ["", "-1", "abc", "1.5", "18446744073709551616", "0x10"] {
         fails_on(

@@ -27,6 +27,8 @@ export default {
       share: 'Copy link',
       shareTitle: 'The page’s address holds every setting and the seed: copy it to share or reproduce the run',
       shareUrl: 'Link to this run',
+      // several dogs (issue 25): the legend's line
+      legendTeam: 'several dogs: each dog and its trail in its own colour, its number beside it',
       lessons: 'Lessons',
       // Embedding and the teachers' guide (lessons helper, issue 24).
       embed: 'Embed',
@@ -192,6 +194,11 @@ export default {
       stopped: 'Stopped: {why}',
       noStart: 'The simulation could not start: {why}',
       badView: 'The link\'s view = "{v}" is not a view of this page (run, sweep): the single run is shown.',
+      // several dogs (issue 25): J per dog, the legend, the result line
+      dogJ: 'J (dog {j})',
+      legendDog: 'Dog {j}',
+      lineDogs: { one: 'J per dog: {list}', other: 'J per dog ({count} dogs): {list}' },
+      lineDog: 'dog {j} {d}',
     },
     render: { scale: { one: '{count} unit', other: '{count} units' } },
     plots: { empty: 'no data yet', inset: 'zoom' },
@@ -274,6 +281,24 @@ export default {
         'random: drawn per seed, uniformly on the disk the sheep are placed on (radius R_{init} = {r}, eq. 27)',
       dogStartHelp: 'random: drawn per seed, uniformly on the disk the sheep are placed on (radius R_{init}, eq. 27)',
       replanOnly: '{key} applies to the re-planning method only (method=replan) — from the link; ignored.',
+      // several dogs (issue 25): the number of dogs and, with two or more, the team's settings
+      dogs: {
+        label: 'Number of dogs M',
+        help: '1 is the paper’s single dog; 2 to {max} dogs is an extension beyond the paper (several dogs, FAT only for now). With two or more, how the dogs choose their sheep and how the sheep feel them appear below.',
+        syntax: 'M must be a whole number of dogs from 1 to {max}',
+        teamTitle: 'Several dogs',
+        fatDogs: 'FAT dogs’ targets',
+        fatDogsHelp:
+          'shared: every dog chases the sheep farthest from the goal (they tend to bunch); partitioned: each dog chases the farthest of the sheep nearest to it',
+        flightCombine: 'The sheep flee the dogs',
+        flightCombineHelp:
+          'sum: each dog pushes as one dog would, so two dogs together push twice as hard; mean: the average over the dogs that act on the sheep',
+        rule: { shared: 'shared: all chase the farthest sheep', partitioned: 'partitioned: each its own sheep' },
+        combine: { sum: 'sum of every dog’s push', mean: 'mean over the dogs acting' },
+        teamOnly: '{key} applies with two dogs or more (dogs=2 … 8) — from the link; ignored.',
+        fatOnly: 'fat_dogs applies where FAT runs (method=fat, or compare=1) — from the link; ignored.',
+        used: 'M = {v} (the default)',
+      },
       // compare view, Strömbom's dog against FAT or the proposed method (issue 26)
       against: {
         label: 'Strömbom’s dog against',
@@ -342,6 +367,12 @@ export default {
           'invalid replan_every = {value}: must be a whole number of steps in 1..={maxSteps} (T, the censoring time)',
         replan_drift: 'invalid replan_drift = {value}: must be a finite distance in (0, 1e9]',
         dog_start_mode: 'invalid dog_start_mode = {value}: must be one of {starts}',
+        // several dogs (issue 25)
+        dogs: 'invalid dogs = {value}: must be a whole number of dogs in 1..={maxDogs}',
+        dogsMethod: 'invalid dogs = {value}: the method chosen runs one dog only; several dogs run with FAT',
+        fat_dogs: 'invalid fat_dogs = {value}: must be one of {rules}',
+        flight_combine: 'invalid flight_combine = {value}: must be one of {combines}',
+        inspectDogs: 'invalid inspect = {value}: must be a sheep number in 1..={n} or "dog1" to "dog{dogs}"',
         replan_from: 'invalid replan_from = {value}: must be one of {froms}',
         max_steps: 'invalid max_steps = {value}: must be an integer in 1..=1000000',
       },
@@ -433,6 +464,9 @@ export default {
       sheepTitle: 'Sheep {i}{side}',
       sheepTitleFacts: 'Sheep {i}{side} — {facts}',
       dogTitle: 'The dog{side}',
+      // several dogs (issue 25): which dog, and its J
+      dogTitleOf: 'Dog {j} of {m}{side}',
+      dogDistance: 'path so far J of dog {j}',
       side: { fat: ' (FAT run)', proposed: ' (proposed run)', strombom: ' (Strömbom run)' },
       routePos: 'position {p} of {n} in the planned route ({pi} = this sheep)',
       gathered: 'in the gathered group I',

@@ -25,6 +25,8 @@ export default {
       shareTitle:
         'このページのアドレスには、すべての設定とシードが入っています。コピーすれば、同じ実行を共有・再現できます',
       shareUrl: 'この実行へのリンク',
+      // 複数の牧羊犬（issue 25）：凡例の行
+      legendTeam: '複数の犬：犬とその軌跡をそれぞれの色で描き、番号をそばに示します',
       lessons: 'レッスン',
       // Embedding and the teachers' guide (lessons helper, issue 24).
       embed: '埋め込み',
@@ -185,6 +187,11 @@ export default {
       stopped: '停止しました：{why}',
       noStart: 'シミュレーションを開始できませんでした：{why}',
       badView: 'リンクの view = "{v}" はこのページの表示（run、sweep）ではありません。1 回の実行を表示します。',
+      // 複数の牧羊犬（issue 25）：犬ごとの J、凡例、結果の行
+      dogJ: 'J（犬 {j}）',
+      legendDog: '犬 {j}',
+      lineDogs: { other: '犬ごとの J（{count} 頭）：{list}' },
+      lineDog: '犬 {j} {d}',
     },
     render: { scale: { other: '{count} 単位' } },
     plots: { empty: 'まだデータがありません', inset: '拡大' },
@@ -263,6 +270,25 @@ export default {
       dogStartHelpR: 'ランダム：シードごとに、羊を配置する円（半径 R_{init} = {r}、式 27）の中から一様に選びます',
       dogStartHelp: 'ランダム：シードごとに、羊を配置する円（半径 R_{init}、式 27）の中から一様に選びます',
       replanOnly: '{key} は再計画する手法（method=replan）にだけ使えます — リンクの値のため、無視します。',
+      // 複数の牧羊犬（issue 25）：犬の数と、2 頭以上のときのチームの設定
+      dogs: {
+        label: '牧羊犬の数 M',
+        help: '1 は論文どおりの 1 頭です。2〜{max} 頭は論文を越えた拡張です（複数の犬は今のところ FAT だけ）。2 頭以上にすると、犬が羊を選ぶ方法と、羊が犬を感じる方法の設定が下に出ます。',
+        syntax: 'M は 1〜{max} の整数（犬の数）で指定してください',
+        teamTitle: '複数の牧羊犬',
+        fatDogs: 'FAT の犬のねらい',
+        fatDogsHelp:
+          '共有：どの犬もゴールからいちばん遠い羊を追います（犬どうしが固まりがちです）。分担：それぞれの犬が、自分にいちばん近い羊たちのうち、いちばん遠い羊を追います',
+        flightCombine: '羊が犬から逃げる力',
+        flightCombineHelp:
+          '和：犬 1 頭ずつが 1 頭のときと同じ強さで押すので、2 頭がそろうと 2 倍の強さになります。平均：その羊に効いている犬たちの平均です',
+        rule: { shared: '共有：全員がいちばん遠い羊を追う', partitioned: '分担：それぞれ自分の羊を追う' },
+        combine: { sum: 'すべての犬の押す力の和', mean: '効いている犬の平均' },
+        teamOnly: '{key} は犬が 2 頭以上（dogs=2〜8）のときだけ使えます — リンクの値のため、無視します。',
+        fatOnly:
+          'fat_dogs は FAT が走るとき（method=fat、または compare=1）だけ使えます — リンクの値のため、無視します。',
+        used: '既定値の M = {v} ',
+      },
       // compare view, Strömbom's dog against FAT or the proposed method (issue 26)
       against: {
         label: 'Strömbom の犬と並べる手法',
@@ -329,6 +355,12 @@ export default {
           'replan_every = {value} は使えません：1〜{maxSteps} の整数のステップ数で指定してください（T は打ち切り時間）',
         replan_drift: 'replan_drift = {value} は使えません：0 より大きく 1e9 以下の距離で指定してください',
         dog_start_mode: 'dog_start_mode = {value} は使えません：{starts} のいずれかを指定してください',
+        // 複数の牧羊犬（issue 25）
+        dogs: 'dogs = {value} は使えません：1〜{maxDogs} の整数（犬の数）で指定してください',
+        dogsMethod: 'dogs = {value} は使えません：選んだ手法は犬 1 頭だけで走ります。複数の犬は FAT で走ります',
+        fat_dogs: 'fat_dogs = {value} は使えません：{rules} のいずれかを指定してください',
+        flight_combine: 'flight_combine = {value} は使えません：{combines} のいずれかを指定してください',
+        inspectDogs: 'inspect = {value} は使えません：1〜{n} の羊の番号か "dog1"〜"dog{dogs}" を指定してください',
         replan_from: 'replan_from = {value} は使えません：{froms} のいずれかを指定してください',
         max_steps: 'max_steps = {value} は使えません：1〜1000000 の整数で指定してください',
       },
@@ -420,6 +452,9 @@ export default {
       sheepTitle: '羊 {i}{side}',
       sheepTitleFacts: '羊 {i}{side} — {facts}',
       dogTitle: '牧羊犬{side}',
+      // 複数の牧羊犬（issue 25）：どの犬か、その J
+      dogTitleOf: '犬 {j}（{m} 頭のうち）{side}',
+      dogDistance: '犬 {j} のここまでの移動距離 J',
       side: { fat: '（FAT の実行）', proposed: '（提案手法の実行）', strombom: '（Strömbom の実行）' },
       routePos: '計画した経路の {n} 匹中 {p} 番目（{pi} = この羊）',
       gathered: '集めた群れ I に入っています',
