@@ -196,6 +196,7 @@ class Side {
       planned: new View(memory, Float64Array),
       dogRows: new View(memory, Float64Array),
       dogTrails: Array.from({ length: settings.dogs }, () => new View(memory, Float64Array)),
+      dogRoutes: Array.from({ length: settings.dogs }, () => new View(memory, Uint32Array)),
     };
     // The re-plans seen so far, for the line under the metrics (read once per re-plan, not per frame).
     this.replanSeen = -1;
@@ -203,7 +204,16 @@ class Side {
     this.replanText = '';
     this.design = null;
     this.sim = null;
-    if (kind === 'proposed') {
+    if (kind === 'proposed' && settings.dogs > 1) {
+      // Several dogs (issue 25): the core splits the sheep among the dogs when the run is built (World::new: one
+      // route per dog, planned at once, so there is no phase 1 to watch); the re-planning method refuses M > 1
+      // with an error naming `dogs`.
+      const method = { method: this.method, solver: controls.solverOf(settings) };
+      if (this.replan) method.replan = this.replan;
+      this.attach(new core.Simulation(params, method, settings.seed));
+      this.stage = 'herd';
+      this.params = this.sim.params();
+    } else if (kind === 'proposed') {
       const solver = controls.solverOf(settings);
       const d = new core.RouteDesign(params, solver, settings.seed);
       this.design = d;
@@ -294,7 +304,15 @@ class Side {
       dogs: settings.dogs,
       dogRows: null,
       dogTrails: new Array(settings.dogs).fill(null),
+      // The proposed method for several dogs: each dog's route (views), drawn on the flock as it was at k = 0.
+      dogRoutes: null,
     };
+    if (kind === 'proposed' && settings.dogs > 1 && this.sim) {
+      const rows = this.dogRows();
+      this.scene.dogRoutes = Array.from({ length: settings.dogs }, (_, j) => this.dogRoute(rows, j));
+      this.scene.routeXY = Float64Array.from(this.sheepXY()); // the positions the split was planned on (k = 0)
+      this.scene.routeVersion = -1;
+    }
   }
 
   /** Holds `sim` and what does not change during its run. */
@@ -433,6 +451,13 @@ class Side {
   dogTrail(rows, j) {
     const o = DL.Stride * j;
     return this.v.dogTrails[j].get(rows[o + DL.TrailPtr], rows[o + DL.TrailLen], 2 * this.simConst.trailCapacity);
+  }
+
+  /** Dog j's planned route (0-based; a Uint32Array view of `rows[DL.Stride * j + DL.RouteLen]` sheep), under the
+   *  proposed method for several dogs. */
+  dogRoute(rows, j) {
+    const o = DL.Stride * j;
+    return this.v.dogRoutes[j].get(rows[o + DL.RoutePtr], rows[o + DL.RouteLen]);
   }
 
   /** W per iteration so far (a reused {data, len} object). */
@@ -675,7 +700,8 @@ class Stage {
     }
     this.metrics = {};
     for (const el of this.root.querySelectorAll('[data-metric]')) this.metrics[el.dataset.metric] = el;
-    if (kind !== 'proposed') for (const el of this.root.querySelectorAll('.m-design')) el.hidden = true;
+    // Phase 1's figures: the proposed method's; with several dogs the split is planned at once (no phase 1).
+    if (kind !== 'proposed' || dogs > 1) for (const el of this.root.querySelectorAll('.m-design')) el.hidden = true;
     // The unit of phase 1's progress, by solver family: RLS iterations, two-opt rounds, or the one exact solve.
     bind(this.metrics.iteration.previousElementSibling, TEXT.unit(solverKind));
     this.last = {};
@@ -1160,7 +1186,7 @@ class App {
     const c = this.palette;
     let proposed = null;
     for (const s of this.sides) if (s.kind === 'proposed') proposed = s;
-    if (proposed) {
+    if (proposed && proposed.design) {
       const t = proposed.trace();
       t.color = c.dog;
       const dc = proposed.designConst;

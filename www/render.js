@@ -111,6 +111,8 @@ export function readPalette(el = document.documentElement) {
 
 /** The opacity of a dog's trail with several dogs (drawn in the dog's own colour). */
 const TEAM_TRAIL_ALPHA = 0.6;
+/** The opacity of a dog's planned route with several dogs (the proposed method's split). */
+const TEAM_ROUTE_ALPHA = 0.55;
 
 /** A "nice" step (1, 2 or 5 × 10^k) close to `raw`. */
 export function niceStep(raw) {
@@ -240,7 +242,7 @@ export class StageRenderer {
     this.label(TEXT.goal, gx, gy, c.goalEdge, 'center');
 
     // Planned route S → π → G over the positions it was planned on (a cached layer: see routeLayer()).
-    if (s.routeXY && s.orderLen > 0) {
+    if (s.routeXY && (s.orderLen > 0 || s.dogRoutes)) {
       ctx.drawImage(this.routeLayer(s), 0, 0);
     }
 
@@ -441,7 +443,27 @@ export class StageRenderer {
     ctx.clearRect(0, 0, cv.width, cv.height);
     const c = this.palette;
     const design = s.stage === 'design';
-    this.drawRoute(ctx, s.routeXY, s.order, s.orderLen, s.params, design ? c.route : c.routeFaint, design ? 1.6 : 1.2);
+    if (s.dogRoutes) {
+      // Several dogs' routes (the proposed method's split): dog j from its start through its sheep to G, faint, in
+      // its colour.
+      ctx.globalAlpha = TEAM_ROUTE_ALPHA;
+      for (let j = 0; j < s.dogs; j++) {
+        const route = s.dogRoutes[j],
+          trail = s.dogTrails[j];
+        if (!trail) continue;
+        this.drawRoute(ctx, s.routeXY, route, route.length, s.params, c.dogs[j], 1.4, trail[0], trail[1]);
+      }
+      ctx.globalAlpha = 1;
+    } else
+      this.drawRoute(
+        ctx,
+        s.routeXY,
+        s.order,
+        s.orderLen,
+        s.params,
+        design ? c.route : c.routeFaint,
+        design ? 1.6 : 1.2,
+      );
     ctx.getImageData(0, 0, 1, 1); // rasterise now, so that the cost below is the real one
     Object.assign(L, {
       w: v.w,
@@ -527,7 +549,8 @@ export class StageRenderer {
     ctx.fillText(this.scaleText, x + len + 6 * dpr, y + 2 * dpr);
   }
 
-  drawRoute(ctx, xy, order, len, p, color, width) {
+  /** The route from (x0, y0) (default: the dog's start S) through `order` (`len` sheep at `xy`) to G. */
+  drawRoute(ctx, xy, order, len, p, color, width, x0 = p.dog_start[0], y0 = p.dog_start[1]) {
     const { dpr } = this;
     ctx.strokeStyle = color;
     ctx.lineWidth = width * dpr;
@@ -536,7 +559,7 @@ export class StageRenderer {
     if (len <= 300) ctx.setLineDash([6 * dpr, 4 * dpr]);
     ctx.lineJoin = 'miter';
     ctx.beginPath();
-    ctx.moveTo(this.sx(p.dog_start[0]), this.sy(p.dog_start[1]));
+    ctx.moveTo(this.sx(x0), this.sy(y0));
     for (let t = 0; t < len; t++) {
       const i = order[t];
       ctx.lineTo(this.sx(xy[2 * i]), this.sy(xy[2 * i + 1]));

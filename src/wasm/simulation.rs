@@ -90,8 +90,14 @@ pub enum DogLayout {
     Target = 5,
     /// The sheep this dog was repelled from in the last step (0-based); −1 before the first step.
     Nearest = 6,
+    /// This dog's planned route, its sheep in visiting order (`Uint32Array` of `RouteLen` 0-based indices;
+    /// [`crate::World::route`]), under the proposed method; null (length 0) otherwise or for a dog the split gave
+    /// no sheep. With one dog it is the order π ([`Simulation::order_ptr`]).
+    RoutePtr = 7,
+    /// The length of this dog's route.
+    RouteLen = 8,
     /// The `f64` per dog.
-    Stride = 7,
+    Stride = 9,
 }
 
 /// [`DogLayout::Stride`] as a `usize`.
@@ -153,6 +159,8 @@ struct SimulationSummary {
     fat_dogs: &'static str,
     /// How eq. 7 combines several dogs (the core's name; no effect with one).
     flight_combine: &'static str,
+    /// Each dog's route under the proposed method (the CLI's `routes`, 0-based), empty otherwise.
+    routes: Vec<Vec<usize>>,
 }
 
 /// One re-plan, for the inspector ([`Simulation::replan`]).
@@ -230,6 +238,13 @@ impl Simulation {
             row[DogLayout::TrailLen as usize] = (2 * trail.len()) as f64;
             row[DogLayout::Target as usize] = command.map_or(-1.0, |c| c.target as f64);
             row[DogLayout::Nearest as usize] = command.map_or(-1.0, |c| c.nearest as f64);
+            let route = w.route(j).unwrap_or_default();
+            row[DogLayout::RoutePtr as usize] = if route.is_empty() {
+                0.0
+            } else {
+                route.as_ptr() as usize as f64
+            };
+            row[DogLayout::RouteLen as usize] = route.len() as f64;
         }
     }
 
@@ -539,7 +554,7 @@ impl Simulation {
     }
 
     /// `{success, steps, distance, outcome, k_end, phase, in_goal, n, method, route_cost, route_initial_cost,
-    /// joins, replans, replan_steps, dogs, dog_distances, max_distance, fat_dogs, flight_combine}` (`steps`/`success`/`distance` as the CLI's `--json`; names as [`outcome_names`](super::outcome_names),
+    /// joins, replans, replan_steps, dogs, dog_distances, max_distance, fat_dogs, flight_combine, routes}` (`steps`/`success`/`distance` as the CLI's `--json`; names as [`outcome_names`](super::outcome_names),
     /// [`phase_names`](super::phase_names) and `choices().method.names`).
     ///
     /// # Errors
@@ -568,6 +583,9 @@ impl Simulation {
             max_distance: w.dogs().max_distance(),
             fat_dogs: w.params().fat_dogs.name(),
             flight_combine: w.params().flight_combine.name(),
+            routes: (0..w.route_count())
+                .map(|j| w.route(j).unwrap_or_default().to_vec())
+                .collect(),
         })
     }
 

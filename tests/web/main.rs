@@ -348,6 +348,22 @@ fn assert_snapshot(sim: &Simulation, core: &World) {
             core.dogs().distances()[j].to_bits(),
             "J of dog {j} at k = {k}"
         );
+        let route = core.route(j).unwrap_or_default();
+        assert_eq!(
+            field(DogLayout::RouteLen),
+            route.len() as f64,
+            "route of dog {j}"
+        );
+        if !route.is_empty() {
+            assert_eq!(
+                u32_view(
+                    field(DogLayout::RoutePtr) as usize as *const usize,
+                    route.len()
+                ),
+                route.iter().map(|&i| i as u32).collect::<Vec<_>>(),
+                "route of dog {j}"
+            );
+        }
         assert_eq!(field(DogLayout::Target), index(command.map(|c| c.target)));
         assert_eq!(field(DogLayout::Nearest), index(command.map(|c| c.nearest)));
         assert_eq!(

@@ -285,6 +285,56 @@ fn several_dogs_snapshot_equals_the_core() {
     }
 }
 
+/// The proposed method with several dogs (the route split): every dog's route through its row, as the core's.
+#[wasm_bindgen_test]
+fn several_dogs_proposed_routes_equal_the_core() {
+    let js = obj(&[
+        ("n", 20.into()),
+        ("density", 0.0012.into()),
+        ("dogs", 2.into()),
+    ]);
+    let method = obj(&[
+        ("method", "proposed".into()),
+        ("solver", rls("reverse", 2000)),
+    ]);
+    let mut sim = Simulation::new(js, method, SEED).unwrap();
+    let params = Params {
+        dogs: 2,
+        ..Params::default()
+    };
+    let core_method = Method::Proposed {
+        solver: Solver::Rls {
+            operator: Operator::Reverse,
+            iterations: 2000,
+        },
+        options: ProposedOptions::default(),
+    };
+    let mut core = World::new(params, &core_method, 7).unwrap();
+    assert_eq!(core.route_count(), 2);
+    assert_snapshot(&sim, &core);
+    sim.advance(100);
+    core.advance(100);
+    assert_snapshot(&sim, &core);
+    let s = sim.summary().unwrap();
+    let routes = Array::from(&get(&s, "routes"));
+    assert_eq!(routes.length(), 2);
+    let mut all: Vec<u32> = routes
+        .iter()
+        .flat_map(|r| {
+            Array::from(&r)
+                .iter()
+                .map(|v| v.as_f64().unwrap() as u32)
+                .collect::<Vec<_>>()
+        })
+        .collect();
+    all.sort_unstable();
+    assert_eq!(
+        all,
+        (0..20).collect::<Vec<_>>(),
+        "the routes cover every sheep once"
+    );
+}
+
 #[wasm_bindgen_test]
 fn design_snapshot_and_kept_w_equal_the_core() {
     assert!(DesignSlot::ALL

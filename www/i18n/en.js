@@ -28,7 +28,8 @@ export default {
       shareTitle: 'The page’s address holds every setting and the seed: copy it to share or reproduce the run',
       shareUrl: 'Link to this run',
       // several dogs (issue 25): the legend's line
-      legendTeam: 'several dogs: each dog and its trail in its own colour, its number beside it',
+      legendTeam:
+        'several dogs: each dog, its trail and (proposed method) its planned route in its own colour, its number beside it',
       lessons: 'Lessons',
       // Embedding and the teachers' guide (lessons helper, issue 24).
       embed: 'Embed',
@@ -284,7 +285,7 @@ export default {
       // several dogs (issue 25): the number of dogs and, with two or more, the team's settings
       dogs: {
         label: 'Number of dogs M',
-        help: '1 is the paper’s single dog; 2 to {max} dogs is an extension beyond the paper (several dogs, FAT only for now). With two or more, how the dogs choose their sheep and how the sheep feel them appear below.',
+        help: '1 is the paper’s single dog; 2 to {max} dogs is an extension beyond the paper, with FAT or the proposed method (the sheep are then split among the dogs, one route each). With two or more, how the dogs choose their sheep and how the sheep feel them appear below.',
         syntax: 'M must be a whole number of dogs from 1 to {max}',
         teamTitle: 'Several dogs',
         fatDogs: 'FAT dogs’ targets',
@@ -369,7 +370,8 @@ export default {
         dog_start_mode: 'invalid dog_start_mode = {value}: must be one of {starts}',
         // several dogs (issue 25)
         dogs: 'invalid dogs = {value}: must be a whole number of dogs in 1..={maxDogs}',
-        dogsMethod: 'invalid dogs = {value}: the method chosen runs one dog only; several dogs run with FAT',
+        dogsMethod:
+          'invalid dogs = {value}: the method chosen runs one dog only; several dogs run with FAT or the proposed method',
         fat_dogs: 'invalid fat_dogs = {value}: must be one of {rules}',
         flight_combine: 'invalid flight_combine = {value}: must be one of {combines}',
         inspectDogs: 'invalid inspect = {value}: must be a sheep number in 1..={n} or "dog1" to "dog{dogs}"',
@@ -850,12 +852,54 @@ export default {
             'FAT walked J = {Jf} (with 10 sheep: {Jf1}); the route-planning dog J = {Jp} (with 10 sheep: {Jp1}). Divide to find each factor: the bigger and sparser the flock, the more the plan saves.',
         },
       },
+      // several dogs (issue 25): the lesson "Two dogs"
+      'two-dogs': {
+        notice:
+          'A second dog helps only when the dogs share the work: chasing the same sheep, they bunch and walk much farther; each with its own sheep, the flock is home sooner.',
+        title: 'Two dogs: do they help?',
+        goal: 'Compare one FAT dog with two, first chasing the same sheep, then sharing the flock out (an extension beyond the paper, which has one dog).',
+        s1: {
+          text: 'One FAT dog and 30 sheep. The dog always chases the sheep farthest from the goal.',
+          task: 'Press “Run to end”.',
+          prompt: 'How many steps will the dog need to bring every sheep home?',
+          answer: 'On your screen: every sheep was home at k = {k}; the dog walked J = {J}.',
+        },
+        s2: {
+          text: 'The same flock with two dogs, each in its own colour and with its number on the map. Both follow the same rule: chase the sheep farthest from the goal, so both chase the same sheep.',
+          details:
+            'Settings: “Number of dogs M” = 2, “FAT dogs’ targets” = shared. J is the two dogs’ paths added up; “J (dog 1)” and “J (dog 2)” are each dog’s.',
+          task: 'Press “Run to end”, and watch where the two dogs go.',
+          prompt: 'With two dogs, will the flock be home in about half the steps?',
+          choices: {
+            c1: 'yes, in about half the steps',
+            c2: 'no: about as long as one dog, or longer',
+            c3: 'the flock never gets home',
+          },
+          answer:
+            'Two dogs needed k = {k} steps (one dog: {k1}). Dog 1 walked {J1}, dog 2 {J2}: together J = {J} (one dog alone: {Jone}). Chasing the same sheep, the dogs bunch together, so the second dog adds walking, not speed.',
+        },
+        s3: {
+          text: 'A new rule for the two dogs: each dog takes the sheep nearer to it than to the other dog, and chases the farthest of those. The dogs share the flock out.',
+          details:
+            'Settings: “FAT dogs’ targets” = partitioned (the command line’s --fat-dogs partitioned). A dog that has no sheep of its own chases the farthest sheep of all.',
+          task: 'Press “Run to end”.',
+          prompt: 'Will sharing the flock out help?',
+          choices: { c1: 'yes: the flock is home sooner', c2: 'it makes no difference', c3: 'it is worse' },
+          answer:
+            'Home at k = {k} (both chasing the same sheep: {k2}; one dog: {k1}). Dog 1 walked {J1}, dog 2 {J2}: together J = {J} (one dog alone: {Jone}).',
+        },
+        s4: {
+          text: 'Teacher tip: ask the class why sharing the flock out works better than both dogs chasing the same sheep, then let them try three dogs (“Number of dogs M” = 3) with each rule, or another seed.',
+          details:
+            'The paper has one dog; several dogs are this page’s extension (docs/several-dogs.md). The proposed method can run several dogs too: it splits the sheep into one planned route per dog.',
+        },
+      },
     },
     // The teachers' guide, ?view=guide: www/guide.js (issue 24).
     guide: {
       title: 'Sheepdog route design: a guide for teachers',
       intro:
-        'Five short lessons on the page, each a few steps: the class predicts, then runs the model and reads the answer off the screen. Every number below is the one the page shows (the page test checks them); “(on screen)” marks a number the class reads itself.',
+        'Six short lessons on the page, each a few steps: the class predicts, then runs the model and reads the answer off the screen. Every number below is the one the page shows (the page test checks them); “(on screen)” marks a number the class reads itself.',
       print: 'Print this guide',
       back: 'Back to the page',
       lessonsHead: 'The lessons',
@@ -886,11 +930,17 @@ export default {
         operator: 'how the route is planned: reverse, exchange, jump, and stronger solvers',
         iterations: 'tries of the route search (10 000 in the paper)',
         compare: '1: FAT and the route-planning dog side by side',
+        // the compare view's against (issue 26) and several dogs (issue 25)
+        against: 'with method=strombom&compare=1: what Strömbom’s dog runs beside, fat (the default) or proposed',
+        dogs: 'the number of dogs M, 1 to 8 (1: the paper’s one dog; more: this page’s extension, with FAT or the proposed method)',
+        fat_dogs:
+          'with two dogs or more, where FAT runs: shared (every dog chases the farthest sheep) or partitioned (each dog its own sheep)',
+        flight_combine: 'with two dogs or more: how the sheep feel the dogs, sum (the default) or mean',
         speed: 'steps per second, or max',
         play: '1: start playing at once',
         overlay: 'forces: draw the force arrows',
         inspect: 'a sheep’s number, or dog: open the inspector on it',
-        lesson: 'start a lesson: one-sheep, literal-fat, operators, gathering, flock-size',
+        lesson: 'start a lesson: one-sheep, literal-fat, operators, gathering, flock-size, two-dogs',
         lesson_step: 'start the lesson at this step (1, 2, …)',
         lang: 'en or ja',
         embed: '1: only the map, its controls and the lesson (for a learning platform)',

@@ -35,6 +35,8 @@ const FILES = {
   operators: () => import('./operators.js'),
   gathering: () => import('./gathering.js'),
   'flock-size': () => import('./flock-size.js'),
+  // several dogs (issue 25): an extension beyond the paper
+  'two-dogs': () => import('./two-dogs.js'),
 };
 
 /** The lessons' ids, in menu order. */
