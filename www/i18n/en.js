@@ -382,6 +382,8 @@ export default {
       invalid: {
         whole: 'invalid {field} = {value}: must be a whole number in 0..=4294967295',
         whole_list: 'invalid {field} = {value}: must be whole numbers separated by commas, e.g. 10,20,30',
+        // several dogs (issue 25)
+        dogs_list: 'invalid {field} = {value}: must be whole numbers in 1..=8 separated by commas, e.g. 1,2,3,4',
         decimal_list: 'invalid {field} = {value}: must be decimal numbers separated by commas, e.g. 0.0006,0.001',
         steps: 'invalid {field} = {value}: must be a whole number of steps ≥ 1 (and at most T)',
         distance: 'invalid {field} = {value}: must be a distance (a positive number)',
@@ -977,6 +979,13 @@ export default {
         iterations: { label: 'RLS iterations', help: 'for Reverse, Exchange and Jump (--iterations)' },
         switch: { label: 'Switch rule', help: 'when Operation B starts (--switch)' },
         nearest: { label: 'Nearest-sheep scope', help: 'over which sheep “nearest” ranges in Operation A (--nearest)' },
+        // several dogs (issue 25): the sweep's team keys (src/experiment/settings.rs)
+        dogs: { label: 'Numbers of dogs M', help: 'comma-separated, each 1 to 8, e.g. 1,2,3,4 (--dogs)' },
+        'fat-dogs': {
+          label: 'FAT dogs’ targets',
+          help: 'where M > 1: shared, partitioned or both, comma-separated (--fat-dogs)',
+        },
+        'flight-combine': { label: 'The sheep flee the dogs', help: 'where M > 1: sum or mean (--flight-combine)' },
         'dog-start': {
           label: 'Dog’s start',
           help: 'fixed: Table 1’s (−30, 50); random: drawn per trial, uniformly on the disk the sheep are placed on (--dog-start)',
@@ -1018,6 +1027,8 @@ export default {
       dogStart: { fixed: 'fixed (−30, 50), Table 1', random: 'random per trial' },
       replanFrom: { destination: 'the provisional destination', dog: 'the dog' },
       more: 'More settings',
+      // several dogs (issue 25): the group of the grammar's other keys
+      otherKeys: 'Several dogs',
       newSeed: 'New seed',
       run: 'Run sweep',
       resume: { one: 'Continue ({count} run left)', other: 'Continue ({count} runs left)' },

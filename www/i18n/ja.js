@@ -369,6 +369,8 @@ export default {
       invalid: {
         whole: '{field} = {value} は使えません：0〜4294967295 の整数で指定してください',
         whole_list: '{field} = {value} は使えません：整数をカンマで区切って指定してください（例：10,20,30）',
+        // 複数の牧羊犬（issue 25）
+        dogs_list: '{field} = {value} は使えません：1〜8 の整数をカンマで区切って指定してください（例：1,2,3,4）',
         decimal_list: '{field} = {value} は使えません：小数をカンマで区切って指定してください（例：0.0006,0.001）',
         steps: '{field} = {value} は使えません：1 以上（T 以下）の整数のステップ数で指定してください',
         distance: '{field} = {value} は使えません：正の数の距離で指定してください',
@@ -957,6 +959,13 @@ export default {
         iterations: { label: 'RLS の反復回数', help: 'Reverse、Exchange、Jump に使います（--iterations）' },
         switch: { label: '切り替えの規則', help: 'Operation B を始めるタイミング（--switch）' },
         nearest: { label: '最も近い羊の範囲', help: 'Operation A の「最も近い羊」をどの羊から選ぶか（--nearest）' },
+        // 複数の牧羊犬（issue 25）：スイープのチームの設定（src/experiment/settings.rs）
+        dogs: { label: '牧羊犬の数 M', help: 'カンマ区切り、それぞれ 1〜8（例：1,2,3,4）（--dogs）' },
+        'fat-dogs': {
+          label: 'FAT の犬のねらい',
+          help: 'M > 1 のとき：shared、partitioned、または両方をカンマ区切りで（--fat-dogs）',
+        },
+        'flight-combine': { label: '羊が犬から逃げる力', help: 'M > 1 のとき：sum か mean（--flight-combine）' },
         'dog-start': {
           label: '牧羊犬の出発点',
           help: 'fixed：表 1 の (−30, 50)。random：試行ごとに、羊を配置する円の中から一様に選びます（--dog-start）',
@@ -995,6 +1004,8 @@ export default {
       dogStart: { fixed: '固定 (−30, 50)、表 1', random: '試行ごとにランダム' },
       replanFrom: { destination: '暫定の目標地点', dog: '牧羊犬' },
       more: 'そのほかの設定',
+      // 複数の牧羊犬（issue 25）：設定の文法のそのほかの項目
+      otherKeys: '複数の牧羊犬',
       newSeed: '新しいシード',
       run: 'スイープを実行',
       resume: { other: '続ける（残り {count} 回）' },

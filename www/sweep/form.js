@@ -6,7 +6,7 @@
 import { MAX_WORKERS, defaultWorkers } from '../pool.js';
 import { el } from '../heatmap.js';
 import { checkLabels, modelLabels } from '../ui.js';
-import { bind, joined, LANGS, keysUnder } from '../i18n.js';
+import { bind, joined, LANGS, keysUnder, has, Verbatim } from '../i18n.js';
 import { coreError, codes } from '../core-errors.js';
 import { TEXT } from './text.js';
 
@@ -66,7 +66,8 @@ export class SweepForm {
       const f = el('div', { class: 'field', 'data-field': key });
       const id = `sw-${key}`;
       f.append(
-        el('label', { for: id }, TEXT.field(key)),
+        // A key the catalogue has no label for yet (one the core added later) is labelled by its name.
+        el('label', { for: id }, has(`sweep.fields.${key}.label`) ? TEXT.field(key) : new Verbatim(key)),
         control,
         el('small', { id: `${id}-help`, class: 'help' }, help),
         el('p', { id: `${id}-msg`, class: 'msg', role: 'alert', 'aria-live': 'polite' }),
@@ -86,7 +87,7 @@ export class SweepForm {
           spellcheck: 'false',
           'aria-describedby': `sw-${key}-msg sw-${key}-help`,
         }),
-        key === 'workers' ? '' : TEXT.help(key),
+        key === 'workers' || !has(`sweep.fields.${key}.help`) ? '' : TEXT.help(key),
       );
     const select = (key, names, labels) => {
       const s = el('select', { id: `sw-${key}`, name: key, 'aria-describedby': `sw-${key}-msg sw-${key}-help` });
@@ -138,6 +139,16 @@ export class SweepForm {
       select('nearest', this.choiceNames.nearest),
     );
     this.more = more;
+    // Every other key of the core's grammar (the team of dogs, issue 25: dogs, fat-dogs, flight-combine; any key
+    // added later): a text field holding the CLI's text for it (a single value or a comma-separated list), read
+    // and checked by the core like the others.
+    const generic = KEYS.filter((k) => k !== 'methods' && !(k in this.inputs));
+    if (generic.length) {
+      const team = el('fieldset', { class: 'field methods', id: 'sw-more-keys' });
+      team.append(el('legend', {}, TEXT.otherKeys));
+      for (const k of generic) team.append(text(k, 'text'));
+      settings.insertBefore(team, more);
+    }
     settings.append(more);
     form.append(settings);
 

@@ -18,6 +18,7 @@ export const TEXT = {
   dogStart: { fixed: msg('sweep.dogStart.fixed'), random: msg('sweep.dogStart.random') },
   replanFrom: { destination: msg('sweep.replanFrom.destination'), dog: msg('sweep.replanFrom.dog') },
   more: msg('sweep.more'),
+  otherKeys: msg('sweep.otherKeys'),
   newSeed: msg('sweep.newSeed'),
   run: msg('sweep.run'),
   resume: (left) => msg('sweep.resume', { count: left }),
