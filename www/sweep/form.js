@@ -147,7 +147,7 @@ export class SweepForm {
       const team = el('fieldset', { class: 'field methods', id: 'sw-more-keys' });
       team.append(el('legend', {}, TEXT.otherKeys));
       for (const k of generic) team.append(text(k, 'text'));
-      settings.insertBefore(team, more);
+      settings.append(team);
     }
     settings.append(more);
     form.append(settings);
