@@ -63,6 +63,44 @@ test('two dogs, partitioned: the page runs the CLI’s run, J per dog included',
   t.assertClean();
 });
 
+test('the proposed method with two dogs: the CLI’s split, routes and run; compare shows two dogs a side', async () => {
+  const page = await open('?n=20&rho=0.0012&method=proposed&operator=reverse&iterations=10000&seed=7&dogs=2&speed=max');
+  await page.click('#finish');
+  await waitMetric(page, 'outcome', 'ne', 'running');
+  const cli = t.json([
+    'simulate',
+    '--model',
+    'lab',
+    '--method',
+    'proposed',
+    '--operator',
+    'reverse',
+    '--n',
+    '20',
+    '--rho',
+    '0.0012',
+    '--seed',
+    '7',
+    '--dogs',
+    '2',
+    '--json',
+  ]);
+  assert.equal(Number((await metric(page, 'step')).text), cli.steps, 'k_end = CLI steps');
+  assert.equal(Number((await metric(page, 'distance')).value), cli.distance, 'J, bit for bit');
+  for (let j = 1; j <= 2; j++)
+    assert.equal(Number((await metric(page, `distance-dog-${j}`)).value), cli.dog_distances[j - 1], `J of dog ${j}`);
+  const routes = await page.evaluate(() => window.__sheepdog.app.sides[0].sim.summary().routes);
+  assert.deepEqual(routes, cli.routes, 'each dog’s route = the CLI’s routes');
+  await page.context().close();
+  // Compare: FAT and the proposed method, two dogs on each side, each with J per dog.
+  const both = await open('?n=20&rho=0.0012&method=proposed&seed=7&dogs=2&compare=1&speed=max');
+  for (const side of ['fat', 'proposed']) {
+    assert.ok(await both.$(sel('distance-dog-2', side)), `${side}: J of dog 2`);
+  }
+  await both.context().close();
+  t.assertClean();
+});
+
 test('one dog: no team settings, no per-dog J, the legend without dogs', async () => {
   const page = await open('?n=20&rho=0.0012&method=fat&seed=7&speed=max');
   assert.equal(await page.inputValue('#dogs'), '1');

@@ -352,6 +352,10 @@ test('axe-core: no WCAG 2.1 A / AA violation on the main view, a lesson (and fin
     ['sweep', '?view=sweep', {}],
     ['dark', '?seed=7&lesson=one-sheep', { colorScheme: 'dark' }],
     ['ja', '?seed=7&lang=ja&lesson=operators', { lang: 'ja' }],
+    // several dogs (issue 25): the team's settings, three dogs and an inspected dog; compare with two dogs a side
+    ['dogs', '?n=30&rho=0.001&seed=3&method=fat&dogs=3&fat_dogs=partitioned&inspect=dog2', {}],
+    ['dogs-compare-dark', '?seed=7&method=proposed&dogs=2&compare=1&inspect=dog2', { colorScheme: 'dark' }],
+    ['two-dogs-ja', '?lang=ja&lesson=two-dogs', { lang: 'ja' }],
   ];
   for (const [name, query, opts] of cases) {
     // bypassCSP: axe-core is injected as an inline script, which the page's own policy refuses.
