@@ -24,6 +24,7 @@ import { codes } from './core-errors.js';
 const TEXT = {
   title: msg('inspector.title'),
   pickLabel: (n) => msg('inspector.pickLabel', { n }),
+  pickLabelDogs: (n, m) => msg('inspector.pickLabelDogs', { n, m }),
   prev: msg('inspector.prev'),
   next: msg('inspector.next'),
   dog: msg('inspector.dog'),
@@ -182,8 +183,9 @@ export class Inspector {
     this.setN(0);
   }
 
-  setN(n) {
-    put(this.el.label, TEXT.pickLabel(n || 'N'));
+  /** The box's label for N sheep and M dogs (several dogs: dog1 … dogM). */
+  setN(n, m = 1) {
+    put(this.el.label, m > 1 ? TEXT.pickLabelDogs(n || 'N', m) : TEXT.pickLabel(n || 'N'));
   }
 
   /** Shows a refused value (from the box or the URL) next to the box. */

@@ -143,6 +143,7 @@ const TEXT = {
   // Several dogs (issue 25): J of dog j in the metrics.
   dogJ: (j) => msg('main.dogJ', { j }),
   legendDog: (j) => msg('main.legendDog', { j }),
+  wPlotTeam: msg('main.wPlotTeam'),
   // www/boot.js' start-up failure message (www/i18n/boot.js), in the catalogue's words.
   bootFailed: (kind, why) => msg(`boot.${kind}`, { why }),
 };
@@ -1201,6 +1202,8 @@ class App {
       this.wPlot.draw(this.wSeries, dc.budget, this.wNote);
     } else {
       this.wSeries.length = 0;
+      // FAT plans no route; the proposed method for several dogs plans its split at once (no W to follow).
+      this.wPlot.opts.empty = proposed ? TEXT.wPlotTeam : TEXT.wPlotEmpty;
       this.wPlot.draw(this.wSeries, 1);
     }
     const series = this.jSeriesList;

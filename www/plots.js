@@ -88,7 +88,7 @@ export class LinePlot {
   draw(series, xMax, note) {
     const resized = this.sync();
     // Nothing new since the last drawing: keep it (the series only grow, so length and last value tell).
-    let sig = `${currentLang()}|${xMax}|${note}|${this.opts.xLabel}|${this.palette.text}|`;
+    let sig = `${currentLang()}|${xMax}|${note}|${this.opts.xLabel}|${this.opts.empty}|${this.palette.text}|`;
     for (const s of series) sig += s ? `${s.len}:${s.len ? s.data[s.len - 1] : ''}:${s.color}:${s.label};` : '-;';
     if (!resized && sig === this.signature) return;
     this.signature = sig;

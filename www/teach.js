@@ -360,7 +360,7 @@ export class Teach {
     this.per = sides.map((side, i) => this.prepare(side, stages[i], i));
     if (this.sel && (this.sel.side >= sides.length || this.sel.agent >= sides[0].n || this.sel.agent < -sides[0].dogs))
       this.select(0, null);
-    this.inspector.setN(sides[0].n);
+    this.inspector.setN(sides[0].n, sides[0].dogs);
     this.equations.setRun(
       sides.map((s) => s.kind),
       sides[0].params,

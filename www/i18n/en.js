@@ -198,6 +198,7 @@ export default {
       // several dogs (issue 25): J per dog, the legend, the result line
       dogJ: 'J (dog {j})',
       legendDog: 'Dog {j}',
+      wPlotTeam: 'several dogs: the routes are planned at once, before herding',
       lineDogs: { one: 'J per dog: {list}', other: 'J per dog ({count} dogs): {list}' },
       lineDog: 'dog {j} {d}',
     },
@@ -470,6 +471,7 @@ export default {
       dogTitle: 'The dog{side}',
       // several dogs (issue 25): which dog, and its J
       dogTitleOf: 'Dog {j} of {m}{side}',
+      pickLabelDogs: 'Sheep number (1 to {n}) or “dog1” to “dog{m}”',
       dogDistance: 'path so far J of dog {j}',
       side: { fat: ' (FAT run)', proposed: ' (proposed run)', strombom: ' (Strömbom run)' },
       routePos: 'position {p} of {n} in the planned route ({pi} = this sheep)',

@@ -190,6 +190,7 @@ export default {
       // 複数の牧羊犬（issue 25）：犬ごとの J、凡例、結果の行
       dogJ: 'J（犬 {j}）',
       legendDog: '犬 {j}',
+      wPlotTeam: '複数の犬：経路は誘導の前に一度に計画します',
       lineDogs: { other: '犬ごとの J（{count} 頭）：{list}' },
       lineDog: '犬 {j} {d}',
     },
@@ -457,6 +458,7 @@ export default {
       dogTitle: '牧羊犬{side}',
       // 複数の牧羊犬（issue 25）：どの犬か、その J
       dogTitleOf: '犬 {j}（{m} 頭のうち）{side}',
+      pickLabelDogs: '羊の番号（1〜{n}）または「dog1」〜「dog{m}」',
       dogDistance: '犬 {j} のここまでの移動距離 J',
       side: { fat: '（FAT の実行）', proposed: '（提案手法の実行）', strombom: '（Strömbom の実行）' },
       routePos: '計画した経路の {n} 匹中 {p} 番目（{pi} = この羊）',
