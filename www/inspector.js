@@ -86,6 +86,8 @@ const TEXT = {
     gather: (d, r, who, passed) => msg(passed ? 'inspector.join.gatherPassed' : 'inspector.join.gather', { d, r, who }),
   },
   noForces: msg('inspector.noForces'),
+  // several dogs (issue 25): a dog of the proposed method's team whose sheep are all home
+  resting: msg('inspector.resting'),
   waitingDog: msg('inspector.waitingDog'),
 };
 
@@ -434,7 +436,23 @@ export class Inspector {
       return;
     }
     const { snap: s, slots: S, dog } = t;
-    const phase = s[S.Phase];
+    // This dog's decision: with several dogs its own row (phase, ν, command, join test), else the snapshot's.
+    const c = t.command || {
+      target: s[S.Target],
+      nearest: s[S.Nearest],
+      pushX: s[S.PushX],
+      pushY: s[S.PushY],
+      phase: s[S.Phase],
+      nu: s[S.Nu],
+      pushEquation: s[S.PushEquation],
+      resting: false,
+      joinKind: s[S.JoinKind],
+      joinFarthest: s[S.JoinFarthest],
+      joinDistance: s[S.JoinDistance],
+      joinRadius: s[S.JoinRadius],
+      joinPassed: s[S.JoinPassed],
+    };
+    const phase = c.phase;
     const key =
       phase === Phase.Approach
         ? 'approach'
@@ -447,20 +465,14 @@ export class Inspector {
               : 'fat';
     const strombom = phase === Phase.Strombom;
     put(e.k, TEXT.atStep(d.k), String(d.k));
-    put(e.note, '');
-    put(e.phase, TEXT.phase(d.phaseName, s[S.Nu], d.n));
-    // This dog's command: with several dogs its own row, else the snapshot's (the one dog's).
-    const c = t.command || {
-      target: s[S.Target],
-      nearest: s[S.Nearest],
-      pushX: s[S.PushX],
-      pushY: s[S.PushY],
-    };
+    put(e.note, c.resting ? TEXT.resting : '');
+    const phaseName = (t.command && t.command.phaseName) || d.phaseName;
+    put(e.phase, c.resting ? TEXT.resting : TEXT.phase(phaseName, c.nu, d.n));
     put(e.targetLabel, TEXT.targetLabel);
     putR(e.target, TEXT.target(key, c.target + 1), String(c.target + 1));
     put(e.nearestLabel, TEXT.nearestLabel);
     putR(e.nearest, TEXT.nearest(key, c.nearest + 1), String(c.nearest + 1));
-    const pushEq = s[S.PushEquation];
+    const pushEq = c.pushEquation;
     put(e.pushLabel, TEXT.pushLabel);
     const point = vec(c.pushX, c.pushY);
     putR(e.push, strombom ? TEXT.strombomPoint(point) : TEXT.pushPoint(pushEq, point), exact(c.pushX, c.pushY));
@@ -471,7 +483,7 @@ export class Inspector {
     const vx = dog[L.DogVelocity],
       vy = dog[L.DogVelocity + 1];
     put(e.velocity, TEXT.vectorSize(vec(vx, vy), num(Math.hypot(vx, vy))), exact(vx, vy));
-    const kind = s[S.JoinKind];
+    const kind = c.joinKind;
     if (strombom) {
       putR(
         e.join,
@@ -487,13 +499,13 @@ export class Inspector {
       put(e.joinRadius, '', '');
       put(e.joinPassed, '', '');
     } else {
-      const dist = s[S.JoinDistance],
-        rad = s[S.JoinRadius],
-        passed = s[S.JoinPassed] === 1;
+      const dist = c.joinDistance,
+        rad = c.joinRadius,
+        passed = c.joinPassed === 1;
       const text =
         kind === JoinKind.Capture
           ? TEXT.join.capture(num(dist), num(rad), passed)
-          : TEXT.join.gather(num(dist), num(rad), s[S.JoinFarthest] + 1, passed);
+          : TEXT.join.gather(num(dist), num(rad), c.joinFarthest + 1, passed);
       putR(e.join, text, kind === JoinKind.Capture ? 'capture' : 'gather');
       put(e.joinDistance, num(dist), f64(dist));
       put(e.joinRadius, num(rad), f64(rad));

@@ -801,6 +801,17 @@ export class Teach {
             nearest: t.commands[c + CommandLayout.Nearest],
             pushX: t.commands[c + CommandLayout.PushX],
             pushY: t.commands[c + CommandLayout.PushY],
+            // this dog's own phase, ν and join test (the proposed method for several dogs)
+            phase: t.commands[c + CommandLayout.Phase],
+            phaseName: this.app.names.phase[t.commands[c + CommandLayout.Phase]] ?? null,
+            nu: t.commands[c + CommandLayout.Nu],
+            pushEquation: t.commands[c + CommandLayout.PushEquation],
+            resting: t.commands[c + CommandLayout.Resting] === 1,
+            joinKind: t.commands[c + CommandLayout.JoinKind],
+            joinFarthest: t.commands[c + CommandLayout.JoinFarthest],
+            joinDistance: t.commands[c + CommandLayout.JoinDistance],
+            joinRadius: t.commands[c + CommandLayout.JoinRadius],
+            joinPassed: t.commands[c + CommandLayout.JoinPassed],
           },
         };
       }

@@ -252,8 +252,27 @@ pub enum CommandLayout {
     PushX = 2,
     /// The push point, y.
     PushY = 3,
+    /// The phase this dog's step runs in (a [`Phase`] value): its own under the proposed method for several
+    /// dogs, −1 for a dog that rests; FAT's otherwise (dog 1's is [`TermsSlot::Phase`]).
+    Phase = 4,
+    /// This dog's ν (1-based; its route's length + 1 once every sheep of it joined); 0 under FAT or resting.
+    Nu = 5,
+    /// The equation of this dog's v_d3: 14, or 26 in the gather phase.
+    PushEquation = 6,
+    /// 1 if the dog rests in this step (the proposed method for several dogs: its sheep are home), else 0.
+    Resting = 7,
+    /// This dog's join test: a [`JoinKind`] value, or −1 (FAT, resting, or every sheep of its route joined).
+    JoinKind = 8,
+    /// The sheep whose distance the join test measures (0-based), or −1.
+    JoinFarthest = 9,
+    /// The distance the join test compares (NaN without a test).
+    JoinDistance = 10,
+    /// The radius it is compared with (NaN without a test).
+    JoinRadius = 11,
+    /// 1 if the test passes, 0 if not, −1 without a test.
+    JoinPassed = 12,
     /// The `f64` per dog.
-    Stride = 4,
+    Stride = 13,
 }
 
 /// [`CommandLayout::Stride`] as a `usize`.
@@ -315,15 +334,65 @@ impl Default for Terms {
 
 impl Terms {
     fn refresh(&mut self) {
-        for (row, c) in self
+        let t = &self.inner;
+        for (j, (row, c)) in self
             .commands
             .chunks_exact_mut(COMMAND_STRIDE)
-            .zip(self.inner.commands())
+            .zip(t.commands())
+            .enumerate()
         {
-            row[CommandLayout::Target as usize] = c.target as f64;
-            row[CommandLayout::Nearest as usize] = c.nearest as f64;
-            row[CommandLayout::PushX as usize] = c.push_point.x;
-            row[CommandLayout::PushY as usize] = c.push_point.y;
+            // Each dog's own decision with the proposed method for several dogs (None: it rests); else the one
+            // decision of the step (FAT's phase for every FAT dog; the one dog's).
+            let resting = t.resting().get(j).copied().unwrap_or(false);
+            let decision = if t.decisions().is_empty() {
+                t.decision().copied()
+            } else {
+                t.decisions()[j]
+            };
+            let join = decision.and_then(|d| d.join);
+            let gather = decision.is_some_and(|d| d.phase == guidance::Phase::Gather);
+            let values = [
+                (CommandLayout::Target, c.target as f64),
+                (CommandLayout::Nearest, c.nearest as f64),
+                (CommandLayout::PushX, c.push_point.x),
+                (CommandLayout::PushY, c.push_point.y),
+                (
+                    CommandLayout::Phase,
+                    decision.map_or(-1.0, |d| f64::from(Phase::from(d.phase) as u8)),
+                ),
+                (
+                    CommandLayout::Nu,
+                    decision.and_then(|d| d.nu).unwrap_or(0) as f64,
+                ),
+                (
+                    CommandLayout::PushEquation,
+                    f64::from(terms::DogTerm::Push.equation(gather)),
+                ),
+                (CommandLayout::Resting, f64::from(u8::from(resting))),
+                (
+                    CommandLayout::JoinKind,
+                    join.map_or(-1.0, |j| f64::from(JoinKind::from(j.kind) as u8)),
+                ),
+                (
+                    CommandLayout::JoinFarthest,
+                    join.map_or(-1.0, |j| j.farthest as f64),
+                ),
+                (
+                    CommandLayout::JoinDistance,
+                    join.map_or(f64::NAN, |j| j.distance),
+                ),
+                (
+                    CommandLayout::JoinRadius,
+                    join.map_or(f64::NAN, |j| j.radius),
+                ),
+                (
+                    CommandLayout::JoinPassed,
+                    join.map_or(-1.0, |j| f64::from(u8::from(j.passed))),
+                ),
+            ];
+            for (field, v) in values {
+                row[field as usize] = v;
+            }
         }
         for slot in TermsSlot::ALL {
             self.snapshot[slot as usize] = self.value(slot);

@@ -144,6 +144,33 @@ fn assert_terms(t: &Terms, core: &World, of: Option<usize>) {
             .map(f64::to_bits),
             cmd.push_point.to_array().map(f64::to_bits)
         );
+        let decision = if c.decisions().is_empty() {
+            c.decision().copied()
+        } else {
+            c.decisions()[j]
+        };
+        assert_eq!(
+            row[CommandLayout::Phase as usize],
+            decision.map_or(-1.0, |d| f64::from(Phase::from(d.phase) as u8)),
+            "phase of dog {j}"
+        );
+        assert_eq!(
+            row[CommandLayout::Nu as usize],
+            decision.and_then(|d| d.nu).unwrap_or(0) as f64
+        );
+        assert_eq!(
+            row[CommandLayout::Resting as usize],
+            f64::from(u8::from(c.resting().get(j).copied().unwrap_or(false)))
+        );
+        let join = decision.and_then(|d| d.join);
+        assert_eq!(
+            row[CommandLayout::JoinKind as usize],
+            join.map_or(-1.0, |t| f64::from(wasm::JoinKind::from(t.kind) as u8))
+        );
+        assert_eq!(
+            row[CommandLayout::JoinDistance as usize].to_bits(),
+            join.map_or(f64::NAN, |t| t.distance).to_bits()
+        );
         if m > 1 {
             let mut next = core.clone();
             next.force_step();
@@ -265,6 +292,38 @@ fn terms_of_several_dogs_are_the_cores() {
         }
         t.compute(&sim, Some(4)).unwrap();
         assert_terms(&t, &core, Some(4));
+    }
+}
+
+/// The proposed method with several dogs: each dog's own phase, ν and join test through the command rows.
+#[wasm_bindgen_test]
+fn terms_of_several_proposed_dogs_are_the_cores() {
+    let js = obj(&[("dogs", 2.into())]);
+    let method = obj(&[
+        ("method", "proposed".into()),
+        ("solver", rls("reverse", 2000)),
+    ]);
+    let mut sim = Simulation::new(js, method, SEED).unwrap();
+    let core_method = Method::Proposed {
+        solver: Solver::Rls {
+            operator: Operator::Reverse,
+            iterations: 2000,
+        },
+        options: ProposedOptions::default(),
+    };
+    let params = Params {
+        dogs: 2,
+        ..Params::default()
+    };
+    let mut core = World::new(params, &core_method, 7).unwrap();
+    let mut t = Terms::new();
+    for k in [0, 1, 60, 200] {
+        while core.k() < k {
+            core.step();
+            sim.step();
+        }
+        t.compute(&sim, Some(2)).unwrap();
+        assert_terms(&t, &core, Some(2));
     }
 }
 

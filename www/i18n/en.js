@@ -472,6 +472,7 @@ export default {
       // several dogs (issue 25): which dog, and its J
       dogTitleOf: 'Dog {j} of {m}{side}',
       pickLabelDogs: 'Sheep number (1 to {n}) or “dog1” to “dog{m}”',
+      resting: 'This dog rests: every sheep of its route is in the goal.',
       dogDistance: 'path so far J of dog {j}',
       side: { fat: ' (FAT run)', proposed: ' (proposed run)', strombom: ' (Strömbom run)' },
       routePos: 'position {p} of {n} in the planned route ({pi} = this sheep)',

@@ -459,6 +459,7 @@ export default {
       // 複数の牧羊犬（issue 25）：どの犬か、その J
       dogTitleOf: '犬 {j}（{m} 頭のうち）{side}',
       pickLabelDogs: '羊の番号（1〜{n}）または「dog1」〜「dog{m}」',
+      resting: 'この犬は休んでいます：経路の羊がすべてゴールに入りました。',
       dogDistance: '犬 {j} のここまでの移動距離 J',
       side: { fat: '（FAT の実行）', proposed: '（提案手法の実行）', strombom: '（Strömbom の実行）' },
       routePos: '計画した経路の {n} 匹中 {p} 番目（{pi} = この羊）',
