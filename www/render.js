@@ -359,8 +359,9 @@ export class StageRenderer {
         const o = DL.Stride * j;
         this.label(
           DOG_NUMBERS[j],
-          this.sx(s.dogRows[o + DL.X]) + rd + 2 * dpr,
-          this.sy(s.dogRows[o + DL.Y]) - rd - 2 * dpr,
+          // outside the inspector's selection ring (overlay.js' selectRing: about rd + 7.5 px)
+          this.sx(s.dogRows[o + DL.X]) + rd + 5 * dpr,
+          this.sy(s.dogRows[o + DL.Y]) - rd - 5 * dpr,
           c.dogs[j],
           'left',
         );
