@@ -24,6 +24,7 @@ import { codes } from './core-errors.js';
 const TEXT = {
   title: msg('inspector.title'),
   pickLabel: (n) => msg('inspector.pickLabel', { n }),
+  pickLabelDogs: (n, m) => msg('inspector.pickLabelDogs', { n, m }),
   prev: msg('inspector.prev'),
   next: msg('inspector.next'),
   dog: msg('inspector.dog'),
@@ -33,6 +34,9 @@ const TEXT = {
   sheepTitle: (i, side, facts) =>
     msg(facts.length ? 'inspector.sheepTitleFacts' : 'inspector.sheepTitle', { i, side, facts }),
   dogTitle: (side) => msg('inspector.dogTitle', { side }),
+  // Several dogs (issue 25): which dog, and its J_j.
+  dogTitleOf: (j, m, side) => msg('inspector.dogTitleOf', { j, m, side }),
+  dogDistance: (j) => msg('inspector.dogDistance', { j }),
   side: (compare, side) => (compare ? msg(`inspector.side.${side}`) : ''),
   replans: (count, steps, more) =>
     count === 0
@@ -82,6 +86,8 @@ const TEXT = {
     gather: (d, r, who, passed) => msg(passed ? 'inspector.join.gatherPassed' : 'inspector.join.gather', { d, r, who }),
   },
   noForces: msg('inspector.noForces'),
+  // several dogs (issue 25): a dog of the proposed method's team whose sheep are all home
+  resting: msg('inspector.resting'),
   waitingDog: msg('inspector.waitingDog'),
 };
 
@@ -179,8 +185,9 @@ export class Inspector {
     this.setN(0);
   }
 
-  setN(n) {
-    put(this.el.label, TEXT.pickLabel(n || 'N'));
+  /** The box's label for N sheep and M dogs (several dogs: dog1 … dogM). */
+  setN(n, m = 1) {
+    put(this.el.label, m > 1 ? TEXT.pickLabelDogs(n || 'N', m) : TEXT.pickLabel(n || 'N'));
   }
 
   /** Shows a refused value (from the box or the URL) next to the box. */
@@ -259,6 +266,8 @@ export class Inspector {
       e.nearest = h('dd', { metric: 'nearest' });
       e.pushLabel = h('dt');
       e.push = h('dd', { metric: 'push-point' });
+      e.distanceLabel = h('dt', { hidden: '' });
+      e.distance = h('dd', { metric: 'dog-distance', hidden: '' });
       for (const info of table.dog) termRow(info.name, info, TEXT.dogTerms(info.name), `dog-${info.name}`);
       e.velocityLabel = h('th', { scope: 'row' }, rich(TEXT.dogVelocity));
       e.velocity = h('td', { metric: 'dog-velocity', colspan: '2' });
@@ -279,6 +288,8 @@ export class Inspector {
         e.nearest,
         e.pushLabel,
         e.push,
+        e.distanceLabel,
+        e.distance,
       );
       this.body.replaceChildren(
         e.who,
@@ -383,16 +394,30 @@ export class Inspector {
 
   /**
    * Shows the dog. `d`: {side, k, dogX, dogY, phaseName, terms: null | {dog (TermsLayout.DogLen f64), snap (TermsSlot values),
-   * slots}, params, n, table, replans: null | {count, steps (Uint32Array of the re-plans' steps)}}.
+   * slots, command?: {target, nearest, pushX, pushY} (several dogs: this dog's, not dog 1's)}, params, n, table,
+   * replans: null | {count, steps (Uint32Array of the re-plans' steps)}, dog (0-based), dogs (M), distance (J_j)}.
    */
   showDog(d) {
     this.layout('dog', d.table);
     const e = this.el;
     this.showReplans(d.replans);
-    this.root.dataset.inspect = 'dog';
+    const team = d.dogs > 1;
+    const name = team ? `dog${d.dog + 1}` : 'dog';
+    this.root.dataset.inspect = name;
     this.root.dataset.inspectSide = d.side;
-    this.showSelection('dog');
-    put(e.who, TEXT.dogTitle(TEXT.side(d.compare, d.side)), 'dog');
+    this.showSelection(name);
+    put(
+      e.who,
+      team
+        ? TEXT.dogTitleOf(d.dog + 1, d.dogs, TEXT.side(d.compare, d.side))
+        : TEXT.dogTitle(TEXT.side(d.compare, d.side)),
+      name,
+    );
+    e.distanceLabel.hidden = e.distance.hidden = !team;
+    if (team) {
+      putR(e.distanceLabel, TEXT.dogDistance(d.dog + 1));
+      put(e.distance, num(d.distance), f64(d.distance));
+    }
     put(e.position, vec(d.dogX, d.dogY), exact(d.dogX, d.dogY));
     const t = d.terms;
     if (!t) {
@@ -411,7 +436,23 @@ export class Inspector {
       return;
     }
     const { snap: s, slots: S, dog } = t;
-    const phase = s[S.Phase];
+    // This dog's decision: with several dogs its own row (phase, ν, command, join test), else the snapshot's.
+    const c = t.command || {
+      target: s[S.Target],
+      nearest: s[S.Nearest],
+      pushX: s[S.PushX],
+      pushY: s[S.PushY],
+      phase: s[S.Phase],
+      nu: s[S.Nu],
+      pushEquation: s[S.PushEquation],
+      resting: false,
+      joinKind: s[S.JoinKind],
+      joinFarthest: s[S.JoinFarthest],
+      joinDistance: s[S.JoinDistance],
+      joinRadius: s[S.JoinRadius],
+      joinPassed: s[S.JoinPassed],
+    };
+    const phase = c.phase;
     const key =
       phase === Phase.Approach
         ? 'approach'
@@ -424,16 +465,17 @@ export class Inspector {
               : 'fat';
     const strombom = phase === Phase.Strombom;
     put(e.k, TEXT.atStep(d.k), String(d.k));
-    put(e.note, '');
-    put(e.phase, TEXT.phase(d.phaseName, s[S.Nu], d.n));
+    put(e.note, c.resting ? TEXT.resting : '');
+    const phaseName = (t.command && t.command.phaseName) || d.phaseName;
+    put(e.phase, c.resting ? TEXT.resting : TEXT.phase(phaseName, c.nu, d.n));
     put(e.targetLabel, TEXT.targetLabel);
-    putR(e.target, TEXT.target(key, s[S.Target] + 1), String(s[S.Target] + 1));
+    putR(e.target, TEXT.target(key, c.target + 1), String(c.target + 1));
     put(e.nearestLabel, TEXT.nearestLabel);
-    putR(e.nearest, TEXT.nearest(key, s[S.Nearest] + 1), String(s[S.Nearest] + 1));
-    const pushEq = s[S.PushEquation];
+    putR(e.nearest, TEXT.nearest(key, c.nearest + 1), String(c.nearest + 1));
+    const pushEq = c.pushEquation;
     put(e.pushLabel, TEXT.pushLabel);
-    const point = vec(s[S.PushX], s[S.PushY]);
-    putR(e.push, strombom ? TEXT.strombomPoint(point) : TEXT.pushPoint(pushEq, point), exact(s[S.PushX], s[S.PushY]));
+    const point = vec(c.pushX, c.pushY);
+    putR(e.push, strombom ? TEXT.strombomPoint(point) : TEXT.pushPoint(pushEq, point), exact(c.pushX, c.pushY));
     d.table.dog.forEach((info, tIdx) => {
       const eq = tIdx === 2 ? pushEq : info.equation;
       this.term(e[`dog-${info.name}`], eq, dog.subarray(L.DogUnweighted), dog.subarray(L.DogWeighted), 2 * tIdx);
@@ -441,7 +483,7 @@ export class Inspector {
     const vx = dog[L.DogVelocity],
       vy = dog[L.DogVelocity + 1];
     put(e.velocity, TEXT.vectorSize(vec(vx, vy), num(Math.hypot(vx, vy))), exact(vx, vy));
-    const kind = s[S.JoinKind];
+    const kind = c.joinKind;
     if (strombom) {
       putR(
         e.join,
@@ -457,13 +499,13 @@ export class Inspector {
       put(e.joinRadius, '', '');
       put(e.joinPassed, '', '');
     } else {
-      const dist = s[S.JoinDistance],
-        rad = s[S.JoinRadius],
-        passed = s[S.JoinPassed] === 1;
+      const dist = c.joinDistance,
+        rad = c.joinRadius,
+        passed = c.joinPassed === 1;
       const text =
         kind === JoinKind.Capture
           ? TEXT.join.capture(num(dist), num(rad), passed)
-          : TEXT.join.gather(num(dist), num(rad), s[S.JoinFarthest] + 1, passed);
+          : TEXT.join.gather(num(dist), num(rad), c.joinFarthest + 1, passed);
       putR(e.join, text, kind === JoinKind.Capture ? 'capture' : 'gather');
       put(e.joinDistance, num(dist), f64(dist));
       put(e.joinRadius, num(rad), f64(rad));

@@ -87,15 +87,15 @@ pub use choices::{
 };
 pub use convert::FieldError;
 pub use design::{DesignSlot, RouteDesign};
-pub use simulation::{Simulation, SimulationSlot};
+pub use simulation::{DogLayout, Simulation, SimulationSlot};
 #[cfg(feature = "sweep-view")]
 pub use sweep::{
     check_sweep, heatmap_metric_names, open_runs, runs_header, sweep_defaults, sweep_method_names,
     sweep_replan_keys, sweep_setting_keys, HeatmapMetric, SweepRun,
 };
 pub use terms::{
-    check_agent, term_table, DogTerm, JoinKind, MoveSlot, Operator, SheepTerm, Terms, TermsLayout,
-    TermsSlot,
+    check_agent, term_table, CommandLayout, DogTerm, JoinKind, MoveSlot, Operator, SheepTerm,
+    Terms, TermsLayout, TermsSlot,
 };
 #[cfg(feature = "sweep-view")]
 pub use worker::{plan_route, worker_main};
@@ -153,6 +153,26 @@ pub fn initial_radius(params: JsValue) -> Result<f64, FieldError> {
 #[wasm_bindgen]
 pub fn check_params(params: JsValue) -> Result<(), FieldError> {
     parse_params(params).map(|_| ())
+}
+
+/// Checks a number of dogs M as the core does (1 ≤ M ≤ `limits().max_dogs`): the page's `dogs` field and URL key.
+///
+/// # Errors
+/// `invalid dogs = 9: must be an integer in 1..=8` (field `dogs`).
+#[wasm_bindgen]
+pub fn check_dogs(m: f64) -> Result<(), FieldError> {
+    // A whole number in range converts exactly; anything else is out of range (named as given).
+    let whole = m.fract() == 0.0 && (1.0..=crate::params::MAX_DOGS as f64).contains(&m);
+    if whole {
+        // m ≤ MAX_DOGS.
+        return Ok(crate::params::validate_dogs(m as usize)?);
+    }
+    Err(crate::Error::out_of_range(
+        "dogs",
+        m,
+        format!("an integer in 1..={}", crate::params::MAX_DOGS),
+    )
+    .into())
 }
 
 /// Validates a solver object (`{solver: "rls", operator, iterations}` …) as far as it can be without a flock

@@ -27,6 +27,9 @@ export default {
       share: 'Copy link',
       shareTitle: 'The page’s address holds every setting and the seed: copy it to share or reproduce the run',
       shareUrl: 'Link to this run',
+      // several dogs (issue 25): the legend's line
+      legendTeam:
+        'several dogs: each dog, its trail and (proposed method) its planned route in its own colour, its number beside it',
       lessons: 'Lessons',
       // Embedding and the teachers' guide (lessons helper, issue 24).
       embed: 'Embed',
@@ -192,6 +195,12 @@ export default {
       stopped: 'Stopped: {why}',
       noStart: 'The simulation could not start: {why}',
       badView: 'The link\'s view = "{v}" is not a view of this page (run, sweep): the single run is shown.',
+      // several dogs (issue 25): J per dog, the legend, the result line
+      dogJ: 'J (dog {j})',
+      legendDog: 'Dog {j}',
+      wPlotTeam: 'several dogs: the routes are planned at once, before herding',
+      lineDogs: { one: 'J per dog: {list}', other: 'J per dog ({count} dogs): {list}' },
+      lineDog: 'dog {j} {d}',
     },
     render: { scale: { one: '{count} unit', other: '{count} units' } },
     plots: { empty: 'no data yet', inset: 'zoom' },
@@ -274,6 +283,24 @@ export default {
         'random: drawn per seed, uniformly on the disk the sheep are placed on (radius R_{init} = {r}, eq. 27)',
       dogStartHelp: 'random: drawn per seed, uniformly on the disk the sheep are placed on (radius R_{init}, eq. 27)',
       replanOnly: '{key} applies to the re-planning method only (method=replan) — from the link; ignored.',
+      // several dogs (issue 25): the number of dogs and, with two or more, the team's settings
+      dogs: {
+        label: 'Number of dogs M',
+        help: '1 is the paper’s single dog; 2 to {max} dogs is an extension beyond the paper, with FAT or the proposed method (the sheep are then split among the dogs, one route each). With two or more, how the dogs choose their sheep and how the sheep feel them appear below.',
+        syntax: 'M must be a whole number of dogs from 1 to {max}',
+        teamTitle: 'Several dogs',
+        fatDogs: 'FAT dogs’ targets',
+        fatDogsHelp:
+          'shared: every dog chases the sheep farthest from the goal (they tend to bunch); partitioned: each dog chases the farthest of the sheep nearest to it',
+        flightCombine: 'The sheep flee the dogs',
+        flightCombineHelp:
+          'sum: each dog pushes as one dog would, so two dogs together push twice as hard; mean: the average over the dogs that act on the sheep',
+        rule: { shared: 'shared: all chase the farthest sheep', partitioned: 'partitioned: each its own sheep' },
+        combine: { sum: 'sum of every dog’s push', mean: 'mean over the dogs acting' },
+        teamOnly: '{key} applies with two dogs or more (dogs=2 … 8) — from the link; ignored.',
+        fatOnly: 'fat_dogs applies where FAT runs (method=fat, or compare=1) — from the link; ignored.',
+        used: 'M = {v} (the default)',
+      },
       // compare view, Strömbom's dog against FAT or the proposed method (issue 26)
       against: {
         label: 'Strömbom’s dog against',
@@ -342,6 +369,13 @@ export default {
           'invalid replan_every = {value}: must be a whole number of steps in 1..={maxSteps} (T, the censoring time)',
         replan_drift: 'invalid replan_drift = {value}: must be a finite distance in (0, 1e9]',
         dog_start_mode: 'invalid dog_start_mode = {value}: must be one of {starts}',
+        // several dogs (issue 25)
+        dogs: 'invalid dogs = {value}: must be a whole number of dogs in 1..={maxDogs}',
+        dogsMethod:
+          'invalid dogs = {value}: the method chosen runs one dog only; several dogs run with FAT or the proposed method',
+        fat_dogs: 'invalid fat_dogs = {value}: must be one of {rules}',
+        flight_combine: 'invalid flight_combine = {value}: must be one of {combines}',
+        inspectDogs: 'invalid inspect = {value}: must be a sheep number in 1..={n} or "dog1" to "dog{dogs}"',
         replan_from: 'invalid replan_from = {value}: must be one of {froms}',
         max_steps: 'invalid max_steps = {value}: must be an integer in 1..=1000000',
       },
@@ -349,6 +383,8 @@ export default {
       invalid: {
         whole: 'invalid {field} = {value}: must be a whole number in 0..=4294967295',
         whole_list: 'invalid {field} = {value}: must be whole numbers separated by commas, e.g. 10,20,30',
+        // several dogs (issue 25)
+        dogs_list: 'invalid {field} = {value}: must be whole numbers in 1..=8 separated by commas, e.g. 1,2,3,4',
         decimal_list: 'invalid {field} = {value}: must be decimal numbers separated by commas, e.g. 0.0006,0.001',
         steps: 'invalid {field} = {value}: must be a whole number of steps ≥ 1 (and at most T)',
         distance: 'invalid {field} = {value}: must be a distance (a positive number)',
@@ -433,6 +469,11 @@ export default {
       sheepTitle: 'Sheep {i}{side}',
       sheepTitleFacts: 'Sheep {i}{side} — {facts}',
       dogTitle: 'The dog{side}',
+      // several dogs (issue 25): which dog, and its J
+      dogTitleOf: 'Dog {j} of {m}{side}',
+      pickLabelDogs: 'Sheep number (1 to {n}) or “dog1” to “dog{m}”',
+      resting: 'This dog rests: every sheep of its route is in the goal.',
+      dogDistance: 'path so far J of dog {j}',
       side: { fat: ' (FAT run)', proposed: ' (proposed run)', strombom: ' (Strömbom run)' },
       routePos: 'position {p} of {n} in the planned route ({pi} = this sheep)',
       gathered: 'in the gathered group I',
@@ -816,12 +857,54 @@ export default {
             'FAT walked J = {Jf} (with 10 sheep: {Jf1}); the route-planning dog J = {Jp} (with 10 sheep: {Jp1}). Divide to find each factor: the bigger and sparser the flock, the more the plan saves.',
         },
       },
+      // several dogs (issue 25): the lesson "Two dogs"
+      'two-dogs': {
+        notice:
+          'A second dog helps only when the dogs share the work: chasing the same sheep, they bunch and walk much farther; each with its own sheep, the flock is home sooner.',
+        title: 'Two dogs: do they help?',
+        goal: 'Compare one FAT dog with two, first chasing the same sheep, then sharing the flock out (an extension beyond the paper, which has one dog).',
+        s1: {
+          text: 'One FAT dog and 30 sheep. The dog always chases the sheep farthest from the goal.',
+          task: 'Press “Run to end”.',
+          prompt: 'How many steps will the dog need to bring every sheep home?',
+          answer: 'On your screen: every sheep was home at k = {k}; the dog walked J = {J}.',
+        },
+        s2: {
+          text: 'The same flock with two dogs, each in its own colour and with its number on the map. Both follow the same rule: chase the sheep farthest from the goal, so both chase the same sheep.',
+          details:
+            'Settings: “Number of dogs M” = 2, “FAT dogs’ targets” = shared. J is the two dogs’ paths added up; “J (dog 1)” and “J (dog 2)” are each dog’s.',
+          task: 'Press “Run to end”, and watch where the two dogs go.',
+          prompt: 'With two dogs, will the flock be home in about half the steps?',
+          choices: {
+            c1: 'yes, in about half the steps',
+            c2: 'no: about as long as one dog, or longer',
+            c3: 'the flock never gets home',
+          },
+          answer:
+            'Two dogs needed k = {k} steps (one dog: {k1}). Dog 1 walked {J1}, dog 2 {J2}: together J = {J} (one dog alone: {Jone}). Chasing the same sheep, the dogs bunch together, so the second dog adds walking, not speed.',
+        },
+        s3: {
+          text: 'A new rule for the two dogs: each dog takes the sheep nearer to it than to the other dog, and chases the farthest of those. The dogs share the flock out.',
+          details:
+            'Settings: “FAT dogs’ targets” = partitioned (the command line’s --fat-dogs partitioned). A dog that has no sheep of its own chases the farthest sheep of all.',
+          task: 'Press “Run to end”.',
+          prompt: 'Will sharing the flock out help?',
+          choices: { c1: 'yes: the flock is home sooner', c2: 'it makes no difference', c3: 'it is worse' },
+          answer:
+            'Home at k = {k} (both chasing the same sheep: {k2}; one dog: {k1}). Dog 1 walked {J1}, dog 2 {J2}: together J = {J} (one dog alone: {Jone}).',
+        },
+        s4: {
+          text: 'Teacher tip: ask the class why sharing the flock out works better than both dogs chasing the same sheep, then let them try three dogs (“Number of dogs M” = 3) with each rule, or another seed.',
+          details:
+            'The paper has one dog; several dogs are this page’s extension (docs/several-dogs.md). The proposed method can run several dogs too: it splits the sheep into one planned route per dog.',
+        },
+      },
     },
     // The teachers' guide, ?view=guide: www/guide.js (issue 24).
     guide: {
       title: 'Sheepdog route design: a guide for teachers',
       intro:
-        'Five short lessons on the page, each a few steps: the class predicts, then runs the model and reads the answer off the screen. Every number below is the one the page shows (the page test checks them); “(on screen)” marks a number the class reads itself.',
+        'Six short lessons on the page, each a few steps: the class predicts, then runs the model and reads the answer off the screen. Every number below is the one the page shows (the page test checks them); “(on screen)” marks a number the class reads itself.',
       print: 'Print this guide',
       back: 'Back to the page',
       lessonsHead: 'The lessons',
@@ -852,11 +935,17 @@ export default {
         operator: 'how the route is planned: reverse, exchange, jump, and stronger solvers',
         iterations: 'tries of the route search (10 000 in the paper)',
         compare: '1: FAT and the route-planning dog side by side',
+        // the compare view's against (issue 26) and several dogs (issue 25)
+        against: 'with method=strombom&compare=1: what Strömbom’s dog runs beside, fat (the default) or proposed',
+        dogs: 'the number of dogs M, 1 to 8 (1: the paper’s one dog; more: this page’s extension, with FAT or the proposed method)',
+        fat_dogs:
+          'with two dogs or more, where FAT runs: shared (every dog chases the farthest sheep) or partitioned (each dog its own sheep)',
+        flight_combine: 'with two dogs or more: how the sheep feel the dogs, sum (the default) or mean',
         speed: 'steps per second, or max',
         play: '1: start playing at once',
         overlay: 'forces: draw the force arrows',
         inspect: 'a sheep’s number, or dog: open the inspector on it',
-        lesson: 'start a lesson: one-sheep, literal-fat, operators, gathering, flock-size',
+        lesson: 'start a lesson: one-sheep, literal-fat, operators, gathering, flock-size, two-dogs',
         lesson_step: 'start the lesson at this step (1, 2, …)',
         lang: 'en or ja',
         embed: '1: only the map, its controls and the lesson (for a learning platform)',
@@ -893,6 +982,13 @@ export default {
         iterations: { label: 'RLS iterations', help: 'for Reverse, Exchange and Jump (--iterations)' },
         switch: { label: 'Switch rule', help: 'when Operation B starts (--switch)' },
         nearest: { label: 'Nearest-sheep scope', help: 'over which sheep “nearest” ranges in Operation A (--nearest)' },
+        // several dogs (issue 25): the sweep's team keys (src/experiment/settings.rs)
+        dogs: { label: 'Numbers of dogs M', help: 'comma-separated, each 1 to 8, e.g. 1,2,3,4 (--dogs)' },
+        'fat-dogs': {
+          label: 'FAT dogs’ targets',
+          help: 'where M > 1: shared, partitioned or both, comma-separated (--fat-dogs)',
+        },
+        'flight-combine': { label: 'The sheep flee the dogs', help: 'where M > 1: sum or mean (--flight-combine)' },
         'dog-start': {
           label: 'Dog’s start',
           help: 'fixed: Table 1’s (−30, 50); random: drawn per trial, uniformly on the disk the sheep are placed on (--dog-start)',
@@ -934,6 +1030,8 @@ export default {
       dogStart: { fixed: 'fixed (−30, 50), Table 1', random: 'random per trial' },
       replanFrom: { destination: 'the provisional destination', dog: 'the dog' },
       more: 'More settings',
+      // several dogs (issue 25): the group of the grammar's other keys
+      otherKeys: 'Several dogs',
       newSeed: 'New seed',
       run: 'Run sweep',
       resume: { one: 'Continue ({count} run left)', other: 'Continue ({count} runs left)' },

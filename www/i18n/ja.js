@@ -25,6 +25,8 @@ export default {
       shareTitle:
         'このページのアドレスには、すべての設定とシードが入っています。コピーすれば、同じ実行を共有・再現できます',
       shareUrl: 'この実行へのリンク',
+      // 複数の牧羊犬（issue 25）：凡例の行
+      legendTeam: '複数の犬：犬とその軌跡、（提案手法では）計画した経路をそれぞれの色で描き、番号をそばに示します',
       lessons: 'レッスン',
       // Embedding and the teachers' guide (lessons helper, issue 24).
       embed: '埋め込み',
@@ -185,6 +187,12 @@ export default {
       stopped: '停止しました：{why}',
       noStart: 'シミュレーションを開始できませんでした：{why}',
       badView: 'リンクの view = "{v}" はこのページの表示（run、sweep）ではありません。1 回の実行を表示します。',
+      // 複数の牧羊犬（issue 25）：犬ごとの J、凡例、結果の行
+      dogJ: 'J（犬 {j}）',
+      legendDog: '犬 {j}',
+      wPlotTeam: '複数の犬：経路は誘導の前に一度に計画します',
+      lineDogs: { other: '犬ごとの J（{count} 頭）：{list}' },
+      lineDog: '犬 {j} {d}',
     },
     render: { scale: { other: '{count} 単位' } },
     plots: { empty: 'まだデータがありません', inset: '拡大' },
@@ -263,6 +271,25 @@ export default {
       dogStartHelpR: 'ランダム：シードごとに、羊を配置する円（半径 R_{init} = {r}、式 27）の中から一様に選びます',
       dogStartHelp: 'ランダム：シードごとに、羊を配置する円（半径 R_{init}、式 27）の中から一様に選びます',
       replanOnly: '{key} は再計画する手法（method=replan）にだけ使えます — リンクの値のため、無視します。',
+      // 複数の牧羊犬（issue 25）：犬の数と、2 頭以上のときのチームの設定
+      dogs: {
+        label: '牧羊犬の数 M',
+        help: '1 は論文どおりの 1 頭です。2〜{max} 頭は論文を越えた拡張で、FAT か提案手法で走ります（提案手法では羊を犬に分け、犬ごとに 1 本の経路を計画します）。2 頭以上にすると、犬が羊を選ぶ方法と、羊が犬を感じる方法の設定が下に出ます。',
+        syntax: 'M は 1〜{max} の整数（犬の数）で指定してください',
+        teamTitle: '複数の牧羊犬',
+        fatDogs: 'FAT の犬のねらい',
+        fatDogsHelp:
+          '共有：どの犬もゴールからいちばん遠い羊を追います（犬どうしが固まりがちです）。分担：それぞれの犬が、自分にいちばん近い羊たちのうち、いちばん遠い羊を追います',
+        flightCombine: '羊が犬から逃げる力',
+        flightCombineHelp:
+          '和：犬 1 頭ずつが 1 頭のときと同じ強さで押すので、2 頭がそろうと 2 倍の強さになります。平均：その羊に効いている犬たちの平均です',
+        rule: { shared: '共有：全員がいちばん遠い羊を追う', partitioned: '分担：それぞれ自分の羊を追う' },
+        combine: { sum: 'すべての犬の押す力の和', mean: '効いている犬の平均' },
+        teamOnly: '{key} は犬が 2 頭以上（dogs=2〜8）のときだけ使えます — リンクの値のため、無視します。',
+        fatOnly:
+          'fat_dogs は FAT が走るとき（method=fat、または compare=1）だけ使えます — リンクの値のため、無視します。',
+        used: '既定値の M = {v} ',
+      },
       // compare view, Strömbom's dog against FAT or the proposed method (issue 26)
       against: {
         label: 'Strömbom の犬と並べる手法',
@@ -329,6 +356,13 @@ export default {
           'replan_every = {value} は使えません：1〜{maxSteps} の整数のステップ数で指定してください（T は打ち切り時間）',
         replan_drift: 'replan_drift = {value} は使えません：0 より大きく 1e9 以下の距離で指定してください',
         dog_start_mode: 'dog_start_mode = {value} は使えません：{starts} のいずれかを指定してください',
+        // 複数の牧羊犬（issue 25）
+        dogs: 'dogs = {value} は使えません：1〜{maxDogs} の整数（犬の数）で指定してください',
+        dogsMethod:
+          'dogs = {value} は使えません：選んだ手法は犬 1 頭だけで走ります。複数の犬は FAT か提案手法で走ります',
+        fat_dogs: 'fat_dogs = {value} は使えません：{rules} のいずれかを指定してください',
+        flight_combine: 'flight_combine = {value} は使えません：{combines} のいずれかを指定してください',
+        inspectDogs: 'inspect = {value} は使えません：1〜{n} の羊の番号か "dog1"〜"dog{dogs}" を指定してください',
         replan_from: 'replan_from = {value} は使えません：{froms} のいずれかを指定してください',
         max_steps: 'max_steps = {value} は使えません：1〜1000000 の整数で指定してください',
       },
@@ -336,6 +370,8 @@ export default {
       invalid: {
         whole: '{field} = {value} は使えません：0〜4294967295 の整数で指定してください',
         whole_list: '{field} = {value} は使えません：整数をカンマで区切って指定してください（例：10,20,30）',
+        // 複数の牧羊犬（issue 25）
+        dogs_list: '{field} = {value} は使えません：1〜8 の整数をカンマで区切って指定してください（例：1,2,3,4）',
         decimal_list: '{field} = {value} は使えません：小数をカンマで区切って指定してください（例：0.0006,0.001）',
         steps: '{field} = {value} は使えません：1 以上（T 以下）の整数のステップ数で指定してください',
         distance: '{field} = {value} は使えません：正の数の距離で指定してください',
@@ -420,6 +456,11 @@ export default {
       sheepTitle: '羊 {i}{side}',
       sheepTitleFacts: '羊 {i}{side} — {facts}',
       dogTitle: '牧羊犬{side}',
+      // 複数の牧羊犬（issue 25）：どの犬か、その J
+      dogTitleOf: '犬 {j}（{m} 頭のうち）{side}',
+      pickLabelDogs: '羊の番号（1〜{n}）または「dog1」〜「dog{m}」',
+      resting: 'この犬は休んでいます：経路の羊がすべてゴールに入りました。',
+      dogDistance: '犬 {j} のここまでの移動距離 J',
       side: { fat: '（FAT の実行）', proposed: '（提案手法の実行）', strombom: '（Strömbom の実行）' },
       routePos: '計画した経路の {n} 匹中 {p} 番目（{pi} = この羊）',
       gathered: '集めた群れ I に入っています',
@@ -796,12 +837,54 @@ export default {
             'FAT は J = {Jf}（10 匹のとき {Jf1}）、経路を計画する牧羊犬は J = {Jp}（10 匹のとき {Jp1}）でした。割り算でそれぞれ何倍かを求めてみましょう。群れが大きく、まばらなほど、計画で節約できる距離は大きくなります。',
         },
       },
+      // 複数の牧羊犬（issue 25）：レッスン「2 頭の犬」
+      'two-dogs': {
+        notice:
+          '2 頭目の犬が役に立つのは、犬どうしが仕事を分けたときだけです。同じ羊を追うと犬は固まり、ずっと長く歩きます。それぞれが自分の羊を追うと、群れは早くゴールに着きます。',
+        title: '2 頭の犬：役に立つ？',
+        goal: 'FAT の犬 1 頭と 2 頭をくらべます。まず 2 頭が同じ羊を追い、次に群れを分けて追います（論文の犬は 1 頭なので、論文を越えた拡張です）。',
+        s1: {
+          text: 'FAT の犬 1 頭と羊 30 匹です。犬はいつもゴールからいちばん遠い羊を追います。',
+          task: '「最後まで実行」を押してください。',
+          prompt: 'すべての羊をゴールに入れるのに、犬は何ステップかかるでしょうか。',
+          answer: '画面では：すべての羊がゴールに入ったのは k = {k}、犬が歩いた距離は J = {J} です。',
+        },
+        s2: {
+          text: '同じ群れに犬が 2 頭です。それぞれ色が違い、地図上に番号が付いています。2 頭とも同じ規則（ゴールからいちばん遠い羊を追う）で動くので、同じ羊を追います。',
+          details:
+            '設定：「牧羊犬の数 M」= 2、「FAT の犬のねらい」= 共有。J は 2 頭の道のりの合計で、「J（犬 1）」「J（犬 2）」がそれぞれの犬の道のりです。',
+          task: '「最後まで実行」を押して、2 頭の犬がどこへ行くか見てください。',
+          prompt: '犬が 2 頭なら、群れはおよそ半分のステップでゴールに着くでしょうか。',
+          choices: {
+            c1: 'はい、およそ半分のステップで着く',
+            c2: 'いいえ、1 頭のときと同じくらいか、もっと長くかかる',
+            c3: '群れはゴールに着かない',
+          },
+          answer:
+            '2 頭では k = {k} ステップかかりました（1 頭では {k1}）。犬 1 は {J1}、犬 2 は {J2} 歩き、合わせて J = {J} です（1 頭だけのときは {Jone}）。同じ羊を追うと犬どうしが固まるので、2 頭目は速さではなく歩く距離を増やしただけでした。',
+        },
+        s3: {
+          text: '2 頭に新しい規則を与えます。それぞれの犬は、もう一方の犬より自分に近い羊を受け持ち、その中でいちばん遠い羊を追います。犬が群れを分け合います。',
+          details:
+            '設定：「FAT の犬のねらい」= 分担（コマンドラインの --fat-dogs partitioned）。受け持つ羊がいない犬は、全体でいちばん遠い羊を追います。',
+          task: '「最後まで実行」を押してください。',
+          prompt: '群れを分け合うと役に立つでしょうか。',
+          choices: { c1: 'はい、群れが早くゴールに着く', c2: '変わらない', c3: 'かえって悪くなる' },
+          answer:
+            'ゴールに着いたのは k = {k}（2 頭が同じ羊を追ったとき：{k2}、1 頭のとき：{k1}）。犬 1 は {J1}、犬 2 は {J2} 歩き、合わせて J = {J} です（1 頭だけのときは {Jone}）。',
+        },
+        s4: {
+          text: '先生へのヒント：2 頭が同じ羊を追うより群れを分け合うほうがうまくいくのはなぜか、クラスに聞いてみましょう。そのあと、犬 3 頭（「牧羊犬の数 M」= 3）でそれぞれの規則を試したり、別のシードで試したりさせましょう。',
+          details:
+            '論文の犬は 1 頭です。複数の犬はこのページの拡張です（docs/several-dogs.md）。提案手法も複数の犬で走れます。羊を犬の数だけの計画経路に分けます。',
+        },
+      },
     },
     // The teachers' guide, ?view=guide: www/guide.js (issue 24).
     guide: {
       title: '牧羊犬の経路設計：先生向けガイド',
       intro:
-        'ページには短いレッスンが 5 つあり、それぞれ数ステップです。生徒はまず予想し、モデルを動かして、答えを画面から読み取ります。下の数値はすべてページが表示する値です（ページのテストで確かめています）。「（画面で）」は生徒が自分で読み取る数値です。',
+        'ページには短いレッスンが 6 つあり、それぞれ数ステップです。生徒はまず予想し、モデルを動かして、答えを画面から読み取ります。下の数値はすべてページが表示する値です（ページのテストで確かめています）。「（画面で）」は生徒が自分で読み取る数値です。',
       print: 'このガイドを印刷',
       back: 'ページに戻る',
       lessonsHead: 'レッスン',
@@ -832,11 +915,17 @@ export default {
         operator: '経路の計画のしかた：reverse、exchange、jump と、より強い解法',
         iterations: '経路探索の試行回数（論文では 10 000）',
         compare: '1：FAT と経路を計画する牧羊犬を並べて表示',
+        // 比較表示の against（issue 26）と複数の牧羊犬（issue 25）
+        against: 'method=strombom&compare=1 のとき：Strömbom の犬の隣に並べる手法。fat（既定）か proposed',
+        dogs: '牧羊犬の数 M、1〜8（1：論文どおりの 1 頭。それより多いとこのページの拡張で、FAT か提案手法で走ります）',
+        fat_dogs:
+          '犬が 2 頭以上で FAT が走るとき：shared（どの犬もいちばん遠い羊を追う）か partitioned（それぞれ自分の羊を追う）',
+        flight_combine: '犬が 2 頭以上のとき：羊が犬を感じる方法。sum（既定）か mean',
         speed: '1 秒あたりのステップ数、または max',
         play: '1：すぐに再生を始める',
         overlay: 'forces：力の矢印を描く',
         inspect: '羊の番号、または dog：その個体の詳細表示を開く',
-        lesson: 'レッスンを始める：one-sheep、literal-fat、operators、gathering、flock-size',
+        lesson: 'レッスンを始める：one-sheep、literal-fat、operators、gathering、flock-size、two-dogs',
         lesson_step: 'レッスンをこのステップから始める（1、2、…）',
         lang: 'en または ja',
         embed: '1：地図とその操作、レッスンだけを表示（学習サイト向け）',
@@ -873,6 +962,13 @@ export default {
         iterations: { label: 'RLS の反復回数', help: 'Reverse、Exchange、Jump に使います（--iterations）' },
         switch: { label: '切り替えの規則', help: 'Operation B を始めるタイミング（--switch）' },
         nearest: { label: '最も近い羊の範囲', help: 'Operation A の「最も近い羊」をどの羊から選ぶか（--nearest）' },
+        // 複数の牧羊犬（issue 25）：スイープのチームの設定（src/experiment/settings.rs）
+        dogs: { label: '牧羊犬の数 M', help: 'カンマ区切り、それぞれ 1〜8（例：1,2,3,4）（--dogs）' },
+        'fat-dogs': {
+          label: 'FAT の犬のねらい',
+          help: 'M > 1 のとき：shared、partitioned、または両方をカンマ区切りで（--fat-dogs）',
+        },
+        'flight-combine': { label: '羊が犬から逃げる力', help: 'M > 1 のとき：sum か mean（--flight-combine）' },
         'dog-start': {
           label: '牧羊犬の出発点',
           help: 'fixed：表 1 の (−30, 50)。random：試行ごとに、羊を配置する円の中から一様に選びます（--dog-start）',
@@ -911,6 +1007,8 @@ export default {
       dogStart: { fixed: '固定 (−30, 50)、表 1', random: '試行ごとにランダム' },
       replanFrom: { destination: '暫定の目標地点', dog: '牧羊犬' },
       more: 'そのほかの設定',
+      // 複数の牧羊犬（issue 25）：設定の文法のそのほかの項目
+      otherKeys: '複数の牧羊犬',
       newSeed: '新しいシード',
       run: 'スイープを実行',
       resume: { other: '続ける（残り {count} 回）' },
