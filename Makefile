@@ -205,6 +205,7 @@ test-native: tools-rust
 clippy-wasm: tools-rust
 	$(CARGO) clippy $(CARGO_LOCKED) --target $(WASM_TARGET) --lib -- -D warnings
 	$(CARGO) clippy $(CARGO_LOCKED) --target $(WASM_TARGET) --lib --features bench -- -D warnings
+	$(CARGO) clippy $(CARGO_LOCKED) --target $(WASM_TARGET) --lib --no-default-features -- -D warnings
 
 # Only tests/web/ is a browser test; the other test files are cfg'd out on wasm32.
 # .ci/wasm-browser-test writes the WebDriver capabilities (root-safe Chromium flags,

@@ -86,6 +86,15 @@ const KEPT = new Set([
   'drift',
   'from',
   'destination',
+  // the sweep's team flags and their values (--dogs, --fat-dogs shared | partitioned, --flight-combine sum | mean)
+  'dogs',
+  'fat',
+  'shared',
+  'partitioned',
+  'flight',
+  'combine',
+  'sum',
+  'mean',
   // Strömbom, a proper name (the baseline of issue 26), kept in Latin letters as Japanese papers keep authors' names;
   // the pattern splits it at the ö
   'Str',
