@@ -254,6 +254,9 @@ test('a place word is right at every layout: the inspector on the right, or furt
 
 test('lesson links: an unknown step or lesson is said on the page and nothing is started; lesson_step opens that step', async () => {
   const bad = await openAt('?lesson=operators&lesson_step=9', { width: 1366, height: 768 });
+  // The lessons are fetched when asked for (www/lesson.js' loadLesson), so the message can come after the page says
+  // it is ready: wait for it rather than read it at once (seen empty once on a busy machine).
+  await bad.waitForFunction(() => document.getElementById('lesson-msg')?.textContent.length > 0);
   // i18n.t, not tx: the message names the key lesson_step, which tx's subscript notation would read as lessons_tep.
   assert.equal(await bad.textContent('#lesson-msg'), i18n.t('lesson.unknownStep', { step: '"9"', count: 4 }));
   assert.equal(await bad.isVisible('#lesson'), false);
