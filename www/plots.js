@@ -121,7 +121,10 @@ export class LinePlot {
     if (!any) {
       ctx.textAlign = 'center';
       ctx.textBaseline = 'middle';
-      ctx.fillText(String(this.opts.empty || TEXT.empty), left + pw / 2, top + ph / 2);
+      // A message longer than the plot is wide (a sentence, as with several dogs) goes on several lines.
+      const lines = wrapLines(ctx, String(this.opts.empty || TEXT.empty), pw - 8 * dpr);
+      const lh = 1.25 * parseFloat(ctx.font) || 14 * dpr;
+      lines.forEach((l, i) => ctx.fillText(l, left + pw / 2, top + ph / 2 + (i - (lines.length - 1) / 2) * lh));
       this.insetShown = false;
       return;
     }
@@ -257,4 +260,29 @@ export class LinePlot {
     ctx.fillText(String(TEXT.inset), b.left + b.pw, b.top);
     this.insetShown = true;
   }
+}
+
+/** `text` cut into lines no wider than `width` on `ctx`: at spaces, and inside a word (or a text without spaces,
+ *  as Japanese is) where one is wider than the line. */
+function wrapLines(ctx, text, width) {
+  const lines = [];
+  let line = '';
+  for (const word of text.split(/(?<= )/)) {
+    if (!line || ctx.measureText(line + word).width <= width) {
+      line += word;
+      continue;
+    }
+    lines.push(line.trimEnd());
+    line = word;
+  }
+  if (line) lines.push(line.trimEnd());
+  return lines.flatMap((l) => {
+    const out = [''];
+    for (const ch of l) {
+      const last = out.length - 1;
+      if (out[last] && ctx.measureText(out[last] + ch).width > width) out.push(ch);
+      else out[last] += ch;
+    }
+    return out;
+  });
 }
